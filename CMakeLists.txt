@@ -1,0 +1,84 @@
+# Topological_simplification: prescribed topological simplification of shapes,
+# a header-only CGAL-style package. The library is the INTERFACE target
+# CGAL::Topological_simplification; examples, the tool, tests and benchmarks
+# are the binaries.
+cmake_minimum_required(VERSION 3.20)
+project(Topological_simplification VERSION 0.1.0 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(TOPOSIMP_TOP_LEVEL ON)
+else()
+  set(TOPOSIMP_TOP_LEVEL OFF)
+endif()
+
+option(TOPOSIMP_BUILD_EXAMPLES "Build the examples and the topo_simplify tool" ${TOPOSIMP_TOP_LEVEL})
+option(TOPOSIMP_BUILD_TESTS "Build the test suite" ${TOPOSIMP_TOP_LEVEL})
+option(TOPOSIMP_BUILD_BENCHMARKS "Build the benchmarks" ${TOPOSIMP_TOP_LEVEL})
+
+if(TOPOSIMP_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(TOPOSIMP_TOP_LEVEL)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  find_program(CCACHE_PROGRAM ccache)
+  if(CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  endif()
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+
+# CGAL would otherwise force its own build type and flags on the project.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
+find_package(TetGen REQUIRED)
+
+add_library(Topological_simplification INTERFACE)
+add_library(CGAL::Topological_simplification ALIAS Topological_simplification)
+target_include_directories(Topological_simplification INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(Topological_simplification INTERFACE cxx_std_17)
+target_link_libraries(Topological_simplification INTERFACE
+  CGAL::CGAL Boost::headers Eigen3::Eigen ZLIB::ZLIB TetGen::TetGen)
+set_target_properties(Topological_simplification PROPERTIES EXPORT_NAME Topological_simplification)
+
+# --- install: headers, target, package config --------------------------------
+include(CMakePackageConfigHelpers)
+set(TOPOSIMP_CONFIG_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Topological_simplification")
+install(DIRECTORY include/CGAL/Topological_simplification DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/CGAL")
+install(FILES include/CGAL/topological_simplification.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/CGAL")
+install(TARGETS Topological_simplification EXPORT Topological_simplificationTargets)
+install(EXPORT Topological_simplificationTargets NAMESPACE CGAL::
+        DESTINATION "${TOPOSIMP_CONFIG_DIR}")
+configure_package_config_file(cmake/Topological_simplificationConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/Topological_simplificationConfig.cmake"
+  INSTALL_DESTINATION "${TOPOSIMP_CONFIG_DIR}")
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/Topological_simplificationConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/Topological_simplificationConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/Topological_simplificationConfigVersion.cmake"
+  cmake/FindTetGen.cmake
+  DESTINATION "${TOPOSIMP_CONFIG_DIR}")
+
+# --- binaries ------------------------------------------------------------------
+if(TOPOSIMP_BUILD_EXAMPLES)
+  add_subdirectory(examples/Topological_simplification)
+endif()
+if(TOPOSIMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test/Topological_simplification)
+endif()
+if(TOPOSIMP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Topological_simplification)
+endif()
+
+# (doc added in the next commit)

@@ -1,0 +1,33 @@
+# The test suite: Catch2 tests discovered by CTest. Few translation units and
+# Catch2's main compiled once, because CGAL headers compile slowly. The suite
+# is built with assertions on (-UNDEBUG) whatever the build type.
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(toposimp_catch_main OBJECT test_main.cpp)
+target_link_libraries(toposimp_catch_main PUBLIC Catch2::Catch2)
+
+add_executable(toposimp_tests
+  test_complexes.cpp
+  test_filtration.cpp)
+target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
+target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra)
+target_include_directories(toposimp_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+
+catch_discover_tests(toposimp_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+
+# The concept check must fail to compile with a message naming what is missing.
+add_test(NAME concept_check_names_missing_requirement
+  COMMAND "${CMAKE_CXX_COMPILER}" -std=c++17 -fsyntax-only
+          "-I${PROJECT_SOURCE_DIR}/include" "${CMAKE_CURRENT_SOURCE_DIR}/concept_check_fails.cpp")
+set_tests_properties(concept_check_names_missing_requirement PROPERTIES
+  PASS_REGULAR_EXPRESSION "CellComplex: the type must provide .for_each_cofacet"
+  LABELS unit)
+
+# Install into a temporary prefix and build a consumer project against it.
+add_test(NAME install_and_consume
+  COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake")
+set_tests_properties(install_and_consume PROPERTIES LABELS install)
