@@ -9,9 +9,11 @@ target_link_libraries(toposimp_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(toposimp_tests
   test_complexes.cpp
-  test_filtration.cpp)
+  test_filtration.cpp
+  test_selection.cpp)
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
-target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra)
+# -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.
+target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra -Wno-maybe-uninitialized)
 target_include_directories(toposimp_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
 catch_discover_tests(toposimp_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
