@@ -81,4 +81,4 @@ if(TOPOSIMP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Topological_simplification)
 endif()
 
-# (doc added in the next commit)
+add_subdirectory(doc/Topological_simplification)

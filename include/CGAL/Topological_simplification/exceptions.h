@@ -19,6 +19,7 @@ namespace Topological_simplification {
 class Invalid_input : public std::invalid_argument
 {
 public:
+  /// An exception whose message is "Topological_simplification: " followed by `what`.
   explicit Invalid_input(const std::string& what)
     : std::invalid_argument("Topological_simplification: " + what)
   {}

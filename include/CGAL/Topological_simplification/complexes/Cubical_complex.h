@@ -33,7 +33,8 @@ class Cubical_complex
   static_assert(D <= 16, "Cubical_complex<D>: D above 16 is not supported (2^D vertices per cell)");
 
 public:
-  /// Cell ids (and vertex ids): dense in `[0, number_of_cells())`.
+  /// Cell ids, dense in `[0, number_of_cells())`; vertex ids use the same type,
+  /// dense in `[0, number_of_vertices())`.
   using Cell = std::uint64_t;
   /// Integer coordinates, one per axis.
   using Coordinates = std::array<std::uint64_t, D>;
@@ -110,7 +111,9 @@ public:
   const Coordinates& khalimsky_sizes() const { return khalimsky_sizes_; }
   /// Linear-index strides of the Khalimsky grid, per axis.
   const Coordinates& strides() const { return strides_; }
+  /// The spacing between consecutive vertices along each axis.
   const Point& spacing() const { return spacing_; }
+  /// The position of vertex 0.
   const Point& origin() const { return origin_; }
 
   /// Khalimsky coordinates of a cell.
@@ -249,6 +252,7 @@ public:
     return q;
   }
 
+  /// A point with every coordinate equal to `value` (default spacing and origin).
   static Point uniform(double value)
   {
     Point p;

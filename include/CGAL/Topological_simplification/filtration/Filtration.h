@@ -31,7 +31,7 @@ namespace Topological_simplification {
 /// A filter order and time function over the cells of a complex.
 ///
 /// \tparam Index unsigned integer type of positions and stored cell ids:
-///         `std::uint32_t` (default) holds up to 2^32 - 1 cells,
+///         `std::uint32_t` (default) holds up to 2^32 - 2 cells,
 ///         `std::uint64_t` any number.
 template <class Index = std::uint32_t>
 class Filtration
@@ -40,6 +40,7 @@ class Filtration
                 "Filtration<Index>: Index must be an unsigned integer type");
 
 public:
+  /// The unsigned index type of positions and stored cell ids.
   using Index_type = Index;
 
   Filtration() = default;
