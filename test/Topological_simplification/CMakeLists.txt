@@ -10,7 +10,8 @@ target_link_libraries(toposimp_catch_main PUBLIC Catch2::Catch2)
 add_executable(toposimp_tests
   test_complexes.cpp
   test_filtration.cpp
-  test_selection.cpp)
+  test_selection.cpp
+  test_skeleton.cpp)
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
 # -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.
 target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra -Wno-maybe-uninitialized)

@@ -1,0 +1,73 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What simplify() returns: the simplified filtration, every cell that was
+// cut or filled with the pair and iteration it came from, a report per
+// iteration, and the outcome (Betti numbers before, targeted and after;
+// whether the result is maximal, and why not).
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SIMPLIFICATION_RESULT_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_SIMPLIFICATION_RESULT_H
+
+#include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/simplification/geometric_measures.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_simplification {
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// A cell that changed side, and why.
+template <class Index>
+struct Changed_cell
+{
+  Index cell;              ///< the cell
+  Candidate_kind kind;     ///< cut (left the shape) or fill (joined it)
+  int dimension;           ///< dimension of the removed pair
+  Index birth, death;      ///< the removed pair (`death` is the maximum of `Index` for an essential class)
+  std::size_t iteration;   ///< 1-based iteration of Algorithm 1
+};
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// One iteration of Algorithm 1.
+template <class Index>
+struct Iteration_report
+{
+  std::size_t iteration = 0;                      ///< 1-based
+  std::vector<std::size_t> active, major, minor;  ///< pairs per dimension at the start of the iteration
+  std::vector<std::pair<Index, Index>> major_pairs; ///< (birth, death) of the major pairs, all dimensions
+  std::size_t candidate_cuts = 0, candidate_fills = 0; ///< minor pairs with a cut, with a fill
+  std::size_t conflicts = 0;                      ///< edges of the conflict graph
+  std::size_t selected_cuts = 0, selected_fills = 0; ///< chosen by the minimum cut
+  std::size_t cells_cut = 0, cells_filled = 0;    ///< cells migrated
+  std::int64_t flow = 0;                          ///< value of the maximum flows (scaled integer weights)
+  double seconds_persistence = 0, seconds_skeletons = 0, seconds_candidates = 0, seconds_selection = 0,
+         seconds_migration = 0;                   ///< time per phase
+};
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// The outcome of `simplify()`.
+template <class Index>
+struct Simplification_result
+{
+  Filtration<Index> filtration;                 ///< the simplified filtration (pi', f')
+  std::vector<Changed_cell<Index>> cut_cells;   ///< cells removed from the shape
+  std::vector<Changed_cell<Index>> filled_cells; ///< cells added to the shape
+  std::vector<Iteration_report<Index>> iterations; ///< one per iteration, including the last one that found nothing to do
+  std::vector<std::size_t> input_betti;         ///< Betti numbers of the input shape
+  std::vector<std::size_t> target_betti;        ///< the number of features the target keeps, per dimension (after clamping)
+  std::vector<std::size_t> betti;               ///< Betti numbers of the simplified shape, from its persistence
+  bool maximal = false;                         ///< no minor pair is left: `betti == target_betti`
+  std::string reason;                           ///< why the result is not maximal (empty when it is)
+  std::vector<std::string> warnings;            ///< e.g. a target above the input's Betti number, clamped
+  double seconds = 0;                           ///< total time
+};
+
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_SIMPLIFICATION_RESULT_H

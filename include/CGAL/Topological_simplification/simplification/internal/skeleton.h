@@ -1,0 +1,189 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Section 5.3: the skeleton K of the shape complex and the background
+// skeleton of the positive cells, by collapsing simple pairs while never
+// removing a protected cell (a cell of a generator, resp. co-generator, of an
+// active pair). One routine serves both sides through a Side policy: on the
+// shape side "up" is co-facets and the collapse goes from the highest
+// position down (peeling the shape from its surface inward); on the
+// background side "up" is facets and it goes from the lowest position up.
+//
+// Data: one 32-bit word per cell (alive and protected flags, and the number
+// of alive up-neighbours on the same side) and one partner id per cell;
+// candidates come from a sweep in priority order plus a heap of the cells
+// that an earlier removal made collapsible again.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SKELETON_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SKELETON_H
+
+#include <CGAL/Topological_simplification/filtration/Filtration.h>
+
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_simplification {
+namespace internal {
+
+// The shape complex: negative cells; a simple pair is {facet, cell}.
+// Priorities are positions [0, split), the highest collapsed first.
+struct Shape_side
+{
+  template <class Complex, class F>
+  static void up(const Complex& K, typename Complex::Cell c, F&& f) { K.for_each_cofacet(c, f); }
+  template <class Complex, class F>
+  static void down(const Complex& K, typename Complex::Cell c, F&& f) { K.for_each_facet(c, f); }
+  template <class Index>
+  static bool contains(const Filtration<Index>& F, std::size_t c) { return F.is_negative(c); }
+  template <class Index>
+  static std::size_t number_of_cells(const Filtration<Index>& F) { return F.number_of_negative_cells(); }
+  template <class Index>
+  static std::size_t priority(const Filtration<Index>& F, std::size_t c) { return F.position(c); }
+  template <class Index>
+  static std::size_t cell(const Filtration<Index>& F, std::size_t priority) { return F.cell(priority); }
+};
+
+// The background: positive cells with facets and co-facets swapped (the dual
+// complex, read without building it). Priorities are reversed positions, so
+// the lowest positive position is collapsed first.
+struct Background_side
+{
+  template <class Complex, class F>
+  static void up(const Complex& K, typename Complex::Cell c, F&& f) { K.for_each_facet(c, f); }
+  template <class Complex, class F>
+  static void down(const Complex& K, typename Complex::Cell c, F&& f) { K.for_each_cofacet(c, f); }
+  template <class Index>
+  static bool contains(const Filtration<Index>& F, std::size_t c) { return !F.is_negative(c); }
+  template <class Index>
+  static std::size_t number_of_cells(const Filtration<Index>& F) { return F.size() - F.number_of_negative_cells(); }
+  template <class Index>
+  static std::size_t priority(const Filtration<Index>& F, std::size_t c) { return F.size() - 1 - F.position(c); }
+  template <class Index>
+  static std::size_t cell(const Filtration<Index>& F, std::size_t priority) { return F.cell(F.size() - 1 - priority); }
+};
+
+// State of the collapse of one side; cells of the other side are ignored.
+template <class Index>
+class Skeleton
+{
+public:
+  static constexpr std::uint32_t alive_bit = 1u << 31, protected_bit = 1u << 30, count_mask = protected_bit - 1;
+  static constexpr Index no_partner = std::numeric_limits<Index>::max();
+
+  bool is_alive(std::size_t c) const { return (state_[c] & alive_bit) != 0; }
+  bool is_protected(std::size_t c) const { return (state_[c] & protected_bit) != 0; }
+  // Alive with no alive up-neighbour on its side.
+  bool is_isolated(std::size_t c) const { return is_alive(c) && (state_[c] & count_mask) == 0; }
+  // The other cell of the removed pair of `c`, or no_partner.
+  Index partner(std::size_t c) const { return partner_[c]; }
+  // Over both sides collapsed so far.
+  std::size_t number_of_removed_pairs() const { return removed_pairs_; }
+  std::size_t number_of_alive_cells() const { return alive_; }
+  std::size_t memory_bytes() const { return state_.capacity() * 4 + partner_.capacity() * sizeof(Index); }
+
+  // Both sides share the arrays: they hold disjoint cells.
+  explicit Skeleton(std::size_t number_of_cells) : state_(number_of_cells, 0), partner_(number_of_cells, no_partner) {}
+
+  // Collapses the side `Side` of `F`, never removing a cell of `protect`
+  // (cell ids, any order, duplicates allowed). Cells of the other side keep
+  // their state.
+  template <class Side, class Complex, class ProtectedRange>
+  void collapse(const Complex& K, const Filtration<Index>& F, const ProtectedRange& protect)
+  {
+    using Cell = typename Complex::Cell;
+    const std::size_t m = Side::number_of_cells(F);
+    alive_ += m;
+    for(std::size_t p = 0; p < m; ++p) {
+      const std::size_t c = Side::cell(F, p);
+      std::uint32_t count = 0;
+      Side::up(K, Cell(c), [&](Cell u) { count += Side::contains(F, std::size_t(u)) ? 1u : 0u; });
+      state_[c] = alive_bit | count;
+      partner_[c] = no_partner;
+    }
+    for(const auto& c : protect)
+      state_[std::size_t(c)] |= protected_bit;
+
+    // Sweep the priorities from m - 1 down to 0; a cell that becomes
+    // collapsible above the sweep goes to a max-heap of priorities.
+    std::priority_queue<std::size_t> revived;
+    std::size_t next = m; // priorities below `next` are still to be swept
+    auto revive = [&](std::size_t c) {
+      const std::size_t p = Side::priority(F, c);
+      if(p >= next)
+        revived.push(p);
+    };
+    while(next > 0 || !revived.empty()) {
+      std::size_t p;
+      if(!revived.empty() && (next == 0 || revived.top() >= next)) {
+        p = revived.top();
+        revived.pop();
+      } else {
+        p = --next;
+      }
+      try_collapse<Side>(K, F, Side::cell(F, p), revive);
+    }
+  }
+
+private:
+  // Removes {phi, sigma} if sigma is isolated and unprotected and has an
+  // alive unprotected down-neighbour phi whose only alive up-neighbour is
+  // sigma (the one of highest priority among several). `revive` is called for
+  // each cell that may have become collapsible.
+  template <class Side, class Complex, class Revive>
+  void try_collapse(const Complex& K, const Filtration<Index>& F, std::size_t sigma, Revive&& revive)
+  {
+    using Cell = typename Complex::Cell;
+    if(!is_alive(sigma) || is_protected(sigma) || (state_[sigma] & count_mask) != 0)
+      return;
+    std::size_t phi = std::size_t(-1), best = 0;
+    Side::down(K, Cell(sigma), [&](Cell d) {
+      const std::size_t c = std::size_t(d);
+      if(!Side::contains(F, c) || !is_alive(c) || is_protected(c) || (state_[c] & count_mask) != 1)
+        return;
+      const std::size_t p = Side::priority(F, c);
+      if(phi == std::size_t(-1) || p > best) {
+        phi = c;
+        best = p;
+      }
+    });
+    if(phi == std::size_t(-1))
+      return;
+    state_[sigma] &= ~alive_bit;
+    state_[phi] &= ~alive_bit;
+    partner_[sigma] = Index(phi);
+    partner_[phi] = Index(sigma);
+    ++removed_pairs_;
+    alive_ -= 2;
+    auto lose_up_neighbour = [&](Cell d) {
+      const std::size_t c = std::size_t(d);
+      if(!Side::contains(F, c) || !is_alive(c))
+        return;
+      const std::uint32_t count = (state_[c] & count_mask) - 1;
+      state_[c] = (state_[c] & ~count_mask) | count;
+      if(count == 0) {
+        revive(c); // c itself may now be collapsed
+      } else if(count == 1) {
+        // its only alive up-neighbour may now collapse onto it
+        Side::up(K, d, [&](Cell u) {
+          if(Side::contains(F, std::size_t(u)) && is_alive(std::size_t(u)))
+            revive(std::size_t(u));
+        });
+      }
+    };
+    Side::down(K, Cell(sigma), lose_up_neighbour);
+    Side::down(K, Cell(phi), lose_up_neighbour);
+  }
+
+  std::vector<std::uint32_t> state_;
+  std::vector<Index> partner_;
+  std::size_t removed_pairs_ = 0, alive_ = 0;
+};
+
+} // namespace internal
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SKELETON_H

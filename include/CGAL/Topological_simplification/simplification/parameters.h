@@ -1,0 +1,119 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Named parameters of simplify(), in CGAL's chaining style:
+//   CGAL::parameters::geometric_measure(m).maximum_number_of_iterations(k)
+// CGAL 5.5's own parameter list is closed to packages outside CGAL, so this
+// package defines its own chain; its free functions live in CGAL::parameters
+// next to CGAL's, and start a chain of this package's parameters only.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_PARAMETERS_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_PARAMETERS_H
+
+#include <CGAL/Topological_simplification/simplification/geometric_measures.h>
+
+#include <cstddef>
+#include <string>
+#include <utility>
+
+namespace CGAL {
+namespace Topological_simplification {
+
+namespace internal {
+// Default visitor and progress callback: do nothing.
+struct Ignore
+{
+  template <class... A>
+  void operator()(const A&...) const {}
+};
+} // namespace internal
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// The parameters of `simplify()`. Build them with the functions of
+/// `CGAL::parameters` and chain further ones with the members.
+///
+/// \tparam Measure   a geometric measure (`Time_measure` by default)
+/// \tparam Visitor   called as `visitor(report, filtration)` after each iteration's migration
+/// \tparam Progress  called as `progress(message)` at the start of each phase
+template <class Measure = Time_measure, class Visitor = internal::Ignore, class Progress = internal::Ignore>
+struct Simplification_parameters
+{
+  Measure measure{};                      ///< cost of a cut or a fill
+  Visitor visitor{};                      ///< per-iteration callback
+  Progress progress{};                    ///< phase messages
+  std::size_t max_iterations = 1000;      ///< Algorithm 1 stops after this many iterations
+  bool validate_input = true;             ///< check the input filtration first (O(cells * facets))
+
+  /// Replaces the geometric measure.
+  template <class M>
+  Simplification_parameters<M, Visitor, Progress> geometric_measure(const M& m) const
+  {
+    return {m, visitor, progress, max_iterations, validate_input};
+  }
+  /// Sets the maximum number of iterations of Algorithm 1 (at least 1).
+  Simplification_parameters maximum_number_of_iterations(std::size_t k) const
+  {
+    Simplification_parameters p = *this;
+    p.max_iterations = k;
+    return p;
+  }
+  /// Sets the per-iteration visitor.
+  template <class V>
+  Simplification_parameters<Measure, V, Progress> iteration_visitor(const V& v) const
+  {
+    return {measure, v, progress, max_iterations, validate_input};
+  }
+  /// Sets the progress callback.
+  template <class P>
+  Simplification_parameters<Measure, Visitor, P> progress_callback(const P& p) const
+  {
+    return {measure, visitor, p, max_iterations, validate_input};
+  }
+  /// Whether to validate the input filtration against the complex first.
+  Simplification_parameters validate_input_filtration(bool b) const
+  {
+    Simplification_parameters p = *this;
+    p.validate_input = b;
+    return p;
+  }
+};
+
+} // namespace Topological_simplification
+
+namespace parameters {
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// Starts a parameter chain of `Topological_simplification::simplify()` with a geometric measure.
+template <class M>
+Topological_simplification::Simplification_parameters<M> geometric_measure(const M& m)
+{
+  return Topological_simplification::Simplification_parameters<>().geometric_measure(m);
+}
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// Starts a parameter chain with the maximum number of iterations.
+inline Topological_simplification::Simplification_parameters<> maximum_number_of_iterations(std::size_t k)
+{
+  return Topological_simplification::Simplification_parameters<>().maximum_number_of_iterations(k);
+}
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// Starts a parameter chain with a per-iteration visitor.
+template <class V>
+Topological_simplification::Simplification_parameters<Topological_simplification::Time_measure, V>
+iteration_visitor(const V& v)
+{
+  return Topological_simplification::Simplification_parameters<>().iteration_visitor(v);
+}
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// Starts a parameter chain with a progress callback.
+template <class P>
+Topological_simplification::Simplification_parameters<Topological_simplification::Time_measure,
+                                                      Topological_simplification::internal::Ignore, P>
+progress_callback(const P& p)
+{
+  return Topological_simplification::Simplification_parameters<>().progress_callback(p);
+}
+
+} // namespace parameters
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_PARAMETERS_H

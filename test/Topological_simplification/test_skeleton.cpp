@@ -1,0 +1,147 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Section 5.3: skeletons and generating sets, checked with brute-force Z/2
+// homology: collapses and generating sets must not change the topology.
+
+#include "support/Explicit_simplicial_complex.h"
+#include "support/z2_homology.h"
+
+#include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
+#include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
+#include <CGAL/Topological_simplification/simplification/internal/generating_sets.h>
+#include <CGAL/Topological_simplification/simplification/internal/skeleton.h>
+
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <set>
+
+namespace TS = CGAL::Topological_simplification;
+using TS::internal::Background_side;
+using TS::internal::Shape_side;
+
+namespace {
+
+template <class Complex>
+void check_skeletons(const Complex& K, std::mt19937_64& rng)
+{
+  using Cell = typename Complex::Cell;
+  std::uniform_int_distribution<int> q(-3, 3);
+  std::vector<double> values(std::size_t(K.number_of_vertices()));
+  for(double& v : values)
+    v = q(rng) + 0.5 * (q(rng) > 2);
+  const auto F = TS::make_lower_star_filtration(K, values, 0.25);
+  const std::size_t n = F.size(), split = F.number_of_negative_cells();
+  auto shape = [&](Cell c) { return F.is_negative(std::size_t(c)); };
+  const auto shape_betti = toposimp_test::z2_betti_numbers(K, shape);
+
+  // Protect a few random shape cells and a few random positive cells.
+  std::set<std::uint32_t> protect_shape, protect_background;
+  if(split > 0)
+    for(int i = 0; i < 3; ++i)
+      protect_shape.insert(F.cell(std::uniform_int_distribution<std::size_t>(0, split - 1)(rng)));
+  if(split < n)
+    for(int i = 0; i < 3; ++i)
+      protect_background.insert(F.cell(std::uniform_int_distribution<std::size_t>(split, n - 1)(rng)));
+
+  TS::internal::Skeleton<std::uint32_t> S(n);
+  S.template collapse<Shape_side>(K, F, protect_shape);
+  S.template collapse<Background_side>(K, F, protect_background);
+
+  // Shape side: the skeleton is a subcomplex with the topology of the shape,
+  // keeps the protected cells, and has no simple pair left.
+  auto in_skeleton = [&](Cell c) { return shape(c) && S.is_alive(std::size_t(c)); };
+  bool closed = true, maximal = true, pairs_ok = true;
+  for(Cell c = 0; c < K.number_of_cells(); ++c) {
+    if(in_skeleton(c)) {
+      K.for_each_facet(c, [&](Cell f) { closed = closed && in_skeleton(f); });
+      std::size_t up = 0;
+      K.for_each_cofacet(c, [&](Cell g) { up += in_skeleton(g); });
+      CHECK(S.is_isolated(std::size_t(c)) == (up == 0));
+      if(up == 0 && !S.is_protected(std::size_t(c)))
+        K.for_each_facet(c, [&](Cell f) {
+          std::size_t f_up = 0;
+          K.for_each_cofacet(f, [&](Cell g) { f_up += in_skeleton(g); });
+          if(f_up == 1 && !S.is_protected(std::size_t(f)))
+            maximal = false;
+        });
+    } else if(shape(c) || S.partner(std::size_t(c)) != S.no_partner) {
+      const std::size_t p = S.partner(std::size_t(c));
+      pairs_ok = pairs_ok && p != S.no_partner && S.partner(p) == c && shape(Cell(p)) == shape(c);
+      pairs_ok = pairs_ok && std::abs(K.cell_dimension(c) - K.cell_dimension(Cell(p))) == 1;
+    }
+  }
+  for(auto c : protect_shape)
+    CHECK(S.is_alive(c));
+  for(auto c : protect_background)
+    CHECK(S.is_alive(c));
+  CHECK(closed);
+  CHECK(maximal);
+  CHECK(pairs_ok);
+  CHECK(toposimp_test::z2_betti_numbers(K, in_skeleton) == shape_betti);
+
+  // Background side: adding the collapsed positive cells to the shape is a
+  // sequence of elementary expansions, so the topology is unchanged.
+  auto expanded = [&](Cell c) { return shape(c) || !S.is_alive(std::size_t(c)); };
+  bool expanded_closed = true;
+  for(Cell c = 0; c < K.number_of_cells(); ++c)
+    if(expanded(c))
+      K.for_each_facet(c, [&](Cell f) { expanded_closed = expanded_closed && expanded(f); });
+  CHECK(expanded_closed);
+  CHECK(toposimp_test::z2_betti_numbers(K, expanded) == shape_betti);
+
+  // Generating sets of isolated protected cells: closed under co-faces in the
+  // shape, and removing one from the shape has the effect of removing the
+  // cell from the skeleton.
+  TS::internal::Cell_marker marker(n);
+  for(auto b : protect_shape) {
+    if(!S.is_isolated(b))
+      continue;
+    TS::internal::Cell_sets<std::uint32_t> sets;
+    TS::internal::append_generating_set<Shape_side>(K, F, S, b, marker, sets);
+    const std::set<Cell> G(sets.begin(0), sets.end(0));
+    bool closed_up = true;
+    for(Cell c : G)
+      K.for_each_cofacet(c, [&](Cell g) { closed_up = closed_up && (!shape(g) || G.count(g)); });
+    CHECK(closed_up);
+    CHECK(G.count(b) == 1);
+    const auto without_G = toposimp_test::z2_betti_numbers(K, [&](Cell c) { return shape(c) && !G.count(c); });
+    const auto skeleton_without_b =
+      toposimp_test::z2_betti_numbers(K, [&](Cell c) { return in_skeleton(c) && c != b; });
+    CHECK(without_G == skeleton_without_b);
+  }
+  for(auto d : protect_background) {
+    if(!S.is_isolated(d))
+      continue;
+    TS::internal::Cell_sets<std::uint32_t> sets;
+    TS::internal::append_generating_set<Background_side>(K, F, S, d, marker, sets);
+    const std::set<Cell> G(sets.begin(0), sets.end(0));
+    bool closed_down = true;
+    for(Cell c : G)
+      K.for_each_facet(c, [&](Cell f) { closed_down = closed_down && (shape(f) || G.count(f)); });
+    CHECK(closed_down);
+    // Adding a fill to the shape gives a complex.
+    bool complex_after = true;
+    for(Cell c : G)
+      K.for_each_facet(c, [&](Cell f) { complex_after = complex_after && (shape(f) || G.count(f)); });
+    CHECK(complex_after);
+  }
+}
+
+} // namespace
+
+TEST_CASE("skeletons keep the topology and the protected cells; generating sets", "[simplification][skeleton]")
+{
+  std::mt19937_64 rng(5);
+  for(int t = 0; t < 25; ++t) {
+    INFO("trial " << t);
+    check_skeletons(TS::Cubical_complex<2>({7, 6}), rng);
+    check_skeletons(TS::Cubical_complex<3>({4, 4, 3}), rng);
+  }
+  for(int t = 0; t < 10; ++t) {
+    INFO("simplicial trial " << t);
+    check_skeletons(toposimp_test::kuhn_triangulation<3>({4, 3, 3}), rng);
+    check_skeletons(TS::Cubical_complex<1>({15}), rng);
+  }
+}
