@@ -145,3 +145,29 @@ TEST_CASE("skeletons keep the topology and the protected cells; generating sets"
     check_skeletons(TS::Cubical_complex<1>({15}), rng);
   }
 }
+
+#include "support/betti_oracles.h"
+
+TEST_CASE("the component/Euler Betti oracle agrees with brute-force ranks", "[oracle]")
+{
+  std::mt19937_64 rng(17);
+  auto run = [&](const auto& K) {
+    using Cell = typename std::decay_t<decltype(K)>::Cell;
+    std::uniform_int_distribution<int> q(-2, 2);
+    std::vector<double> values(std::size_t(K.number_of_vertices()));
+    for(double& v : values)
+      v = q(rng);
+    const auto F = TS::make_lower_star_filtration(K, values, 0.5);
+    auto in = [&](Cell c) { return F.is_negative(std::size_t(c)); };
+    auto brute = toposimp_test::z2_betti_numbers(K, in);
+    REQUIRE(brute.back() == 0); // b_n of a proper subcomplex of a contractible complex
+    brute.pop_back();
+    CHECK(toposimp_test::betti_by_components_and_euler(K, in) == brute);
+  };
+  for(int t = 0; t < 30; ++t) {
+    run(TS::Cubical_complex<1>({12}));
+    run(TS::Cubical_complex<2>({8, 7}));
+    run(TS::Cubical_complex<3>({5, 4, 4}));
+    run(toposimp_test::kuhn_triangulation<3>({4, 4, 3}));
+  }
+}
