@@ -14,4 +14,7 @@
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 
+#include <CGAL/Topological_simplification/persistence/Persistence_pair.h>
+#include <CGAL/Topological_simplification/persistence/Persistence.h>
+
 #endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_H

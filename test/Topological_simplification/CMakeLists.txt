@@ -9,10 +9,15 @@ target_link_libraries(toposimp_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(toposimp_tests
   test_complexes.cpp
-  test_filtration.cpp)
+  test_filtration.cpp
+  test_persistence.cpp)
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
 target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra)
 target_include_directories(toposimp_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+# Oracles for the persistence tests: PHAT and GUDHI (header-only, system).
+find_path(PHAT_INCLUDE_DIR phat/boundary_matrix.h REQUIRED)
+find_path(GUDHI_INCLUDE_DIR gudhi/Bitmap_cubical_complex.h REQUIRED)
+target_include_directories(toposimp_tests SYSTEM PRIVATE "${PHAT_INCLUDE_DIR}" "${GUDHI_INCLUDE_DIR}")
 
 catch_discover_tests(toposimp_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 

@@ -1,0 +1,600 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Z/2 persistent homology of a filtered cell complex: all pairs (identical
+// to a standard column reduction of the boundary matrix in filtration
+// order), active pairs of the shape {f < 0}, their ranking, and canonical
+// generators and co-generators of the active pairs.
+//
+// How:
+//  - dimension 0: union-find over vertices and edges in filtration order,
+//    elder rule;
+//  - dimension n-1 (n = dimension of the complex, n >= 2): union-find over
+//    top cells and (n-1)-cells in reverse order, with an outside node that
+//    every (n-1)-cell with a single co-facet joins (the anti-transposed
+//    matrix restricted to these two dimensions is a graph incidence
+//    matrix). Falls back to reduction when an (n-1)-cell has more than two
+//    co-facets;
+//  - dimensions 1..n-2: twist reduction (clearing by the pairs of the
+//    dimension above), apparent pairs detected without building columns,
+//    non-apparent reduced columns stored in one pool.
+//
+// Generators (canonical: the column of d after exhaustive reduction) and
+// co-generators (the column of b after exhaustive reduction of the
+// anti-transposed matrix) are computed only for active pairs:
+//  - dim 0: generator {a, b}, a the root of the older component at d;
+//    co-generator = the edges leaving S, where S is the component of b in
+//    the graph of death edges whose vertex is younger than b;
+//  - dim n-1: dually, generator = the (n-1)-cells with exactly one
+//    co-facet in S, S the component of d among top cells joined by birth
+//    (n-1)-cells whose partner is older than d; co-generator {d, r}, r the
+//    older root at the merge (omitted when it is the outside node);
+//  - middle dimensions: exhaustive reduction of the column of d (stored
+//    columns of the twist pass) and, for co-generators, a lazy exhaustive
+//    reduction of the anti-transposed column of b that computes, on
+//    demand, only the columns it needs.
+// All are checked against a dense exhaustive reduction in the tests.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_H
+
+#include <CGAL/Topological_simplification/complexes/cell_complex_traits.h>
+#include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/persistence/Persistence_pair.h>
+#include <CGAL/Topological_simplification/persistence/internal/column_reduction.h>
+#include <CGAL/Topological_simplification/persistence/internal/union_find.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_simplification {
+
+/// \ingroup PkgTopologicalSimplificationPersistence
+/// What `Persistence` computes besides the pairs.
+struct Persistence_options
+{
+  bool generators = true;   ///< canonical generators of the active pairs
+  bool cogenerators = true; ///< canonical co-generators of the active pairs
+  /// Dimensions 0 and n-1 by union-find (default). When false, every
+  /// dimension goes through column reduction (a reference path for tests).
+  bool use_union_find = true;
+};
+
+/// \ingroup PkgTopologicalSimplificationPersistence
+/// Phase timings (seconds) and memory of a `Persistence` computation.
+struct Persistence_statistics
+{
+  double setup_seconds = 0;       ///< dimensions per position, partner array
+  double union_find_seconds = 0;  ///< dimensions 0 and n-1
+  double reduction_seconds = 0;   ///< middle dimensions (or all, without union-find)
+  double pairs_seconds = 0;       ///< pair list, activity, ranking
+  double generators_seconds = 0;  ///< generators and co-generators
+  double total_seconds = 0;
+  std::size_t apparent_pairs = 0;     ///< pairs found without building a column
+  std::size_t stored_columns = 0;     ///< reduced columns kept in the pool
+  std::size_t stored_entries = 0;     ///< their total length
+  std::size_t peak_bytes = 0;         ///< largest sum of this object's arrays at any phase
+  std::size_t result_bytes = 0;       ///< bytes held after construction
+};
+
+/// \ingroup PkgTopologicalSimplificationPersistence
+/// Persistence pairs, active pairs and their generators for a filtration
+/// `F` of a complex `K` (a model of `CellComplex`, with fewer than
+/// `numeric_limits<Index>::max()` cells).
+///
+/// Generators and co-generators are returned as cell ids sorted by
+/// increasing filtration position: a generator ends with its youngest cell
+/// b, a co-generator starts with its oldest cell d.
+template <class Complex, class Index = std::uint32_t>
+class Persistence
+{
+public:
+  using Pair = Persistence_pair<Index>;
+  using Cell_span = Cell_range<Index>;
+  using Cell = typename Complex::Cell;
+  static constexpr Index none() { return std::numeric_limits<Index>::max(); }
+
+  Persistence(const Complex& K, const Filtration<Index>& F, const Persistence_options& options = {})
+    : K_(K), F_(F), options_(options)
+  {
+    check_cell_complex<Complex>();
+    compute();
+  }
+
+  /// All pairs (zero-persistence ones too) and essential classes, sorted by
+  /// the filtration position of the birth cell.
+  const std::vector<Pair>& pairs() const { return pairs_; }
+  double birth_time(const Pair& p) const { return F_.time(p.birth); }
+  double death_time(const Pair& p) const
+  {
+    return p.is_essential() ? std::numeric_limits<double>::infinity() : F_.time(p.death);
+  }
+  double persistence(const Pair& p) const
+  {
+    return p.is_essential() ? std::numeric_limits<double>::infinity() : death_time(p) - birth_time(p);
+  }
+  /// f(b) < 0 and (essential or f(d) >= 0): the class lives in the shape
+  /// {f < 0} and dies outside it.
+  bool is_active(const Pair& p) const
+  {
+    return F_.is_negative(p.birth) && (p.is_essential() || !F_.is_negative(p.death));
+  }
+  /// Indices into `pairs()` of the active k-pairs, most persistent first,
+  /// ties by birth cell id ascending.
+  const std::vector<std::size_t>& active_pairs(int k) const
+  {
+    static const std::vector<std::size_t> nothing;
+    return k >= 0 && std::size_t(k) < active_.size() ? active_[std::size_t(k)] : nothing;
+  }
+  /// Active pairs per dimension 0..n: the Betti numbers of the shape.
+  std::vector<std::size_t> betti_numbers() const
+  {
+    std::vector<std::size_t> b(active_.size());
+    for(std::size_t k = 0; k < b.size(); ++k)
+      b[k] = active_[k].size();
+    return b;
+  }
+  /// The canonical generator of the active pair `pairs()[i]`: a Z/2 cycle
+  /// of shape cells whose youngest cell is the birth cell, sorted by
+  /// filtration position.
+  /// \throws Invalid_input when the pair is not active or generators were not requested.
+  Cell_span generator(std::size_t i) const { return span(i, generators_, gen_offsets_, options_.generators, "generator"); }
+  /// The canonical co-generator of the active pair `pairs()[i]`: a cocycle
+  /// of positive cells whose oldest cell is the death cell, sorted by
+  /// filtration position (empty for an essential class).
+  Cell_span cogenerator(std::size_t i) const
+  {
+    return span(i, cogenerators_, cogen_offsets_, options_.cogenerators, "co-generator");
+  }
+  /// Whether dimensions 0 and n-1 went through union-find.
+  bool used_union_find_dimension_0() const { return uf0_; }
+  bool used_union_find_top_dimension() const { return uf_top_; }
+  const Persistence_statistics& statistics() const { return stats_; }
+  /// Bytes held by this object (pairs, rankings, generators).
+  std::size_t memory_bytes() const { return stats_.result_bytes; }
+
+private:
+  using Clock = std::chrono::steady_clock;
+  static double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+  Cell_span span(std::size_t i, const std::vector<Index>& cells, const std::vector<std::size_t>& offsets,
+                 bool requested, const char* what) const
+  {
+    if(!requested)
+      throw Invalid_input(std::string("persistence: ") + what + "s were not requested (Persistence_options)");
+    if(i >= pairs_.size())
+      throw Invalid_input(std::string("persistence: pair index ") + std::to_string(i) + " out of range");
+    const auto it = std::lower_bound(active_sorted_.begin(), active_sorted_.end(), i);
+    if(it == active_sorted_.end() || *it != i)
+      throw Invalid_input(std::string("persistence: pair ") + std::to_string(i) + " is not active; only active pairs have a " + what);
+    const std::size_t slot = std::size_t(it - active_sorted_.begin());
+    if(&offsets == &gen_offsets_ && std::binary_search(unsupported_gen_.begin(), unsupported_gen_.end(), slot))
+      throw Invalid_input(std::string("persistence: no ") + what + " for the essential class of pair " +
+                          std::to_string(i) + " in dimension > 0 (the complex is not contractible)");
+    return Cell_span(cells.data() + offsets[slot], offsets[slot + 1] - offsets[slot]);
+  }
+
+  int dim_at(std::size_t p) const { return int(dim_at_position_[p]); }
+  Index pos(Index c) const { return position_[c]; }
+
+  void note_memory(std::size_t extra)
+  {
+    std::size_t b = dim_at_position_.capacity() + partner_.capacity() * sizeof(Index) + extra;
+    stats_.peak_bytes = std::max(stats_.peak_bytes, b);
+  }
+
+  void compute()
+  {
+    const auto t_all = Clock::now();
+    auto t = Clock::now();
+    const std::size_t n_cells = F_.size();
+    if(std::uint64_t(K_.number_of_cells()) != std::uint64_t(n_cells))
+      throw Invalid_input("persistence: the filtration has " + std::to_string(n_cells) + " cells but the complex has " +
+                          std::to_string(K_.number_of_cells()));
+    if(std::uint64_t(n_cells) >= std::uint64_t(none()))
+      throw Invalid_input("persistence: too many cells for the index type");
+    N_ = Index(n_cells);
+    n_ = K_.dimension();
+    dim_at_position_.resize(n_cells);
+    for(std::size_t p = 0; p < n_cells; ++p)
+      dim_at_position_[p] = static_cast<std::uint8_t>(K_.cell_dimension(Cell(order_[p])));
+    partner_.assign(n_cells, none());
+    active_.assign(std::size_t(std::max(n_, 0)) + 1, {});
+    stats_.setup_seconds = since(t);
+    note_memory(0);
+
+    // Top dimension first (its births clear columns below), then middle
+    // dimensions from high to low, then dimension 0.
+    int reduce_from = n_ - 1;
+    if(n_ >= 2 && options_.use_union_find) {
+      t = Clock::now();
+      uf_top_ = top_dimension_union_find();
+      if(uf_top_)
+        reduce_from = n_ - 2;
+      stats_.union_find_seconds += since(t);
+    }
+    const int reduce_to = options_.use_union_find ? 1 : 0;
+    t = Clock::now();
+    for(int k = reduce_from; k >= reduce_to; --k) {
+      reducers_.emplace_back(new Reducer(K_, order_, position_, partner_));
+      reducer_dim_.push_back(k);
+      reducers_.back()->reduce_dimension(k + 1, [&](Index p) { return dim_at(p); }, stats_.apparent_pairs);
+      note_memory(reducers_memory());
+    }
+    stats_.reduction_seconds = since(t);
+    if(options_.use_union_find && n_ >= 1) {
+      t = Clock::now();
+      dimension_0_union_find();
+      uf0_ = true;
+      stats_.union_find_seconds += since(t);
+    }
+    for(const auto& r : reducers_) {
+      stats_.stored_columns += r->stored_columns();
+      stats_.stored_entries += r->stored_entries();
+    }
+
+    t = Clock::now();
+    build_pairs();
+    stats_.pairs_seconds = since(t);
+    note_memory(reducers_memory() + pairs_.capacity() * sizeof(Pair));
+
+    t = Clock::now();
+    if(options_.generators || options_.cogenerators)
+      compute_generators();
+    stats_.generators_seconds = since(t);
+    note_memory(reducers_memory() + pairs_.capacity() * sizeof(Pair) + result_arrays_bytes());
+
+    for(auto& r : reducers_)
+      r->release();
+    reducers_.clear();
+    std::vector<Index>().swap(partner_);
+    std::vector<std::uint8_t>().swap(dim_at_position_);
+    root_at_merge_.clear();
+    root_at_merge_.shrink_to_fit();
+    stats_.result_bytes = pairs_.capacity() * sizeof(Pair) + result_arrays_bytes();
+    stats_.total_seconds = since(t_all);
+  }
+
+  std::size_t result_arrays_bytes() const
+  {
+    std::size_t b = (generators_.capacity() + cogenerators_.capacity()) * sizeof(Index) +
+                    (gen_offsets_.capacity() + cogen_offsets_.capacity() + active_sorted_.capacity()) * sizeof(std::size_t);
+    for(const auto& a : active_)
+      b += a.capacity() * sizeof(std::size_t);
+    return b;
+  }
+  std::size_t reducers_memory() const
+  {
+    std::size_t b = 0;
+    for(const auto& r : reducers_)
+      b += r->memory_bytes();
+    return b;
+  }
+
+  // Dimension 0: vertices and edges in filtration order, elder rule.
+  void dimension_0_union_find()
+  {
+    internal::Union_find<Index> uf(N_);
+    note_memory(uf.memory_bytes() + reducers_memory());
+    const Index split = Index(F_.number_of_negative_cells());
+    for(Index p = 0; p < N_; ++p) {
+      if(dim_at(p) != 1)
+        continue;
+      const Index e = order_[p];
+      Index ends[2] = {none(), none()};
+      int m = 0;
+      K_.for_each_facet(Cell(e), [&](Cell v) {
+        if(m < 2)
+          ends[m] = Index(v);
+        ++m;
+      });
+      if(m != 2)
+        throw Invalid_input("persistence: edge " + std::to_string(e) + " has " + std::to_string(m) +
+                            " facets; union-find needs two");
+      Index a = uf.find(ends[0]), b = uf.find(ends[1]);
+      if(a == b)
+        continue;
+      if(pos(a) > pos(b))
+        std::swap(a, b); // a older
+      partner_[b] = e;
+      partner_[e] = b;
+      uf.link(b, a);
+      if(pos(b) < split && p >= split)
+        root_at_merge_.emplace_back(e, a);
+    }
+  }
+
+  // Dimension n-1 by duality. Returns false (and undoes nothing it set)
+  // when some (n-1)-cell has more than two co-facets.
+  bool top_dimension_union_find()
+  {
+    // Check first: a reduction fallback must start from a clean partner array.
+    for(Index p = 0; p < N_; ++p)
+      if(dim_at(p) == n_ - 1) {
+        int m = 0;
+        K_.for_each_cofacet(Cell(order_[p]), [&](Cell) { ++m; });
+        if(m > 2)
+          return false;
+      }
+    const Index outside = N_;
+    internal::Union_find<Index> uf(std::size_t(N_) + 1);
+    note_memory(uf.memory_bytes());
+    const Index split = Index(F_.number_of_negative_cells());
+    auto older = [&](Index a, Index b) { // a is older than b in the reversed order
+      if(a == outside)
+        return true;
+      if(b == outside)
+        return false;
+      return pos(a) > pos(b);
+    };
+    for(Index p = N_; p-- > 0;) {
+      if(dim_at(p) != n_ - 1)
+        continue;
+      const Index s = order_[p];
+      Index ends[2] = {outside, outside};
+      int m = 0;
+      K_.for_each_cofacet(Cell(s), [&](Cell c) { ends[m++] = Index(c); });
+      if(m == 0)
+        continue; // zero column in the anti-transposed matrix
+      Index a = uf.find(ends[0]), b = uf.find(ends[1]);
+      if(a == b)
+        continue;
+      if(!older(a, b))
+        std::swap(a, b); // a older; b (a top cell) dies
+      partner_[s] = b;
+      partner_[b] = s;
+      uf.link(b, a);
+      if(p < split && pos(b) >= split)
+        root_at_merge_.emplace_back(s, a == outside ? none() : a);
+    }
+    return true;
+  }
+
+  void build_pairs()
+  {
+    std::size_t count = 0;
+    for(Index p = 0; p < N_; ++p) {
+      const Index c = order_[p];
+      if(partner_[c] == none() || pos(partner_[c]) > p)
+        ++count;
+    }
+    pairs_.reserve(count);
+    for(Index p = 0; p < N_; ++p) {
+      const Index c = order_[p];
+      const Index d = partner_[c];
+      if(d == none())
+        pairs_.push_back(Pair{c, Pair::essential(), dim_at(p)});
+      else if(pos(d) > p)
+        pairs_.push_back(Pair{c, d, dim_at(p)});
+    }
+    const std::size_t split = F_.number_of_negative_cells();
+    for(std::size_t i = 0; i < pairs_.size() && std::size_t(pos(pairs_[i].birth)) < split; ++i)
+      if(is_active(pairs_[i])) {
+        active_[std::size_t(pairs_[i].dimension)].push_back(i);
+        active_sorted_.push_back(i);
+      }
+    for(auto& list : active_)
+      std::sort(list.begin(), list.end(), [&](std::size_t a, std::size_t b) {
+        const double pa = persistence(pairs_[a]), pb = persistence(pairs_[b]);
+        if(pa != pb)
+          return pa > pb;
+        return pairs_[a].birth < pairs_[b].birth;
+      });
+  }
+
+  // --- generators ---------------------------------------------------------
+
+  using Reducer = internal::Column_reducer<Complex, Index, internal::Homology_direction>;
+  using Coreducer = internal::Column_reducer<Complex, Index, internal::Cohomology_direction>;
+
+  Reducer* reducer_for(int k)
+  {
+    for(std::size_t i = 0; i < reducers_.size(); ++i)
+      if(reducer_dim_[i] == k)
+        return reducers_[i].get();
+    return nullptr;
+  }
+
+  Index merge_root(Index key_cell) const
+  {
+    const auto it = std::lower_bound(root_at_merge_.begin(), root_at_merge_.end(), std::make_pair(key_cell, Index(0)));
+    return it != root_at_merge_.end() && it->first == key_cell ? it->second : none();
+  }
+
+  void mark(Index c) { visited_[c >> 6] |= std::uint64_t(1) << (c & 63); }
+  bool marked(Index c) const { return (visited_[c >> 6] >> (c & 63)) & 1u; }
+  void unmark_all(const std::vector<Index>& cells)
+  {
+    for(Index c : cells)
+      visited_[c >> 6] &= ~(std::uint64_t(1) << (c & 63));
+  }
+
+  // S = component of `start` over the links accepted by `crosses(link)`;
+  // then the links with exactly one end in S (the boundary of S, with
+  // `Links` = co-facets for dimension 0, facets for the dual).
+  template <bool Dual, class Crosses>
+  void boundary_of_component(Index start, Crosses crosses, std::vector<Index>& out)
+  {
+    std::vector<Index>& S = scratch_;
+    S.clear();
+    S.push_back(start);
+    mark(start);
+    auto for_each_link = [&](Index x, auto&& f) {
+      if(Dual)
+        K_.for_each_facet(Cell(x), [&](Cell l) { f(Index(l)); });
+      else
+        K_.for_each_cofacet(Cell(x), [&](Cell l) { f(Index(l)); });
+    };
+    auto other_end = [&](Index link, Index x) {
+      Index y = none();
+      auto g = [&](Cell z) {
+        if(Index(z) != x)
+          y = Index(z);
+      };
+      if(Dual)
+        K_.for_each_cofacet(Cell(link), g);
+      else
+        K_.for_each_facet(Cell(link), g);
+      return y; // none(): the outside node
+    };
+    for(std::size_t i = 0; i < S.size(); ++i) {
+      const Index x = S[i];
+      for_each_link(x, [&](Index l) {
+        if(!crosses(l))
+          return;
+        const Index y = other_end(l, x);
+        if(y != none() && !marked(y)) {
+          mark(y);
+          S.push_back(y);
+        }
+      });
+    }
+    out.clear();
+    for(const Index x : S)
+      for_each_link(x, [&](Index l) {
+        const Index y = other_end(l, x);
+        if(y == none() || !marked(y))
+          out.push_back(l);
+      });
+    unmark_all(S);
+  }
+
+  void sort_by_position(std::vector<Index>& cells) const
+  {
+    std::sort(cells.begin(), cells.end(), [&](Index a, Index b) { return pos(a) < pos(b); });
+  }
+
+  void compute_generators()
+  {
+    std::sort(root_at_merge_.begin(), root_at_merge_.end());
+    visited_.assign((std::size_t(N_) + 64) / 64, 0);
+    std::vector<Index> cells;
+    std::unique_ptr<Coreducer> coreducer;
+    const std::size_t na = active_sorted_.size();
+    gen_offsets_.assign(1, 0);
+    cogen_offsets_.assign(1, 0);
+    for(std::size_t slot = 0; slot < na; ++slot) {
+      const Pair& pr = pairs_[active_sorted_[slot]];
+      const int k = pr.dimension;
+      const Index b = pr.birth, d = pr.death;
+      const bool top = uf_top_ && k == n_ - 1;
+      if(options_.generators) {
+        bool ok = true;
+        cells.clear();
+        if(pr.is_essential()) {
+          if(k == 0)
+            cells.push_back(b);
+          else
+            ok = false;
+        } else if(k == 0 && uf0_) {
+          cells.push_back(merge_root(d));
+          cells.push_back(b);
+        } else if(top) {
+          const Index pd = pos(d);
+          boundary_of_component<true>(
+            d,
+            [&](Index s) {
+              const Index q = partner_[s];
+              return q != none() && pos(q) > pos(s) && pos(q) < pd;
+            },
+            cells);
+        } else
+          reducer_for(k)->exhaustive(d, cells);
+        if(!ok)
+          unsupported_gen_.push_back(slot);
+        sort_by_position(cells);
+        generators_.insert(generators_.end(), cells.begin(), cells.end());
+        gen_offsets_.push_back(generators_.size());
+      }
+      if(options_.cogenerators) {
+        cells.clear();
+        if(pr.is_essential()) {
+          // no death, no positive cells: empty
+        } else if(k == 0 && uf0_) {
+          const Index pb = pos(b);
+          boundary_of_component<false>(
+            b,
+            [&](Index e) {
+              const Index q = partner_[e];
+              return q != none() && pos(q) < pos(e) && pos(q) > pb;
+            },
+            cells);
+        } else if(top) {
+          cells.push_back(d);
+          const Index r = merge_root(b);
+          if(r != none())
+            cells.push_back(r);
+        } else {
+          if(!coreducer)
+            coreducer.reset(new Coreducer(K_, order_, position_, partner_));
+          coreducer->exhaustive(b, cells);
+        }
+        sort_by_position(cells);
+        cogenerators_.insert(cogenerators_.end(), cells.begin(), cells.end());
+        cogen_offsets_.push_back(cogenerators_.size());
+      }
+      if(coreducer)
+        note_memory(reducers_memory() + coreducer->memory_bytes() + pairs_.capacity() * sizeof(Pair) +
+                    result_arrays_bytes() + visited_.capacity() * 8);
+    }
+    if(!options_.generators)
+      gen_offsets_.clear();
+    if(!options_.cogenerators)
+      cogen_offsets_.clear();
+    if(coreducer) {
+      stats_.stored_columns += coreducer->stored_columns();
+      stats_.stored_entries += coreducer->stored_entries();
+    }
+    std::vector<std::uint64_t>().swap(visited_);
+    std::vector<Index>().swap(scratch_);
+    generators_.shrink_to_fit();
+    cogenerators_.shrink_to_fit();
+  }
+
+  const Complex& K_;
+  const Filtration<Index>& F_;
+  Persistence_options options_;
+  const std::vector<Index>& order_ = F_.order();
+  const std::vector<Index>& position_ = F_.positions();
+  Index N_ = 0;
+  int n_ = 0;
+  bool uf0_ = false, uf_top_ = false;
+
+  std::vector<std::uint8_t> dim_at_position_;
+  std::vector<Index> partner_;
+  std::vector<std::unique_ptr<Reducer>> reducers_;
+  std::vector<int> reducer_dim_;
+  std::vector<std::pair<Index, Index>> root_at_merge_; // (death edge or birth (n-1)-cell, older root)
+  std::vector<std::uint64_t> visited_;
+  std::vector<Index> scratch_;
+
+  std::vector<Pair> pairs_;
+  std::vector<std::vector<std::size_t>> active_;
+  std::vector<std::size_t> active_sorted_;
+  std::vector<Index> generators_, cogenerators_;
+  std::vector<std::size_t> gen_offsets_, cogen_offsets_;
+  std::vector<std::size_t> unsupported_gen_;
+  Persistence_statistics stats_;
+};
+
+/// \ingroup PkgTopologicalSimplificationPersistence
+/// Persistence of the filtration `F` of `K`.
+template <class Index, class Complex>
+Persistence<Complex, Index> compute_persistence(const Complex& K, const Filtration<Index>& F,
+                                                const Persistence_options& options = {})
+{
+  return Persistence<Complex, Index>(K, F, options);
+}
+
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_H

@@ -1,0 +1,432 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Z/2 column reduction of the boundary matrix of a filtered cell complex,
+// or of its anti-transpose, by one routine templated on a direction policy:
+//
+//  - Homology: the column of cell c holds its facets; matrix order is the
+//    filtration position.
+//  - Cohomology: the column of cell c holds its co-facets; matrix order is
+//    the reversed filtration (key = N - 1 - position). This is the
+//    anti-transposed boundary matrix; the dual complex is never built.
+//
+// Columns are implicit (enumerated from the complex); only reduced columns
+// that differ from their boundary are stored, in one pool of keys with an
+// open-addressing table from column cell to pool slice. Working columns are
+// binary max-heaps of keys with lazy Z/2 cancellation. No per-column heap
+// allocation: heaps are reused.
+//
+// `partner[c]` is shared between directions: the cell paired with c, or
+// NONE. In either direction a row r can be eliminated in column c exactly
+// when its partner j is a column after r and before c in the matrix order;
+// the reduced column of j then has pivot r.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_INTERNAL_COLUMN_REDUCTION_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_INTERNAL_COLUMN_REDUCTION_H
+
+#include <algorithm>
+#include <cassert>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_simplification {
+namespace internal {
+
+// Open addressing, linear probing: cell -> (offset, length) in a pool.
+template <class Index>
+class Column_table
+{
+public:
+  struct Slot
+  {
+    Index key;
+    std::uint32_t length;
+    std::uint64_t offset;
+  };
+  static constexpr Index empty_key() { return std::numeric_limits<Index>::max(); }
+
+  Column_table() { slots_.assign(16, Slot{empty_key(), 0, 0}); }
+
+  const Slot* find(Index key) const
+  {
+    std::size_t i = hash(key);
+    for(;;) {
+      const Slot& s = slots_[i];
+      if(s.key == key)
+        return &s;
+      if(s.key == empty_key())
+        return nullptr;
+      i = (i + 1) & (slots_.size() - 1);
+    }
+  }
+  void insert(Index key, std::uint64_t offset, std::uint32_t length)
+  {
+    if(2 * (size_ + 1) > slots_.size())
+      grow();
+    place(Slot{key, length, offset});
+    ++size_;
+  }
+  std::size_t size() const { return size_; }
+  std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
+  void clear()
+  {
+    std::vector<Slot>().swap(slots_);
+    slots_.assign(16, Slot{empty_key(), 0, 0});
+    size_ = 0;
+  }
+
+private:
+  std::size_t hash(Index key) const
+  {
+    return std::size_t((std::uint64_t(key) * 0x9E3779B97F4A7C15ull) >> 17) & (slots_.size() - 1);
+  }
+  void place(const Slot& s)
+  {
+    std::size_t i = hash(s.key);
+    while(slots_[i].key != empty_key()) {
+      assert(slots_[i].key != s.key);
+      i = (i + 1) & (slots_.size() - 1);
+    }
+    slots_[i] = s;
+  }
+  void grow()
+  {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign(old.size() * 2, Slot{empty_key(), 0, 0});
+    for(const Slot& s : old)
+      if(s.key != empty_key())
+        place(s);
+  }
+  std::vector<Slot> slots_;
+  std::size_t size_ = 0;
+};
+
+struct Homology_direction
+{
+  static constexpr bool cohomology = false;
+  template <class Complex, class F>
+  static void for_each_entry(const Complex& K, typename Complex::Cell c, F&& f)
+  {
+    K.for_each_facet(c, f);
+  }
+  template <class Complex, class F>
+  static void for_each_opposite(const Complex& K, typename Complex::Cell c, F&& f)
+  {
+    K.for_each_cofacet(c, f);
+  }
+};
+
+struct Cohomology_direction
+{
+  static constexpr bool cohomology = true;
+  template <class Complex, class F>
+  static void for_each_entry(const Complex& K, typename Complex::Cell c, F&& f)
+  {
+    K.for_each_cofacet(c, f);
+  }
+  template <class Complex, class F>
+  static void for_each_opposite(const Complex& K, typename Complex::Cell c, F&& f)
+  {
+    K.for_each_facet(c, f);
+  }
+};
+
+// The reduction engine for one direction. Keys are matrix positions in that
+// direction; cells are the complex's ids (stored as Index).
+template <class Complex, class Index, class Direction>
+class Column_reducer
+{
+public:
+  using Cell = typename Complex::Cell;
+  static constexpr Index none() { return std::numeric_limits<Index>::max(); }
+
+  Column_reducer(const Complex& K, const std::vector<Index>& order, const std::vector<Index>& position,
+                 std::vector<Index>& partner)
+    : K_(K), order_(order), position_(position), partner_(partner), n_(Index(order.size()))
+  {}
+
+  Index key(Index cell) const
+  {
+    const Index p = position_[cell];
+    return Direction::cohomology ? Index(n_ - 1 - p) : p;
+  }
+  Index cell_at(Index key) const { return order_[Direction::cohomology ? Index(n_ - 1 - key) : key]; }
+
+  // Row r can be eliminated in column c (both cells).
+  bool eliminable(Index r, Index column_key) const
+  {
+    const Index j = partner_[r];
+    if(j == none())
+      return false;
+    const Index kj = key(j);
+    return kj > key(r) && kj < column_key;
+  }
+
+  // Largest key among the entries of the column of c, or none() when empty.
+  Index extreme_entry(Index c) const
+  {
+    Index best = none();
+    Direction::for_each_entry(K_, Cell(c), [&](Cell f) {
+      const Index k = key(Index(f));
+      if(best == none() || k > best)
+        best = k;
+    });
+    return best;
+  }
+  // Smallest key among the opposite entries of r (its columns' rows in the
+  // other direction), or none().
+  Index first_opposite(Index r) const
+  {
+    Index best = none();
+    Direction::for_each_opposite(K_, Cell(r), [&](Cell f) {
+      const Index k = key(Index(f));
+      if(best == none() || k < best)
+        best = k;
+    });
+    return best;
+  }
+
+  // Whether the pair (pivot row of c, c) is apparent: the column of c is its
+  // own reduction. `pivot_key` is the largest entry of c.
+  bool is_apparent(Index c, Index pivot_key) const
+  {
+    return pivot_key != none() && first_opposite(cell_at(pivot_key)) == key(c);
+  }
+
+  // --- twist pass: reduce the columns of all cells of dimension `column_dim`
+  // in matrix order, skipping cleared ones (already paired). Stores every
+  // reduced column that is not apparent. `dims` gives the dimension per
+  // matrix key... per filtration position.
+  template <class DimAt>
+  void reduce_dimension(int column_dim, const DimAt& dim_at_position, std::size_t& apparent_count)
+  {
+    assume_apparent_on_miss_ = true;
+    for(Index k = 0; k < n_; ++k) {
+      const Index p = Direction::cohomology ? Index(n_ - 1 - k) : k;
+      if(dim_at_position(p) != column_dim)
+        continue;
+      const Index c = order_[p];
+      if(partner_[c] != none())
+        continue; // cleared: a birth paired in the pass before, or already known
+      const Index pk = extreme_entry(c);
+      if(pk == none())
+        continue;
+      if(first_opposite(cell_at(pk)) == k) { // apparent pair: no column built
+        const Index r = cell_at(pk);
+        assert(partner_[r] == none());
+        partner_[r] = c;
+        partner_[c] = r;
+        ++apparent_count;
+        continue;
+      }
+      heap_.clear();
+      push_entries(c, heap_, none());
+      const Index pivot = reduce_to_pivot(heap_, k);
+      if(pivot == none())
+        continue; // a zero column: c is positive
+      const Index r = cell_at(pivot);
+      partner_[r] = c;
+      partner_[c] = r;
+      store(c, pivot, heap_);
+    }
+    assume_apparent_on_miss_ = false;
+  }
+
+  // --- exhaustive reduction of the column of c (pairs known): writes the
+  // cells of the canonical reduced column into `out`, in decreasing key.
+  void exhaustive(Index c, std::vector<Index>& out)
+  {
+    out.clear();
+    const Index ck = key(c);
+    std::vector<Index>& h = top_heap_;
+    h.clear();
+    push_entries(c, h, none());
+    for(;;) {
+      const Index x = pop_odd(h);
+      if(x == none())
+        break;
+      const Index r = cell_at(x);
+      if(eliminable(r, ck)) {
+        const Index j = partner_[r];
+        ensure_column(j);
+        add_column(j, h, x);
+      } else
+        out.push_back(r);
+    }
+  }
+
+  std::size_t stored_columns() const { return table_.size(); }
+  std::size_t stored_entries() const { return pool_.size(); }
+  std::size_t memory_bytes() const
+  {
+    std::size_t b = pool_.capacity() * sizeof(Index) + table_.memory_bytes() + heap_.capacity() * sizeof(Index) +
+                    top_heap_.capacity() * sizeof(Index);
+    for(const auto& f : frames_)
+      b += f.heap.capacity() * sizeof(Index);
+    return b;
+  }
+  void release()
+  {
+    std::vector<Index>().swap(pool_);
+    table_.clear();
+    std::vector<Index>().swap(heap_);
+    std::vector<Index>().swap(top_heap_);
+    frames_.clear();
+  }
+
+private:
+  struct Frame
+  {
+    Index column = 0;
+    std::vector<Index> heap;
+  };
+
+  void push_entries(Index c, std::vector<Index>& h, Index skip) const
+  {
+    Direction::for_each_entry(K_, Cell(c), [&](Cell f) {
+      const Index k = key(Index(f));
+      if(k != skip) {
+        h.push_back(k);
+        std::push_heap(h.begin(), h.end());
+      }
+    });
+  }
+
+  // Pops the largest key that occurs an odd number of times.
+  static Index pop_odd(std::vector<Index>& h)
+  {
+    while(!h.empty()) {
+      const Index x = h.front();
+      std::pop_heap(h.begin(), h.end());
+      h.pop_back();
+      if(!h.empty() && h.front() == x) {
+        std::pop_heap(h.begin(), h.end());
+        h.pop_back();
+        continue;
+      }
+      return x;
+    }
+    return none();
+  }
+
+  // Whether the reduced column of j is available without computation.
+  bool available(Index j) const
+  {
+    if(table_.find(j))
+      return true;
+    if(assume_apparent_on_miss_)
+      return true;
+    const Index r = partner_[j];
+    return first_opposite(r) == key(j) && extreme_entry(j) == key(r);
+  }
+
+  // Adds the reduced column of j (pivot key `pivot`, already popped) to h.
+  void add_column(Index j, std::vector<Index>& h, Index pivot) const
+  {
+    if(const auto* s = table_.find(j)) {
+      const Index* e = pool_.data() + s->offset;
+      assert(e[0] == pivot);
+      for(std::uint32_t i = 1; i < s->length; ++i) {
+        h.push_back(e[i]);
+        std::push_heap(h.begin(), h.end());
+      }
+    } else
+      push_entries(j, h, pivot); // apparent: the column is its boundary
+  }
+
+  // Standard reduction of a working column up to its pivot, which stays
+  // popped; returns it (none() for a zero column). All needed columns are
+  // available (twist pass invariant).
+  Index reduce_to_pivot(std::vector<Index>& h, Index column_key)
+  {
+    for(;;) {
+      const Index x = pop_odd(h);
+      if(x == none())
+        return x;
+      const Index r = cell_at(x);
+      if(!eliminable(r, column_key))
+        return x;
+      const Index j = partner_[r];
+      ensure_column(j);
+      add_column(j, h, x);
+    }
+  }
+
+  void store(Index c, Index pivot, std::vector<Index>& h)
+  {
+    const std::uint64_t offset = pool_.size();
+    pool_.push_back(pivot);
+    for(;;) {
+      const Index x = pop_odd(h);
+      if(x == none())
+        break;
+      pool_.push_back(x);
+    }
+    table_.insert(c, offset, std::uint32_t(pool_.size() - offset));
+  }
+
+  // Makes the standard-reduced column of j available, computing it and
+  // every column it needs (pairs known) with an explicit stack.
+  void ensure_column(Index j0)
+  {
+    if(available(j0))
+      return;
+    std::size_t depth = 0;
+    auto push_frame = [&](Index j) {
+      if(frames_.size() <= depth)
+        frames_.emplace_back();
+      Frame& f = frames_[depth++];
+      f.column = j;
+      f.heap.clear();
+      push_entries(j, f.heap, none());
+    };
+    push_frame(j0);
+    while(depth > 0) {
+      Frame& f = frames_[depth - 1];
+      const Index fk = key(f.column);
+      bool descended = false;
+      for(;;) {
+        const Index x = pop_odd(f.heap);
+        assert(x != none()); // a known death column never reduces to zero
+        const Index r = cell_at(x);
+        if(!eliminable(r, fk)) {
+          assert(partner_[f.column] == r);
+          store(f.column, x, f.heap);
+          --depth;
+          break;
+        }
+        const Index j = partner_[r];
+        if(available(j))
+          add_column(j, f.heap, x);
+        else {
+          f.heap.push_back(x); // retry after j is computed
+          std::push_heap(f.heap.begin(), f.heap.end());
+          push_frame(j); // may reallocate frames_: do not use f after this
+          descended = true;
+          break;
+        }
+      }
+      (void)descended;
+    }
+  }
+
+  const Complex& K_;
+  const std::vector<Index>& order_;
+  const std::vector<Index>& position_;
+  std::vector<Index>& partner_;
+  Index n_;
+  std::vector<Index> pool_;
+  Column_table<Index> table_;
+  std::vector<Index> heap_, top_heap_;
+  std::vector<Frame> frames_;
+  bool assume_apparent_on_miss_ = false;
+};
+
+} // namespace internal
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_INTERNAL_COLUMN_REDUCTION_H
