@@ -1,3 +1,7 @@
 # One example per complex type, and (later) the topo_simplify tool.
 add_executable(cubical_complex_example cubical_complex_example.cpp)
 target_link_libraries(cubical_complex_example PRIVATE CGAL::Topological_simplification)
+add_executable(simplify_cubical_2d simplify_cubical_2d.cpp)
+target_link_libraries(simplify_cubical_2d PRIVATE CGAL::Topological_simplification)
+add_executable(simplify_cubical_3d simplify_cubical_3d.cpp)
+target_link_libraries(simplify_cubical_3d PRIVATE CGAL::Topological_simplification)

@@ -14,4 +14,13 @@
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 
+#include <CGAL/Topological_simplification/persistence/Persistence_pair.h>
+#include <CGAL/Topological_simplification/persistence/Persistence.h>
+
+#include <CGAL/Topological_simplification/simplification/Target.h>
+#include <CGAL/Topological_simplification/simplification/geometric_measures.h>
+#include <CGAL/Topological_simplification/simplification/parameters.h>
+#include <CGAL/Topological_simplification/simplification/Simplification_result.h>
+#include <CGAL/Topological_simplification/simplification/simplify.h>
+
 #endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_H

@@ -10,12 +10,18 @@ target_link_libraries(toposimp_catch_main PUBLIC Catch2::Catch2)
 add_executable(toposimp_tests
   test_complexes.cpp
   test_filtration.cpp
+  test_persistence.cpp
   test_selection.cpp
-  test_skeleton.cpp)
+  test_skeleton.cpp
+  test_simplification.cpp)
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
 # -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.
 target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra -Wno-maybe-uninitialized)
 target_include_directories(toposimp_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+# Oracles for the persistence tests: PHAT and GUDHI (header-only, system).
+find_path(PHAT_INCLUDE_DIR phat/boundary_matrix.h REQUIRED)
+find_path(GUDHI_INCLUDE_DIR gudhi/Bitmap_cubical_complex.h REQUIRED)
+target_include_directories(toposimp_tests SYSTEM PRIVATE "${PHAT_INCLUDE_DIR}" "${GUDHI_INCLUDE_DIR}")
 
 catch_discover_tests(toposimp_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
@@ -34,3 +40,9 @@ add_test(NAME install_and_consume
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
           -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake")
 set_tests_properties(install_and_consume PROPERTIES LABELS install)
+
+# The full batch of random simplification cases (1000); the unit run above
+# covers a sample of 200.
+add_test(NAME simplification_full_random_batch COMMAND toposimp_tests "[batch]")
+set_tests_properties(simplification_full_random_batch PROPERTIES
+  ENVIRONMENT TOPOSIMP_FULL_BATCH=1 LABELS heavy)

@@ -28,7 +28,8 @@ struct Changed_cell
   Index cell;              ///< the cell
   Candidate_kind kind;     ///< cut (left the shape) or fill (joined it)
   int dimension;           ///< dimension of the removed pair
-  Index birth, death;      ///< the removed pair (`death` is the maximum of `Index` for an essential class)
+  Index birth;             ///< birth cell of the removed pair
+  Index death;             ///< its death cell (the maximum of `Index` for an essential class)
   std::size_t iteration;   ///< 1-based iteration of Algorithm 1
 };
 
@@ -38,15 +39,23 @@ template <class Index>
 struct Iteration_report
 {
   std::size_t iteration = 0;                      ///< 1-based
-  std::vector<std::size_t> active, major, minor;  ///< pairs per dimension at the start of the iteration
+  std::vector<std::size_t> active;               ///< active pairs per dimension at the start of the iteration
+  std::vector<std::size_t> major;                ///< major (kept) pairs per dimension
+  std::vector<std::size_t> minor;                ///< minor pairs per dimension (to remove)
   std::vector<std::pair<Index, Index>> major_pairs; ///< (birth, death) of the major pairs, all dimensions
-  std::size_t candidate_cuts = 0, candidate_fills = 0; ///< minor pairs with a cut, with a fill
-  std::size_t conflicts = 0;                      ///< edges of the conflict graph
-  std::size_t selected_cuts = 0, selected_fills = 0; ///< chosen by the minimum cut
-  std::size_t cells_cut = 0, cells_filled = 0;    ///< cells migrated
-  std::int64_t flow = 0;                          ///< value of the maximum flows (scaled integer weights)
-  double seconds_persistence = 0, seconds_skeletons = 0, seconds_candidates = 0, seconds_selection = 0,
-         seconds_migration = 0;                   ///< time per phase
+  std::size_t candidate_cuts = 0;                ///< minor pairs with a cut
+  std::size_t candidate_fills = 0;               ///< minor pairs with a fill
+  std::size_t conflicts = 0;                     ///< edges of the conflict graph
+  std::size_t selected_cuts = 0;                 ///< cuts chosen by the minimum cut
+  std::size_t selected_fills = 0;                ///< fills chosen by the minimum cut
+  std::size_t cells_cut = 0;                     ///< cells migrated out of the shape
+  std::size_t cells_filled = 0;                  ///< cells migrated into the shape
+  std::int64_t flow = 0;                         ///< value of the maximum flows (scaled integer weights)
+  double seconds_persistence = 0;                ///< time of persistence and (co-)generators
+  double seconds_skeletons = 0;                  ///< time of the two skeletons
+  double seconds_candidates = 0;                 ///< time of the cuts and fills
+  double seconds_selection = 0;                  ///< time of the conflict graph and the minimum cut
+  double seconds_migration = 0;                  ///< time of the migration
 };
 
 /// \ingroup PkgTopologicalSimplificationSimplification

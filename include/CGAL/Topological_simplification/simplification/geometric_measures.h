@@ -31,7 +31,8 @@ struct Candidate
 {
   Candidate_kind kind;      ///< cut or fill
   int dimension;            ///< dimension of the pair it removes (of its birth cell)
-  Index birth, death;       ///< the pair's cells (`death` is the maximum of `Index` for an essential class)
+  Index birth;              ///< the pair's birth cell
+  Index death;              ///< the pair's death cell (the maximum of `Index` for an essential class)
   double birth_time;        ///< f(birth) < 0
   double death_time;        ///< f(death) > 0, or +infinity
   const Index* cells_begin; ///< the cells that would change side
@@ -39,7 +40,9 @@ struct Candidate
 
   /// The number of cells.
   std::size_t size() const { return std::size_t(cells_end - cells_begin); }
+  /// The first cell.
   const Index* begin() const { return cells_begin; }
+  /// Past the last cell.
   const Index* end() const { return cells_end; }
 };
 
@@ -49,6 +52,7 @@ struct Candidate
 /// (cut) or to kill it (fill).
 struct Time_measure
 {
+  /// The cost of `c`.
   template <class Index>
   double operator()(const Candidate<Index>& c) const
   {
@@ -60,6 +64,7 @@ struct Time_measure
 /// The number of cells that change side: the least change of volume.
 struct Size_measure
 {
+  /// The cost of `c`.
   template <class Index>
   double operator()(const Candidate<Index>& c) const
   {
@@ -78,6 +83,7 @@ struct Prefer_measure
   /// The kind that gets the penalty.
   static constexpr Candidate_kind penalized =
     Preferred == Candidate_kind::cut ? Candidate_kind::fill : Candidate_kind::cut;
+  /// The cost of `c`.
   template <class Index>
   double operator()(const Candidate<Index>& c) const
   {

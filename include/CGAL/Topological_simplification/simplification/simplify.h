@@ -88,6 +88,9 @@ std::vector<bool> choose_major_pairs(const Persistence& P, int n, const Target& 
 /// Simplifies the filtration `filtration` of `complex` so that its shape
 /// {f < 0} keeps exactly the features chosen by `target` (Algorithm 1).
 ///
+/// \param complex a model of `CellComplex` with trivial topology
+/// \param filtration a filtration of `complex`; its shape is the set of cells of negative time
+/// \param target what to keep in each dimension
 /// \param np parameters built with `CGAL::parameters::geometric_measure()`,
 ///        `maximum_number_of_iterations()`, `iteration_visitor()`, `progress_callback()`.
 /// \throws Invalid_input when the filtration is not one of the complex, or
@@ -123,8 +126,17 @@ Simplification_result<Index> simplify(const Complex& complex, const Filtration<I
     const auto& pairs = P.pairs();
     const std::vector<bool> major =
       internal::choose_major_pairs(P, n, target, iteration == 1, major_cells, result);
-    if(iteration == 1)
-      result.input_betti = P.betti_numbers();
+    auto betti = P.betti_numbers();
+    betti.resize(std::size_t(n)); // b_n of a subcomplex of a contractible n-complex is 0
+    if(iteration == 1) {
+      result.input_betti = betti;
+      bool higher = false;
+      for(int k = 1; k < n; ++k)
+        higher = higher || result.target_betti[std::size_t(k)] > 0;
+      if(n > 0 && result.target_betti[0] == 0 && higher)
+        result.warnings.push_back("the target keeps no component but keeps higher features: no shape has "
+                                  "these Betti numbers, so the result cannot be maximal");
+    }
     std::vector<std::size_t> minor_pairs;
     report.active.assign(std::size_t(n), 0);
     report.major.assign(std::size_t(n), 0);
@@ -140,7 +152,7 @@ Simplification_result<Index> simplify(const Complex& complex, const Filtration<I
           minor_pairs.push_back(i);
         }
       }
-    result.betti = P.betti_numbers();
+    result.betti = betti;
     if(minor_pairs.empty()) {
       result.maximal = true;
       result.iterations.push_back(std::move(report));

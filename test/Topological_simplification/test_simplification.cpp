@@ -1,0 +1,361 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Algorithm 1: worked examples with hand-checked answers, the geometric
+// measures, Proposition 5.1 after every iteration (checked with PHAT and an
+// independent Betti oracle), and batches of random cases whose result is
+// verified by connected components and the Euler characteristic.
+
+#include "support/Explicit_simplicial_complex.h"
+#include "support/betti_oracles.h"
+#include "support/dense_reduction.h"
+#include "support/z2_homology.h"
+
+#include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
+#include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
+#include <CGAL/Topological_simplification/simplification/simplify.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <random>
+
+namespace TS = CGAL::Topological_simplification;
+using Filtration32 = TS::Filtration<std::uint32_t>;
+
+namespace {
+
+template <class Complex>
+std::vector<std::size_t> shape_betti(const Complex& K, const Filtration32& F)
+{
+  using Cell = typename Complex::Cell;
+  auto in = [&](Cell c) { return F.is_negative(std::size_t(c)); };
+  if(K.dimension() <= 3)
+    return toposimp_test::betti_by_components_and_euler(K, in);
+  auto b = toposimp_test::z2_betti_numbers(K, in);
+  b.pop_back();
+  return b;
+}
+
+// Proposition 5.1 after each iteration: a valid filtration, the same major
+// pairs (found among PHAT's pairs of the new filtration, still active), and
+// exactly m fewer minor pairs (by the independent Betti oracle).
+template <class Complex>
+struct Proposition_5_1_check
+{
+  const Complex* K;
+  std::size_t* checked;
+  void operator()(const TS::Iteration_report<std::uint32_t>& r, const Filtration32& F) const
+  {
+    REQUIRE(F.is_valid(*K));
+    const auto phat = toposimp_test::phat_pairs(*K, F);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> pairs_by_cell;
+    for(const auto& p : phat)
+      pairs_by_cell.emplace(F.cell(p.first), F.cell(p.second));
+    for(const auto& m : r.major_pairs) {
+      if(m.second == std::numeric_limits<std::uint32_t>::max())
+        CHECK(F.is_negative(m.first)); // the essential class stays
+      else {
+        CHECK(pairs_by_cell.count(m) == 1);
+        CHECK(F.is_negative(m.first));
+        CHECK_FALSE(F.is_negative(m.second));
+      }
+    }
+    std::size_t active_before = 0, active_after = 0;
+    for(std::size_t a : r.active)
+      active_before += a;
+    for(std::size_t b : shape_betti(*K, F))
+      active_after += b;
+    CHECK(active_after == active_before - r.selected_cuts - r.selected_fills);
+    ++*checked;
+  }
+};
+
+template <class Complex>
+TS::Simplification_result<std::uint32_t> simplify_checked(const Complex& K, const Filtration32& F,
+                                                          const TS::Target& target)
+{
+  std::size_t checked = 0;
+  auto result = TS::simplify(K, F, target,
+                             CGAL::parameters::iteration_visitor(Proposition_5_1_check<Complex>{&K, &checked}));
+  CHECK(checked + 1 == result.iterations.size()); // every iteration but the last migrates
+  return result;
+}
+
+// A 7 x 7 grid: a square ring of width 1 (value -1) around a 3 x 3 hole
+// (value `hole`), the border outside (+1); one ring vertex weaker (`weak`).
+std::vector<double> ring_field(double weak, double hole)
+{
+  std::vector<double> v(49, 1.0);
+  for(int y = 1; y <= 5; ++y)
+    for(int x = 1; x <= 5; ++x)
+      v[std::size_t(x + 7 * y)] = (x == 1 || x == 5 || y == 1 || y == 5) ? -1.0 : hole;
+  v[1 + 7 * 3] = weak;
+  return v;
+}
+
+} // namespace
+
+TEST_CASE("1D: components joined by the cheapest fills", "[simplification][examples]")
+{
+  // Three components {0,1}, {3}, {5,6}; gaps at 2 (+0.2) and 4 (+0.9).
+  const TS::Cubical_complex<1> K({7});
+  const std::vector<double> v{-1, -1, 0.2, -0.5, 0.9, -2, -2};
+  const auto F = TS::make_lower_star_filtration(K, v);
+  CHECK(shape_betti(K, F) == std::vector<std::size_t>{3});
+  SECTION("keep one component: both gaps are filled (0.2 + 0.9 < 1 + 0.5 for the two cuts)")
+  {
+    const auto r = simplify_checked(K, F, TS::Target::betti_numbers({1}));
+    CHECK(r.maximal);
+    CHECK(r.input_betti == std::vector<std::size_t>{3});
+    CHECK(r.betti == std::vector<std::size_t>{1});
+    CHECK(shape_betti(K, r.filtration) == std::vector<std::size_t>{1});
+    // Minor pairs: {0,1} (born -1, dies at the gap 4, 0.9) and {3} (born
+    // -0.5, dies at the gap 2, 0.2). Every cut conflicts with every fill
+    // (a cut cell is a facet of a fill cell, or the same pair), so two
+    // removals are either both cuts (1 + 0.5) or both fills (0.9 + 0.2).
+    for(std::uint64_t x = 0; x < 7; ++x)
+      CHECK(r.filtration.is_negative(K.vertex_cell(x)));
+    CHECK(r.cut_cells.empty());
+    CHECK(r.filled_cells.size() == 6);
+  }
+  SECTION("keep two: only the least persistent component goes")
+  {
+    const auto r = simplify_checked(K, F, TS::Target::betti_numbers({2}));
+    CHECK(r.maximal);
+    CHECK(shape_betti(K, r.filtration) == std::vector<std::size_t>{2});
+    // {0,1} has persistence 1.9, {3} 0.7: {3} goes, by filling the gap at 2
+    // (0.2) rather than cutting it (0.5).
+    CHECK(r.filtration.is_negative(K.vertex_cell(2)));
+    CHECK(r.filtration.is_negative(K.vertex_cell(3)));
+    CHECK_FALSE(r.filtration.is_negative(K.vertex_cell(4)));
+  }
+  SECTION("a target above the input is clamped with a warning")
+  {
+    const auto r = TS::simplify(K, F, TS::Target::betti_numbers({5}));
+    CHECK(r.maximal);
+    CHECK(r.target_betti == std::vector<std::size_t>{3});
+    REQUIRE(r.warnings.size() == 1);
+    CHECK_THAT(r.warnings[0], Catch::Contains("clamped"));
+    CHECK(r.cut_cells.empty());
+    CHECK(r.filled_cells.empty());
+  }
+}
+
+TEST_CASE("2D: a ring whose hole is filled or whose ring is cut, by measure", "[simplification][examples][measures]")
+{
+  const TS::Cubical_complex<2> K({7, 7});
+  SECTION("time measure: a shallow hole is filled, a weak ring is cut")
+  {
+    const auto F_fill = TS::make_lower_star_filtration(K, ring_field(-0.5, 0.05));
+    CHECK(shape_betti(K, F_fill) == std::vector<std::size_t>{1, 1});
+    const auto r = simplify_checked(K, F_fill, TS::Target::betti_numbers({1, 0}));
+    CHECK(r.maximal);
+    CHECK(shape_betti(K, r.filtration) == std::vector<std::size_t>{1, 0});
+    CHECK(r.cut_cells.empty());
+    CHECK(r.filled_cells.size() >= 9);
+    CHECK(r.filtration.is_negative(K.vertex_cell(3 + 7 * 3))); // the centre is filled
+
+    const auto F_cut = TS::make_lower_star_filtration(K, ring_field(-0.02, 0.8));
+    const auto s = simplify_checked(K, F_cut, TS::Target::betti_numbers({1, 0}));
+    CHECK(s.maximal);
+    CHECK(shape_betti(K, s.filtration) == std::vector<std::size_t>{1, 0});
+    CHECK(s.filled_cells.empty());
+    CHECK_FALSE(s.cut_cells.empty());
+    CHECK_FALSE(s.filtration.is_negative(K.vertex_cell(3 + 7 * 3)));
+  }
+  SECTION("size, prefer-cut and prefer-fill measures change the choice")
+  {
+    // Time prefers the fill (0.05 < 0.5); size prefers the 1-cell cut.
+    const auto F = TS::make_lower_star_filtration(K, ring_field(-0.5, 0.05));
+    const auto by_size = TS::simplify(K, F, TS::Target::betti_numbers({1, 0}),
+                                      CGAL::parameters::geometric_measure(TS::Size_measure()));
+    CHECK(by_size.maximal);
+    CHECK(by_size.filled_cells.empty());
+    CHECK(by_size.cut_cells.size() == 1);
+    const auto cut = TS::simplify(K, F, TS::Target::betti_numbers({1, 0}),
+                                  CGAL::parameters::geometric_measure(TS::Prefer_cut_measure()));
+    CHECK(cut.filled_cells.empty());
+    CHECK_FALSE(cut.cut_cells.empty());
+    const auto G = TS::make_lower_star_filtration(K, ring_field(-0.02, 0.8));
+    const auto fill = TS::simplify(K, G, TS::Target::betti_numbers({1, 0}),
+                                   CGAL::parameters::geometric_measure(TS::Prefer_fill_measure()));
+    CHECK(fill.cut_cells.empty());
+    CHECK_FALSE(fill.filled_cells.empty());
+    // A user functor: cost 0 for fills, 1 for cuts.
+    auto user = [](const TS::Candidate<std::uint32_t>& c) { return c.kind == TS::Candidate_kind::cut ? 1.0 : 0.0; };
+    const auto u = TS::simplify(K, G, TS::Target::betti_numbers({1, 0}), CGAL::parameters::geometric_measure(user));
+    CHECK(u.cut_cells.empty());
+    CHECK(u.maximal);
+    // A measure returning a negative cost is refused.
+    auto bad = [](const TS::Candidate<std::uint32_t>&) { return -1.0; };
+    CHECK_THROWS_AS(TS::simplify(K, G, TS::Target::betti_numbers({1, 0}), CGAL::parameters::geometric_measure(bad)),
+                    TS::Invalid_input);
+  }
+  SECTION("keep-everything and persistence-threshold targets")
+  {
+    const auto F = TS::make_lower_star_filtration(K, ring_field(-0.5, 0.05));
+    const auto all = TS::simplify(K, F, TS::Target());
+    CHECK(all.maximal);
+    CHECK(all.iterations.size() == 1);
+    CHECK(all.betti == std::vector<std::size_t>{1, 1});
+    // The handle has persistence 0.55: kept at T = 0.5, removed at T = 0.6.
+    CHECK(TS::simplify(K, F, TS::Target::persistence_threshold(0.5)).betti == std::vector<std::size_t>{1, 1});
+    const auto removed = TS::simplify(K, F, TS::Target().set(1, TS::Dimension_target::persistence_at_least(0.6)));
+    CHECK(removed.betti == std::vector<std::size_t>{1, 0});
+    CHECK(TS::simplify(K, F, TS::Target::top_percent(0)).betti == std::vector<std::size_t>{0, 0});
+  }
+}
+
+TEST_CASE("3D: a blob with a tunnel and a void", "[simplification][examples]")
+{
+  // An 8^3 solid block (value -1) in a 12^3 grid, with a tunnel along z
+  // through its middle columns (x, y) in {5, 6}^2 (value +0.3) and a
+  // one-vertex void at (3, 3, 5) (value +0.1), away from the tunnel.
+  const TS::Cubical_complex<3> K({12, 12, 12});
+  auto at = [](int x, int y, int z) { return std::size_t(x + 12 * (y + 12 * z)); };
+  std::vector<double> v(1728, 1.0);
+  for(int z = 2; z <= 9; ++z)
+    for(int y = 2; y <= 9; ++y)
+      for(int x = 2; x <= 9; ++x)
+        v[at(x, y, z)] = -1.0;
+  for(int z = 0; z <= 11; ++z)
+    for(int y = 5; y <= 6; ++y)
+      for(int x = 5; x <= 6; ++x)
+        v[at(x, y, z)] = 0.3;
+  v[at(3, 3, 5)] = 0.1;
+  const auto F = TS::make_lower_star_filtration(K, v);
+  REQUIRE(shape_betti(K, F) == std::vector<std::size_t>{1, 1, 1});
+  const auto trivial = simplify_checked(K, F, TS::Target::betti_numbers({1, 0, 0}));
+  CHECK(trivial.maximal);
+  CHECK(trivial.betti == std::vector<std::size_t>{1, 0, 0});
+  CHECK(shape_betti(K, trivial.filtration) == std::vector<std::size_t>{1, 0, 0});
+  CHECK(trivial.filtration.is_negative(K.vertex_cell(at(3, 3, 5)))); // the void is filled (0.1 < 1)
+  const auto keep_tunnel = simplify_checked(K, F, TS::Target::betti_numbers({1, 1, 0}));
+  CHECK(keep_tunnel.maximal);
+  CHECK(shape_betti(K, keep_tunnel.filtration) == std::vector<std::size_t>{1, 1, 0});
+  CHECK(keep_tunnel.filtration.is_negative(K.vertex_cell(at(3, 3, 5))));
+  for(int z = 0; z <= 11; ++z) // the tunnel (persistence 1.3 > 1.1 of the void) is untouched
+    CHECK_FALSE(keep_tunnel.filtration.is_negative(K.vertex_cell(at(5, 5, z))));
+}
+
+TEST_CASE("Algorithm 1 on the explicit simplicial model", "[simplification][simplicial]")
+{
+  std::mt19937_64 rng(8);
+  const auto K = toposimp_test::kuhn_triangulation<3>({6, 6, 5});
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int reached = 0;
+  for(int t = 0; t < 20; ++t) {
+    std::vector<double> values(K.number_of_vertices());
+    for(double& x : values)
+      x = u(rng);
+    const auto F = TS::make_lower_star_filtration(K, values, -0.1);
+    const auto before = shape_betti(K, F);
+    std::vector<std::size_t> target(3);
+    for(int k = 0; k < 3; ++k)
+      target[std::size_t(k)] = std::uniform_int_distribution<std::size_t>(k == 0 ? std::min<std::size_t>(1, before[0]) : 0,
+                                                                          before[std::size_t(k)])(rng);
+    const auto r = simplify_checked(K, F, TS::Target::betti_numbers(target));
+    INFO("trial " << t);
+    CHECK(r.maximal);
+    CHECK(shape_betti(K, r.filtration) == target);
+    reached += r.maximal;
+  }
+  CHECK(reached == 20);
+}
+
+namespace {
+
+// Smooth random field on an n_1 x ... grid: value noise at `scale` vertices.
+template <int D>
+std::vector<double> smooth_field(const TS::Cubical_complex<D>& K, double scale, std::mt19937_64& rng)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto& n = K.vertex_counts();
+  std::array<std::size_t, D> m;
+  std::size_t total = 1;
+  for(int i = 0; i < D; ++i) {
+    m[std::size_t(i)] = std::size_t(double(n[std::size_t(i)]) / scale) + 2;
+    total *= m[std::size_t(i)];
+  }
+  std::vector<double> lattice(total);
+  for(double& x : lattice)
+    x = u(rng);
+  std::vector<double> values(std::size_t(K.number_of_vertices()));
+  for(std::uint64_t v = 0; v < K.number_of_vertices(); ++v) {
+    const auto p = K.vertex_coordinates(v);
+    double sum = 0;
+    for(unsigned corner = 0; corner < (1u << D); ++corner) {
+      double w = 1;
+      std::size_t index = 0, stride = 1;
+      for(int i = 0; i < D; ++i) {
+        const double f = double(p[std::size_t(i)]) / scale;
+        const std::size_t base = std::size_t(f);
+        const double a = f - double(base);
+        const bool up = corner >> i & 1u;
+        w *= up ? a : 1 - a;
+        index += (base + up) * stride;
+        stride *= m[std::size_t(i)];
+      }
+      sum += w * lattice[index];
+    }
+    values[std::size_t(v)] = sum;
+  }
+  return values;
+}
+
+template <int D>
+void random_batch(int cases, std::uint64_t seed)
+{
+  std::mt19937_64 rng(seed);
+  int reached = 0, with_work = 0;
+  for(int t = 0; t < cases; ++t) {
+    std::uniform_int_distribution<std::uint64_t> size(D == 2 ? 12 : 6, D == 2 ? 40 : 14);
+    typename TS::Cubical_complex<D>::Coordinates n;
+    for(auto& x : n)
+      x = size(rng);
+    const TS::Cubical_complex<D> K(n);
+    const double scale = std::uniform_real_distribution<double>(1.5, 4.0)(rng);
+    const auto values = smooth_field(K, scale, rng);
+    const double iso = std::uniform_real_distribution<double>(-0.3, 0.3)(rng);
+    const auto F = TS::make_lower_star_filtration(K, values, iso, t % 2 ? TS::Inside::above : TS::Inside::below);
+    const auto before = shape_betti(K, F);
+    // Random feasible targets: a shape with no component has nothing else.
+    std::vector<std::size_t> target(D);
+    for(int k = 0; k < D; ++k)
+      target[std::size_t(k)] = std::uniform_int_distribution<std::size_t>(0, before[std::size_t(k)])(rng);
+    if(target[0] == 0 && before[0] > 0 && std::uniform_int_distribution<int>(0, 3)(rng) > 0)
+      target[0] = 1;
+    if(target[0] == 0)
+      std::fill(target.begin(), target.end(), 0);
+    const auto r = simplify_checked(K, F, TS::Target::betti_numbers(target));
+    const auto after = shape_betti(K, r.filtration);
+    INFO("case " << t << " D=" << D << " before " << Catch::Detail::stringify(before) << " target "
+                 << Catch::Detail::stringify(target) << " reason: " << r.reason);
+    CHECK(r.maximal);
+    CHECK(after == target);
+    CHECK(r.betti == target);
+    reached += (r.maximal && after == target);
+    with_work += (before != target);
+  }
+  CHECK(reached == cases);
+  CHECK(with_work > cases / 2);
+}
+
+int batch_size(int sample)
+{
+  const char* full = std::getenv("TOPOSIMP_FULL_BATCH");
+  return full && *full == '1' ? sample * 5 : sample;
+}
+
+} // namespace
+
+TEST_CASE("random batch, 2D smooth fields: every case reaches its target", "[simplification][batch]")
+{
+  random_batch<2>(batch_size(120), 101);
+}
+
+TEST_CASE("random batch, 3D smooth fields: every case reaches its target", "[simplification][batch]")
+{
+  random_batch<3>(batch_size(80), 202);
+}
