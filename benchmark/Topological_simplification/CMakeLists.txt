@@ -4,3 +4,6 @@ target_include_directories(toposimp_benchmark_support INTERFACE "${CMAKE_CURRENT
 
 add_executable(filtration_benchmark filtration_benchmark.cpp)
 target_link_libraries(filtration_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
+
+add_executable(simplification_benchmark simplification_benchmark.cpp)
+target_link_libraries(simplification_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)

@@ -178,3 +178,28 @@ TEST_CASE("explicit simplicial complexes pass the same concept tests", "[complex
     check_cell_complex_concept(Explicit_simplicial_complex(Top{{0, 1}}));
   }
 }
+
+#include <CGAL/Topological_simplification/complexes/internal/fast_division.h>
+
+TEST_CASE("fast division by run-time divisors is exact", "[complexes]")
+{
+  std::mt19937_64 rng(77);
+  const std::uint64_t divisors[] = {1, 2, 3, 7, 255, 511, 1023, 4095, 65535, 1000003, 4294967295ull,
+                                    (1ull << 40) + 1, ~0ull, ~0ull - 1};
+  for(std::uint64_t d : divisors) {
+    const TS::internal::Fast_divisor fd(d);
+    for(int t = 0; t < 20000; ++t) {
+      std::uint64_t x = rng();
+      if(t % 4 == 1)
+        x >>= (t % 64);
+      if(t % 4 == 2)
+        x = ~0ull - std::uint64_t(t);
+      if(t % 4 == 3)
+        x = d * std::uint64_t(t) + (t % 3 ? d - 1 : 0);
+      std::uint64_t q, r;
+      fd.divide(x, q, r);
+      REQUIRE(q == x / d);
+      REQUIRE(r == x % d);
+    }
+  }
+}

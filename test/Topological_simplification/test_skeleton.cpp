@@ -45,7 +45,7 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
     for(int i = 0; i < 3; ++i)
       protect_background.insert(F.cell(std::uniform_int_distribution<std::size_t>(split, n - 1)(rng)));
 
-  TS::internal::Skeleton<std::uint32_t> S(n);
+  TS::internal::Skeleton<std::uint32_t> S(F);
   S.template collapse<Shape_side>(K, F, protect_shape);
   S.template collapse<Background_side>(K, F, protect_background);
 

@@ -12,6 +12,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_CUBICAL_COMPLEX_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/complexes/internal/fast_division.h>
 
 #include <array>
 #include <cmath>
@@ -63,6 +64,8 @@ public:
                             std::to_string(i) + " overflows 64-bit cell ids");
       m -= 1;
       khalimsky_sizes_[i] = m;
+      khalimsky_divisors_[i] = internal::Fast_divisor(m);
+      vertex_divisors_[i] = internal::Fast_divisor(n);
       strides_[i] = cells;
       vertex_strides_[i] = vertices;
       if(__builtin_mul_overflow(cells, m, &cells))
@@ -120,10 +123,8 @@ public:
   Coordinates coordinates(Cell c) const
   {
     Coordinates x;
-    for(int i = 0; i < D - 1; ++i) {
-      x[i] = c % khalimsky_sizes_[i];
-      c /= khalimsky_sizes_[i];
-    }
+    for(int i = 0; i < D - 1; ++i)
+      khalimsky_divisors_[i].divide(c, c, x[i]);
     x[D - 1] = c;
     return x;
   }
@@ -142,8 +143,9 @@ public:
   {
     int k = 0;
     for(int i = 0; i < D - 1; ++i) {
-      k += int((c % khalimsky_sizes_[i]) & 1u);
-      c /= khalimsky_sizes_[i];
+      std::uint64_t r;
+      khalimsky_divisors_[i].divide(c, c, r);
+      k += int(r & 1u);
     }
     return k + int(c & 1u);
   }
@@ -204,10 +206,8 @@ public:
   Coordinates vertex_coordinates(Cell v) const
   {
     Coordinates p;
-    for(int i = 0; i < D - 1; ++i) {
-      p[i] = v % vertex_counts_[i];
-      v /= vertex_counts_[i];
-    }
+    for(int i = 0; i < D - 1; ++i)
+      vertex_divisors_[i].divide(v, v, p[i]);
     p[D - 1] = v;
     return p;
   }
@@ -226,8 +226,9 @@ public:
   {
     Cell c = 0;
     for(int i = 0; i < D - 1; ++i) {
-      c += 2 * (v % vertex_counts_[i]) * strides_[i];
-      v /= vertex_counts_[i];
+      std::uint64_t r;
+      vertex_divisors_[i].divide(v, v, r);
+      c += 2 * r * strides_[i];
     }
     return c + 2 * v * strides_[D - 1];
   }
@@ -262,6 +263,7 @@ public:
 
 private:
   Coordinates vertex_counts_, khalimsky_sizes_, strides_, vertex_strides_;
+  std::array<internal::Fast_divisor, D> khalimsky_divisors_, vertex_divisors_;
   Point spacing_, origin_;
   Cell number_of_cells_ = 0, number_of_vertices_ = 0;
 };

@@ -113,6 +113,13 @@ progress_callback(const P& p)
   return Topological_simplification::Simplification_parameters<>().progress_callback(p);
 }
 
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// Starts a parameter chain saying whether to validate the input filtration.
+inline Topological_simplification::Simplification_parameters<> validate_input_filtration(bool b)
+{
+  return Topological_simplification::Simplification_parameters<>().validate_input_filtration(b);
+}
+
 } // namespace parameters
 } // namespace CGAL
 

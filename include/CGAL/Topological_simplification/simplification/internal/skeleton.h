@@ -38,6 +38,7 @@ struct Shape_side
   static void down(const Complex& K, typename Complex::Cell c, F&& f) { K.for_each_facet(c, f); }
   template <class Index>
   static bool contains(const Filtration<Index>& F, std::size_t c) { return F.is_negative(c); }
+  static constexpr std::uint32_t side_bit = 1u << 29;
   template <class Index>
   static std::size_t number_of_cells(const Filtration<Index>& F) { return F.number_of_negative_cells(); }
   template <class Index>
@@ -57,6 +58,7 @@ struct Background_side
   static void down(const Complex& K, typename Complex::Cell c, F&& f) { K.for_each_cofacet(c, f); }
   template <class Index>
   static bool contains(const Filtration<Index>& F, std::size_t c) { return !F.is_negative(c); }
+  static constexpr std::uint32_t side_bit = 1u << 28;
   template <class Index>
   static std::size_t number_of_cells(const Filtration<Index>& F) { return F.size() - F.number_of_negative_cells(); }
   template <class Index>
@@ -70,7 +72,10 @@ template <class Index>
 class Skeleton
 {
 public:
-  static constexpr std::uint32_t alive_bit = 1u << 31, protected_bit = 1u << 30, count_mask = protected_bit - 1;
+  // Bits 29 and 28 say on which side a cell is (Shape_side::side_bit,
+  // Background_side::side_bit), so that side tests read the word that the
+  // collapse reads anyway instead of the filtration's position array.
+  static constexpr std::uint32_t alive_bit = 1u << 31, protected_bit = 1u << 30, count_mask = (1u << 28) - 1;
   static constexpr Index no_partner = std::numeric_limits<Index>::max();
 
   bool is_alive(std::size_t c) const { return (state_[c] & alive_bit) != 0; }
@@ -85,7 +90,11 @@ public:
   std::size_t memory_bytes() const { return state_.capacity() * 4 + partner_.capacity() * sizeof(Index); }
 
   // Both sides share the arrays: they hold disjoint cells.
-  explicit Skeleton(std::size_t number_of_cells) : state_(number_of_cells, 0), partner_(number_of_cells, no_partner) {}
+  explicit Skeleton(const Filtration<Index>& F) : state_(F.size()), partner_(F.size(), no_partner)
+  {
+    for(std::size_t c = 0; c < F.size(); ++c)
+      state_[c] = F.is_negative(c) ? Shape_side::side_bit : Background_side::side_bit;
+  }
 
   // Collapses the side `Side` of `F`, never removing a cell of `protect`
   // (cell ids, any order, duplicates allowed). Cells of the other side keep
@@ -99,8 +108,8 @@ public:
     for(std::size_t p = 0; p < m; ++p) {
       const std::size_t c = Side::cell(F, p);
       std::uint32_t count = 0;
-      Side::up(K, Cell(c), [&](Cell u) { count += Side::contains(F, std::size_t(u)) ? 1u : 0u; });
-      state_[c] = alive_bit | count;
+      Side::up(K, Cell(c), [&](Cell u) { count += on<Side>(std::size_t(u)) ? 1u : 0u; });
+      state_[c] = Side::side_bit | alive_bit | count;
       partner_[c] = no_partner;
     }
     for(const auto& c : protect)
@@ -128,6 +137,9 @@ public:
   }
 
 private:
+  template <class Side>
+  bool on(std::size_t c) const { return (state_[c] & Side::side_bit) != 0; }
+
   // Removes {phi, sigma} if sigma is isolated and unprotected and has an
   // alive unprotected down-neighbour phi whose only alive up-neighbour is
   // sigma (the one of highest priority among several). `revive` is called for
@@ -141,7 +153,7 @@ private:
     std::size_t phi = std::size_t(-1), best = 0;
     Side::down(K, Cell(sigma), [&](Cell d) {
       const std::size_t c = std::size_t(d);
-      if(!Side::contains(F, c) || !is_alive(c) || is_protected(c) || (state_[c] & count_mask) != 1)
+      if(!on<Side>(c) || !is_alive(c) || is_protected(c) || (state_[c] & count_mask) != 1)
         return;
       const std::size_t p = Side::priority(F, c);
       if(phi == std::size_t(-1) || p > best) {
@@ -159,7 +171,7 @@ private:
     alive_ -= 2;
     auto lose_up_neighbour = [&](Cell d) {
       const std::size_t c = std::size_t(d);
-      if(!Side::contains(F, c) || !is_alive(c))
+      if(!on<Side>(c) || !is_alive(c))
         return;
       const std::uint32_t count = (state_[c] & count_mask) - 1;
       state_[c] = (state_[c] & ~count_mask) | count;
@@ -168,7 +180,7 @@ private:
       } else if(count == 1) {
         // its only alive up-neighbour may now collapse onto it
         Side::up(K, d, [&](Cell u) {
-          if(Side::contains(F, std::size_t(u)) && is_alive(std::size_t(u)))
+          if(on<Side>(std::size_t(u)) && is_alive(std::size_t(u)))
             revive(std::size_t(u));
         });
       }

@@ -1,0 +1,84 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// All of Step 2 (Algorithm 1: persistence, skeletons, cuts and fills,
+// selection, migration, every iteration) on smooth noisy fields down to a
+// trivial target, against persistence alone on the same filtration, in the
+// same run. Each case runs in its own process so its peak RSS is its own.
+//
+//   simplification_benchmark [N ...]     default: 128 192
+
+#include "benchmark_support.h"
+
+#include <CGAL/topological_simplification.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace TS = CGAL::Topological_simplification;
+using namespace toposimp_bench;
+
+int main(int argc, char** argv)
+{
+  std::vector<std::uint64_t> sizes;
+  for(int i = 1; i < argc; ++i)
+    sizes.push_back(std::strtoull(argv[i], nullptr, 10));
+  if(sizes.empty())
+    sizes = {128, 192};
+  std::printf("Step 2 on a smooth random float field (scale 6 voxels, iso 0), target (1, 0, 0)\n");
+  for(std::uint64_t n : sizes) {
+    const std::string alone = run_isolated([&]() {
+      const TS::Cubical_complex<3> grid({n, n, n});
+      const std::vector<float> field = smooth_random_field(n, 6.0, 7);
+      const auto f = TS::make_lower_star_filtration(grid, field);
+      const auto t0 = std::chrono::steady_clock::now();
+      TS::Persistence<TS::Cubical_complex<3>> P(grid, f);
+      const double s = seconds_since(t0);
+      const double cells = double(grid.number_of_cells());
+      const auto b = P.betti_numbers();
+      char buf[512];
+      std::snprintf(buf, sizeof buf,
+                    "N=%llu cells=%.0f betti=(%zu,%zu,%zu)\n  persistence alone (pairs + generators): %.2f s, "
+                    "%.3f us/cell, peak RSS %.0f MB (%.1f B/cell)",
+                    (unsigned long long)n, cells, b[0], b[1], b[2], s, 1e6 * s / cells, peak_rss_bytes() / 1e6,
+                    peak_rss_bytes() / cells);
+      return std::string(buf);
+    });
+    std::printf("%s\n", alone.c_str());
+    const std::string full = run_isolated([&]() {
+      const TS::Cubical_complex<3> grid({n, n, n});
+      const std::vector<float> field = smooth_random_field(n, 6.0, 7);
+      const auto f = TS::make_lower_star_filtration(grid, field);
+      const double cells = double(grid.number_of_cells());
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = TS::simplify(grid, f, TS::Target::betti_numbers({1, 0, 0}),
+                                  CGAL::parameters::validate_input_filtration(false));
+      const double s = seconds_since(t0);
+      std::string out;
+      char buf[512];
+      std::snprintf(buf, sizeof buf, "  Step 2 (simplify): %.2f s, %.3f us/cell, peak RSS %.0f MB (%.1f B/cell), %s\n",
+                    s, 1e6 * s / cells, peak_rss_bytes() / 1e6, peak_rss_bytes() / cells,
+                    r.maximal ? "maximal" : ("NOT maximal: " + r.reason).c_str());
+      out += buf;
+      std::snprintf(buf, sizeof buf, "  %-4s %-16s %-14s %-11s %8s %8s %8s %8s %8s\n", "it", "minor b0/b1/b2",
+                    "cuts/fills", "selected", "pers s", "skel s", "cand s", "select s", "migr s");
+      out += buf;
+      for(const auto& it : r.iterations) {
+        char minor[64], cand[64], sel[64];
+        std::snprintf(minor, sizeof minor, "%zu/%zu/%zu", it.minor[0], it.minor[1], it.minor[2]);
+        std::snprintf(cand, sizeof cand, "%zu/%zu", it.candidate_cuts, it.candidate_fills);
+        std::snprintf(sel, sizeof sel, "%zu/%zu", it.selected_cuts, it.selected_fills);
+        std::snprintf(buf, sizeof buf, "  %-4zu %-16s %-14s %-11s %8.2f %8.2f %8.2f %8.2f %8.2f\n", it.iteration, minor,
+                      cand, sel, it.seconds_persistence, it.seconds_skeletons, it.seconds_candidates,
+                      it.seconds_selection, it.seconds_migration);
+        out += buf;
+      }
+      return out;
+    });
+    std::printf("%s", full.c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}
