@@ -1,0 +1,169 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A scalar field sampled on a regular grid, as the volume readers return it,
+// the options of the readers, and the error they throw.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_SCALAR_VOLUME_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_SCALAR_VOLUME_H
+
+#include <CGAL/Topological_simplification/exceptions.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_simplification {
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// A scalar field sampled at the vertices of a regular grid of `size[0] x size[1] x size[2]`
+/// points. Point `(i,j,k)` is at `origin + (i spacing[0], j spacing[1], k spacing[2])` and its
+/// value is `values[i + size[0] (j + size[1] k)]` (x varies fastest). A 2D image has
+/// `dimension == 2` and `size[2] == 1`.
+///
+/// Values are stored as `double`: exact for every sample type up to 32-bit integers and
+/// float64; 64-bit integers above 2^53 in magnitude are rounded. Readers never return NaN or
+/// infinite values.
+struct Scalar_volume
+{
+  int dimension = 3;                                ///< 2 or 3
+  std::array<std::uint64_t, 3> size{{0, 0, 0}};     ///< points per axis, x first; trailing 1 in 2D
+  std::array<double, 3> spacing{{1.0, 1.0, 1.0}};   ///< distance between points per axis, > 0
+  std::array<double, 3> origin{{0.0, 0.0, 0.0}};    ///< position of point (0,0,0)
+  std::vector<double> values;                       ///< x fastest, then y, then z
+  std::string source_type;                          ///< sample type in the file: "uint8", "int16", "float32", ...
+
+  /// `size[0] * size[1] * size[2]`.
+  std::uint64_t number_of_voxels() const { return size[0] * size[1] * size[2]; }
+
+  /// Linear index of point `(i,j,k)`.
+  std::size_t index(std::uint64_t i, std::uint64_t j, std::uint64_t k = 0) const
+  {
+    return std::size_t(i + size[0] * (j + size[1] * k));
+  }
+
+  /// Value at point `(i,j,k)` (unchecked).
+  double value(std::uint64_t i, std::uint64_t j, std::uint64_t k = 0) const { return values[index(i, j, k)]; }
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Sample types the readers decode.
+enum class Sample_type
+{
+  int8, uint8, int16, uint16, int32, uint32, int64, uint64, float16, float32, float64
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Byte order of multi-byte samples.
+enum class Byte_order
+{
+  little, big
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The name of a sample type as it appears in `Scalar_volume::source_type` ("uint8", ...,
+/// "float16", "float32", "float64").
+inline const char* sample_type_name(Sample_type t)
+{
+  switch(t) {
+  case Sample_type::int8: return "int8";
+  case Sample_type::uint8: return "uint8";
+  case Sample_type::int16: return "int16";
+  case Sample_type::uint16: return "uint16";
+  case Sample_type::int32: return "int32";
+  case Sample_type::uint32: return "uint32";
+  case Sample_type::int64: return "int64";
+  case Sample_type::uint64: return "uint64";
+  case Sample_type::float16: return "float16";
+  case Sample_type::float32: return "float32";
+  case Sample_type::float64: return "float64";
+  }
+  return "?";
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Bytes per sample.
+inline std::size_t sample_type_size(Sample_type t)
+{
+  switch(t) {
+  case Sample_type::int8: case Sample_type::uint8: return 1;
+  case Sample_type::int16: case Sample_type::uint16: case Sample_type::float16: return 2;
+  case Sample_type::int32: case Sample_type::uint32: case Sample_type::float32: return 4;
+  case Sample_type::int64: case Sample_type::uint64: case Sample_type::float64: return 8;
+  }
+  return 1;
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The sample type named `name` in the spelling of the RAW options (`--raw-type`):
+/// `uint8`, `int8`, `uint16`, `int16`, `uint32`, `int32`, `float32`, `float64`; also `float16`,
+/// `int64`, `uint64`. `std::nullopt` for anything else.
+inline std::optional<Sample_type> sample_type_from_name(const std::string& name)
+{
+  for(Sample_type t : {Sample_type::int8, Sample_type::uint8, Sample_type::int16, Sample_type::uint16,
+                       Sample_type::int32, Sample_type::uint32, Sample_type::int64, Sample_type::uint64,
+                       Sample_type::float16, Sample_type::float32, Sample_type::float64})
+    if(name == sample_type_name(t))
+      return t;
+  return std::nullopt;
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Options of `read_volume()`. The `raw_*` fields describe a headerless RAW file and are
+/// required for it (a `.raw` file, or any file when `format == "raw"`); the other formats
+/// ignore them.
+struct Volume_read_options
+{
+  /// Force a format instead of choosing by extension and magic bytes: "", "nrrd",
+  /// "metaimage", "npy", "mrc", "vtk" or "raw".
+  std::string format;
+  /// RAW: points along x, y, z (all > 0; z = 1 for a single slice). Required.
+  std::array<std::uint64_t, 3> raw_dims{{0, 0, 0}};
+  /// RAW: sample type. Required.
+  std::optional<Sample_type> raw_type;
+  /// RAW: byte order of multi-byte samples.
+  Byte_order raw_endian = Byte_order::little;
+  /// RAW: bytes to skip at the start of the file.
+  std::uint64_t raw_header_bytes = 0;
+  /// RAW: spacing and origin of the grid (RAW files do not store them).
+  std::array<double, 3> raw_spacing{{1.0, 1.0, 1.0}};
+  std::array<double, 3> raw_origin{{0.0, 0.0, 0.0}};
+  /// Every reader refuses volumes of more points than this before allocating anything
+  /// (also refused: volumes whose values would not fit in the machine's physical memory).
+  std::uint64_t max_voxels = std::uint64_t(1) << 40;
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Thrown by the volume readers. `what()` is one line naming the file and the problem, for
+/// example `Topological_simplification: neghip.nrrd: data is truncated: 287496 bytes expected,
+/// 1000 found`.
+class Volume_read_error : public Invalid_input
+{
+public:
+  Volume_read_error(const std::string& file, const std::string& problem)
+    : Invalid_input(one_line(file + ": " + problem)), file_(file), problem_(problem)
+  {}
+  /// The file as given to the reader.
+  const std::string& file() const { return file_; }
+  /// The problem, without the file name.
+  const std::string& problem() const { return problem_; }
+
+private:
+  static std::string one_line(std::string s)
+  {
+    for(char& c : s)
+      if(static_cast<unsigned char>(c) < 32 || c == 127)
+        c = '?';
+    return s;
+  }
+  std::string file_, problem_;
+};
+
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_SCALAR_VOLUME_H

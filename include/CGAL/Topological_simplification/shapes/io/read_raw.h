@@ -1,0 +1,54 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// RAW reader: headerless samples described by the options.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_RAW_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_RAW_H
+
+#include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
+
+#include <string>
+
+namespace CGAL {
+namespace Topological_simplification {
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Reads a headerless RAW volume of `options.raw_dims` points (x fastest) of
+/// `options.raw_type` in `options.raw_endian` order, after `options.raw_header_bytes` bytes;
+/// spacing and origin from `options.raw_spacing`, `options.raw_origin`. The file must hold
+/// exactly the header bytes plus the samples: a longer file means wrong dimensions or type.
+///
+/// \throws Volume_read_error when `raw_dims` or `raw_type` is missing, when the file size does
+/// not match, on NaN or infinite values.
+inline Scalar_volume read_raw(const std::string& path, const Volume_read_options& options)
+{
+  using namespace internal::volume_io;
+  Input_file file(path);
+  const auto& d = options.raw_dims;
+  if(d[0] == 0 || d[1] == 0 || d[2] == 0 || !options.raw_type)
+    file.fail("a RAW volume needs the options raw_dims X,Y,Z and raw_type "
+              "uint8|int8|uint16|int16|uint32|int32|float32|float64 (and raw_endian little|big)");
+  const Grid grid = check_grid(file, {d[0], d[1], d[2]}, *options.raw_type, options);
+  const std::string what = std::to_string(d[0]) + " x " + std::to_string(d[1]) + " x " + std::to_string(d[2]) +
+                           " " + sample_type_name(*options.raw_type);
+  std::uint64_t expected = grid.bytes;
+  if(__builtin_add_overflow(expected, options.raw_header_bytes, &expected))
+    file.fail("raw_header_bytes is too large");
+  if(file.size() > expected)
+    file.fail("file has " + std::to_string(file.size()) + " bytes, more than the " + std::to_string(expected) +
+              " bytes of " + what + " samples: check raw_dims and raw_type");
+  if(file.size() < expected)
+    file.fail("data is truncated: " + std::to_string(expected) + " bytes expected for " + what + " samples, " +
+              std::to_string(file.size()) + " found");
+  const std::vector<unsigned char> bytes = file.read_exact(options.raw_header_bytes, grid.bytes);
+  Scalar_volume v = decode_volume(file, grid, *options.raw_type, options.raw_endian, bytes.data());
+  set_geometry(file, v, options.raw_spacing, options.raw_origin);
+  return v;
+}
+
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_RAW_H

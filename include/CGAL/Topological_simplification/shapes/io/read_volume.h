@@ -1,0 +1,94 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// read_volume(): one entry point for every volume format.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_VOLUME_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_VOLUME_H
+
+#include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
+#include <CGAL/Topological_simplification/shapes/io/read_metaimage.h>
+#include <CGAL/Topological_simplification/shapes/io/read_mrc.h>
+#include <CGAL/Topological_simplification/shapes/io/read_npy.h>
+#include <CGAL/Topological_simplification/shapes/io/read_nrrd.h>
+#include <CGAL/Topological_simplification/shapes/io/read_raw.h>
+#include <CGAL/Topological_simplification/shapes/io/read_vtk.h>
+
+#include <new>
+#include <string>
+
+namespace CGAL {
+namespace Topological_simplification {
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Reads a scalar volume, choosing the reader by `options.format`, else by extension:
+/// `.nrrd`/`.nhdr` NRRD, `.mha`/`.mhd` MetaImage, `.npy` NumPy, `.mrc`/`.map`/`.ccp4`/`.mrcs`
+/// MRC/CCP4, `.vtk` legacy VTK, `.raw` RAW (which needs `options.raw_dims` and
+/// `options.raw_type`), else by magic bytes (NRRD, NumPy, VTK, MRC); a file of another
+/// extension is read as RAW when `options.raw_type` is set.
+///
+/// Every header field is validated before anything is allocated.
+/// \throws Volume_read_error (an `Invalid_input`) with a one-line message naming the file and
+/// the problem, for every unreadable, unsupported, inconsistent or truncated input and when
+/// memory runs out.
+inline Scalar_volume read_volume(const std::string& path, const Volume_read_options& options = {})
+{
+  using namespace internal::volume_io;
+  try {
+    std::string format = lowercase(options.format);
+    if(format.empty()) {
+      const std::string ext = extension_of(path);
+      if(ext == ".nrrd" || ext == ".nhdr")
+        format = "nrrd";
+      else if(ext == ".mha" || ext == ".mhd")
+        format = "metaimage";
+      else if(ext == ".npy")
+        format = "npy";
+      else if(ext == ".mrc" || ext == ".map" || ext == ".ccp4" || ext == ".mrcs")
+        format = "mrc";
+      else if(ext == ".vtk")
+        format = "vtk";
+      else if(ext == ".raw" || options.raw_type)
+        format = "raw";
+      else {
+        Input_file file(path);
+        const std::string head = file.read_prefix(1024);
+        if(head.compare(0, 7, "NRRD000") == 0)
+          format = "nrrd";
+        else if(head.compare(0, 6, "\x93NUMPY") == 0)
+          format = "npy";
+        else if(lowercase(head.substr(0, 14)) == "# vtk datafile")
+          format = "vtk";
+        else if(head.size() == 1024 && head.compare(208, 3, "MAP") == 0)
+          format = "mrc";
+        else
+          file.fail("unknown volume format (extension " + shown(ext) +
+                    "); known: .nrrd .nhdr .mha .mhd .npy .mrc .map .ccp4 .vtk .raw");
+      }
+    }
+    if(format == "nrrd")
+      return read_nrrd(path, options);
+    if(format == "metaimage" || format == "mha" || format == "mhd")
+      return read_metaimage(path, options);
+    if(format == "npy")
+      return read_npy(path, options);
+    if(format == "mrc" || format == "ccp4")
+      return read_mrc(path, options);
+    if(format == "vtk")
+      return read_vtk(path, options);
+    if(format == "raw")
+      return read_raw(path, options);
+    throw Volume_read_error(path, "unknown format option " + shown(options.format) +
+                                    " (nrrd, metaimage, npy, mrc, vtk or raw expected)");
+  } catch(const std::bad_alloc&) {
+    throw Volume_read_error(path, "not enough memory to read the volume");
+  } catch(const std::length_error&) {
+    throw Volume_read_error(path, "the volume is too large for this machine");
+  }
+}
+
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_VOLUME_H
