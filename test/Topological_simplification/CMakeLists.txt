@@ -9,12 +9,18 @@ target_link_libraries(toposimp_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(toposimp_tests
   test_complexes.cpp
-  test_filtration.cpp)
+  test_filtration.cpp
+  test_volume_io.cpp)
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
 target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra)
 target_include_directories(toposimp_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
-catch_discover_tests(toposimp_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+# Tests of the shared data folder (tag [data]) skip at run time when it is absent.
+target_compile_definitions(toposimp_tests PRIVATE
+  TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+catch_discover_tests(toposimp_tests TEST_SPEC "~[data]" TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+catch_discover_tests(toposimp_tests TEST_SPEC "[data]" TEST_PREFIX "data: " PROPERTIES LABELS data)
 
 # The concept check must fail to compile with a message naming what is missing.
 add_test(NAME concept_check_names_missing_requirement

@@ -175,7 +175,7 @@ inline Scalar_volume read_metaimage(const std::string& path, const Volume_read_o
                 std::to_string(available) + " bytes");
     const std::vector<unsigned char> bytes = data.read_exact(offset, available);
     v = make_volume(grid, *type);
-    check_finite(data, v, decode_text_samples(data, std::string(bytes.begin(), bytes.end()), 0, v.values.size(),
+    check_finite(data, v, decode_text_samples(data, std::string(bytes.begin(), bytes.end()), 0, v.values.size(), *type,
                                               v.values.data()));
   } else {
     if(header_size == -1)

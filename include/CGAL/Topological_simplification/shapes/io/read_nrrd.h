@@ -258,7 +258,7 @@ inline Scalar_volume read_nrrd(const std::string& path, const Volume_read_option
     const std::vector<unsigned char> bytes = data.read_exact(offset, available);
     const std::string s(bytes.begin(), bytes.end());
     v = make_volume(grid, *type);
-    check_finite(data, v, decode_text_samples(data, s, 0, v.values.size(), v.values.data()));
+    check_finite(data, v, decode_text_samples(data, s, 0, v.values.size(), *type, v.values.data()));
   } else if(gzip) {
     const std::uint64_t skip = std::uint64_t(byte_skip);
     const std::vector<unsigned char> z = data.read_exact(offset, data.size() > offset ? data.size() - offset : 0);

@@ -136,7 +136,7 @@ inline Scalar_volume read_vtk(const std::string& path, const Volume_read_options
                 std::to_string(available) + " bytes");
     const std::vector<unsigned char> bytes = file.read_exact(offset, available);
     v = make_volume(grid, *type);
-    check_finite(file, v, decode_text_samples(file, std::string(bytes.begin(), bytes.end()), 0, v.values.size(),
+    check_finite(file, v, decode_text_samples(file, std::string(bytes.begin(), bytes.end()), 0, v.values.size(), *type,
                                               v.values.data()));
   }
   set_geometry(file, v, spacing, origin);

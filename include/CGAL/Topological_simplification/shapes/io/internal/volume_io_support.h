@@ -516,10 +516,11 @@ inline std::size_t decode_samples(const unsigned char* src, std::size_t n, Sampl
   return n;
 }
 
-// Text samples: `n` whitespace-separated numbers from `text` starting at `pos`.
-// Returns the index of the first non-finite value, or `n`.
+// Text samples: `n` numbers separated by blanks or commas from `text` starting
+// at `pos`, rounded to `type` when it is float32 (as a reader storing floats
+// would). Returns the index of the first non-finite value, or `n`.
 inline std::size_t decode_text_samples(const Input_file& f, const std::string& text, std::size_t pos,
-                                       std::size_t n, double* out)
+                                       std::size_t n, Sample_type type, double* out)
 {
   std::size_t bad = n;
   const char* p = text.data() + std::min(pos, text.size());
@@ -537,6 +538,8 @@ inline std::size_t decode_text_samples(const Input_file& f, const std::string& t
       f.fail("value " + std::to_string(i) + " of the text data, " +
              shown(std::string_view(p, std::size_t(std::min<std::ptrdiff_t>(end - p, 20)))) + ", is not a number");
     p = r.ptr;
+    if(type == Sample_type::float32 || type == Sample_type::float16)
+      v = std::fabs(v) > double(std::numeric_limits<float>::max()) ? v * HUGE_VAL : double(float(v));
     out[i] = v;
     if(bad == n && !std::isfinite(v))
       bad = i;
