@@ -14,4 +14,8 @@
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 
+#include <CGAL/Topological_simplification/persistence/Persistence_diagram_svg.h>
+
+#include <CGAL/Topological_simplification/shapes/io/read_volume.h>
+
 #endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_H

@@ -9,6 +9,7 @@
 
 #include "support/volume_fixtures.h"
 
+#include <CGAL/Topological_simplification/persistence/Persistence_diagram_svg.h>
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
 
 #include <catch2/catch.hpp>
@@ -18,6 +19,7 @@
 #include <filesystem>
 #include <numeric>
 #include <random>
+#include <sstream>
 
 namespace TS = CGAL::Topological_simplification;
 using fixtures::Kind;
@@ -997,4 +999,130 @@ TEST_CASE("shared data: converted RAW volumes", "[data]")
   TS::Volume_read_options o = raw_options_from_name("nut_68x41x59_uint8.raw");
   o.raw_type = TS::Sample_type::uint16;
   check_error(d + "/converted/nut_68x41x59_uint8.raw", "data is truncated", o);
+}
+
+// ============================================================== SVG persistence diagram
+
+namespace {
+
+std::size_t count_of(const std::string& s, const std::string& what)
+{
+  std::size_t n = 0;
+  for(std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1))
+    ++n;
+  return n;
+}
+
+// Tags balance: every <name ...> is closed by </name> or is self-closing, in order.
+bool balanced_tags(const std::string& s)
+{
+  std::vector<std::string> stack;
+  for(std::size_t p = s.find('<'); p != std::string::npos; p = s.find('<', p + 1)) {
+    const std::size_t e = s.find('>', p);
+    if(e == std::string::npos)
+      return false;
+    const std::string tag = s.substr(p + 1, e - p - 1);
+    if(tag.empty() || tag[0] == '?' || tag[0] == '!')
+      continue;
+    if(tag.find('<') != std::string::npos)
+      return false;
+    if(tag[0] == '/') {
+      if(stack.empty() || stack.back() != tag.substr(1))
+        return false;
+      stack.pop_back();
+    } else if(tag.back() != '/')
+      stack.push_back(tag.substr(0, tag.find_first_of(" \n")));
+  }
+  return stack.empty();
+}
+
+std::vector<TS::Diagram_point> random_diagram(std::size_t n, int dims, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, 1);
+  std::exponential_distribution<double> e(2);
+  std::vector<TS::Diagram_point> pts;
+  for(std::size_t i = 0; i < n; ++i) {
+    const int d = int(i % std::size_t(dims));
+    const double b = g(rng) + 0.5 * d;
+    pts.push_back({d, b, i % 997 == 0 ? std::numeric_limits<double>::infinity() : b + e(rng)});
+  }
+  return pts;
+}
+
+} // namespace
+
+TEST_CASE("SVG diagram: circles, legend, essential classes, quadrant", "[io][svg]")
+{
+  std::vector<TS::Diagram_point> pts = random_diagram(3000, 3, 7);
+  pts.push_back({0, -2.5, std::numeric_limits<double>::infinity()});
+  pts.push_back({1, std::nan(""), 1.0}); // omitted
+  std::ostringstream os;
+  TS::Diagram_svg_options o;
+  o.title = "Test <diagram> & co";
+  TS::write_persistence_diagram_svg(os, pts, o);
+  const std::string svg = os.str();
+  CHECK(svg.rfind("<?xml", 0) == 0);
+  CHECK(balanced_tags(svg));
+  CHECK(count_of(svg, "<circle") == 3001 + 3); // the points and the three legend marks
+  CHECK(svg.find(">H0<") != std::string::npos);
+  CHECK(svg.find(">H1<") != std::string::npos);
+  CHECK(svg.find(">H2<") != std::string::npos);
+  CHECK(svg.find(">H3<") == std::string::npos);
+  CHECK(svg.find("&#8734;") != std::string::npos);
+  CHECK(svg.find("active: birth &lt; 0 &lt; death") != std::string::npos);
+  CHECK(svg.find("Test &lt;diagram&gt; &amp; co") != std::string::npos);
+  CHECK(svg.find("1 invalid points omitted") != std::string::npos);
+  CHECK(svg.find(">birth<") != std::string::npos);
+  CHECK(svg.find(">death<") != std::string::npos);
+  CHECK(svg.find("nan") == std::string::npos);
+  CHECK(svg.find("inf") == std::string::npos);
+  // Only the dimensions present get a legend entry.
+  std::ostringstream one;
+  TS::write_persistence_diagram_svg(one, {{2, 0.5, 1.0}, {2, -1.0, 3.0}});
+  CHECK(one.str().find(">H2<") != std::string::npos);
+  CHECK(one.str().find(">H0<") == std::string::npos);
+  CHECK(balanced_tags(one.str()));
+  // Empty and degenerate inputs stay well formed.
+  std::ostringstream none, same;
+  TS::write_persistence_diagram_svg(none, {});
+  TS::write_persistence_diagram_svg(same, {{0, 0, 0}, {0, 0, std::numeric_limits<double>::infinity()}});
+  CHECK(balanced_tags(none.str()));
+  CHECK(none.str().find("no points") != std::string::npos);
+  CHECK(balanced_tags(same.str()));
+  CHECK(same.str().find("nan") == std::string::npos);
+}
+
+TEST_CASE("SVG diagram: density binning at 10^6 points, bounded size", "[io][svg]")
+{
+  const std::vector<TS::Diagram_point> pts = random_diagram(1000000, 3, 11);
+  std::ostringstream os;
+  TS::write_persistence_diagram_svg(os, pts);
+  const std::string svg = os.str();
+  CHECK(balanced_tags(svg));
+  CHECK(count_of(svg, "<circle") == 0); // binned: squares only
+  CHECK(count_of(svg, "<rect") <= TS::Diagram_svg_options().point_budget + 100);
+  CHECK(svg.find("density") != std::string::npos);
+  CHECK(svg.size() < std::size_t(3) << 20);
+  CHECK(svg.find(">H2<") != std::string::npos);
+  // A small budget: circles up to it, binning beyond.
+  TS::Diagram_svg_options o;
+  o.point_budget = 500;
+  std::ostringstream below, above;
+  TS::write_persistence_diagram_svg(below, random_diagram(500, 2, 3), o);
+  TS::write_persistence_diagram_svg(above, random_diagram(501, 2, 3), o);
+  CHECK(count_of(below.str(), "<circle") == 500 + 2);
+  CHECK(count_of(above.str(), "<circle") == 0);
+  CHECK(count_of(above.str(), "<rect") <= 500 + 100);
+  // Writing samples to look at: TOPOSIMP_DIAGRAM_SAMPLES=folder.
+  if(const char* dir = std::getenv("TOPOSIMP_DIAGRAM_SAMPLES")) {
+    fixtures::write_file(std::string(dir) + "/binned.svg", svg);
+    std::ostringstream small;
+    TS::Diagram_svg_options t;
+    t.title = "Sample diagram (3000 points)";
+    std::vector<TS::Diagram_point> p = random_diagram(3000, 3, 7);
+    p.push_back({0, -2.5, std::numeric_limits<double>::infinity()});
+    TS::write_persistence_diagram_svg(small, p, t);
+    fixtures::write_file(std::string(dir) + "/circles.svg", small.str());
+  }
 }

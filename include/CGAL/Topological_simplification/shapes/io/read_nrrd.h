@@ -239,12 +239,22 @@ inline Scalar_volume read_nrrd(const std::string& path, const Volume_read_option
     offset = lines.offset();
   }
   Input_file& data = detached ? *detached : file;
-  for(std::uint64_t l = 0; l < line_skip; ++l) {
-    const std::string chunk = data.read_prefix(max_header_bytes, offset);
-    const std::size_t nl = chunk.find('\n');
-    if(nl == std::string::npos)
-      data.fail("line skip " + std::to_string(line_skip) + " goes past the end of the data");
-    offset += nl + 1;
+  {
+    std::string chunk;
+    std::size_t at = 0;
+    for(std::uint64_t l = 0; l < line_skip; ++l) {
+      std::size_t nl = chunk.find('\n', at);
+      while(nl == std::string::npos) { // read on, a chunk at a time
+        offset += chunk.size() - at;
+        chunk = data.read_prefix(max_header_bytes, offset);
+        at = 0;
+        if(chunk.empty())
+          data.fail("line skip " + std::to_string(line_skip) + " goes past the end of the data");
+        nl = chunk.find('\n');
+      }
+      offset += nl + 1 - at;
+      at = nl + 1;
+    }
   }
   if(byte_skip < -1 || (byte_skip == -1 && encoding != "raw"))
     file.fail("byte skip " + std::to_string(byte_skip) + " is not supported with encoding " + encoding);
