@@ -783,6 +783,56 @@ TEST_CASE("read_volume: format by magic bytes, unknown formats", "[io]")
   check_error(join(dir, "empty.mrc"), "shorter");
 }
 
+TEST_CASE("every reader: random bytes, headers without newline, gzip members, limits", "[io]")
+{
+  const std::string dir = fixtures::scratch_dir("garbage");
+  std::mt19937 rng(99);
+  TS::Volume_read_options raw;
+  raw.raw_dims = {{4, 4, 4}};
+  raw.raw_type = TS::Sample_type::uint8;
+  for(const char* ext : {".nrrd", ".nhdr", ".mha", ".mhd", ".npy", ".mrc", ".map", ".vtk", ".raw", ".bin"})
+    for(std::size_t size : {0, 1, 7, 64, 1023, 1024, 1500, 5000}) {
+      std::string b(size, '\0');
+      for(char& c : b)
+        c = char(rng());
+      const std::string path = join(dir, std::string("g") + std::to_string(size) + ext);
+      fixtures::write_file(path, b);
+      read_or_clean_error(path);
+      read_or_clean_error(path, raw);
+    }
+  // Headers cut before their first newline.
+  for(const char* text : {"NRRD0004", "NRRD0004\ntype: uchar", "NDims = 3", "# vtk DataFile Version 3.0",
+                          "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2"}) {
+    for(const char* ext : {".nrrd", ".mha", ".vtk"}) {
+      const std::string path = join(dir, std::string("h") + ext);
+      fixtures::write_file(path, text);
+      TS::Volume_read_options o;
+      INFO(text << " as " << ext);
+      CHECK_THROWS_AS(TS::read_volume(path, o), TS::Volume_read_error);
+    }
+  }
+  // Concatenated gzip members are one stream.
+  const std::vector<double> values = fixtures::pattern(Kind::uint8, 8);
+  const std::string data = fixtures::encode(Kind::uint8, values, false);
+  fixtures::write_file(join(dir, "m.nrrd"), nrrd_header("uchar", "gzip", "", "2 2 2") + "\n" +
+                                              fixtures::deflate_bytes(data.substr(0, 3), true) +
+                                              fixtures::deflate_bytes(data.substr(3), true));
+  check_volume(TS::read_volume(join(dir, "m.nrrd")), {{2, 2, 2}}, values, "uint8");
+  // The voxel limit of the options.
+  TS::Volume_read_options small;
+  small.max_voxels = 7;
+  check_error(join(dir, "m.nrrd"), "more than the limit of 7", small);
+  // Line skip across many lines.
+  std::string lines;
+  for(int i = 0; i < 5000; ++i)
+    lines += "line " + std::to_string(i) + "\n";
+  fixtures::write_file(join(dir, "ls.raw"), lines + data);
+  fixtures::write_file(join(dir, "ls.nhdr"), nrrd_header("uchar", "raw", "", "2 2 2", "line skip: 5000\ndata file: ls.raw\n"));
+  check_volume(TS::read_volume(join(dir, "ls.nhdr")), {{2, 2, 2}}, values, "uint8");
+  fixtures::write_file(join(dir, "ls2.nhdr"), nrrd_header("uchar", "raw", "", "2 2 2", "line skip: 5001\ndata file: ls.raw\n"));
+  check_error(join(dir, "ls2.nhdr"), "line skip 5001");
+}
+
 // ============================================================== shared data
 
 namespace {
