@@ -259,6 +259,8 @@ TEST_CASE("NRRD: bad inputs", "[io]")
   check_error(file("nonl.nrrd", "NRRD0004"), "missing");
   check_error(file("garbage.nrrd", "NRRD0004\n\x01\x02\x03\xff\xfe binary\n\n"), "binary data");
   check_error(file("notfield.nrrd", "NRRD0004\nthis is not a field\n\n"), "not a 'field: value' line");
+  check_error(file("kinds.nrrd", nrrd_header("ushort", "raw", "little", "2 3 4", "kinds: vector domain domain\n") + "\n" + raw),
+              "axis kind 'vector'");
   check_error(file("gztrunc.nrrd", nrrd_header("ushort", "gzip", "little", "2 3 4") + "\n" +
                                      fixtures::deflate_bytes(raw, true).substr(0, 20)),
               "compressed data");
@@ -751,6 +753,18 @@ TEST_CASE("RAW: bad inputs and missing options", "[io]")
   o.format = "tiff";
   check_error(join(dir, "n.raw"), "unknown format option", o);
   CHECK_FALSE(TS::sample_type_from_name("uint12"));
+  // Options from their command-line spellings.
+  const TS::Volume_read_options c = TS::raw_read_options("68,41,59", "uint16", "big");
+  CHECK(c.raw_dims == std::array<std::uint64_t, 3>{{68, 41, 59}});
+  CHECK(c.raw_type == TS::Sample_type::uint16);
+  CHECK(c.raw_endian == TS::Byte_order::big);
+  CHECK(TS::raw_read_options("5, 7", "float32").raw_dims == std::array<std::uint64_t, 3>{{5, 7, 1}});
+  CHECK_THROWS_WITH(TS::raw_read_options("5,x,7", "uint8"), Catch::Contains("--raw-dims"));
+  CHECK_THROWS_WITH(TS::raw_read_options("5,0,7", "uint8"), Catch::Contains("--raw-dims"));
+  CHECK_THROWS_WITH(TS::raw_read_options("5", "uint8"), Catch::Contains("--raw-dims"));
+  CHECK_THROWS_WITH(TS::raw_read_options("1,2,3,4", "uint8"), Catch::Contains("--raw-dims"));
+  CHECK_THROWS_WITH(TS::raw_read_options("1,2,3", "uint12"), Catch::Contains("--raw-type"));
+  CHECK_THROWS_WITH(TS::raw_read_options("1,2,3", "uint8", "middle"), Catch::Contains("--raw-endian"));
 }
 
 TEST_CASE("read_volume: format by magic bytes, unknown formats", "[io]")

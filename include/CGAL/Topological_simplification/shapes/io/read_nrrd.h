@@ -148,7 +148,13 @@ inline Scalar_volume read_nrrd(const std::string& path, const Volume_read_option
       sizes_w = words(value);
     else if(key == "spacings")
       spacings_w = words(value);
-    else if(key == "axis mins")
+    else if(key == "kinds") {
+      for(std::string_view k : words(value)) {
+        const std::string kind = lowercase(k);
+        if(kind != "domain" && kind != "space" && kind != "none" && kind != "???")
+          file.fail("axis kind " + shown(k) + " is not supported (a scalar volume has domain axes only)");
+      }
+    } else if(key == "axis mins")
       mins_w = words(value);
     else if(key == "space directions")
       directions_s = value;

@@ -15,6 +15,44 @@ namespace CGAL {
 namespace Topological_simplification {
 
 /// \ingroup PkgTopologicalSimplificationShapes
+/// RAW options from their command-line spellings: `dims` "X,Y,Z" (or "X,Y" for one slice),
+/// `type` uint8|int8|uint16|int16|uint32|int32|float32|float64 (also float16, int64, uint64),
+/// `endian` little|big.
+/// \throws Invalid_input with a one-line message naming the option and the bad value.
+inline Volume_read_options raw_read_options(const std::string& dims, const std::string& type,
+                                            const std::string& endian = "little")
+{
+  Volume_read_options o;
+  std::size_t n = 0, start = 0;
+  while(true) {
+    const std::size_t comma = dims.find(',', start);
+    const std::string item = dims.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::uint64_t v = 0;
+    if(n >= 3 || !internal::volume_io::to_u64(internal::volume_io::trim(item), v) || v == 0)
+      throw Invalid_input("--raw-dims: " + internal::volume_io::shown(dims) +
+                          " is not X,Y,Z with positive integers");
+    o.raw_dims[n++] = v;
+    if(comma == std::string::npos)
+      break;
+    start = comma + 1;
+  }
+  if(n < 2)
+    throw Invalid_input("--raw-dims: " + internal::volume_io::shown(dims) + " is not X,Y,Z with positive integers");
+  if(n == 2)
+    o.raw_dims[2] = 1;
+  o.raw_type = sample_type_from_name(type);
+  if(!o.raw_type)
+    throw Invalid_input("--raw-type: " + internal::volume_io::shown(type) +
+                        " is not uint8, int8, uint16, int16, uint32, int32, float32 or float64");
+  if(endian == "big")
+    o.raw_endian = Byte_order::big;
+  else if(endian != "little")
+    throw Invalid_input("--raw-endian: " + internal::volume_io::shown(endian) + " is not little or big");
+  o.format = "raw";
+  return o;
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
 /// Reads a headerless RAW volume of `options.raw_dims` points (x fastest) of
 /// `options.raw_type` in `options.raw_endian` order, after `options.raw_header_bytes` bytes;
 /// spacing and origin from `options.raw_spacing`, `options.raw_origin`. The file must hold
