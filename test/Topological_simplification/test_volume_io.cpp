@@ -269,6 +269,14 @@ TEST_CASE("NRRD: bad inputs", "[io]")
   check_error(file("gzlong.nrrd", nrrd_header("ushort", "gzip", "little", "2 3 4") + "\n" +
                                     fixtures::deflate_bytes(raw + raw, true)),
               "longer than the 48 bytes");
+  {
+    // A damaged sample in a gzip stream: the CRC at its end catches it.
+    std::string gz = fixtures::deflate_bytes(std::string(300, 'a') + raw, true);
+    CHECK(TS::read_volume(file("crc0.nrrd", nrrd_header("uchar", "gzip", "", "2 2 87") + "\n" + gz)).values[299] == 'a');
+    std::string bad = gz;
+    bad[bad.size() - 6] = char(bad[bad.size() - 6] ^ 0x55); // in the CRC32 trailer
+    check_error(file("crc.nrrd", nrrd_header("uchar", "gzip", "", "2 2 87") + "\n" + bad), "corrupt");
+  }
   // A gzip bomb: 64 MB of zeros in a small stream, declared as 64 MB; and
   // declared as 1 TB, refused before any allocation.
   const std::string zeros = fixtures::deflate_bytes(std::string(64u << 20, '\0'), true);

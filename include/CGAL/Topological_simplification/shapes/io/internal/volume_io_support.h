@@ -429,16 +429,17 @@ inline std::vector<unsigned char> inflate_exact(const Input_file& f, const unsig
            std::to_string(expected) + " expected");
   // Anything beyond the declared size means the header and the data disagree.
   unsigned char probe[1];
+  // The check sum at the end of the stream is verified on the way.
   for(int round = 0; !ended && round < 64; ++round) {
     feed();
-    if(s.avail_in == 0)
-      break;
     s.next_out = probe;
     s.avail_out = 1;
     const int rc = inflate(&s, Z_NO_FLUSH);
     if(s.avail_out == 0)
       f.fail("compressed data is longer than the " + std::to_string(expected) + " bytes the header declares");
-    if(rc == Z_STREAM_END || rc != Z_OK)
+    if(rc == Z_DATA_ERROR || rc == Z_NEED_DICT || rc == Z_MEM_ERROR || rc == Z_STREAM_ERROR)
+      corrupt(rc);
+    if(rc != Z_OK)
       break;
   }
   return out;
