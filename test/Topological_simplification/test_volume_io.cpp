@@ -855,6 +855,31 @@ TEST_CASE("every reader: random bytes, headers without newline, gzip members, li
   check_error(join(dir, "ls2.nhdr"), "line skip 5001");
 }
 
+TEST_CASE("readers decode in chunks: volumes larger than a chunk, raw and compressed", "[io]")
+{
+  const std::string dir = fixtures::scratch_dir("chunks");
+  // 1.5 M float64 samples = 12 MB: three chunks of 4 MB; a byte skip makes the pieces unaligned.
+  const std::array<std::uint64_t, 3> dims{{125, 120, 100}};
+  const std::vector<double> values = fixtures::pattern(Kind::float64, 1500000);
+  const std::string data = fixtures::encode(Kind::float64, values, true);
+  fixtures::write_file(join(dir, "big.raw"), std::string(5, 's') + data);
+  fixtures::write_file(join(dir, "big.gz"), fixtures::deflate_bytes(std::string(5, 's') + data, true));
+  fixtures::write_file(join(dir, "a.nhdr"), nrrd_header("double", "raw", "big", "125 120 100", "byte skip: 5\ndata file: big.raw\n"));
+  fixtures::write_file(join(dir, "b.nhdr"), nrrd_header("double", "gzip", "big", "125 120 100", "byte skip: 5\ndata file: big.gz\n"));
+  check_volume(TS::read_volume(join(dir, "a.nhdr")), dims, values, "float64");
+  check_volume(TS::read_volume(join(dir, "b.nhdr")), dims, values, "float64");
+  // A NaN in the third chunk is named by its point.
+  std::string with_nan = data;
+  const std::size_t at = 1234567; // = 67 + 125 * (36 + 120 * 82)
+  with_nan.replace(8 * at, 8, std::string("\x7f\xf8\0\0\0\0\0\0", 8));
+  fixtures::write_file(join(dir, "nan.raw"), std::string(5, 's') + with_nan);
+  fixtures::write_file(join(dir, "nan.gz"), fixtures::deflate_bytes(std::string(5, 's') + with_nan, false));
+  fixtures::write_file(join(dir, "c.nhdr"), nrrd_header("double", "raw", "big", "125 120 100", "byte skip: 5\ndata file: nan.raw\n"));
+  fixtures::write_file(join(dir, "d.nhdr"), nrrd_header("double", "gzip", "big", "125 120 100", "byte skip: 5\ndata file: nan.gz\n"));
+  check_error(join(dir, "c.nhdr"), "value at point (67,36,82) is NaN");
+  check_error(join(dir, "d.nhdr"), "value at point (67,36,82) is NaN");
+}
+
 // ============================================================== shared data
 
 namespace {

@@ -166,8 +166,7 @@ inline Scalar_volume read_metaimage(const std::string& path, const Volume_read_o
       data.fail("compressed data is truncated: " + std::to_string(*compressed_size) + " bytes expected, " +
                 std::to_string(available) + " found");
     const std::vector<unsigned char> z = data.read_exact(offset, available, "compressed data");
-    const std::vector<unsigned char> bytes = inflate_exact(data, z.data(), z.size(), grid.bytes);
-    v = decode_volume(data, grid, *type, order, bytes.data());
+    v = inflate_samples(data, z, 0, grid, *type, order);
   } else if(!binary) {
     const std::uint64_t available = data.size() > offset ? data.size() - offset : 0;
     if(available < 2 * grid.points - 1)
@@ -184,8 +183,7 @@ inline Scalar_volume read_metaimage(const std::string& path, const Volume_read_o
       file.fail("HeaderSize " + std::to_string(header_size) + " is negative");
     else
       offset += std::uint64_t(header_size);
-    const std::vector<unsigned char> bytes = data.read_exact(offset, grid.bytes);
-    v = decode_volume(data, grid, *type, order, bytes.data());
+    v = read_samples(data, offset, grid, *type, order);
   }
   set_geometry(file, v, spacing, origin);
   return v;

@@ -93,8 +93,7 @@ inline Scalar_volume read_mrc(const std::string& path, const Volume_read_options
   Grid grid = file_grid;
   for(int a = 0; a < 3; ++a)
     grid.size[map[a] - 1] = file_grid.size[a];
-  const std::vector<unsigned char> bytes = file.read_exact(1024 + std::uint64_t(nsymbt), grid.bytes);
-  Scalar_volume v = decode_volume(file, file_grid, *type, order, bytes.data());
+  Scalar_volume v = read_samples(file, 1024 + std::uint64_t(nsymbt), file_grid, *type, order);
   if(map[0] != 1 || map[1] != 2 || map[2] != 3) {
     std::vector<double> permuted(v.values.size());
     const std::array<std::uint64_t, 3> out_stride{{1, grid.size[0], grid.size[0] * grid.size[1]}};

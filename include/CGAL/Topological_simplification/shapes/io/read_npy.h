@@ -198,8 +198,7 @@ inline Scalar_volume read_npy(const std::string& path, const Volume_read_options
   if(!*h.fortran_order)
     std::reverse(sizes.begin(), sizes.end()); // last axis fastest: it is x
   Grid grid = check_grid(file, sizes, *type, options);
-  const std::vector<unsigned char> bytes = file.read_exact(start + header_len, grid.bytes);
-  Scalar_volume v = decode_volume(file, grid, *type, order, bytes.data());
+  Scalar_volume v = read_samples(file, start + header_len, grid, *type, order);
   if(ks == "b1")
     v.source_type = "bool";
   return v;

@@ -278,17 +278,13 @@ inline Scalar_volume read_nrrd(const std::string& path, const Volume_read_option
   } else if(gzip) {
     const std::uint64_t skip = std::uint64_t(byte_skip);
     const std::vector<unsigned char> z = data.read_exact(offset, data.size() > offset ? data.size() - offset : 0);
-    if(grid.bytes + skip < grid.bytes)
-      file.fail("byte skip is too large");
-    const std::vector<unsigned char> bytes = inflate_exact(data, z.data(), z.size(), grid.bytes + skip);
-    v = decode_volume(data, grid, *type, order, bytes.data() + skip);
+    v = inflate_samples(data, z, skip, grid, *type, order);
   } else {
     if(byte_skip == -1)
       offset = data.size() >= grid.bytes ? data.size() - grid.bytes : 0;
     else
       offset += std::uint64_t(byte_skip);
-    const std::vector<unsigned char> bytes = data.read_exact(offset, grid.bytes);
-    v = decode_volume(data, grid, *type, order, bytes.data());
+    v = read_samples(data, offset, grid, *type, order);
   }
   set_geometry(file, v, spacing, origin);
   return v;

@@ -80,8 +80,7 @@ inline Scalar_volume read_raw(const std::string& path, const Volume_read_options
   if(file.size() < expected)
     file.fail("data is truncated: " + std::to_string(expected) + " bytes expected for " + what + " samples, " +
               std::to_string(file.size()) + " found");
-  const std::vector<unsigned char> bytes = file.read_exact(options.raw_header_bytes, grid.bytes);
-  Scalar_volume v = decode_volume(file, grid, *options.raw_type, options.raw_endian, bytes.data());
+  Scalar_volume v = read_samples(file, options.raw_header_bytes, grid, *options.raw_type, options.raw_endian);
   set_geometry(file, v, options.raw_spacing, options.raw_origin);
   return v;
 }

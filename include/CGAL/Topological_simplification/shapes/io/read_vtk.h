@@ -127,8 +127,7 @@ inline Scalar_volume read_vtk(const std::string& path, const Volume_read_options
   }
   Scalar_volume v;
   if(binary) {
-    const std::vector<unsigned char> bytes = file.read_exact(offset, grid.bytes);
-    v = decode_volume(file, grid, *type, Byte_order::big, bytes.data());
+    v = read_samples(file, offset, grid, *type, Byte_order::big);
   } else {
     const std::uint64_t available = file.size() - offset;
     if(available < 2 * grid.points - 1)

@@ -117,9 +117,9 @@ public:
     return s;
   }
 
-  // Exactly `n` bytes from `offset`; "truncated" when the file is shorter.
-  // Checked against the file size before any allocation.
-  std::vector<unsigned char> read_exact(std::uint64_t offset, std::uint64_t n, const char* what = "data")
+  // Exactly `n` bytes from `offset` into `v`; "truncated" when the file is
+  // shorter. Checked against the file size before any allocation.
+  void read_exact(std::uint64_t offset, std::uint64_t n, std::vector<unsigned char>& v, const char* what = "data")
   {
     const std::uint64_t available = offset < size_ ? size_ - offset : 0;
     if(n > available)
@@ -127,9 +127,15 @@ public:
            std::to_string(available) + " found");
     if(n > std::uint64_t(std::numeric_limits<std::size_t>::max()))
       fail(std::string(what) + " is too large for this machine");
-    std::vector<unsigned char> v(static_cast<std::size_t>(n));
+    v.resize(static_cast<std::size_t>(n));
     if(n > 0)
       read_raw(offset, reinterpret_cast<char*>(v.data()), n);
+  }
+
+  std::vector<unsigned char> read_exact(std::uint64_t offset, std::uint64_t n, const char* what = "data")
+  {
+    std::vector<unsigned char> v;
+    read_exact(offset, n, v, what);
     return v;
   }
 
@@ -373,28 +379,39 @@ inline Grid check_grid(const Input_file& f, const std::vector<std::uint64_t>& si
 
 // ---------------------------------------------------------------- zlib
 
+// Bytes decoded at a time: decompressed or read data never sits in memory
+// whole, only the values do. A multiple of every sample size.
+constexpr std::size_t io_chunk_bytes = std::size_t(1) << 22;
+
 // Inflates a zlib or gzip stream (auto-detected; concatenated gzip members are
-// joined) into exactly `expected` bytes. Output is bounded by `expected`: a
-// stream that would give more is an error, not an allocation.
-inline std::vector<unsigned char> inflate_exact(const Input_file& f, const unsigned char* in, std::size_t in_len,
-                                                std::uint64_t expected)
+// joined), drops its first `skip` bytes and hands the next `expected` bytes to
+// `sink(data, n)` in pieces of io_chunk_bytes (the last one shorter). Output is
+// bounded by `expected`: a stream that would give more is an error, not an
+// allocation, and so is a stream that gives less or fails its check sum.
+template <class Sink>
+void inflate_stream(const Input_file& f, const unsigned char* in, std::size_t in_len, std::uint64_t skip,
+                    std::uint64_t expected, Sink&& sink)
 {
+  std::uint64_t total = 0;
+  if(__builtin_add_overflow(skip, expected, &total))
+    f.fail("byte skip is too large");
   // Deflate cannot compress better than about 1032:1.
-  if(expected / 1032 > std::uint64_t(in_len) + 64)
+  if(total / 1032 > std::uint64_t(in_len) + 64)
     f.fail("compressed data is truncated: " + std::to_string(in_len) + " compressed bytes cannot hold the " +
-           std::to_string(expected) + " bytes the header declares");
-  std::vector<unsigned char> out(static_cast<std::size_t>(expected));
+           std::to_string(total) + " bytes the header declares");
   z_stream s;
   std::memset(&s, 0, sizeof(s));
   if(inflateInit2(&s, 15 + 32) != Z_OK)
     f.fail("cannot initialize zlib");
   struct Guard { z_stream* s; ~Guard() { inflateEnd(s); } } guard{&s};
-  const std::size_t chunk = std::size_t(1) << 30;
-  std::size_t in_pos = 0, out_pos = 0;
+  std::vector<unsigned char> buffer(static_cast<std::size_t>(std::min<std::uint64_t>(io_chunk_bytes, total)) + 1);
+  const std::size_t in_chunk = std::size_t(1) << 30;
+  std::size_t in_pos = 0;
+  std::uint64_t produced = 0; // including the skipped bytes
   bool ended = false;
   auto feed = [&] {
     if(s.avail_in == 0 && in_pos < in_len) {
-      const std::size_t k = std::min(chunk, in_len - in_pos);
+      const std::size_t k = std::min(in_chunk, in_len - in_pos);
       s.next_in = const_cast<unsigned char*>(in + in_pos);
       s.avail_in = uInt(k);
       in_pos += k;
@@ -403,16 +420,28 @@ inline std::vector<unsigned char> inflate_exact(const Input_file& f, const unsig
   auto corrupt = [&](int rc) {
     f.fail(std::string("compressed data is corrupt (zlib: ") + (s.msg ? s.msg : zError(rc)) + ")");
   };
-  while(out_pos < out.size()) {
+  std::size_t fill = 0;
+  while(produced < total) {
     feed();
-    const std::size_t k = std::min(chunk, out.size() - out_pos);
-    s.next_out = out.data() + out_pos;
-    s.avail_out = uInt(k);
+    // Skipped bytes are inflated into the buffer and forgotten.
+    const bool skipping = produced < skip;
+    const std::uint64_t want = skipping ? skip - produced : total - produced;
+    const std::size_t room = std::size_t(std::min<std::uint64_t>(want, (buffer.size() - 1) - fill));
+    s.next_out = buffer.data() + fill;
+    s.avail_out = uInt(room);
     const int rc = inflate(&s, Z_NO_FLUSH);
-    out_pos += k - s.avail_out;
+    const std::size_t got = room - s.avail_out;
+    produced += got;
+    if(!skipping) {
+      fill += got;
+      if(fill == buffer.size() - 1 || produced == total) {
+        sink(buffer.data(), fill);
+        fill = 0;
+      }
+    }
     if(rc == Z_STREAM_END) {
-      if(out_pos < out.size() && (s.avail_in > 0 || in_pos < in_len)) {
-        if(inflateReset(&s) != Z_OK) // next gzip member
+      if(produced < total && (s.avail_in > 0 || in_pos < in_len)) {
+        if(inflateReset(&s) != Z_OK) // the next gzip member
           corrupt(rc);
         continue;
       }
@@ -424,25 +453,24 @@ inline std::vector<unsigned char> inflate_exact(const Input_file& f, const unsig
     if(rc == Z_BUF_ERROR && s.avail_in == 0 && in_pos >= in_len)
       break;
   }
-  if(out_pos < out.size())
-    f.fail("compressed data is truncated: it decompresses to " + std::to_string(out_pos) + " bytes, " +
-           std::to_string(expected) + " expected");
-  // Anything beyond the declared size means the header and the data disagree.
+  if(produced < total)
+    f.fail("compressed data is truncated: it decompresses to " + std::to_string(produced) + " bytes, " +
+           std::to_string(total) + " expected");
+  // Anything beyond the declared size means the header and the data disagree;
+  // the check sum at the end of the stream is verified on the way.
   unsigned char probe[1];
-  // The check sum at the end of the stream is verified on the way.
   for(int round = 0; !ended && round < 64; ++round) {
     feed();
     s.next_out = probe;
     s.avail_out = 1;
     const int rc = inflate(&s, Z_NO_FLUSH);
     if(s.avail_out == 0)
-      f.fail("compressed data is longer than the " + std::to_string(expected) + " bytes the header declares");
+      f.fail("compressed data is longer than the " + std::to_string(total) + " bytes the header declares");
     if(rc == Z_DATA_ERROR || rc == Z_NEED_DICT || rc == Z_MEM_ERROR || rc == Z_STREAM_ERROR)
       corrupt(rc);
     if(rc != Z_OK)
       break;
   }
-  return out;
 }
 
 // ---------------------------------------------------------------- samples
@@ -550,8 +578,7 @@ inline std::size_t decode_text_samples(const Input_file& f, const std::string& t
 
 // ---------------------------------------------------------------- volume assembly
 
-// Fills `volume` from the grid and samples: `bytes` (binary) are decoded in
-// file order, x fastest. Rejects NaN and infinite values, naming the point.
+// Rejects NaN and infinite values, naming the point (x fastest).
 inline void check_finite(const Input_file& f, const Scalar_volume& v, std::size_t bad)
 {
   if(bad >= v.values.size())
@@ -571,11 +598,56 @@ inline Scalar_volume make_volume(const Grid& g, Sample_type type)
   return v;
 }
 
-inline Scalar_volume decode_volume(const Input_file& f, const Grid& g, Sample_type type, Byte_order order,
-                                   const unsigned char* bytes)
+// Decodes consecutive pieces of samples into a volume, remembering the first
+// non-finite value.
+struct Sample_sink
 {
-  Scalar_volume v = make_volume(g, type);
-  check_finite(f, v, decode_samples(bytes, v.values.size(), type, order, v.values.data()));
+  Scalar_volume& volume;
+  Sample_type type;
+  Byte_order order;
+  std::size_t position = 0, bad = std::size_t(-1);
+
+  void operator()(const unsigned char* data, std::size_t bytes)
+  {
+    const std::size_t n = std::min(bytes / sample_type_size(type), volume.values.size() - position);
+    const std::size_t r = decode_samples(data, n, type, order, volume.values.data() + position);
+    if(r < n && bad == std::size_t(-1))
+      bad = position + r;
+    position += n;
+  }
+};
+
+// The volume of `grid` from binary samples in `file` at `offset`, read and
+// decoded a chunk at a time. The file size is checked before any allocation.
+inline Scalar_volume read_samples(Input_file& file, std::uint64_t offset, const Grid& grid, Sample_type type,
+                                  Byte_order order)
+{
+  const std::uint64_t available = offset < file.size() ? file.size() - offset : 0;
+  if(grid.bytes > available)
+    file.fail("data is truncated: " + std::to_string(grid.bytes) + " bytes expected, " + std::to_string(available) +
+              " found");
+  Scalar_volume v = make_volume(grid, type);
+  Sample_sink sink{v, type, order};
+  std::vector<unsigned char> chunk;
+  for(std::uint64_t done = 0; done < grid.bytes;) {
+    const std::uint64_t n = std::min<std::uint64_t>(io_chunk_bytes, grid.bytes - done);
+    file.read_exact(offset + done, n, chunk);
+    sink(chunk.data(), chunk.size());
+    done += n;
+  }
+  check_finite(file, v, sink.bad);
+  return v;
+}
+
+// The volume of `grid` from the zlib/gzip stream `z` (after `skip` bytes of
+// decompressed data).
+inline Scalar_volume inflate_samples(const Input_file& file, const std::vector<unsigned char>& z, std::uint64_t skip,
+                                     const Grid& grid, Sample_type type, Byte_order order)
+{
+  Scalar_volume v = make_volume(grid, type);
+  Sample_sink sink{v, type, order};
+  inflate_stream(file, z.data(), z.size(), skip, grid.bytes, sink);
+  check_finite(file, v, sink.bad);
   return v;
 }
 
