@@ -23,4 +23,8 @@
 #include <CGAL/Topological_simplification/simplification/Simplification_result.h>
 #include <CGAL/Topological_simplification/simplification/simplify.h>
 
+#include <CGAL/Topological_simplification/persistence/Persistence_diagram_svg.h>
+
+#include <CGAL/Topological_simplification/shapes/io/read_volume.h>
+
 #endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_H

@@ -13,7 +13,8 @@ add_executable(toposimp_tests
   test_persistence.cpp
   test_selection.cpp
   test_skeleton.cpp
-  test_simplification.cpp)
+  test_simplification.cpp
+  test_volume_io.cpp)
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
 # -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.
 target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra -Wno-maybe-uninitialized)
@@ -23,7 +24,12 @@ find_path(PHAT_INCLUDE_DIR phat/boundary_matrix.h REQUIRED)
 find_path(GUDHI_INCLUDE_DIR gudhi/Bitmap_cubical_complex.h REQUIRED)
 target_include_directories(toposimp_tests SYSTEM PRIVATE "${PHAT_INCLUDE_DIR}" "${GUDHI_INCLUDE_DIR}")
 
-catch_discover_tests(toposimp_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+# Tests of the shared data folder (tag [data]) skip at run time when it is absent.
+target_compile_definitions(toposimp_tests PRIVATE
+  TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+catch_discover_tests(toposimp_tests TEST_SPEC "~[data]" TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+catch_discover_tests(toposimp_tests TEST_SPEC "[data]" TEST_PREFIX "data: " PROPERTIES LABELS data)
 
 # The concept check must fail to compile with a message naming what is missing.
 add_test(NAME concept_check_names_missing_requirement
