@@ -4,3 +4,10 @@ target_include_directories(toposimp_benchmark_support INTERFACE "${CMAKE_CURRENT
 
 add_executable(filtration_benchmark filtration_benchmark.cpp)
 target_link_libraries(filtration_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
+
+# Persistence against PHAT and GUDHI (system headers) in the same run.
+find_path(PHAT_INCLUDE_DIR phat/boundary_matrix.h REQUIRED)
+find_path(GUDHI_INCLUDE_DIR gudhi/Bitmap_cubical_complex.h REQUIRED)
+add_executable(persistence_benchmark persistence_benchmark.cpp)
+target_link_libraries(persistence_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
+target_include_directories(persistence_benchmark SYSTEM PRIVATE "${PHAT_INCLUDE_DIR}" "${GUDHI_INCLUDE_DIR}")
