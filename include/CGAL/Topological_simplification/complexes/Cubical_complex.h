@@ -76,6 +76,7 @@ public:
     }
     number_of_cells_ = cells;
     number_of_vertices_ = vertices;
+    small_ = cells <= std::uint64_t(0xffffffffu);
   }
 
   /// The dimension D of the complex.
@@ -117,6 +118,16 @@ public:
   Coordinates coordinates(Cell c) const
   {
     Coordinates x;
+    if(small_) { // 32-bit divisions are several times faster than 64-bit ones
+      std::uint32_t r = std::uint32_t(c);
+      for(int i = 0; i < D - 1; ++i) {
+        const std::uint32_t m = std::uint32_t(khalimsky_sizes_[i]);
+        x[i] = r % m;
+        r /= m;
+      }
+      x[D - 1] = r;
+      return x;
+    }
     for(int i = 0; i < D - 1; ++i) {
       x[i] = c % khalimsky_sizes_[i];
       c /= khalimsky_sizes_[i];
@@ -138,6 +149,15 @@ public:
   int cell_dimension(Cell c) const
   {
     int k = 0;
+    if(small_) {
+      std::uint32_t r = std::uint32_t(c);
+      for(int i = 0; i < D - 1; ++i) {
+        const std::uint32_t m = std::uint32_t(khalimsky_sizes_[i]);
+        k += int((r % m) & 1u);
+        r /= m;
+      }
+      return k + int(r & 1u);
+    }
     for(int i = 0; i < D - 1; ++i) {
       k += int((c % khalimsky_sizes_[i]) & 1u);
       c /= khalimsky_sizes_[i];
@@ -260,6 +280,7 @@ private:
   Coordinates vertex_counts_, khalimsky_sizes_, strides_, vertex_strides_;
   Point spacing_, origin_;
   Cell number_of_cells_ = 0, number_of_vertices_ = 0;
+  bool small_ = false; // every cell id fits in 32 bits
 };
 
 } // namespace Topological_simplification

@@ -77,6 +77,10 @@ struct Persistence_statistics
   double reduction_seconds = 0;   ///< middle dimensions (or all, without union-find)
   double pairs_seconds = 0;       ///< pair list, activity, ranking
   double generators_seconds = 0;  ///< generators and co-generators
+  /// Of which: dimension 0 (union-find), top dimension (union-find), middle
+  /// generators (exhaustive reduction), middle co-generators (lazy
+  /// anti-transposed reduction).
+  double generator_seconds_by_kind[4] = {0, 0, 0, 0};
   double total_seconds = 0;
   std::size_t apparent_pairs = 0;     ///< pairs found without building a column
   std::size_t stored_columns = 0;     ///< reduced columns kept in the pool
@@ -110,7 +114,7 @@ public:
   }
 
   /// All pairs (zero-persistence ones too) and essential classes, sorted by
-  /// the filtration position of the birth cell.
+  /// birth cell id.
   const std::vector<Pair>& pairs() const { return pairs_; }
   double birth_time(const Pair& p) const { return F_.time(p.birth); }
   double death_time(const Pair& p) const
@@ -312,18 +316,10 @@ private:
     }
   }
 
-  // Dimension n-1 by duality. Returns false (and undoes nothing it set)
-  // when some (n-1)-cell has more than two co-facets.
+  // Dimension n-1 by duality. Runs first; returns false, with the partner
+  // array reset, when some (n-1)-cell has more than two co-facets.
   bool top_dimension_union_find()
   {
-    // Check first: a reduction fallback must start from a clean partner array.
-    for(Index p = 0; p < N_; ++p)
-      if(dim_at(p) == n_ - 1) {
-        int m = 0;
-        K_.for_each_cofacet(Cell(order_[p]), [&](Cell) { ++m; });
-        if(m > 2)
-          return false;
-      }
     const Index outside = N_;
     internal::Union_find<Index> uf(std::size_t(N_) + 1);
     note_memory(uf.memory_bytes());
@@ -341,7 +337,16 @@ private:
       const Index s = order_[p];
       Index ends[2] = {outside, outside};
       int m = 0;
-      K_.for_each_cofacet(Cell(s), [&](Cell c) { ends[m++] = Index(c); });
+      K_.for_each_cofacet(Cell(s), [&](Cell c) {
+        if(m < 2)
+          ends[m] = Index(c);
+        ++m;
+      });
+      if(m > 2) { // not a pseudo-manifold: reduction instead
+        std::fill(partner_.begin(), partner_.end(), none());
+        root_at_merge_.clear();
+        return false;
+      }
       if(m == 0)
         continue; // zero column in the anti-transposed matrix
       Index a = uf.find(ends[0]), b = uf.find(ends[1]);
@@ -358,26 +363,26 @@ private:
     return true;
   }
 
+  // In cell id order: partners are neighbours, so the accesses stay local.
   void build_pairs()
   {
     std::size_t count = 0;
-    for(Index p = 0; p < N_; ++p) {
-      const Index c = order_[p];
-      if(partner_[c] == none() || pos(partner_[c]) > p)
+    for(Index c = 0; c < N_; ++c) {
+      const Index d = partner_[c];
+      if(d == none() || pos(d) > pos(c))
         ++count;
     }
     pairs_.reserve(count);
-    for(Index p = 0; p < N_; ++p) {
-      const Index c = order_[p];
+    for(Index c = 0; c < N_; ++c) {
       const Index d = partner_[c];
       if(d == none())
-        pairs_.push_back(Pair{c, Pair::essential(), dim_at(p)});
-      else if(pos(d) > p)
-        pairs_.push_back(Pair{c, d, dim_at(p)});
+        pairs_.push_back(Pair{c, Pair::essential(), K_.cell_dimension(Cell(c))});
+      else if(pos(d) > pos(c))
+        pairs_.push_back(Pair{c, d, K_.cell_dimension(Cell(c))});
     }
     const std::size_t split = F_.number_of_negative_cells();
-    for(std::size_t i = 0; i < pairs_.size() && std::size_t(pos(pairs_[i].birth)) < split; ++i)
-      if(is_active(pairs_[i])) {
+    for(std::size_t i = 0; i < pairs_.size(); ++i)
+      if(std::size_t(pos(pairs_[i].birth)) < split && is_active(pairs_[i])) {
         active_[std::size_t(pairs_[i].dimension)].push_back(i);
         active_sorted_.push_back(i);
       }
@@ -486,6 +491,8 @@ private:
       const int k = pr.dimension;
       const Index b = pr.birth, d = pr.death;
       const bool top = uf_top_ && k == n_ - 1;
+      const auto tk = Clock::now();
+      const int kind = (k == 0 && uf0_) ? 0 : top ? 1 : 2;
       if(options_.generators) {
         bool ok = true;
         cells.clear();
@@ -514,6 +521,8 @@ private:
         generators_.insert(generators_.end(), cells.begin(), cells.end());
         gen_offsets_.push_back(generators_.size());
       }
+      stats_.generator_seconds_by_kind[kind] += since(tk);
+      const auto tc = Clock::now();
       if(options_.cogenerators) {
         cells.clear();
         if(pr.is_essential()) {
@@ -533,14 +542,17 @@ private:
           if(r != none())
             cells.push_back(r);
         } else {
-          if(!coreducer)
+          if(!coreducer) {
             coreducer.reset(new Coreducer(K_, order_, position_, partner_));
+            coreducer->set_lazy();
+          }
           coreducer->exhaustive(b, cells);
         }
         sort_by_position(cells);
         cogenerators_.insert(cogenerators_.end(), cells.begin(), cells.end());
         cogen_offsets_.push_back(cogenerators_.size());
       }
+      stats_.generator_seconds_by_kind[kind == 2 ? 3 : kind] += since(tc);
       if(coreducer)
         note_memory(reducers_memory() + coreducer->memory_bytes() + pairs_.capacity() * sizeof(Pair) +
                     result_arrays_bytes() + visited_.capacity() * 8);

@@ -232,8 +232,13 @@ public:
       partner_[c] = r;
       store(c, pivot, heap_);
     }
-    assume_apparent_on_miss_ = false;
+    // Invariant from now on: every reduced column of this dimension that is
+    // not stored is apparent (its boundary).
   }
+
+  // For a reducer that did not run reduce_dimension (lazy use): test
+  // apparency on a table miss.
+  void set_lazy() { assume_apparent_on_miss_ = false; }
 
   // --- exhaustive reduction of the column of c (pairs known): writes the
   // cells of the canonical reduced column into `out`, in decreasing key.
@@ -422,7 +427,7 @@ private:
   Column_table<Index> table_;
   std::vector<Index> heap_, top_heap_;
   std::vector<Frame> frames_;
-  bool assume_apparent_on_miss_ = false;
+  bool assume_apparent_on_miss_ = false; // set by reduce_dimension: all non-apparent columns are stored
 };
 
 } // namespace internal
