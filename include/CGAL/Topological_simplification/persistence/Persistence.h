@@ -81,7 +81,7 @@ struct Persistence_statistics
   /// generators (exhaustive reduction), middle co-generators (lazy
   /// anti-transposed reduction).
   double generator_seconds_by_kind[4] = {0, 0, 0, 0};
-  double total_seconds = 0;
+  double total_seconds = 0;           ///< everything
   std::size_t apparent_pairs = 0;     ///< pairs found without building a column
   std::size_t stored_columns = 0;     ///< reduced columns kept in the pool
   std::size_t stored_entries = 0;     ///< their total length
@@ -101,11 +101,15 @@ template <class Complex, class Index = std::uint32_t>
 class Persistence
 {
 public:
-  using Pair = Persistence_pair<Index>;
-  using Cell_span = Cell_range<Index>;
-  using Cell = typename Complex::Cell;
+  using Pair = Persistence_pair<Index>;      ///< a persistence pair
+  using Cell_span = Cell_range<Index>;      ///< a generator or co-generator
+  using Cell = typename Complex::Cell;      ///< cell ids of the complex
+  /// A cell id that stands for no cell.
   static constexpr Index none() { return std::numeric_limits<Index>::max(); }
 
+  /// Computes the pairs of `F` (a filtration of `K`) and, as `options` say,
+  /// the generators and co-generators of its active pairs. `K` and `F` must
+  /// outlive this object.
   Persistence(const Complex& K, const Filtration<Index>& F, const Persistence_options& options = {})
     : K_(K), F_(F), options_(options)
   {
@@ -116,11 +120,14 @@ public:
   /// All pairs (zero-persistence ones too) and essential classes, sorted by
   /// birth cell id.
   const std::vector<Pair>& pairs() const { return pairs_; }
+  /// The time of the birth cell.
   double birth_time(const Pair& p) const { return F_.time(p.birth); }
+  /// The time of the death cell, `+infinity` for an essential class.
   double death_time(const Pair& p) const
   {
     return p.is_essential() ? std::numeric_limits<double>::infinity() : F_.time(p.death);
   }
+  /// Death time minus birth time (`+infinity` for an essential class).
   double persistence(const Pair& p) const
   {
     return p.is_essential() ? std::numeric_limits<double>::infinity() : death_time(p) - birth_time(p);
@@ -160,7 +167,9 @@ public:
   }
   /// Whether dimensions 0 and n-1 went through union-find.
   bool used_union_find_dimension_0() const { return uf0_; }
+  /// Whether dimension n-1 went through union-find.
   bool used_union_find_top_dimension() const { return uf_top_; }
+  /// Time per phase and memory.
   const Persistence_statistics& statistics() const { return stats_; }
   /// Bytes held by this object (pairs, rankings, generators).
   std::size_t memory_bytes() const { return stats_.result_bytes; }

@@ -25,9 +25,9 @@ namespace Topological_simplification {
 /// `death` (`+infinity` for an essential class).
 struct Diagram_point
 {
-  int dimension = 0;
-  double birth = 0;
-  double death = std::numeric_limits<double>::infinity();
+  int dimension = 0;                                       ///< dimension of the class
+  double birth = 0;                                        ///< birth time
+  double death = std::numeric_limits<double>::infinity();  ///< death time, `+infinity` if essential
 };
 
 /// \ingroup PkgTopologicalSimplificationPersistence

@@ -23,13 +23,17 @@ struct Persistence_pair
   Index death;   ///< death cell id, or `essential()`
   int dimension; ///< dimension of the birth cell (and of the class)
 
+  /// The `death` of an essential class (one that never dies).
   static constexpr Index essential() { return std::numeric_limits<Index>::max(); }
+  /// Whether the class never dies.
   bool is_essential() const { return death == essential(); }
 
+  /// Same birth, death and dimension.
   friend bool operator==(const Persistence_pair& a, const Persistence_pair& b)
   {
     return a.birth == b.birth && a.death == b.death && a.dimension == b.dimension;
   }
+  /// Not `==`.
   friend bool operator!=(const Persistence_pair& a, const Persistence_pair& b) { return !(a == b); }
 };
 
@@ -40,12 +44,19 @@ template <class Index>
 class Cell_range
 {
 public:
+  /// An empty range.
   Cell_range() = default;
+  /// The `size` cells from `begin`.
   Cell_range(const Index* begin, std::size_t size) : begin_(begin), size_(size) {}
+  /// The first cell.
   const Index* begin() const { return begin_; }
+  /// Past the last cell.
   const Index* end() const { return begin_ + size_; }
+  /// The number of cells.
   std::size_t size() const { return size_; }
+  /// Whether there is no cell.
   bool empty() const { return size_ == 0; }
+  /// The `i`-th cell.
   Index operator[](std::size_t i) const { return begin_[i]; }
 
 private:

@@ -131,6 +131,7 @@ struct Volume_read_options
   std::uint64_t raw_header_bytes = 0;
   /// RAW: spacing and origin of the grid (RAW files do not store them).
   std::array<double, 3> raw_spacing{{1.0, 1.0, 1.0}};
+  /// RAW: origin of the grid.
   std::array<double, 3> raw_origin{{0.0, 0.0, 0.0}};
   /// Every reader refuses volumes of more points than this before allocating anything
   /// (also refused: volumes whose values would not fit in the machine's physical memory).
@@ -144,6 +145,7 @@ struct Volume_read_options
 class Volume_read_error : public Invalid_input
 {
 public:
+  /// An error reading `file`: `problem` says what is wrong.
   Volume_read_error(const std::string& file, const std::string& problem)
     : Invalid_input(one_line(file + ": " + problem)), file_(file), problem_(problem)
   {}
