@@ -388,17 +388,26 @@ constexpr std::size_t io_chunk_bytes = std::size_t(1) << 22;
 // `sink(data, n)` in pieces of io_chunk_bytes (the last one shorter). Output is
 // bounded by `expected`: a stream that would give more is an error, not an
 // allocation, and so is a stream that gives less or fails its check sum.
-template <class Sink>
-void inflate_stream(const Input_file& f, const unsigned char* in, std::size_t in_len, std::uint64_t skip,
-                    std::uint64_t expected, Sink&& sink)
+// The number of bytes to inflate, refused when `in_len` compressed bytes
+// cannot hold them: deflate cannot compress better than about 1032:1. Called
+// before the output is allocated.
+inline std::uint64_t checked_inflated_size(const Input_file& f, std::size_t in_len, std::uint64_t skip,
+                                           std::uint64_t expected)
 {
   std::uint64_t total = 0;
   if(__builtin_add_overflow(skip, expected, &total))
     f.fail("byte skip is too large");
-  // Deflate cannot compress better than about 1032:1.
   if(total / 1032 > std::uint64_t(in_len) + 64)
     f.fail("compressed data is truncated: " + std::to_string(in_len) + " compressed bytes cannot hold the " +
            std::to_string(total) + " bytes the header declares");
+  return total;
+}
+
+template <class Sink>
+void inflate_stream(const Input_file& f, const unsigned char* in, std::size_t in_len, std::uint64_t skip,
+                    std::uint64_t expected, Sink&& sink)
+{
+  const std::uint64_t total = checked_inflated_size(f, in_len, skip, expected);
   z_stream s;
   std::memset(&s, 0, sizeof(s));
   if(inflateInit2(&s, 15 + 32) != Z_OK)
@@ -644,6 +653,7 @@ inline Scalar_volume read_samples(Input_file& file, std::uint64_t offset, const 
 inline Scalar_volume inflate_samples(const Input_file& file, const std::vector<unsigned char>& z, std::uint64_t skip,
                                      const Grid& grid, Sample_type type, Byte_order order)
 {
+  checked_inflated_size(file, z.size(), skip, grid.bytes);
   Scalar_volume v = make_volume(grid, type);
   Sample_sink sink{v, type, order};
   inflate_stream(file, z.data(), z.size(), skip, grid.bytes, sink);
