@@ -5,3 +5,9 @@ add_executable(simplify_cubical_2d simplify_cubical_2d.cpp)
 target_link_libraries(simplify_cubical_2d PRIVATE CGAL::Topological_simplification)
 add_executable(simplify_cubical_3d simplify_cubical_3d.cpp)
 target_link_libraries(simplify_cubical_3d PRIVATE CGAL::Topological_simplification)
+
+# Programs with a command line: CLI11 for options, nlohmann-json for reports.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(persistence_diagram persistence_diagram.cpp)
+target_link_libraries(persistence_diagram PRIVATE CGAL::Topological_simplification CLI11::CLI11 nlohmann_json::nlohmann_json)
