@@ -52,3 +52,15 @@ set_tests_properties(install_and_consume PROPERTIES LABELS install)
 add_test(NAME simplification_full_random_batch COMMAND toposimp_tests "[batch]")
 set_tests_properties(simplification_full_random_batch PROPERTIES
   ENVIRONMENT TOPOSIMP_FULL_BATCH=1 LABELS heavy)
+
+# The command-line programs, run as a user runs them.
+if(TOPOSIMP_BUILD_EXAMPLES)
+  add_executable(toposimp_program_tests test_programs.cpp)
+  target_link_libraries(toposimp_program_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
+  target_compile_options(toposimp_program_tests PRIVATE -UNDEBUG -Wall -Wextra)
+  target_include_directories(toposimp_program_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(toposimp_program_tests PRIVATE
+    TOPOSIMP_PERSISTENCE_DIAGRAM_EXE="$<TARGET_FILE:persistence_diagram>")
+  add_dependencies(toposimp_program_tests persistence_diagram)
+  catch_discover_tests(toposimp_program_tests TEST_PREFIX "programs: " PROPERTIES LABELS programs)
+endif()
