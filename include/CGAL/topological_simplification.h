@@ -14,4 +14,8 @@
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 
+#include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
+#include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
+#include <CGAL/Topological_simplification/shapes/mesh_checks.h>
+
 #endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_H

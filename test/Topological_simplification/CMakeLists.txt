@@ -9,6 +9,7 @@ target_link_libraries(toposimp_catch_main PUBLIC Catch2::Catch2)
 
 add_executable(toposimp_tests
   test_complexes.cpp
+  test_contouring.cpp
   test_filtration.cpp
   test_selection.cpp
   test_skeleton.cpp)

@@ -1,0 +1,218 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Mesh writers: OFF, OBJ, PLY (binary little-endian or ASCII) and STL
+// (binary), chosen by the file's extension (case-insensitive). The cut/fill
+// label of a face (property `f:label`, see contour_cubical_shape.h) goes to
+// PLY as a colour (red, green, blue) and as the scalar face property `label`,
+// to OFF as a face colour, and to binary STL as the attribute word. Written by
+// hand so that the byte layout is documented here and stable:
+//
+//   PLY: vertices as three float64 x y z; faces as a list (uint8 count,
+//        int32 indices), then uint8 red, green, blue and uint8 label.
+//   OFF: "OFF", counts, "x y z" lines, "3 i j k r g b" lines (colours 0-255).
+//   OBJ: "v x y z" and "f i j k" lines (1-based), no label.
+//   STL: 80-byte header, uint32 count, per triangle 12 float32 (normal and
+//        corners) and the uint16 label.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_WRITE_MESH_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_WRITE_MESH_H
+
+#include <CGAL/Topological_simplification/exceptions.h>
+
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_simplification {
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Options of `write_mesh()`.
+struct Mesh_writer_options
+{
+  bool ply_binary = true; ///< binary little-endian PLY; false for ASCII
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The colour of a face label in written files: grey unchanged, red cut, blue filled.
+inline std::array<std::uint8_t, 3> label_colour(std::uint8_t label)
+{
+  switch(label) {
+  case 1: return {{220, 50, 47}};
+  case 2: return {{38, 110, 215}};
+  default: return {{200, 200, 200}};
+  }
+}
+
+namespace internal {
+
+inline std::string lower_extension(const std::string& path)
+{
+  const auto slash = path.find_last_of("/\\");
+  const auto dot = path.find_last_of('.');
+  if(dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return "";
+  std::string e = path.substr(dot);
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+template <class T>
+void put_le(std::ostream& out, T value)
+{
+  unsigned char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  const std::uint16_t probe = 1;
+  unsigned char first;
+  std::memcpy(&first, &probe, 1);
+  if(first != 1) // big-endian host
+    std::reverse(bytes, bytes + sizeof(T));
+  out.write(reinterpret_cast<const char*>(bytes), sizeof(T));
+}
+
+} // namespace internal
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Writes a triangle mesh to `path` in the format of its extension: `.off`,
+/// `.obj`, `.ply` or `.stl`. Uses the face property `f:label` when present.
+/// \throws Invalid_input naming the file for an unknown extension, a
+///         non-triangle face, a file that cannot be opened, or a failed write.
+template <class Point>
+void write_mesh(const std::string& path, const CGAL::Surface_mesh<Point>& mesh,
+                const Mesh_writer_options& options = Mesh_writer_options())
+{
+  using Mesh = CGAL::Surface_mesh<Point>;
+  using V = typename Mesh::Vertex_index;
+  using F = typename Mesh::Face_index;
+  const std::string ext = internal::lower_extension(path);
+  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+    throw Invalid_input("write_mesh: unknown extension '" + ext + "' of '" + path +
+                        "'; use .off, .obj, .ply or .stl");
+  // Dense vertex numbering (the mesh may hold removed elements).
+  std::vector<std::uint32_t> id(std::size_t(mesh.num_vertices()), 0);
+  std::uint32_t next = 0;
+  for(V v : mesh.vertices())
+    id[std::size_t(v)] = next++;
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  std::vector<std::uint8_t> labels;
+  tris.reserve(std::size_t(mesh.number_of_faces()));
+  auto label_map = mesh.template property_map<F, std::uint8_t>("f:label");
+  for(F f : mesh.faces()) {
+    std::array<std::uint32_t, 3> t;
+    int k = 0;
+    for(V v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      if(k == 3)
+        throw Invalid_input("write_mesh: '" + path + "': the mesh has a face with more than 3 vertices");
+      t[std::size_t(k++)] = id[std::size_t(v)];
+    }
+    if(k != 3)
+      throw Invalid_input("write_mesh: '" + path + "': the mesh has a face with fewer than 3 vertices");
+    tris.push_back(t);
+    labels.push_back(label_map.second ? label_map.first[f] : std::uint8_t(0));
+  }
+
+  const bool binary = ext == ".stl" || (ext == ".ply" && options.ply_binary);
+  std::ofstream out(path, binary ? std::ios::binary | std::ios::out : std::ios::out);
+  if(!out)
+    throw Invalid_input("write_mesh: cannot open '" + path + "' for writing: " + std::strerror(errno));
+  out << std::setprecision(17);
+  auto xyz = [&](V v) {
+    const auto& p = mesh.point(v);
+    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  };
+
+  if(ext == ".off") {
+    out << "OFF\n" << mesh.number_of_vertices() << " " << tris.size() << " 0\n";
+    for(V v : mesh.vertices()) {
+      const auto p = xyz(v);
+      out << p[0] << " " << p[1] << " " << p[2] << "\n";
+    }
+    for(std::size_t i = 0; i < tris.size(); ++i) {
+      const auto c = label_colour(labels[i]);
+      out << "3 " << tris[i][0] << " " << tris[i][1] << " " << tris[i][2] << " " << int(c[0]) << " " << int(c[1])
+          << " " << int(c[2]) << "\n";
+    }
+  } else if(ext == ".obj") {
+    for(V v : mesh.vertices()) {
+      const auto p = xyz(v);
+      out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    }
+    for(const auto& t : tris)
+      out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  } else if(ext == ".ply") {
+    out << "ply\nformat " << (options.ply_binary ? "binary_little_endian" : "ascii") << " 1.0\n"
+        << "comment Topological_simplification output; face label 0 unchanged, 1 cut, 2 filled\n"
+        << "element vertex " << mesh.number_of_vertices() << "\n"
+        << "property double x\nproperty double y\nproperty double z\n"
+        << "element face " << tris.size() << "\n"
+        << "property list uchar int vertex_indices\n"
+        << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar label\n"
+        << "end_header\n";
+    if(options.ply_binary) {
+      for(V v : mesh.vertices())
+        for(double x : xyz(v))
+          internal::put_le(out, x);
+      for(std::size_t i = 0; i < tris.size(); ++i) {
+        internal::put_le(out, std::uint8_t(3));
+        for(std::uint32_t x : tris[i])
+          internal::put_le(out, std::int32_t(x));
+        for(std::uint8_t c : label_colour(labels[i]))
+          internal::put_le(out, c);
+        internal::put_le(out, labels[i]);
+      }
+    } else {
+      for(V v : mesh.vertices()) {
+        const auto p = xyz(v);
+        out << p[0] << " " << p[1] << " " << p[2] << "\n";
+      }
+      for(std::size_t i = 0; i < tris.size(); ++i) {
+        const auto c = label_colour(labels[i]);
+        out << "3 " << tris[i][0] << " " << tris[i][1] << " " << tris[i][2] << " " << int(c[0]) << " "
+            << int(c[1]) << " " << int(c[2]) << " " << int(labels[i]) << "\n";
+      }
+    }
+  } else { // .stl, binary
+    std::vector<std::array<double, 3>> pts(next);
+    for(V v : mesh.vertices())
+      pts[id[std::size_t(v)]] = xyz(v);
+    char header[80] = {};
+    std::strncpy(header, "Topological_simplification binary STL; attribute = label", sizeof(header) - 1);
+    out.write(header, 80);
+    internal::put_le(out, std::uint32_t(tris.size()));
+    for(std::size_t i = 0; i < tris.size(); ++i) {
+      const auto& a = pts[tris[i][0]];
+      const auto& b = pts[tris[i][1]];
+      const auto& c = pts[tris[i][2]];
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for(double& x : n)
+        x = len > 0 ? x / len : 0;
+      for(double x : n)
+        internal::put_le(out, float(x));
+      for(const auto* p : {&a, &b, &c})
+        for(double x : *p)
+          internal::put_le(out, float(x));
+      internal::put_le(out, std::uint16_t(labels[i]));
+    }
+  }
+  out.flush();
+  if(!out)
+    throw Invalid_input("write_mesh: writing '" + path + "' failed: " + std::strerror(errno));
+}
+
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_WRITE_MESH_H
