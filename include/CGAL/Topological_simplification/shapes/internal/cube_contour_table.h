@@ -48,14 +48,34 @@ struct Cube_topology
                                             {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
   // The 4 edges of each face, in the order of face_corner (edge i joins
   // corner i and corner i+1).
-  static int face_edge(int f, int i) { return edge_between(face_corner[f][i], face_corner[f][(i + 1) % 4]); }
+  static int face_edge(int f, int i) { return tables().face_edge[f][i]; }
 
-  static int edge_between(int a, int b)
+  // The edge joining corners a and b, or -1.
+  static int edge_between(int a, int b) { return tables().edge_index[a][b]; }
+
+private:
+  struct Tables
   {
-    for(int e = 0; e < 12; ++e)
-      if((edge_corner[e][0] == a && edge_corner[e][1] == b) || (edge_corner[e][0] == b && edge_corner[e][1] == a))
-        return e;
-    return -1;
+    int edge_index[8][8];
+    int face_edge[6][4];
+  };
+  static const Tables& tables()
+  {
+    static const Tables t = [] {
+      Tables r;
+      for(int a = 0; a < 8; ++a)
+        for(int b = 0; b < 8; ++b)
+          r.edge_index[a][b] = -1;
+      for(int e = 0; e < 12; ++e) {
+        r.edge_index[edge_corner[e][0]][edge_corner[e][1]] = e;
+        r.edge_index[edge_corner[e][1]][edge_corner[e][0]] = e;
+      }
+      for(int f = 0; f < 6; ++f)
+        for(int i = 0; i < 4; ++i)
+          r.face_edge[f][i] = r.edge_index[face_corner[f][i]][face_corner[f][(i + 1) % 4]];
+      return r;
+    }();
+    return t;
   }
 };
 
