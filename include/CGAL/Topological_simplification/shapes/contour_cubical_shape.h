@@ -107,7 +107,9 @@ struct Contouring_options
   /// was filled, otherwise `cut` when one was cut, otherwise `unchanged`. The
   /// labels are written to the face property `f:label` (`std::uint8_t`),
   /// which is always added (all 0 when both lists are empty).
-  std::vector<std::uint64_t> cut_cells, filled_cells;
+  std::vector<std::uint64_t> cut_cells;
+  /// Cells that were filled (see `cut_cells`).
+  std::vector<std::uint64_t> filled_cells;
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -118,7 +120,8 @@ struct Contouring_statistics
   std::size_t table_cubes = 0;         ///< cubes contoured by the Marching Cubes table
   std::size_t refined_cubes = 0;       ///< cubes coned from their centre
   std::size_t nontrivial_cells = 0;    ///< positive cells with only negative vertices (counted per cube they refine)
-  std::size_t vertices = 0, faces = 0; ///< of the output
+  std::size_t vertices = 0;            ///< vertices of the output
+  std::size_t faces = 0;               ///< triangles of the output
   std::size_t rejected_faces = 0;      ///< faces `Surface_mesh::add_face` refused (0 unless there is a bug)
 };
 
@@ -570,6 +573,9 @@ private:
 ///        linear interpolation of crossings; empty to use the filtration's
 ///        vertex times. Where a vertex's side differs from the sign of its
 ///        value (it was cut or filled), crossings are put halfway.
+/// \param out the output mesh, cleared first.
+/// \param options crossing placement and the cut/fill label source.
+/// \returns counts of what was done (refined cubes, output size, ...).
 /// \throws Invalid_input on sizes that do not match `K` or bad options.
 template <class Index, class Point>
 Contouring_statistics contour_cubical_shape(const Cubical_complex<3>& K, const Filtration<Index>& F,

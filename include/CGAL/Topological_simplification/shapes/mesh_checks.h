@@ -48,8 +48,10 @@ namespace Topological_simplification {
 /// One connected component of a mesh.
 struct Mesh_shell
 {
-  std::size_t vertices = 0, edges = 0, faces = 0;
-  long long euler_characteristic = 0;
+  std::size_t vertices = 0;         ///< vertices of the shell
+  std::size_t edges = 0;            ///< edges of the shell
+  std::size_t faces = 0;            ///< faces of the shell
+  long long euler_characteristic = 0; ///< V - E + F
   long long genus = 0;        ///< (2 - chi) / 2; meaningful for a closed orientable shell
   bool outer = true;          ///< nested in an even number of other shells
   double signed_volume = 0;   ///< positive when the normals point away from the enclosed region
@@ -60,22 +62,24 @@ struct Mesh_shell
 /// `valid()` is the conjunction, `failures()` names what failed.
 struct Mesh_check_report
 {
-  std::size_t vertices = 0, edges = 0, faces = 0;
-  bool triangle_mesh = true;
-  std::size_t border_edges = 0;
+  std::size_t vertices = 0;               ///< vertices of the mesh
+  std::size_t edges = 0;                  ///< edges of the mesh
+  std::size_t faces = 0;                  ///< faces of the mesh
+  bool triangle_mesh = true;              ///< every face is a triangle
+  std::size_t border_edges = 0;           ///< halfedges without a face
   bool closed = true;                     ///< no border edge (CGAL::is_closed)
   std::size_t non_manifold_edges = 0;     ///< pairs of distinct edges joining the same two vertices
-  bool edge_manifold = true;
+  bool edge_manifold = true;              ///< no non-manifold edge
   std::size_t non_manifold_vertices = 0;  ///< vertices whose faces form several umbrellas
-  bool vertex_manifold = true;
+  bool vertex_manifold = true;            ///< no non-manifold vertex
   bool self_intersection_checked = true;  ///< false when skipped (`count_self_intersections` off and not closed)
-  std::size_t self_intersecting_pairs = 0;
-  bool self_intersection_free = true;
+  std::size_t self_intersecting_pairs = 0; ///< intersecting face pairs (1 when only detected, not counted)
+  bool self_intersection_free = true;      ///< `PMP::self_intersections` found none
   bool nesting_determined = true;         ///< every shell's nesting parity was found
   std::size_t misoriented_shells = 0;     ///< shells whose signed volume has the wrong sign for their nesting
-  bool oriented_outward = true;
-  std::size_t components = 0;
-  std::vector<Mesh_shell> shells;
+  bool oriented_outward = true;           ///< closed and no misoriented shell
+  std::size_t components = 0;             ///< connected components (shells)
+  std::vector<Mesh_shell> shells;         ///< one per component
   bool betti_valid = false;               ///< the mesh passed the checks the Betti numbers rely on
   std::array<std::size_t, 3> betti{{0, 0, 0}}; ///< of the solid bounded by the mesh
 
@@ -237,9 +241,16 @@ Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_c
     }
     r.edge_manifold = r.non_manifold_edges == 0;
   }
-  for(V v : mesh.vertices())
-    if(PMP::is_non_manifold_vertex(v, mesh))
-      ++r.non_manifold_vertices;
+  {
+    // PMP::non_manifold_vertices is linear (is_non_manifold_vertex is linear per call).
+    std::vector<typename Mesh::Halfedge_index> umbrellas;
+    PMP::non_manifold_vertices(mesh, std::back_inserter(umbrellas));
+    std::vector<std::uint32_t> pinched;
+    for(auto h : umbrellas)
+      pinched.push_back(std::uint32_t(mesh.target(h)));
+    std::sort(pinched.begin(), pinched.end());
+    r.non_manifold_vertices = std::size_t(std::unique(pinched.begin(), pinched.end()) - pinched.begin());
+  }
   r.vertex_manifold = r.non_manifold_vertices == 0;
 
   if(r.triangle_mesh && r.faces > 0) {
