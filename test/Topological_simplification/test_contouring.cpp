@@ -37,6 +37,7 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <utility>
 #include <vector>
 
 namespace TS = CGAL::Topological_simplification;
@@ -347,7 +348,7 @@ TEST_CASE("nontrivial cells: cut square, cut cube, cut edge", "[contouring]")
     REQUIRE(as3(shape_betti(v.K, F)) == (std::array<std::size_t, 3>{{1, 1, 0}}));
     Mesh mesh;
     TS::Contouring_options opt;
-    opt.cut_cells = cuts;
+    opt.cut_cells = std::move(cuts);
     const auto report = contour_and_check(v.K, F, v.values, mesh, opt);
     CHECK(report.betti == (std::array<std::size_t, 3>{{1, 1, 0}}));
     auto label = mesh.property_map<Mesh::Face_index, std::uint8_t>("f:label");
@@ -439,8 +440,8 @@ TEST_CASE("random cuts and fills (nontrivial cells everywhere)", "[contouring]")
     REQUIRE(F.is_valid(v.K));
     Mesh mesh;
     TS::Contouring_options opt;
-    opt.cut_cells = cuts;
-    opt.filled_cells = fills;
+    opt.cut_cells = std::move(cuts);
+    opt.filled_cells = std::move(fills);
     INFO("case " << t);
     const auto stats = TS::contour_cubical_shape(v.K, F, v.values, mesh, opt);
     total_nontrivial += stats.nontrivial_cells;
@@ -468,7 +469,7 @@ TEST_CASE("fill labels", "[contouring]")
       fill(v.K, F, v.K.cell({x, 8, 8}), &fills);
   REQUIRE(as3(shape_betti(v.K, F)) == (std::array<std::size_t, 3>{{1, 0, 0}}));
   TS::Contouring_options opt;
-  opt.filled_cells = fills;
+  opt.filled_cells = std::move(fills);
   Mesh mesh;
   contour_and_check(v.K, F, v.values, mesh, opt);
   auto label = mesh.property_map<Mesh::Face_index, std::uint8_t>("f:label").first;
@@ -761,7 +762,7 @@ TEST_CASE("mesh writers: OFF, OBJ, PLY binary and ASCII, STL; read back", "[mesh
   }
   Mesh mesh;
   TS::Contouring_options opt;
-  opt.cut_cells = cuts;
+  opt.cut_cells = std::move(cuts);
   const auto report = contour_and_check(v.K, F, v.values, mesh, opt);
   REQUIRE(report.valid());
   const long long V = (long long)mesh.number_of_vertices(), E = (long long)mesh.number_of_edges(),
