@@ -27,4 +27,10 @@
 
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
 
+#include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
+#include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
+#include <CGAL/Topological_simplification/shapes/mesh_checks.h>
+
+#include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+
 #endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_H

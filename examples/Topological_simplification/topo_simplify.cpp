@@ -1,0 +1,420 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// topo_simplify: simplify the topology of the iso-surface of a volume to a
+// target and write a closed manifold mesh whose solid has exactly the
+// target Betti numbers, with a report that says so. Without an input it
+// runs on a built-in demo volume. See --help.
+//
+// Exit codes: 0 target reached and mesh verified; 2 bad input or usage;
+// 3 a target or mesh check failed (outputs are still written).
+
+#include <CGAL/Topological_simplification/persistence/Persistence_diagram_svg.h>
+#include <CGAL/Topological_simplification/shapes/io/read_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
+#include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace TS = CGAL::Topological_simplification;
+using json = nlohmann::json;
+
+namespace {
+
+const char* const description =
+  "Simplifies the topology of a shape to prescribed Betti numbers (b0 components, b1 handles, b2 voids)\n"
+  "while changing its geometry as little as possible, and writes a closed manifold triangle mesh of the\n"
+  "result. The shape is {value < iso} (--inside below) or {value > iso} (--inside above, CT style) of a\n"
+  "3D volume: NRRD (.nrrd/.nhdr), MetaImage (.mha/.mhd), NumPy (.npy), MRC/CCP4 (.mrc/.map), legacy VTK\n"
+  "(.vtk) or RAW (.raw with --raw-dims and --raw-type). Its topology is that of the inside voxels with\n"
+  "6-connectivity. Without INPUT, a built-in demo volume is simplified and the outputs are written into\n"
+  "the current folder.";
+
+const char* const examples =
+  "Examples:\n"
+  "  topo_simplify                                         # the demo\n"
+  "  topo_simplify ct.nrrd --iso 300 --inside above --analyze --diagram d.svg\n"
+  "  topo_simplify ct.nrrd --iso 300 --inside above --target 1,0,0 -o bone.ply --report r.json\n"
+  "  topo_simplify vessels.mha --iso 0.5 --target 2,0,0 --measure prefer-fill -o v.obj\n"
+  "  topo_simplify map.mrc --iso 0.1 --inside above --keep-persistence 0.05 -o m.off\n"
+  "  topo_simplify skull.raw --raw-dims 256,256,256 --raw-type uint8 --iso 60 --inside above \\\n"
+  "                --target 1,*,0 -o skull.stl          # '*' keeps every feature of a dimension\n"
+  "Exit codes: 0 target reached and mesh verified; 2 bad input or usage; 3 a target or mesh check\n"
+  "failed (the outputs are still written and the report says what failed).";
+
+struct Options
+{
+  std::string input, output, report, diagram, pairs, target, measure = "time", inside = "below";
+  std::string raw_dims, raw_type, raw_endian = "little";
+  double iso = 0, keep_persistence = -1, keep_percent = -1;
+  std::size_t max_iterations = 1000;
+  bool quiet = false, analyze = false;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::size_t peak_rss_bytes()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return std::size_t(u.ru_maxrss) * 1024;
+}
+
+// "1,0,0", "1,*,0": a count per dimension, '*' keeping everything.
+TS::Target parse_target(const std::string& text)
+{
+  TS::Target t;
+  std::stringstream ss(text);
+  std::string item;
+  int k = 0;
+  while(std::getline(ss, item, ',')) {
+    if(item == "*" || item == "all")
+      t.set(k, TS::Dimension_target::all());
+    else {
+      std::size_t used = 0;
+      long long value = -1;
+      try {
+        value = std::stoll(item, &used);
+      } catch(...) {
+        used = 0;
+      }
+      if(used != item.size() || item.empty() || value < 0)
+        throw TS::Invalid_input("--target: '" + item + "' is not a count >= 0 or '*'");
+      t.set(k, TS::Dimension_target::count(std::size_t(value)));
+    }
+    ++k;
+  }
+  if(k != 3)
+    throw TS::Invalid_input("--target: three values B0,B1,B2 are needed, got '" + text + "'");
+  return t;
+}
+
+TS::Measure_kind parse_measure(const std::string& m)
+{
+  if(m == "size")
+    return TS::Measure_kind::size;
+  if(m == "prefer-cut")
+    return TS::Measure_kind::prefer_cut;
+  if(m == "prefer-fill")
+    return TS::Measure_kind::prefer_fill;
+  return TS::Measure_kind::time;
+}
+
+// The demo: a solid torus (the feature to keep) with value noise that makes
+// small handles and bubbles, two voids in the tube and four specks.
+TS::Scalar_volume demo_volume()
+{
+  const std::uint64_t n = 64;
+  TS::Scalar_volume v;
+  v.dimension = 3;
+  v.size = {n, n, n};
+  const double h = 2.0 / double(n - 1);
+  v.spacing = {h, h, h};
+  v.origin = {-1, -1, -1};
+  v.source_type = "float64 (built-in demo)";
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::size_t m = n / 3 + 2;
+  std::vector<double> noise(m * m * m);
+  for(double& x : noise)
+    x = u(rng);
+  v.values.resize(n * n * n);
+  const double voids[2][3] = {{0.55, 0, 0}, {-0.55, 0, 0}};
+  const double specks[4][3] = {{0.0, 0.0, 0.7}, {0.8, 0.8, 0.5}, {-0.8, 0.7, -0.6}, {0.2, -0.85, 0.6}};
+  for(std::uint64_t k = 0; k < n; ++k)
+    for(std::uint64_t j = 0; j < n; ++j)
+      for(std::uint64_t i = 0; i < n; ++i) {
+        const double x = -1 + double(i) * h, y = -1 + double(j) * h, z = -1 + double(k) * h;
+        double d = std::hypot(std::hypot(x, y) - 0.55, z) - 0.26;
+        d += 0.06 * noise[std::size_t(i / 3 + m * (j / 3 + m * (k / 3)))];
+        for(const auto& c : voids)
+          d = std::max(d, 0.07 - std::hypot(std::hypot(x - c[0], y - c[1]), z - c[2]));
+        for(const auto& c : specks)
+          d = std::min(d, std::hypot(std::hypot(x - c[0], y - c[1]), z - c[2]) - 0.05);
+        v.values[std::size_t(i + n * (j + n * k))] = d;
+      }
+  return v;
+}
+
+json betti_json(const std::vector<std::size_t>& b) { return json(b); }
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options opt;
+  CLI::App app{description, "topo_simplify"};
+  app.add_option("INPUT", opt.input, "input volume (omit to run the built-in demo)");
+  app.add_option("-o,--output", opt.output, "output mesh: .ply (binary, with cut/fill colours), .off, .obj or .stl");
+  auto* target = app.add_option("--target", opt.target, "Betti numbers to keep, B0,B1,B2 ('*' keeps all of one)");
+  auto* persistence = app.add_option("--keep-persistence", opt.keep_persistence,
+                                     "keep the features of persistence >= T in every dimension")
+                        ->check(CLI::NonNegativeNumber);
+  auto* percent = app.add_option("--keep-percent", opt.keep_percent,
+                                 "keep the top P % most persistent features of each dimension")
+                    ->check(CLI::Range(0.0, 100.0));
+  target->excludes(persistence)->excludes(percent);
+  persistence->excludes(percent);
+  app.add_option("--iso", opt.iso, "iso value (default 0)");
+  app.add_option("--inside", opt.inside, "the shape is below or above the iso value (default below)")
+    ->check(CLI::IsMember({"below", "above"}));
+  app.add_option("--measure", opt.measure, "cost of cuts and fills: time (default), size, prefer-cut, prefer-fill")
+    ->check(CLI::IsMember({"time", "size", "prefer-cut", "prefer-fill"}));
+  app.add_option("--max-iterations", opt.max_iterations, "iterations of the simplification (default 1000)")
+    ->check(CLI::PositiveNumber);
+  app.add_option("--report", opt.report, "JSON report: input, target, achieved Betti numbers, mesh checks, timings");
+  app.add_option("--diagram", opt.diagram, "SVG persistence diagram of the input");
+  app.add_option("--pairs", opt.pairs, "CSV of the input's pairs: dim,birth,death,active");
+  app.add_flag("--analyze", opt.analyze, "no simplification: the input's Betti numbers and persistence only");
+  app.add_flag("-q,--quiet", opt.quiet, "no progress on stderr");
+  app.add_option("--raw-dims", opt.raw_dims, "RAW input: X,Y,Z");
+  app.add_option("--raw-type", opt.raw_type, "RAW input: uint8|int8|uint16|int16|uint32|int32|float32|float64");
+  app.add_option("--raw-endian", opt.raw_endian, "RAW input: little (default) or big")
+    ->check(CLI::IsMember({"little", "big"}));
+  app.footer(examples);
+  try {
+    app.parse(argc, argv);
+  } catch(const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch(const CLI::ParseError& e) {
+    std::cerr << "topo_simplify: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+
+  const auto t_start = std::chrono::steady_clock::now();
+  auto say = [&](const std::string& line) {
+    if(!opt.quiet)
+      std::cerr << "[" << std::fixed;
+    if(!opt.quiet) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%7.2f s", seconds_since(t_start));
+      std::cerr << buf << "] " << line << "\n";
+    }
+  };
+  try {
+    const bool demo = opt.input.empty();
+    TS::Volume_simplification_options vopt;
+    if(demo) {
+      if(opt.output.empty() && !opt.analyze)
+        opt.output = "topo_simplify_demo.ply";
+      if(opt.report.empty())
+        opt.report = "topo_simplify_demo_report.json";
+      if(opt.diagram.empty())
+        opt.diagram = "topo_simplify_demo_diagram.svg";
+      if(opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0)
+        opt.target = "1,1,0";
+    } else if(!opt.analyze && opt.output.empty())
+      throw TS::Invalid_input("-o OUTPUT is needed (or --analyze)");
+    if(!opt.analyze && opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0)
+      throw TS::Invalid_input("say what to keep: --target B0,B1,B2, --keep-persistence T or --keep-percent P "
+                              "(or --analyze)");
+    if(!opt.output.empty()) {
+      const std::string ext = TS::internal::lower_extension(opt.output);
+      if(ext != ".ply" && ext != ".off" && ext != ".obj" && ext != ".stl")
+        throw TS::Invalid_input("-o " + opt.output + ": unknown mesh extension (use .ply, .off, .obj or .stl)");
+    }
+    if(!opt.target.empty())
+      vopt.target = parse_target(opt.target);
+    else if(opt.keep_persistence >= 0)
+      vopt.target = TS::Target::persistence_threshold(opt.keep_persistence);
+    else if(opt.keep_percent >= 0)
+      vopt.target = TS::Target::top_percent(opt.keep_percent);
+    vopt.iso = opt.iso;
+    vopt.inside = opt.inside == "above" ? TS::Inside::above : TS::Inside::below;
+    vopt.measure = parse_measure(opt.measure);
+    vopt.max_iterations = opt.max_iterations;
+    vopt.simplify = !opt.analyze;
+    vopt.progress = say;
+
+    // Read.
+    auto t0 = std::chrono::steady_clock::now();
+    TS::Volume_read_options ropt;
+    if(!opt.raw_dims.empty() || !opt.raw_type.empty())
+      ropt = TS::raw_read_options(opt.raw_dims, opt.raw_type, opt.raw_endian);
+    const TS::Scalar_volume volume = demo ? demo_volume() : TS::read_volume(opt.input, ropt);
+    if(volume.dimension != 3)
+      throw TS::Invalid_input((demo ? std::string("demo") : opt.input) + ": a 3D volume is needed, this one is " +
+                              std::to_string(volume.dimension) + "D");
+    const double t_read = seconds_since(t0);
+    say("read: " + (demo ? std::string("built-in demo volume (a noisy solid torus with voids and specks)")
+                         : opt.input) +
+        ", " + std::to_string(volume.size[0]) + "x" + std::to_string(volume.size[1]) + "x" +
+        std::to_string(volume.size[2]) + " " + volume.source_type);
+
+    TS::Volume_simplification_result r = TS::simplify_volume(volume, vopt);
+
+    // Outputs.
+    t0 = std::chrono::steady_clock::now();
+    if(!opt.analyze && !opt.output.empty())
+      TS::write_mesh(opt.output, r.mesh);
+    if(!opt.pairs.empty()) {
+      std::ofstream out(opt.pairs);
+      if(!out)
+        throw TS::Invalid_input(opt.pairs + ": cannot open for writing");
+      out << "dim,birth,death,active\n";
+      char line[128];
+      for(const auto& p : r.input_pairs) {
+        if(std::isinf(std::get<2>(p)))
+          std::snprintf(line, sizeof line, "%d,%.17g,inf,%d\n", std::get<0>(p), std::get<1>(p), int(std::get<3>(p)));
+        else
+          std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%d\n", std::get<0>(p), std::get<1>(p), std::get<2>(p),
+                        int(std::get<3>(p)));
+        out << line;
+      }
+    }
+    if(!opt.diagram.empty()) {
+      std::ofstream out(opt.diagram);
+      if(!out)
+        throw TS::Invalid_input(opt.diagram + ": cannot open for writing");
+      std::vector<TS::Diagram_point> points;
+      for(const auto& p : r.input_pairs)
+        points.push_back({std::get<0>(p), std::get<1>(p), std::get<2>(p)});
+      TS::Diagram_svg_options svg;
+      svg.title = "Persistence diagram of " + (demo ? std::string("the demo volume") : opt.input);
+      TS::write_persistence_diagram_svg(out, points, svg);
+    }
+    const double t_write = seconds_since(t0);
+    std::vector<std::string> written;
+    for(const std::string* f : {&opt.output, &opt.report, &opt.diagram, &opt.pairs})
+      if(!f->empty() && !(f == &opt.output && opt.analyze))
+        written.push_back(*f);
+
+    // Persistence summary for --analyze: the most persistent active pairs.
+    if(opt.analyze) {
+      for(int k = 0; k < 3; ++k) {
+        std::vector<double> pers;
+        for(const auto& p : r.input_pairs)
+          if(std::get<0>(p) == k && std::get<3>(p))
+            pers.push_back(std::get<2>(p) - std::get<1>(p));
+        std::sort(pers.rbegin(), pers.rend());
+        std::ostringstream s;
+        s << "b" << k << " = " << pers.size();
+        if(!pers.empty()) {
+          s << "; most persistent:";
+          for(std::size_t i = 0; i < std::min<std::size_t>(8, pers.size()); ++i)
+            s << " " << pers[i];
+        }
+        std::cout << s.str() << "\n";
+      }
+    }
+
+    // Report.
+    const bool target_ok = r.maximal;
+    const bool mesh_ok = opt.analyze || r.mesh_matches;
+    json report;
+    report["input"] = {{"file", demo ? "built-in demo" : opt.input},
+                       {"size", volume.size},
+                       {"type", volume.source_type},
+                       {"iso", opt.iso},
+                       {"inside", opt.inside},
+                       {"cells", r.cells},
+                       {"betti", betti_json(r.input_betti)}};
+    report["target"] = opt.analyze ? json("analysis only")
+                                   : json{{"rule", vopt.target.description(3)}, {"betti", r.target_betti}};
+    report["achieved"] = {{"betti", betti_json(r.betti)}};
+    report["maximal"] = r.maximal;
+    report["reason"] = r.reason;
+    report["warnings"] = r.warnings;
+    report["iterations"] = r.iterations;
+    report["cuts"] = r.cut_cells;
+    report["fills"] = r.filled_cells;
+    json per_iteration = json::array();
+    for(const auto& it : r.iteration_reports)
+      per_iteration.push_back({{"iteration", it.iteration},
+                               {"active", it.active},
+                               {"minor", it.minor},
+                               {"candidate_cuts", it.candidate_cuts},
+                               {"candidate_fills", it.candidate_fills},
+                               {"selected_cuts", it.selected_cuts},
+                               {"selected_fills", it.selected_fills},
+                               {"cells_cut", it.cells_cut},
+                               {"cells_filled", it.cells_filled}});
+    report["iteration_reports"] = per_iteration;
+    if(!opt.analyze) {
+      const auto& m = r.mesh_report;
+      report["mesh"] = {{"file", opt.output},
+                        {"vertices", m.vertices},
+                        {"faces", m.faces},
+                        {"closed", m.closed},
+                        {"manifold", m.edge_manifold && m.vertex_manifold},
+                        {"oriented_outward", m.oriented_outward},
+                        {"self_intersections", m.self_intersecting_pairs},
+                        {"components", m.components},
+                        {"betti", m.betti},
+                        {"betti_match_shape", r.mesh_matches},
+                        {"refined_cubes", r.contouring.refined_cubes}};
+    }
+    json timings = {{"read", t_read}};
+    for(const auto& ph : r.phases)
+      timings[ph.name] = ph.seconds;
+    timings["write"] = t_write;
+    timings["total"] = seconds_since(t_start);
+    report["timings"] = timings;
+    report["peak_memory_bytes"] = peak_rss_bytes();
+    std::vector<std::string> failures;
+    if(!target_ok)
+      failures.push_back("target not reached: " + r.reason);
+    if(!mesh_ok)
+      failures.push_back("mesh check failed: " + r.mesh_report.to_string());
+    report["failures"] = failures;
+    report["success"] = failures.empty();
+    if(!opt.report.empty()) {
+      std::ofstream out(opt.report);
+      if(!out)
+        throw TS::Invalid_input(opt.report + ": cannot open for writing");
+      out << report.dump(2) << "\n";
+    }
+
+    auto b = [](const std::vector<std::size_t>& v) {
+      return "(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + ")";
+    };
+    if(!opt.quiet) {
+      say("write: " + std::to_string(written.size()) + " file(s)");
+      std::cerr << "input Betti numbers " << b(r.input_betti);
+      if(!opt.analyze)
+        std::cerr << ", target " << b(r.target_betti) << ", achieved " << b(r.betti) << (r.maximal ? "" : " (NOT maximal)")
+                  << "; mesh " << r.mesh_report.vertices << " vertices, " << r.mesh_report.faces << " faces, solid "
+                  << b({r.mesh_report.betti[0], r.mesh_report.betti[1], r.mesh_report.betti[2]})
+                  << (r.mesh_matches ? ", verified" : ", CHECK FAILED");
+      std::cerr << "\n";
+      for(const auto& w : r.warnings)
+        std::cerr << "warning: " << w << "\n";
+      for(const auto& f : failures)
+        std::cerr << "FAILED: " << f << "\n";
+      if(!written.empty()) {
+        std::cerr << "wrote:";
+        for(const auto& f : written)
+          std::cerr << " " << f;
+        std::cerr << (demo ? " (in the current folder)" : "") << "\n";
+      }
+    }
+    return failures.empty() ? 0 : 3;
+  } catch(const TS::Invalid_input& e) {
+    std::string what = e.what();
+    const std::string prefix = "Topological_simplification: ";
+    if(what.compare(0, prefix.size(), prefix) == 0)
+      what = what.substr(prefix.size());
+    std::cerr << "topo_simplify: " << what << "\n";
+    return 2;
+  } catch(const std::bad_alloc&) {
+    std::cerr << "topo_simplify: not enough memory for " << (opt.input.empty() ? "the demo" : opt.input) << "\n";
+    return 2;
+  }
+}
