@@ -18,11 +18,13 @@
 #include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -155,6 +157,23 @@ TS::Scalar_volume demo_volume()
 
 json betti_json(const std::vector<std::size_t>& b) { return json(b); }
 
+// Output paths are checked before any work: a long run must not end on a
+// folder that does not exist.
+void check_writable(const std::string& path)
+{
+  if(path.empty())
+    return;
+  const std::filesystem::path p(path);
+  const std::filesystem::path folder = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if(!std::filesystem::is_directory(folder, ec))
+    throw TS::Invalid_input(path + ": cannot write, folder '" + folder.string() + "' does not exist");
+  if(access(folder.c_str(), W_OK) != 0)
+    throw TS::Invalid_input(path + ": cannot write into folder '" + folder.string() + "'");
+  if(std::filesystem::is_directory(p, ec))
+    throw TS::Invalid_input(path + ": is a folder");
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -230,6 +249,10 @@ int main(int argc, char** argv)
       if(ext != ".ply" && ext != ".off" && ext != ".obj" && ext != ".stl")
         throw TS::Invalid_input("-o " + opt.output + ": unknown mesh extension (use .ply, .off, .obj or .stl)");
     }
+    if(!std::isfinite(opt.iso))
+      throw TS::Invalid_input("--iso: the iso value must be a finite number");
+    for(const std::string* f : {&opt.output, &opt.report, &opt.diagram, &opt.pairs})
+      check_writable(*f);
     if(!opt.target.empty())
       vopt.target = parse_target(opt.target);
     else if(opt.keep_persistence >= 0)

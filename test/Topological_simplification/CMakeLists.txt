@@ -61,7 +61,8 @@ if(TOPOSIMP_BUILD_EXAMPLES)
   target_compile_options(toposimp_program_tests PRIVATE -UNDEBUG -Wall -Wextra)
   target_include_directories(toposimp_program_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(toposimp_program_tests PRIVATE
-    TOPOSIMP_PERSISTENCE_DIAGRAM_EXE="$<TARGET_FILE:persistence_diagram>")
-  add_dependencies(toposimp_program_tests persistence_diagram)
+    TOPOSIMP_PERSISTENCE_DIAGRAM_EXE="$<TARGET_FILE:persistence_diagram>"
+    TOPOSIMP_TOPO_SIMPLIFY_EXE="$<TARGET_FILE:topo_simplify>")
+  add_dependencies(toposimp_program_tests persistence_diagram topo_simplify)
   catch_discover_tests(toposimp_program_tests TEST_PREFIX "programs: " PROPERTIES LABELS programs)
 endif()

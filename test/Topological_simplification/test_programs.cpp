@@ -17,7 +17,11 @@
 
 #include <sys/wait.h>
 
+#include <array>
 #include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -207,4 +211,216 @@ TEST_CASE("persistence_diagram: bad input exits 2 with one line naming the file"
   const Run help = run(exe + " --help", dir);
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Catch::Contains("--diagram"));
+}
+
+// ===================================================================== topo_simplify
+
+namespace {
+
+const std::string tool = TOPOSIMP_TOPO_SIMPLIFY_EXE;
+
+// A mesh read back from an OFF file by a parser of its own, with its
+// components (through shared vertices) and Euler characteristic per component.
+struct Off_mesh
+{
+  std::size_t vertices = 0, faces = 0;
+  std::vector<long long> euler; // per component
+};
+
+Off_mesh read_off(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string magic;
+  in >> magic;
+  REQUIRE(magic == "OFF");
+  std::size_t nv = 0, nf = 0, ne = 0;
+  in >> nv >> nf >> ne;
+  for(std::size_t i = 0; i < nv; ++i) {
+    double x, y, z;
+    in >> x >> y >> z;
+  }
+  std::vector<std::array<std::size_t, 3>> tris(nf);
+  for(auto& t : tris) {
+    std::size_t k;
+    in >> k;
+    REQUIRE(k == 3);
+    in >> t[0] >> t[1] >> t[2];
+    std::string rest;
+    std::getline(in, rest); // colours, if any
+  }
+  REQUIRE(in);
+  toposimp_test::Union_find uf(nv);
+  std::set<std::pair<std::size_t, std::size_t>> edges;
+  for(const auto& t : tris)
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t a = t[std::size_t(i)], b = t[std::size_t((i + 1) % 3)];
+      edges.emplace(std::min(a, b), std::max(a, b));
+      uf.unite(a, b);
+    }
+  std::map<std::size_t, long long> chi;
+  std::vector<bool> used(nv, false);
+  for(const auto& t : tris)
+    for(std::size_t v : t)
+      used[v] = true;
+  for(std::size_t v = 0; v < nv; ++v)
+    if(used[v])
+      chi[uf.find(v)] += 1;
+  for(const auto& e : edges)
+    chi[uf.find(e.first)] -= 1;
+  for(const auto& t : tris)
+    chi[uf.find(t[0])] += 1;
+  Off_mesh m;
+  m.vertices = nv;
+  m.faces = nf;
+  for(const auto& c : chi)
+    m.euler.push_back(c.second);
+  return m;
+}
+
+// Synthetic volumes of known topology with noise, as float32 .npy (C order,
+// x fastest): f < 0 inside.
+std::vector<double> synthetic(const std::string& kind, std::uint64_t n, std::mt19937_64& rng)
+{
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::size_t m = n / 3 + 2;
+  std::vector<double> noise(m * m * m);
+  for(double& x : noise)
+    x = u(rng);
+  std::vector<double> v(n * n * n);
+  const double h = 2.0 / double(n - 1);
+  for(std::uint64_t k = 0; k < n; ++k)
+    for(std::uint64_t j = 0; j < n; ++j)
+      for(std::uint64_t i = 0; i < n; ++i) {
+        const double x = -1 + double(i) * h, y = -1 + double(j) * h, z = -1 + double(k) * h;
+        double d = 1e9;
+        if(kind == "chain") { // three tori side by side, overlapping: genus 3
+          for(double cx : {-0.55, 0.0, 0.55})
+            d = std::min(d, std::hypot(std::hypot(x - cx, y) - 0.28, z) - 0.1);
+        } else if(kind == "cheese") { // a ball with four voids
+          d = std::hypot(std::hypot(x, y), z) - 0.8;
+          for(double c : {-0.4, 0.4})
+            for(double c2 : {-0.3, 0.3})
+              d = std::max(d, 0.15 - std::hypot(std::hypot(x - c, y - c2), z));
+        } else { // pretzel: a slab with three holes, genus 3
+          d = std::max({std::abs(x) - 0.85, std::abs(y) - 0.4, std::abs(z) - 0.2});
+          for(double c : {-0.5, 0.0, 0.5})
+            d = std::max(d, 0.15 - std::hypot(x - c, y));
+        }
+        d += 0.05 * noise[std::size_t(i / 3 + m * (j / 3 + m * (k / 3)))];
+        v[std::size_t(i + n * (j + n * k))] = d;
+      }
+  return v;
+}
+
+} // namespace
+
+TEST_CASE("topo_simplify end to end: synthetic shapes with noise reach their target", "[programs][tool]")
+{
+  const std::string dir = fixtures::scratch_dir("tool");
+  std::mt19937_64 rng(44);
+  struct Case
+  {
+    std::string kind, target;
+    std::size_t b0, b1, b2;
+  };
+  const Case cases[] = {{"chain", "1,3,0", 1, 3, 0}, {"chain", "1,0,0", 1, 0, 0}, {"cheese", "1,0,4", 1, 0, 4},
+                        {"cheese", "1,0,1", 1, 0, 1}, {"pretzel", "1,3,0", 1, 3, 0}, {"pretzel", "1,1,0", 1, 1, 0}};
+  for(const Case& c : cases) {
+    const std::uint64_t n = 40;
+    const std::vector<double> values = synthetic(c.kind, n, rng);
+    const std::string input = dir + "/" + c.kind + ".npy";
+    fixtures::write_file(input, fixtures::npy_file(1, "<f4", false, {n, n, n},
+                                                   fixtures::encode(fixtures::Kind::float32, values, false)));
+    const std::string out = dir + "/" + c.kind + ".off", report = dir + "/" + c.kind + ".json";
+    const Run r = run(tool + " " + input + " --target " + c.target + " -o " + out + " --report " + report, dir);
+    INFO(c.kind << " " << c.target << ":\n" << r.err);
+    REQUIRE(r.exit_code == 0);
+    // Independent count on the mesh read back from disk: components are the
+    // shells (outer ones plus voids), sum of genera the handles.
+    const Off_mesh mesh = read_off(out);
+    CHECK(mesh.euler.size() == c.b0 + c.b2);
+    long long genus = 0;
+    for(long long chi : mesh.euler) {
+      CHECK(chi % 2 == 0);
+      genus += (2 - chi) / 2;
+    }
+    CHECK(genus == static_cast<long long>(c.b1));
+    const std::string rep = fixtures::read_file(report);
+    for(const char* key : {"\"input\"", "\"cells\"", "\"betti\"", "\"target\"", "\"achieved\"", "\"maximal\": true",
+                           "\"iterations\"", "\"cuts\"", "\"fills\"", "\"mesh\"", "\"vertices\"", "\"faces\"",
+                           "\"closed\": true", "\"manifold\": true", "\"self_intersections\": 0", "\"timings\"",
+                           "\"peak_memory_bytes\""})
+      CHECK_THAT(rep, Catch::Contains(key));
+  }
+}
+
+TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[programs][tool][errors]")
+{
+  const std::string dir = fixtures::scratch_dir("tool_bad");
+  std::mt19937_64 rng(45);
+  const std::uint64_t n = 24;
+  const std::vector<double> values = synthetic("chain", n, rng);
+  const std::string good = dir + "/chain.npy";
+  fixtures::write_file(good, fixtures::npy_file(1, "<f4", false, {n, n, n},
+                                                fixtures::encode(fixtures::Kind::float32, values, false)));
+  SECTION("--analyze prints the input's Betti numbers, writes diagram and pairs")
+  {
+    const Run r = run(tool + " " + good + " --analyze --diagram " + dir + "/d.svg --pairs " + dir + "/p.csv", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("b0 = "));
+    CHECK_THAT(fixtures::read_file(dir + "/d.svg"), Catch::Contains("</svg>"));
+    CHECK_THAT(fixtures::read_file(dir + "/p.csv"), Catch::StartsWith("dim,birth,death,active"));
+  }
+  SECTION("the demo writes into the current folder and says where")
+  {
+    const Run r = run("cd " + dir + " && " + tool + " --quiet", dir);
+    CHECK(r.exit_code == 0);
+    CHECK(std::filesystem::exists(dir + "/topo_simplify_demo.ply"));
+    CHECK(std::filesystem::exists(dir + "/topo_simplify_demo_report.json"));
+    const Run v = run("cd " + dir + " && " + tool, dir);
+    CHECK_THAT(v.err, Catch::Contains("wrote:"));
+    CHECK_THAT(v.err, Catch::Contains("current folder"));
+  }
+  SECTION("an infeasible target: exit 3, outputs still written, the report says why")
+  {
+    const Run r = run(tool + " " + good + " --target 0,1,0 -o " + dir + "/x.ply --report " + dir + "/x.json", dir);
+    CHECK(r.exit_code == 3);
+    CHECK(std::filesystem::exists(dir + "/x.ply"));
+    CHECK_THAT(fixtures::read_file(dir + "/x.json"), Catch::Contains("\"success\": false"));
+  }
+  SECTION("bad input and usage: exit 2 and one line")
+  {
+    fixtures::write_file(dir + "/trunc.npy", fixtures::read_file(good).substr(0, 500));
+    fixtures::write_file(dir + "/garbage.nrrd", std::string(300, '\x01'));
+    const std::vector<std::string> commands = {
+      tool + " " + dir + "/missing.npy -o " + dir + "/o.ply --target 1,0,0",
+      tool + " " + dir + "/trunc.npy -o " + dir + "/o.ply --target 1,0,0",
+      tool + " " + dir + "/garbage.nrrd -o " + dir + "/o.ply --target 1,0,0",
+      tool + " " + good + " -o " + dir + "/o.xyz --target 1,0,0",
+      tool + " " + good + " -o " + dir + "/o.ply --target 1,x,0",
+      tool + " " + good + " -o " + dir + "/o.ply --target 1,0",
+      tool + " " + good + " -o " + dir + "/o.ply --target 1,0,0 --keep-percent 5",
+      tool + " " + good + " -o " + dir + "/o.ply --keep-percent 150",
+      tool + " " + good + " -o " + dir + "/o.ply --target 1,0,0 --measure fastest",
+      tool + " " + good + " -o " + dir + "/o.ply --target 1,0,0 --iso nan",
+      tool + " " + good + " --target 1,0,0",
+      tool + " " + good + " -o " + dir + "/o.ply",
+      tool + " " + good + " -o /nonexistent/dir/o.ply --target 1,0,0",
+      tool + " " + dir + "/raw.raw -o " + dir + "/o.ply --target 1,0,0",
+      tool + " " + dir + "/raw.raw --raw-dims 4,4 --raw-type uint8 -o " + dir + "/o.ply --target 1,0,0",
+      tool + " --bogus"};
+    fixtures::write_file(dir + "/raw.raw", std::string(64, '\0'));
+    for(const auto& c : commands) {
+      const Run r = run(c, dir);
+      INFO(c << "\n" << r.err);
+      CHECK(r.exit_code == 2);
+      CHECK(count_lines(r.err) == 1);
+    }
+    const Run help = run(tool + " --help", dir);
+    CHECK(help.exit_code == 0);
+    for(const char* opt : {"--target", "--keep-persistence", "--keep-percent", "--iso", "--inside", "--measure",
+                           "--max-iterations", "--report", "--diagram", "--pairs", "--quiet", "--analyze", "Examples"})
+      CHECK_THAT(help.out, Catch::Contains(opt));
+  }
 }
