@@ -14,3 +14,7 @@ find_path(GUDHI_INCLUDE_DIR gudhi/Bitmap_cubical_complex.h REQUIRED)
 add_executable(persistence_benchmark persistence_benchmark.cpp)
 target_link_libraries(persistence_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
 target_include_directories(persistence_benchmark SYSTEM PRIVATE "${PHAT_INCLUDE_DIR}" "${GUDHI_INCLUDE_DIR}")
+
+add_executable(pipeline_benchmark pipeline_benchmark.cpp)
+target_link_libraries(pipeline_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
+target_compile_definitions(pipeline_benchmark PRIVATE TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

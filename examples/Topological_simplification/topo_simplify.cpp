@@ -145,7 +145,16 @@ TS::Scalar_volume demo_volume()
       for(std::uint64_t i = 0; i < n; ++i) {
         const double x = -1 + double(i) * h, y = -1 + double(j) * h, z = -1 + double(k) * h;
         double d = std::hypot(std::hypot(x, y) - 0.55, z) - 0.26;
-        d += 0.06 * noise[std::size_t(i / 3 + m * (j / 3 + m * (k / 3)))];
+        // Value noise: trilinear interpolation of the lattice, 3 voxels apart.
+        const double fx = double(i) / 3, fy = double(j) / 3, fz = double(k) / 3;
+        const std::size_t i0 = std::size_t(fx), j0 = std::size_t(fy), k0 = std::size_t(fz);
+        double w = 0;
+        for(int c = 0; c < 8; ++c) {
+          const std::size_t di = c & 1, dj = (c >> 1) & 1, dk = c >> 2;
+          w += (di ? fx - i0 : 1 - fx + i0) * (dj ? fy - j0 : 1 - fy + j0) * (dk ? fz - k0 : 1 - fz + k0) *
+               noise[(i0 + di) + m * ((j0 + dj) + m * (k0 + dk))];
+        }
+        d += 0.13 * w;
         for(const auto& c : voids)
           d = std::max(d, 0.07 - std::hypot(std::hypot(x - c[0], y - c[1]), z - c[2]));
         for(const auto& c : specks)

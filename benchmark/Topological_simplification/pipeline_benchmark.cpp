@@ -1,0 +1,109 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// End to end for volumes (read, Step 1, Step 2, Step 3, checks, write) on
+// smooth random fields down to (1, 0, 0), and on the volumes of
+// ../shared/data/converted when present. Prints the time of every phase,
+// µs/cell, peak RSS and bytes per cell; each case in its own process.
+//
+//   pipeline_benchmark [N ...]      default: 128 192 256
+
+#include "benchmark_support.h"
+
+#include <CGAL/Topological_simplification/shapes/io/read_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
+#include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace TS = CGAL::Topological_simplification;
+using namespace toposimp_bench;
+
+namespace {
+
+std::string run_case(const std::string& name, const std::function<TS::Scalar_volume()>& make, double iso,
+                     TS::Inside inside)
+{
+  return run_isolated([&]() {
+    const auto t0 = std::chrono::steady_clock::now();
+    const TS::Scalar_volume volume = make();
+    const double t_read = seconds_since(t0);
+    TS::Volume_simplification_options opt;
+    opt.iso = iso;
+    opt.inside = inside;
+    opt.target = TS::Target::betti_numbers({1, 0, 0});
+    const auto r = TS::simplify_volume(volume, opt);
+    const auto t1 = std::chrono::steady_clock::now();
+    const std::string out = std::filesystem::temp_directory_path() / "toposimp_pipeline_benchmark.ply";
+    TS::write_mesh(out, r.mesh);
+    const double t_write = seconds_since(t1), total = seconds_since(t0);
+    const double cells = double(r.cells);
+    std::string phases;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, " read %.2f", t_read);
+    phases += buf;
+    for(const auto& p : r.phases) {
+      std::snprintf(buf, sizeof buf, " | %s %.2f", p.name.c_str(), p.seconds);
+      phases += buf;
+    }
+    std::snprintf(buf, sizeof buf, " | write %.2f", t_write);
+    phases += buf;
+    char line[1024];
+    std::snprintf(line, sizeof line,
+                  "%-22s %11.0f  (%zu,%zu,%zu)->(%zu,%zu,%zu) %-3s %8zu %7.1f %7.3f %8.0f %6.1f  %s\n    %s",
+                  name.c_str(), cells, r.input_betti[0], r.input_betti[1], r.input_betti[2], r.betti[0], r.betti[1],
+                  r.betti[2], r.success() ? "ok" : "NO", r.mesh_report.faces, total, 1e6 * total / cells,
+                  peak_rss_bytes() / 1e6, peak_rss_bytes() / cells, r.mesh_matches ? "mesh verified" : "MESH CHECK FAILED",
+                  phases.c_str());
+    return std::string(line);
+  });
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::uint64_t> sizes;
+  for(int i = 1; i < argc; ++i)
+    sizes.push_back(std::strtoull(argv[i], nullptr, 10));
+  if(sizes.empty())
+    sizes = {128, 192, 256};
+  std::printf("volume -> (1,0,0) -> checked mesh; times in seconds\n");
+  std::printf("%-22s %11s  %-22s %-3s %8s %7s %7s %8s %6s\n", "input", "cells", "Betti in->out", "", "faces",
+              "total s", "us/cell", "peak MB", "B/cell");
+  for(std::uint64_t n : sizes) {
+    const auto row = run_case("noise " + std::to_string(n) + "^3 (scale 8)", [n]() {
+      TS::Scalar_volume v;
+      v.dimension = 3;
+      v.size = {n, n, n};
+      v.source_type = "float32";
+      const auto f = smooth_random_field(n, 8.0, 5);
+      v.values.assign(f.begin(), f.end());
+      return v;
+    }, 0.0, TS::Inside::below);
+    std::printf("%s\n", row.c_str());
+    std::fflush(stdout);
+  }
+  const std::string data = TOPOSIMP_SHARED_DATA_DIR "/converted/";
+  const struct { const char* file; const char* dims; const char* type; double iso; } volumes[] = {
+    {"neghip_66x66x66_uint8.raw", "66,66,66", "uint8", 40},
+    {"ironProt_68x68x68_uint8.raw", "68,68,68", "uint8", 128},
+    {"vase_115x101x75_uint8.raw", "115,101,75", "uint8", 100},
+    {"hydrogen_64x64x64_float32le.raw", "64,64,64", "float32", 0.05}};
+  for(const auto& v : volumes) {
+    const std::string path = data + v.file;
+    if(!std::filesystem::exists(path))
+      continue;
+    const auto row = run_case(std::string(v.file).substr(0, std::string(v.file).find('_')) + " iso " +
+                                std::to_string(v.iso).substr(0, 4),
+                              [&]() { return TS::read_volume(path, TS::raw_read_options(v.dims, v.type, "little")); },
+                              v.iso, TS::Inside::above);
+    std::printf("%s\n", row.c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}
