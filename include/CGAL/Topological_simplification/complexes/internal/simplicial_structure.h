@@ -233,8 +233,14 @@ public:
         vertices_[0][v] = std::uint32_t(v);
       if(!input.empty())
         input_ids[0].assign(input[0].begin(), input[0].end());
-      if(D >= 1)
-        facets_[1] = vertices_[1];
+      if(D >= 1) { // facet i of an edge omits its vertex i
+        const std::vector<std::uint32_t>& e = vertices_[1];
+        facets_[1].resize(e.size());
+        for(std::size_t j = 0; j < e.size(); j += 2) {
+          facets_[1][j] = e[j + 1];
+          facets_[1][j + 1] = e[j];
+        }
+      }
     }
     // Co-facets: transpose of the facets of the dimension above.
     for(std::size_t k = 0; k < D; ++k) {
