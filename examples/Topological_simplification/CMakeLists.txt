@@ -13,3 +13,9 @@ add_executable(persistence_diagram persistence_diagram.cpp)
 target_link_libraries(persistence_diagram PRIVATE CGAL::Topological_simplification CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(topo_simplify topo_simplify.cpp)
 target_link_libraries(topo_simplify PRIVATE CGAL::Topological_simplification CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# Simplicial complexes: CGAL triangulations as cell complexes.
+foreach(example simplify_triangulation_2 simplify_triangulation_3 simplify_triangulation_dD)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE CGAL::Topological_simplification)
+endforeach()

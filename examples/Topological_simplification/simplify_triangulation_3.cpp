@@ -1,0 +1,73 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Simplifies a shape carried by a Delaunay_triangulation_3 of random points:
+// the scalar field at each vertex is the signed distance to a solid torus
+// plus smooth noise, so the shape {field < 0} is a torus with spurious
+// handles, tunnels, bubbles and specks. The finite part of the triangulation
+// (the convex hull of the points, a ball) is the cell complex; its points are
+// not copied. Prints the Betti numbers before and after.
+//
+//   simplify_triangulation_3 [b0 b1 b2]   (default: 1 1 0, the clean torus)
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/topological_simplification.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <random>
+#include <vector>
+
+namespace TS = CGAL::Topological_simplification;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Delaunay = CGAL::Delaunay_triangulation_3<Kernel>;
+
+int main(int argc, char** argv)
+{
+  std::vector<std::size_t> target{1, 1, 0};
+  if(argc == 4)
+    for(int k = 0; k < 3; ++k)
+      target[std::size_t(k)] = std::size_t(std::strtoul(argv[k + 1], nullptr, 10));
+  else if(argc != 1) {
+    std::cerr << "usage: simplify_triangulation_3 [b0 b1 b2]\n";
+    return 2;
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Delaunay::Point> points;
+  for(int i = 0; i < 30000; ++i)
+    points.emplace_back(u(rng), u(rng), u(rng));
+  const Delaunay tr(points.begin(), points.end());
+  const TS::Triangulation_3_complex<Delaunay> K(tr);
+  std::cout << "Delaunay triangulation of " << tr.number_of_vertices() << " points: " << K.number_of_cells()
+            << " finite simplices (" << K.number_of_cells(3) << " tetrahedra), Euler characteristic "
+            << K.euler_characteristic() << "\n";
+
+  // Field per vertex id: torus distance plus smooth noise.
+  std::vector<double> field(std::size_t(K.number_of_vertices()));
+  for(std::uint64_t v = 0; v < K.number_of_vertices(); ++v) {
+    const Delaunay::Point& p = K.point(v);
+    const double x = p.x(), y = p.y(), z = p.z();
+    const double torus = std::hypot(std::hypot(x, y) - 0.55, z) - 0.25;
+    const double noise = std::sin(11 * x + 2) * std::sin(13 * y + 1) * std::sin(12 * z + 3);
+    field[std::size_t(v)] = torus + 0.1 * noise + 0.1 * u(rng);
+  }
+  const auto filtration = TS::make_lower_star_filtration(K, field);
+  const auto result = TS::simplify(K, filtration, TS::Target::betti_numbers(target));
+
+  auto print = [](const char* what, const std::vector<std::size_t>& b) {
+    std::cout << what << " (b0, b1, b2) = (" << b[0] << ", " << b[1] << ", " << b[2] << ")\n";
+  };
+  print("input   ", result.input_betti);
+  print("target  ", result.target_betti);
+  print("result  ", result.betti);
+  std::cout << result.cut_cells.size() << " simplices cut, " << result.filled_cells.size() << " filled, in "
+            << result.iterations.size() << " iterations\n";
+  for(const auto& w : result.warnings)
+    std::cout << "warning: " << w << "\n";
+  if(!result.maximal)
+    std::cout << "not maximal: " << result.reason << "\n";
+  return result.maximal ? 0 : 3;
+}
