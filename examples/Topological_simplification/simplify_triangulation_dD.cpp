@@ -55,7 +55,7 @@ int main(int argc, char** argv)
       r2 += p[i] * p[i];
       wave *= std::sin(5 * p[i] + i);
     }
-    field[std::size_t(v)] = std::abs(std::sqrt(r2) - 0.6) - 0.25 + 0.15 * wave;
+    field[std::size_t(v)] = std::abs(std::sqrt(r2) - 0.6) - 0.25 + 0.15 * wave + 0.2 * u(rng);
   }
   const auto filtration = TS::make_lower_star_filtration(K, field);
   const auto result = TS::simplify(K, filtration, TS::Target::betti_numbers(target));
