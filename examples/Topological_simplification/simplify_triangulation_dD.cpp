@@ -2,9 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Dimension-agnostic use: a 4D Delaunay triangulation (CGAL's dD
-// Delaunay_triangulation) of random points carries a noisy field whose
-// shape {field < 0} is a thick spherical shell of R^4 (b3 = 1: it encloses a
-// void) with spurious features. It is simplified to one component with no
+// Delaunay_triangulation) of random points carries a noisy field (a thick
+// spherical shell of R^4 plus smooth and per-vertex noise); at this sampling
+// density its shape {field < 0} is one component with spurious handles and
+// voids. It is simplified to one component with no
 // hole of any dimension, (1, 0, 0, 0), by default. Prints the Betti numbers
 // before and after.
 //
