@@ -13,8 +13,8 @@
 // Columns are implicit (enumerated from the complex); only reduced columns
 // that differ from their boundary are stored, in one pool of keys with an
 // open-addressing table from column cell to pool slice. Working columns are
-// binary max-heaps of keys with lazy Z/2 cancellation. No per-column heap
-// allocation: heaps are reused.
+// radix heaps of keys (Monotone_column) with Z/2 cancellation. No per-column
+// heap allocation: working columns are reused.
 //
 // `partner[c]` is shared between directions: the cell paired with c, or
 // NONE. In either direction a row r can be eliminated in column c exactly
@@ -104,6 +104,95 @@ private:
   std::size_t size_ = 0;
 };
 
+// A working column: a max-priority queue of keys with Z/2 multiplicity, for
+// the reduction's access pattern, where every key pushed is at most the
+// last key popped (a column added to eliminate row x only has rows below
+// x). A radix heap: key k sits in bucket bit_width(last ^ k), so pushes are
+// O(1) and each key moves to a lower bucket at most once per bit;
+// duplicates of the current maximum are only counted (their parity is what
+// matters).
+template <class Index>
+class Monotone_column
+{
+  static constexpr int bits = int(sizeof(Index) * 8);
+
+public:
+  static constexpr Index none() { return std::numeric_limits<Index>::max(); }
+
+  // Empties the column; every key pushed from now on is <= `upper`.
+  void reset(Index upper)
+  {
+    while(mask_) {
+      const int i = __builtin_ctzll(mask_);
+      buckets_[std::size_t(i)].clear();
+      mask_ &= mask_ - 1;
+    }
+    top_count_ = 0;
+    last_ = upper;
+  }
+  void push(Index k)
+  {
+    assert(k <= last_);
+    if(k == last_) {
+      ++top_count_;
+      return;
+    }
+    const int i = bits - 1 - leading_zeros(Index(last_ ^ k)); // bucket i + 1
+    buckets_[std::size_t(i)].push_back(k);
+    mask_ |= std::uint64_t(1) << i;
+  }
+  // Pops the largest key that occurs an odd number of times, or none().
+  Index pop_odd()
+  {
+    for(;;) {
+      if(top_count_) {
+        const bool odd = top_count_ & 1u;
+        top_count_ = 0;
+        if(odd)
+          return last_;
+      }
+      if(!mask_)
+        return none();
+      const int i = __builtin_ctzll(mask_);
+      mask_ &= mask_ - 1;
+      std::vector<Index>& v = buckets_[std::size_t(i)];
+      Index m = v[0];
+      for(std::size_t t = 1; t < v.size(); ++t)
+        m = v[t] > m ? v[t] : m;
+      last_ = m;
+      for(const Index k : v) {
+        if(k == m)
+          ++top_count_;
+        else {
+          const int j = bits - 1 - leading_zeros(Index(m ^ k));
+          buckets_[std::size_t(j)].push_back(k);
+          mask_ |= std::uint64_t(1) << j;
+        }
+      }
+      v.clear();
+    }
+  }
+  std::size_t memory_bytes() const
+  {
+    std::size_t b = 0;
+    for(const auto& v : buckets_)
+      b += v.capacity() * sizeof(Index);
+    return b;
+  }
+
+private:
+  static int leading_zeros(Index x)
+  {
+    if(sizeof(Index) <= 4)
+      return __builtin_clz(unsigned(x)) - int(sizeof(unsigned) * 8 - sizeof(Index) * 8);
+    return __builtin_clzll((unsigned long long)x) - int(sizeof(unsigned long long) * 8 - sizeof(Index) * 8);
+  }
+  std::vector<Index> buckets_[bits];
+  std::uint64_t mask_ = 0;
+  std::size_t top_count_ = 0;
+  Index last_ = none();
+};
+
 struct Homology_direction
 {
   static constexpr bool cohomology = false;
@@ -141,6 +230,7 @@ class Column_reducer
 {
 public:
   using Cell = typename Complex::Cell;
+  using Column = Monotone_column<Index>;
   static constexpr Index none() { return std::numeric_limits<Index>::max(); }
 
   Column_reducer(const Complex& K, const std::vector<Index>& order, const std::vector<Index>& position,
@@ -222,7 +312,7 @@ public:
         ++apparent_count;
         continue;
       }
-      heap_.clear();
+      heap_.reset(pk);
       push_entries(c, heap_, none());
       const Index pivot = reduce_to_pivot(heap_, k);
       if(pivot == none())
@@ -238,7 +328,11 @@ public:
 
   // For a reducer that did not run reduce_dimension (lazy use): test
   // apparency on a table miss.
-  void set_lazy() { assume_apparent_on_miss_ = false; }
+  void set_lazy()
+  {
+    assume_apparent_on_miss_ = false;
+    apparent_.assign((std::size_t(n_) + 64) / 64, 0);
+  }
 
   // --- exhaustive reduction of the column of c (pairs known): writes the
   // cells of the canonical reduced column into `out`, in decreasing key.
@@ -246,8 +340,8 @@ public:
   {
     out.clear();
     const Index ck = key(c);
-    std::vector<Index>& h = top_heap_;
-    h.clear();
+    Column& h = top_heap_;
+    h.reset(ck);
     push_entries(c, h, none());
     for(;;) {
       const Index x = pop_odd(h);
@@ -267,77 +361,68 @@ public:
   std::size_t stored_entries() const { return pool_.size(); }
   std::size_t memory_bytes() const
   {
-    std::size_t b = pool_.capacity() * sizeof(Index) + table_.memory_bytes() + heap_.capacity() * sizeof(Index) +
-                    top_heap_.capacity() * sizeof(Index);
+    std::size_t b = pool_.capacity() * sizeof(Index) + table_.memory_bytes() + heap_.memory_bytes() +
+                    top_heap_.memory_bytes() + apparent_.capacity() * sizeof(std::uint64_t);
     for(const auto& f : frames_)
-      b += f.heap.capacity() * sizeof(Index);
+      b += f.heap.memory_bytes();
     return b;
   }
   void release()
   {
     std::vector<Index>().swap(pool_);
     table_.clear();
-    std::vector<Index>().swap(heap_);
-    std::vector<Index>().swap(top_heap_);
+    heap_ = Column();
+    top_heap_ = Column();
     frames_.clear();
+    std::vector<std::uint64_t>().swap(apparent_);
   }
 
 private:
   struct Frame
   {
     Index column = 0;
-    std::vector<Index> heap;
+    Column heap;
   };
 
-  void push_entries(Index c, std::vector<Index>& h, Index skip) const
+  void push_entries(Index c, Column& h, Index skip) const
   {
     Direction::for_each_entry(K_, Cell(c), [&](Cell f) {
       const Index k = key(Index(f));
-      if(k != skip) {
-        h.push_back(k);
-        std::push_heap(h.begin(), h.end());
-      }
+      if(k != skip)
+        h.push(k);
     });
   }
 
   // Pops the largest key that occurs an odd number of times.
-  static Index pop_odd(std::vector<Index>& h)
-  {
-    while(!h.empty()) {
-      const Index x = h.front();
-      std::pop_heap(h.begin(), h.end());
-      h.pop_back();
-      if(!h.empty() && h.front() == x) {
-        std::pop_heap(h.begin(), h.end());
-        h.pop_back();
-        continue;
-      }
-      return x;
-    }
-    return none();
-  }
+  static Index pop_odd(Column& h) { return h.pop_odd(); }
 
   // Whether the reduced column of j is available without computation.
-  bool available(Index j) const
+  bool available(Index j)
   {
-    if(table_.find(j))
-      return true;
     if(assume_apparent_on_miss_)
       return true;
+    if((apparent_[j >> 6] >> (j & 63)) & 1u)
+      return true;
+    if(table_.find(j))
+      return true;
     const Index r = partner_[j];
-    return first_opposite(r) == key(j) && extreme_entry(j) == key(r);
+    if(first_opposite(r) == key(j) && extreme_entry(j) == key(r)) {
+      apparent_[j >> 6] |= std::uint64_t(1) << (j & 63);
+      return true;
+    }
+    return false;
   }
 
   // Adds the reduced column of j (pivot key `pivot`, already popped) to h.
-  void add_column(Index j, std::vector<Index>& h, Index pivot) const
+  void add_column(Index j, Column& h, Index pivot) const
   {
-    if(const auto* s = table_.find(j)) {
+    if(!assume_apparent_on_miss_ && ((apparent_[j >> 6] >> (j & 63)) & 1u))
+      push_entries(j, h, pivot);
+    else if(const auto* s = table_.find(j)) {
       const Index* e = pool_.data() + s->offset;
       assert(e[0] == pivot);
-      for(std::uint32_t i = 1; i < s->length; ++i) {
-        h.push_back(e[i]);
-        std::push_heap(h.begin(), h.end());
-      }
+      for(std::uint32_t i = 1; i < s->length; ++i)
+        h.push(e[i]);
     } else
       push_entries(j, h, pivot); // apparent: the column is its boundary
   }
@@ -345,7 +430,7 @@ private:
   // Standard reduction of a working column up to its pivot, which stays
   // popped; returns it (none() for a zero column). All needed columns are
   // available (twist pass invariant).
-  Index reduce_to_pivot(std::vector<Index>& h, Index column_key)
+  Index reduce_to_pivot(Column& h, Index column_key)
   {
     for(;;) {
       const Index x = pop_odd(h);
@@ -360,7 +445,7 @@ private:
     }
   }
 
-  void store(Index c, Index pivot, std::vector<Index>& h)
+  void store(Index c, Index pivot, Column& h)
   {
     const std::uint64_t offset = pool_.size();
     pool_.push_back(pivot);
@@ -385,7 +470,7 @@ private:
         frames_.emplace_back();
       Frame& f = frames_[depth++];
       f.column = j;
-      f.heap.clear();
+      f.heap.reset(key(j));
       push_entries(j, f.heap, none());
     };
     push_frame(j0);
@@ -407,8 +492,7 @@ private:
         if(available(j))
           add_column(j, f.heap, x);
         else {
-          f.heap.push_back(x); // retry after j is computed
-          std::push_heap(f.heap.begin(), f.heap.end());
+          f.heap.push(x); // retry after j is computed
           push_frame(j); // may reallocate frames_: do not use f after this
           descended = true;
           break;
@@ -425,7 +509,8 @@ private:
   Index n_;
   std::vector<Index> pool_;
   Column_table<Index> table_;
-  std::vector<Index> heap_, top_heap_;
+  Column heap_, top_heap_;
+  std::vector<std::uint64_t> apparent_; // lazy use: columns known to be apparent
   std::vector<Frame> frames_;
   bool assume_apparent_on_miss_ = false; // set by reduce_dimension: all non-apparent columns are stored
 };
