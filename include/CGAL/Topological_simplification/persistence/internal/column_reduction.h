@@ -28,6 +28,7 @@
 #include <cassert>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -224,14 +225,20 @@ struct Cohomology_direction
 };
 
 // The reduction engine for one direction. Keys are matrix positions in that
-// direction; cells are the complex's ids (stored as Index).
+// direction; cells are the complex's ids (stored as Index). Working columns
+// and stored columns hold entries: with 32-bit indices, (key << 32) | cell,
+// ordered as their keys, so that the cell of a popped row needs no lookup in
+// the order array (a random access); with 64-bit indices, the key alone.
 template <class Complex, class Index, class Direction>
 class Column_reducer
 {
 public:
   using Cell = typename Complex::Cell;
-  using Column = Monotone_column<Index>;
+  static constexpr bool packed = sizeof(Index) <= 4;
+  using Entry = std::conditional_t<packed, std::uint64_t, Index>;
+  using Column = Monotone_column<Entry>;
   static constexpr Index none() { return std::numeric_limits<Index>::max(); }
+  static constexpr Entry no_entry() { return std::numeric_limits<Entry>::max(); }
 
   Column_reducer(const Complex& K, const std::vector<Index>& order, const std::vector<Index>& position,
                  std::vector<Index>& partner)
@@ -245,24 +252,49 @@ public:
   }
   Index cell_at(Index key) const { return order_[Direction::cohomology ? Index(n_ - 1 - key) : key]; }
 
-  // Row r can be eliminated in column c (both cells).
-  bool eliminable(Index r, Index column_key) const
+  Entry entry(Index k, Index cell) const
+  {
+    if constexpr(packed)
+      return (Entry(k) << 32) | Entry(cell);
+    else {
+      (void)cell;
+      return k;
+    }
+  }
+  Entry entry(Index cell) const { return entry(key(cell), cell); }
+  static Index entry_key(Entry e)
+  {
+    if constexpr(packed)
+      return Index(e >> 32);
+    else
+      return e;
+  }
+  Index entry_cell(Entry e) const
+  {
+    if constexpr(packed)
+      return Index(e & 0xffffffffu);
+    else
+      return cell_at(e);
+  }
+
+  // Row r (key kr) can be eliminated in column c (key column_key).
+  bool eliminable(Index r, Index kr, Index column_key) const
   {
     const Index j = partner_[r];
     if(j == none())
       return false;
     const Index kj = key(j);
-    return kj > key(r) && kj < column_key;
+    return kj > kr && kj < column_key;
   }
 
-  // Largest key among the entries of the column of c, or none() when empty.
-  Index extreme_entry(Index c) const
+  // Largest entry of the column of c, or no_entry() when empty.
+  Entry extreme_entry(Index c) const
   {
-    Index best = none();
+    Entry best = no_entry();
     Direction::for_each_entry(K_, Cell(c), [&](Cell f) {
-      const Index k = key(Index(f));
-      if(best == none() || k > best)
-        best = k;
+      const Entry e = entry(Index(f));
+      if(best == no_entry() || e > best)
+        best = e;
     });
     return best;
   }
@@ -273,23 +305,16 @@ public:
     Index best = none();
     Direction::for_each_opposite(K_, Cell(r), [&](Cell f) {
       const Index k = key(Index(f));
-      if(best == none() || k < best)
+      if(k < best)
         best = k;
     });
     return best;
   }
 
-  // Whether the pair (pivot row of c, c) is apparent: the column of c is its
-  // own reduction. `pivot_key` is the largest entry of c.
-  bool is_apparent(Index c, Index pivot_key) const
-  {
-    return pivot_key != none() && first_opposite(cell_at(pivot_key)) == key(c);
-  }
-
   // --- twist pass: reduce the columns of all cells of dimension `column_dim`
   // in matrix order, skipping cleared ones (already paired). Stores every
-  // reduced column that is not apparent. `dims` gives the dimension per
-  // matrix key... per filtration position.
+  // reduced column that is not apparent. `dim_at_position` gives the
+  // dimension per filtration position.
   template <class DimAt>
   void reduce_dimension(int column_dim, const DimAt& dim_at_position, std::size_t& apparent_count)
   {
@@ -301,23 +326,23 @@ public:
       const Index c = order_[p];
       if(partner_[c] != none())
         continue; // cleared: a birth paired in the pass before, or already known
-      const Index pk = extreme_entry(c);
-      if(pk == none())
+      const Entry pe = extreme_entry(c);
+      if(pe == no_entry())
         continue;
-      if(first_opposite(cell_at(pk)) == k) { // apparent pair: no column built
-        const Index r = cell_at(pk);
-        assert(partner_[r] == none());
-        partner_[r] = c;
-        partner_[c] = r;
+      const Index pr = entry_cell(pe);
+      if(first_opposite(pr) == k) { // apparent pair: no column built
+        assert(partner_[pr] == none());
+        partner_[pr] = c;
+        partner_[c] = pr;
         ++apparent_count;
         continue;
       }
-      heap_.reset(pk);
-      push_entries(c, heap_, none());
-      const Index pivot = reduce_to_pivot(heap_, k);
-      if(pivot == none())
+      heap_.reset(pe);
+      push_entries(c, heap_, no_entry());
+      const Entry pivot = reduce_to_pivot(heap_, k);
+      if(pivot == no_entry())
         continue; // a zero column: c is positive
-      const Index r = cell_at(pivot);
+      const Index r = entry_cell(pivot);
       partner_[r] = c;
       partner_[c] = r;
       store(c, pivot, heap_);
@@ -341,14 +366,14 @@ public:
     out.clear();
     const Index ck = key(c);
     Column& h = top_heap_;
-    h.reset(ck);
-    push_entries(c, h, none());
+    h.reset(entry(ck, c));
+    push_entries(c, h, no_entry());
     for(;;) {
-      const Index x = pop_odd(h);
-      if(x == none())
+      const Entry x = h.pop_odd();
+      if(x == no_entry())
         break;
-      const Index r = cell_at(x);
-      if(eliminable(r, ck)) {
+      const Index r = entry_cell(x);
+      if(eliminable(r, entry_key(x), ck)) {
         const Index j = partner_[r];
         ensure_column(j);
         add_column(j, h, x);
@@ -361,7 +386,7 @@ public:
   std::size_t stored_entries() const { return pool_.size(); }
   std::size_t memory_bytes() const
   {
-    std::size_t b = pool_.capacity() * sizeof(Index) + table_.memory_bytes() + heap_.memory_bytes() +
+    std::size_t b = pool_.capacity() * sizeof(Entry) + table_.memory_bytes() + heap_.memory_bytes() +
                     top_heap_.memory_bytes() + apparent_.capacity() * sizeof(std::uint64_t);
     for(const auto& f : frames_)
       b += f.heap.memory_bytes();
@@ -369,7 +394,7 @@ public:
   }
   void release()
   {
-    std::vector<Index>().swap(pool_);
+    std::vector<Entry>().swap(pool_);
     table_.clear();
     heap_ = Column();
     top_heap_ = Column();
@@ -384,60 +409,68 @@ private:
     Column heap;
   };
 
-  void push_entries(Index c, Column& h, Index skip) const
+  // The partner of a row is read when the row is popped: fetch it now.
+  void prefetch_partner(Index r) const { __builtin_prefetch(partner_.data() + r); }
+
+  void push_entries(Index c, Column& h, Entry skip) const
   {
     Direction::for_each_entry(K_, Cell(c), [&](Cell f) {
-      const Index k = key(Index(f));
-      if(k != skip)
-        h.push(k);
+      const Entry e = entry(Index(f));
+      if(e != skip) {
+        prefetch_partner(Index(f));
+        h.push(e);
+      }
     });
   }
 
-  // Pops the largest key that occurs an odd number of times.
-  static Index pop_odd(Column& h) { return h.pop_odd(); }
+  bool known_apparent(Index j) const { return (apparent_[j >> 6] >> (j & 63)) & 1u; }
 
   // Whether the reduced column of j is available without computation.
   bool available(Index j)
   {
     if(assume_apparent_on_miss_)
       return true;
-    if((apparent_[j >> 6] >> (j & 63)) & 1u)
+    if(known_apparent(j))
       return true;
     if(table_.find(j))
       return true;
     const Index r = partner_[j];
-    if(first_opposite(r) == key(j) && extreme_entry(j) == key(r)) {
+    const Index kr = key(r);
+    if(first_opposite(r) == key(j) && entry_key(extreme_entry(j)) == kr) {
       apparent_[j >> 6] |= std::uint64_t(1) << (j & 63);
       return true;
     }
     return false;
   }
 
-  // Adds the reduced column of j (pivot key `pivot`, already popped) to h.
-  void add_column(Index j, Column& h, Index pivot) const
+  // Adds the reduced column of j (pivot entry `pivot`, already popped) to h.
+  void add_column(Index j, Column& h, Entry pivot) const
   {
-    if(!assume_apparent_on_miss_ && ((apparent_[j >> 6] >> (j & 63)) & 1u))
+    if(!assume_apparent_on_miss_ && known_apparent(j))
       push_entries(j, h, pivot);
     else if(const auto* s = table_.find(j)) {
-      const Index* e = pool_.data() + s->offset;
+      const Entry* e = pool_.data() + s->offset;
       assert(e[0] == pivot);
-      for(std::uint32_t i = 1; i < s->length; ++i)
+      for(std::uint32_t i = 1; i < s->length; ++i) {
+        if constexpr(packed)
+          prefetch_partner(entry_cell(e[i]));
         h.push(e[i]);
+      }
     } else
       push_entries(j, h, pivot); // apparent: the column is its boundary
   }
 
   // Standard reduction of a working column up to its pivot, which stays
-  // popped; returns it (none() for a zero column). All needed columns are
-  // available (twist pass invariant).
-  Index reduce_to_pivot(Column& h, Index column_key)
+  // popped; returns it (no_entry() for a zero column). All needed columns
+  // are available (twist pass invariant).
+  Entry reduce_to_pivot(Column& h, Index column_key)
   {
     for(;;) {
-      const Index x = pop_odd(h);
-      if(x == none())
+      const Entry x = h.pop_odd();
+      if(x == no_entry())
         return x;
-      const Index r = cell_at(x);
-      if(!eliminable(r, column_key))
+      const Index r = entry_cell(x);
+      if(!eliminable(r, entry_key(x), column_key))
         return x;
       const Index j = partner_[r];
       ensure_column(j);
@@ -445,13 +478,13 @@ private:
     }
   }
 
-  void store(Index c, Index pivot, Column& h)
+  void store(Index c, Entry pivot, Column& h)
   {
     const std::uint64_t offset = pool_.size();
     pool_.push_back(pivot);
     for(;;) {
-      const Index x = pop_odd(h);
-      if(x == none())
+      const Entry x = h.pop_odd();
+      if(x == no_entry())
         break;
       pool_.push_back(x);
     }
@@ -470,19 +503,18 @@ private:
         frames_.emplace_back();
       Frame& f = frames_[depth++];
       f.column = j;
-      f.heap.reset(key(j));
-      push_entries(j, f.heap, none());
+      f.heap.reset(entry(j));
+      push_entries(j, f.heap, no_entry());
     };
     push_frame(j0);
     while(depth > 0) {
       Frame& f = frames_[depth - 1];
       const Index fk = key(f.column);
-      bool descended = false;
       for(;;) {
-        const Index x = pop_odd(f.heap);
-        assert(x != none()); // a known death column never reduces to zero
-        const Index r = cell_at(x);
-        if(!eliminable(r, fk)) {
+        const Entry x = f.heap.pop_odd();
+        assert(x != no_entry()); // a known death column never reduces to zero
+        const Index r = entry_cell(x);
+        if(!eliminable(r, entry_key(x), fk)) {
           assert(partner_[f.column] == r);
           store(f.column, x, f.heap);
           --depth;
@@ -493,12 +525,10 @@ private:
           add_column(j, f.heap, x);
         else {
           f.heap.push(x); // retry after j is computed
-          push_frame(j); // may reallocate frames_: do not use f after this
-          descended = true;
+          push_frame(j);  // may reallocate frames_: do not use f after this
           break;
         }
       }
-      (void)descended;
     }
   }
 
@@ -507,7 +537,7 @@ private:
   const std::vector<Index>& position_;
   std::vector<Index>& partner_;
   Index n_;
-  std::vector<Index> pool_;
+  std::vector<Entry> pool_;
   Column_table<Index> table_;
   Column heap_, top_heap_;
   std::vector<std::uint64_t> apparent_; // lazy use: columns known to be apparent
