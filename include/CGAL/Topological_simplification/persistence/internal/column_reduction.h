@@ -242,7 +242,8 @@ public:
 
   Column_reducer(const Complex& K, const std::vector<Index>& order, const std::vector<Index>& position,
                  std::vector<Index>& partner)
-    : K_(K), order_(order), position_(position), partner_(partner), n_(Index(order.size()))
+    : K_(K), order_(order), position_(position), partner_(partner), n_(Index(order.size())),
+      stored_((std::size_t(n_) + 64) / 64, 0)
   {}
 
   Index key(Index cell) const
@@ -387,7 +388,7 @@ public:
   std::size_t memory_bytes() const
   {
     std::size_t b = pool_.capacity() * sizeof(Entry) + table_.memory_bytes() + heap_.memory_bytes() +
-                    top_heap_.memory_bytes() + apparent_.capacity() * sizeof(std::uint64_t);
+                    top_heap_.memory_bytes() + (apparent_.capacity() + stored_.capacity()) * sizeof(std::uint64_t);
     for(const auto& f : frames_)
       b += f.heap.memory_bytes();
     return b;
@@ -400,6 +401,7 @@ public:
     top_heap_ = Column();
     frames_.clear();
     std::vector<std::uint64_t>().swap(apparent_);
+    std::vector<std::uint64_t>().swap(stored_);
   }
 
 private:
@@ -424,15 +426,15 @@ private:
   }
 
   bool known_apparent(Index j) const { return (apparent_[j >> 6] >> (j & 63)) & 1u; }
+  // A bitmap over cells (local accesses) in front of the table (random ones).
+  bool is_stored(Index j) const { return (stored_[j >> 6] >> (j & 63)) & 1u; }
 
   // Whether the reduced column of j is available without computation.
   bool available(Index j)
   {
     if(assume_apparent_on_miss_)
       return true;
-    if(known_apparent(j))
-      return true;
-    if(table_.find(j))
+    if(known_apparent(j) || is_stored(j))
       return true;
     const Index r = partner_[j];
     const Index kr = key(r);
@@ -446,9 +448,10 @@ private:
   // Adds the reduced column of j (pivot entry `pivot`, already popped) to h.
   void add_column(Index j, Column& h, Entry pivot) const
   {
-    if(!assume_apparent_on_miss_ && known_apparent(j))
-      push_entries(j, h, pivot);
-    else if(const auto* s = table_.find(j)) {
+    if(!is_stored(j))
+      push_entries(j, h, pivot); // apparent: the column is its boundary
+    else {
+      const auto* s = table_.find(j);
       const Entry* e = pool_.data() + s->offset;
       assert(e[0] == pivot);
       for(std::uint32_t i = 1; i < s->length; ++i) {
@@ -456,8 +459,7 @@ private:
           prefetch_partner(entry_cell(e[i]));
         h.push(e[i]);
       }
-    } else
-      push_entries(j, h, pivot); // apparent: the column is its boundary
+    }
   }
 
   // Standard reduction of a working column up to its pivot, which stays
@@ -489,6 +491,7 @@ private:
       pool_.push_back(x);
     }
     table_.insert(c, offset, std::uint32_t(pool_.size() - offset));
+    stored_[c >> 6] |= std::uint64_t(1) << (c & 63);
   }
 
   // Makes the standard-reduced column of j available, computing it and
@@ -540,6 +543,7 @@ private:
   std::vector<Entry> pool_;
   Column_table<Index> table_;
   Column heap_, top_heap_;
+  std::vector<std::uint64_t> stored_;   // columns in the table
   std::vector<std::uint64_t> apparent_; // lazy use: columns known to be apparent
   std::vector<Frame> frames_;
   bool assume_apparent_on_miss_ = false; // set by reduce_dimension: all non-apparent columns are stored
