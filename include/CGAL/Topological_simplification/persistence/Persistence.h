@@ -186,7 +186,11 @@ private:
     return Cell_span(cells.data() + offsets[slot], offsets[slot + 1] - offsets[slot]);
   }
 
-  int dim_at(std::size_t p) const { return int(dim_at_position_[p]); }
+  // Dimension per position; bit 7 flags an (n-1)-cell paired by the top
+  // dimension union-find, so that the twist pass skips it without reading
+  // its partner (a random access).
+  static constexpr std::uint8_t cleared_flag = 0x80;
+  int dim_at(std::size_t p) const { return int(dim_at_position_[p] & 0x7f); }
   Index pos(Index c) const { return position_[c]; }
 
   void note_memory(std::size_t extra)
@@ -230,7 +234,7 @@ private:
     for(int k = reduce_from; k >= reduce_to; --k) {
       reducers_.emplace_back(new Reducer(K_, order_, position_, partner_));
       reducer_dim_.push_back(k);
-      reducers_.back()->reduce_dimension(k + 1, [&](Index p) { return dim_at(p); }, stats_.apparent_pairs);
+      reducers_.back()->reduce_dimension(k + 1, [&](Index p) { return int(dim_at_position_[p]); }, stats_.apparent_pairs);
       note_memory(reducers_memory());
     }
     stats_.reduction_seconds = since(t);
@@ -283,11 +287,16 @@ private:
     return b;
   }
 
-  // Dimension 0: vertices and edges in filtration order, elder rule.
+  // Dimension 0: vertices and edges in filtration order, elder rule. Roots
+  // keep the position of their oldest vertex.
   void dimension_0_union_find()
   {
-    internal::Union_find<Index> uf(N_);
+    const internal::Union_find_nodes<Complex, Index> nodes(K_);
+    const std::size_t nv = nodes.vertex_count();
+    internal::Keyed_union_find<Index> uf(nv);
     note_memory(uf.memory_bytes() + reducers_memory());
+    for(std::size_t v = 0; v < nv; ++v) // vertex (or cell) order: local reads
+      uf.init(Index(v), pos(Index(nodes.vertex_cell(Index(v)))));
     const Index split = Index(F_.number_of_negative_cells());
     for(Index p = 0; p < N_; ++p) {
       if(dim_at(p) != 1)
@@ -303,34 +312,40 @@ private:
       if(m != 2)
         throw Invalid_input("persistence: edge " + std::to_string(e) + " has " + std::to_string(m) +
                             " facets; union-find needs two");
-      Index a = uf.find(ends[0]), b = uf.find(ends[1]);
+      Index a = uf.find(nodes.vertex_node(Cell(ends[0]))), b = uf.find(nodes.vertex_node(Cell(ends[1])));
       if(a == b)
         continue;
-      if(pos(a) > pos(b))
+      if(uf.key(a) > uf.key(b))
         std::swap(a, b); // a older
-      partner_[b] = e;
-      partner_[e] = b;
+      const Index pb = uf.key(b);
       uf.link(b, a);
-      if(pos(b) < split && p >= split)
-        root_at_merge_.emplace_back(e, a);
+      const Index bc = Index(nodes.vertex_cell(b));
+      partner_[bc] = e;
+      partner_[e] = bc;
+      if(pb < split && p >= split)
+        root_at_merge_.emplace_back(e, Index(nodes.vertex_cell(a)));
     }
   }
 
   // Dimension n-1 by duality. Runs first; returns false, with the partner
-  // array reset, when some (n-1)-cell has more than two co-facets.
+  // array reset, when some (n-1)-cell has more than two co-facets. Roots
+  // keep the position of their youngest top cell (the oldest in the
+  // reversed order); the outside node is older than all.
   bool top_dimension_union_find()
   {
-    const Index outside = N_;
-    internal::Union_find<Index> uf(std::size_t(N_) + 1);
+    const internal::Union_find_nodes<Complex, Index> nodes(K_);
+    const std::size_t nt = nodes.top_count();
+    const Index outside = Index(nt);
+    internal::Keyed_union_find<Index> uf(nt + 1);
     note_memory(uf.memory_bytes());
+    const Index outside_key = N_; // above every position
+    for(std::size_t t = 0; t < nt; ++t) {
+      const Index c = Index(nodes.top_cell(Index(t)));
+      // Generic complexes: every cell is a node, only top cells are used.
+      uf.init(Index(t), std::size_t(c) < std::size_t(N_) && K_.cell_dimension(Cell(c)) == n_ ? pos(c) : Index(0));
+    }
+    uf.init(outside, outside_key);
     const Index split = Index(F_.number_of_negative_cells());
-    auto older = [&](Index a, Index b) { // a is older than b in the reversed order
-      if(a == outside)
-        return true;
-      if(b == outside)
-        return false;
-      return pos(a) > pos(b);
-    };
     for(Index p = N_; p-- > 0;) {
       if(dim_at(p) != n_ - 1)
         continue;
@@ -339,11 +354,13 @@ private:
       int m = 0;
       K_.for_each_cofacet(Cell(s), [&](Cell c) {
         if(m < 2)
-          ends[m] = Index(c);
+          ends[m] = nodes.top_node(c);
         ++m;
       });
       if(m > 2) { // not a pseudo-manifold: reduction instead
         std::fill(partner_.begin(), partner_.end(), none());
+        for(auto& d : dim_at_position_)
+          d &= std::uint8_t(~cleared_flag);
         root_at_merge_.clear();
         return false;
       }
@@ -352,13 +369,15 @@ private:
       Index a = uf.find(ends[0]), b = uf.find(ends[1]);
       if(a == b)
         continue;
-      if(!older(a, b))
-        std::swap(a, b); // a older; b (a top cell) dies
-      partner_[s] = b;
-      partner_[b] = s;
+      if(uf.key(a) < uf.key(b))
+        std::swap(a, b); // a older in the reversed order; b (a top cell) dies
       uf.link(b, a);
-      if(p < split && pos(b) >= split)
-        root_at_merge_.emplace_back(s, a == outside ? none() : a);
+      const Index bc = Index(nodes.top_cell(b));
+      partner_[s] = bc;
+      partner_[bc] = s;
+      dim_at_position_[p] |= cleared_flag;
+      if(p < split && pos(bc) >= split)
+        root_at_merge_.emplace_back(s, a == outside ? none() : Index(nodes.top_cell(a)));
     }
     return true;
   }
