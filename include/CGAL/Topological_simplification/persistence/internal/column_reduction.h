@@ -368,7 +368,15 @@ public:
     const Index ck = key(c);
     Column& h = top_heap_;
     h.reset(entry(ck, c));
-    push_entries(c, h, no_entry());
+    // Start from the standard-reduced column when it is stored: the same
+    // coset of earlier columns, so the same canonical result.
+    if(is_stored(c)) {
+      const auto* s = table_.find(c);
+      const Entry* e = pool_.data() + s->offset;
+      for(std::uint32_t i = 0; i < s->length; ++i)
+        h.push(e[i]);
+    } else
+      push_entries(c, h, no_entry());
     for(;;) {
       const Entry x = h.pop_odd();
       if(x == no_entry())
