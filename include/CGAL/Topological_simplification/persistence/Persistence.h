@@ -43,6 +43,7 @@
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/persistence/Persistence_pair.h>
 #include <CGAL/Topological_simplification/persistence/internal/column_reduction.h>
+#include <CGAL/Topological_simplification/persistence/internal/huge_pages.h>
 #include <CGAL/Topological_simplification/persistence/internal/union_find.h>
 
 #include <algorithm>
@@ -214,7 +215,11 @@ private:
     dim_at_position_.resize(n_cells);
     for(std::size_t p = 0; p < n_cells; ++p)
       dim_at_position_[p] = static_cast<std::uint8_t>(K_.cell_dimension(Cell(order_[p])));
-    partner_.assign(n_cells, none());
+    // Random accesses in every phase: huge pages (a hint). Collapsing the
+    // filtration's arrays after the fact (MADV_COLLAPSE) costs about as
+    // much as it saves here; the filtration could advise them before its
+    // first touch instead.
+    internal::assign_with_huge_pages(partner_, n_cells, none());
     active_.assign(std::size_t(std::max(n_, 0)) + 1, {});
     stats_.setup_seconds = since(t);
     note_memory(0);

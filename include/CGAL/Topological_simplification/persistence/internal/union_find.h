@@ -10,6 +10,7 @@
 
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/complexes/internal/fast_division.h>
+#include <CGAL/Topological_simplification/persistence/internal/huge_pages.h>
 
 #include <array>
 #include <cstdint>
@@ -53,7 +54,7 @@ template <class Index>
 class Keyed_union_find
 {
 public:
-  explicit Keyed_union_find(std::size_t n) : nodes_(n) {}
+  explicit Keyed_union_find(std::size_t n) { assign_with_huge_pages(nodes_, n, Node{0, 0}); }
   void init(Index x, Index key) { nodes_[x] = Node{x, key}; }
   Index find(Index x)
   {
