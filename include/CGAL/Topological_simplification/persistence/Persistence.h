@@ -569,6 +569,12 @@ private:
           if(!coreducer) {
             coreducer.reset(new Coreducer(K_, order_, position_, partner_));
             coreducer->set_lazy();
+            // The columns it needs are those of middle-dimension pairs, all
+            // found by the twist passes.
+            std::vector<const std::vector<std::uint64_t>*> stored;
+            for(const auto& r : reducers_)
+              stored.push_back(&r->stored_bitmap());
+            coreducer->set_apparent_oracle(std::move(stored));
           }
           coreducer->exhaustive(b, cells);
         }

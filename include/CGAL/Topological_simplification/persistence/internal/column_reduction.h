@@ -359,6 +359,18 @@ public:
     assume_apparent_on_miss_ = false;
     apparent_.assign((std::size_t(n_) + 64) / 64, 0);
   }
+  // Lazy use when every pair (j, partner r) whose column j may be needed
+  // came from a twist pass in the other direction, which stored r's column
+  // exactly when it was not apparent: a pair is apparent in one direction
+  // iff it is in the other (j the youngest facet of r, r the oldest
+  // co-facet of j). `stored` are those passes' bitmaps of stored columns.
+  void set_apparent_oracle(std::vector<const std::vector<std::uint64_t>*> stored)
+  {
+    other_stored_ = std::move(stored);
+    use_oracle_ = true;
+  }
+  const std::vector<std::uint64_t>& stored_bitmap() const { return stored_; }
+  bool is_stored(Index j) const { return (stored_[j >> 6] >> (j & 63)) & 1u; }
 
   // --- exhaustive reduction of the column of c (pairs known): writes the
   // cells of the canonical reduced column into `out`, in decreasing key.
@@ -434,8 +446,14 @@ private:
   }
 
   bool known_apparent(Index j) const { return (apparent_[j >> 6] >> (j & 63)) & 1u; }
-  // A bitmap over cells (local accesses) in front of the table (random ones).
-  bool is_stored(Index j) const { return (stored_[j >> 6] >> (j & 63)) & 1u; }
+  bool oracle_apparent(Index j) const
+  {
+    const Index r = partner_[j];
+    for(const auto* b : other_stored_)
+      if(((*b)[r >> 6] >> (r & 63)) & 1u)
+        return false;
+    return true;
+  }
 
   // Whether the reduced column of j is available without computation.
   bool available(Index j)
@@ -444,6 +462,8 @@ private:
       return true;
     if(known_apparent(j) || is_stored(j))
       return true;
+    if(use_oracle_)
+      return oracle_apparent(j);
     const Index r = partner_[j];
     const Index kr = key(r);
     if(first_opposite(r) == key(j) && entry_key(extreme_entry(j)) == kr) {
@@ -551,10 +571,12 @@ private:
   std::vector<Entry> pool_;
   Column_table<Index> table_;
   Column heap_, top_heap_;
-  std::vector<std::uint64_t> stored_;   // columns in the table
+  std::vector<std::uint64_t> stored_;   // columns in the table (a bitmap over cells, local accesses, in front of the table's random ones)
   std::vector<std::uint64_t> apparent_; // lazy use: columns known to be apparent
   std::vector<Frame> frames_;
   bool assume_apparent_on_miss_ = false; // set by reduce_dimension: all non-apparent columns are stored
+  bool use_oracle_ = false;
+  std::vector<const std::vector<std::uint64_t>*> other_stored_;
 };
 
 } // namespace internal
