@@ -393,3 +393,78 @@ TEST_CASE("persistence: options and errors", "[persistence]")
   const TS::Cubical_complex<2> other({5, 5});
   REQUIRE_THROWS_AS(TS::compute_persistence(other, F), TS::Invalid_input);
 }
+
+namespace {
+
+// The same cubical complex behind a type that is not `Cubical_complex`, so
+// that persistence takes its generic paths (union-find over cell ids)
+// instead of the cubical ones (compact vertex and cube nodes).
+template <int D>
+struct Generic_cubical_view
+{
+  using Cell = std::uint64_t;
+  const TS::Cubical_complex<D>& K;
+  static constexpr int dimension() { return D; }
+  Cell number_of_cells() const { return K.number_of_cells(); }
+  int cell_dimension(Cell c) const { return K.cell_dimension(c); }
+  template <class F>
+  void for_each_facet(Cell c, F&& f) const
+  {
+    K.for_each_facet(c, f);
+  }
+  template <class F>
+  void for_each_cofacet(Cell c, F&& f) const
+  {
+    K.for_each_cofacet(c, f);
+  }
+  template <class F>
+  void for_each_vertex(Cell c, F&& f) const
+  {
+    K.for_each_vertex(c, f);
+  }
+  Cell number_of_vertices() const { return K.number_of_vertices(); }
+  Cell vertex_cell(Cell v) const { return K.vertex_cell(v); }
+};
+
+template <int D>
+void compare_cubical_with_generic(const typename TS::Cubical_complex<D>::Coordinates& sizes, int seeds, std::size_t& active)
+{
+  const TS::Cubical_complex<D> K(sizes);
+  const Generic_cubical_view<D> G{K};
+  std::mt19937_64 rng(77 + K.number_of_cells());
+  for(int s = 0; s < seeds; ++s) {
+    const int levels = 2 + s % 5;
+    const auto F = s % 2 ? random_cell_filtration(K, rng, levels)
+                         : TS::make_lower_star_filtration(K, quantized(std::size_t(K.number_of_vertices()), rng, levels));
+    const auto a = TS::compute_persistence(K, F);
+    const auto b = TS::compute_persistence(G, F);
+    REQUIRE(a.pairs() == b.pairs());
+    REQUIRE(a.used_union_find_top_dimension() == b.used_union_find_top_dimension());
+    for(int k = 0; k <= D; ++k) {
+      REQUIRE(a.active_pairs(k) == b.active_pairs(k));
+      for(std::size_t i : a.active_pairs(k)) {
+        ++active;
+        if(!(a.pairs()[i].is_essential() && k > 0)) {
+          const auto ga = a.generator(i), gb = b.generator(i);
+          REQUIRE(std::vector<std::uint32_t>(ga.begin(), ga.end()) == std::vector<std::uint32_t>(gb.begin(), gb.end()));
+        }
+        const auto ca = a.cogenerator(i), cb = b.cogenerator(i);
+        REQUIRE(std::vector<std::uint32_t>(ca.begin(), ca.end()) == std::vector<std::uint32_t>(cb.begin(), cb.end()));
+      }
+    }
+  }
+}
+
+} // namespace
+
+TEST_CASE("persistence: cubical fast paths equal the generic paths (D=2,3,4)", "[persistence]")
+{
+  std::size_t active = 0;
+  compare_cubical_with_generic<2>({13, 11}, 20, active);
+  compare_cubical_with_generic<2>({1, 9}, 4, active);
+  compare_cubical_with_generic<3>({7, 6, 8}, 12, active);
+  compare_cubical_with_generic<3>({9, 1, 5}, 4, active);
+  compare_cubical_with_generic<4>({4, 3, 4, 3}, 6, active);
+  compare_cubical_with_generic<4>({4, 1, 3, 2}, 3, active);
+  CHECK(active > 300);
+}
