@@ -212,7 +212,7 @@ private:
       throw Invalid_input("persistence: too many cells for the index type");
     N_ = Index(n_cells);
     n_ = K_.dimension();
-    dim_at_position_.resize(n_cells);
+    internal::assign_with_huge_pages(dim_at_position_, n_cells, std::uint8_t(0));
     for(std::size_t p = 0; p < n_cells; ++p)
       dim_at_position_[p] = static_cast<std::uint8_t>(K_.cell_dimension(Cell(order_[p])));
     // Random accesses in every phase: huge pages (a hint). Collapsing the
@@ -397,6 +397,7 @@ private:
         ++count;
     }
     pairs_.reserve(count);
+    internal::advise_huge_pages(pairs_.data(), count * sizeof(Pair), false); // fewer page faults
     for(Index c = 0; c < N_; ++c) {
       const Index d = partner_[c];
       if(d == none())
