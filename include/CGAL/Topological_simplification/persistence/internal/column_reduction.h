@@ -13,8 +13,8 @@
 // Columns are implicit (enumerated from the complex); only reduced columns
 // that differ from their boundary are stored, in one pool of keys with an
 // open-addressing table from column cell to pool slice. Working columns are
-// binary max-heaps of keys with lazy Z/2 cancellation. No per-column heap
-// allocation: heaps are reused.
+// radix heaps of keys (Monotone_column) with Z/2 cancellation. No per-column
+// heap allocation: working columns are reused.
 //
 // `partner[c]` is shared between directions: the cell paired with c, or
 // NONE. In either direction a row r can be eliminated in column c exactly
@@ -28,6 +28,7 @@
 #include <cassert>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -104,6 +105,95 @@ private:
   std::size_t size_ = 0;
 };
 
+// A working column: a max-priority queue of keys with Z/2 multiplicity, for
+// the reduction's access pattern, where every key pushed is at most the
+// last key popped (a column added to eliminate row x only has rows below
+// x). A radix heap: key k sits in bucket bit_width(last ^ k), so pushes are
+// O(1) and each key moves to a lower bucket at most once per bit;
+// duplicates of the current maximum are only counted (their parity is what
+// matters).
+template <class Index>
+class Monotone_column
+{
+  static constexpr int bits = int(sizeof(Index) * 8);
+
+public:
+  static constexpr Index none() { return std::numeric_limits<Index>::max(); }
+
+  // Empties the column; every key pushed from now on is <= `upper`.
+  void reset(Index upper)
+  {
+    while(mask_) {
+      const int i = __builtin_ctzll(mask_);
+      buckets_[std::size_t(i)].clear();
+      mask_ &= mask_ - 1;
+    }
+    top_count_ = 0;
+    last_ = upper;
+  }
+  void push(Index k)
+  {
+    assert(k <= last_);
+    if(k == last_) {
+      ++top_count_;
+      return;
+    }
+    const int i = bits - 1 - leading_zeros(Index(last_ ^ k)); // bucket i + 1
+    buckets_[std::size_t(i)].push_back(k);
+    mask_ |= std::uint64_t(1) << i;
+  }
+  // Pops the largest key that occurs an odd number of times, or none().
+  Index pop_odd()
+  {
+    for(;;) {
+      if(top_count_) {
+        const bool odd = top_count_ & 1u;
+        top_count_ = 0;
+        if(odd)
+          return last_;
+      }
+      if(!mask_)
+        return none();
+      const int i = __builtin_ctzll(mask_);
+      mask_ &= mask_ - 1;
+      std::vector<Index>& v = buckets_[std::size_t(i)];
+      Index m = v[0];
+      for(std::size_t t = 1; t < v.size(); ++t)
+        m = v[t] > m ? v[t] : m;
+      last_ = m;
+      for(const Index k : v) {
+        if(k == m)
+          ++top_count_;
+        else {
+          const int j = bits - 1 - leading_zeros(Index(m ^ k));
+          buckets_[std::size_t(j)].push_back(k);
+          mask_ |= std::uint64_t(1) << j;
+        }
+      }
+      v.clear();
+    }
+  }
+  std::size_t memory_bytes() const
+  {
+    std::size_t b = 0;
+    for(const auto& v : buckets_)
+      b += v.capacity() * sizeof(Index);
+    return b;
+  }
+
+private:
+  static int leading_zeros(Index x)
+  {
+    if(sizeof(Index) <= 4)
+      return __builtin_clz(unsigned(x)) - int(sizeof(unsigned) * 8 - sizeof(Index) * 8);
+    return __builtin_clzll((unsigned long long)x) - int(sizeof(unsigned long long) * 8 - sizeof(Index) * 8);
+  }
+  std::vector<Index> buckets_[bits];
+  std::uint64_t mask_ = 0;
+  std::size_t top_count_ = 0;
+  Index last_ = none();
+};
+
 struct Homology_direction
 {
   static constexpr bool cohomology = false;
@@ -135,17 +225,25 @@ struct Cohomology_direction
 };
 
 // The reduction engine for one direction. Keys are matrix positions in that
-// direction; cells are the complex's ids (stored as Index).
+// direction; cells are the complex's ids (stored as Index). Working columns
+// and stored columns hold entries: with 32-bit indices, (key << 32) | cell,
+// ordered as their keys, so that the cell of a popped row needs no lookup in
+// the order array (a random access); with 64-bit indices, the key alone.
 template <class Complex, class Index, class Direction>
 class Column_reducer
 {
 public:
   using Cell = typename Complex::Cell;
+  static constexpr bool packed = sizeof(Index) <= 4;
+  using Entry = std::conditional_t<packed, std::uint64_t, Index>;
+  using Column = Monotone_column<Entry>;
   static constexpr Index none() { return std::numeric_limits<Index>::max(); }
+  static constexpr Entry no_entry() { return std::numeric_limits<Entry>::max(); }
 
   Column_reducer(const Complex& K, const std::vector<Index>& order, const std::vector<Index>& position,
                  std::vector<Index>& partner)
-    : K_(K), order_(order), position_(position), partner_(partner), n_(Index(order.size()))
+    : K_(K), order_(order), position_(position), partner_(partner), n_(Index(order.size())),
+      stored_((std::size_t(n_) + 64) / 64, 0)
   {}
 
   Index key(Index cell) const
@@ -155,24 +253,49 @@ public:
   }
   Index cell_at(Index key) const { return order_[Direction::cohomology ? Index(n_ - 1 - key) : key]; }
 
-  // Row r can be eliminated in column c (both cells).
-  bool eliminable(Index r, Index column_key) const
+  Entry entry(Index k, Index cell) const
+  {
+    if constexpr(packed)
+      return (Entry(k) << 32) | Entry(cell);
+    else {
+      (void)cell;
+      return k;
+    }
+  }
+  Entry entry(Index cell) const { return entry(key(cell), cell); }
+  static Index entry_key(Entry e)
+  {
+    if constexpr(packed)
+      return Index(e >> 32);
+    else
+      return e;
+  }
+  Index entry_cell(Entry e) const
+  {
+    if constexpr(packed)
+      return Index(e & 0xffffffffu);
+    else
+      return cell_at(e);
+  }
+
+  // Row r (key kr) can be eliminated in column c (key column_key).
+  bool eliminable(Index r, Index kr, Index column_key) const
   {
     const Index j = partner_[r];
     if(j == none())
       return false;
     const Index kj = key(j);
-    return kj > key(r) && kj < column_key;
+    return kj > kr && kj < column_key;
   }
 
-  // Largest key among the entries of the column of c, or none() when empty.
-  Index extreme_entry(Index c) const
+  // Largest entry of the column of c, or no_entry() when empty.
+  Entry extreme_entry(Index c) const
   {
-    Index best = none();
+    Entry best = no_entry();
     Direction::for_each_entry(K_, Cell(c), [&](Cell f) {
-      const Index k = key(Index(f));
-      if(best == none() || k > best)
-        best = k;
+      const Entry e = entry(Index(f));
+      if(best == no_entry() || e > best)
+        best = e;
     });
     return best;
   }
@@ -183,23 +306,16 @@ public:
     Index best = none();
     Direction::for_each_opposite(K_, Cell(r), [&](Cell f) {
       const Index k = key(Index(f));
-      if(best == none() || k < best)
+      if(k < best)
         best = k;
     });
     return best;
   }
 
-  // Whether the pair (pivot row of c, c) is apparent: the column of c is its
-  // own reduction. `pivot_key` is the largest entry of c.
-  bool is_apparent(Index c, Index pivot_key) const
-  {
-    return pivot_key != none() && first_opposite(cell_at(pivot_key)) == key(c);
-  }
-
   // --- twist pass: reduce the columns of all cells of dimension `column_dim`
   // in matrix order, skipping cleared ones (already paired). Stores every
-  // reduced column that is not apparent. `dims` gives the dimension per
-  // matrix key... per filtration position.
+  // reduced column that is not apparent. `dim_at_position` gives the
+  // dimension per filtration position.
   template <class DimAt>
   void reduce_dimension(int column_dim, const DimAt& dim_at_position, std::size_t& apparent_count)
   {
@@ -211,23 +327,23 @@ public:
       const Index c = order_[p];
       if(partner_[c] != none())
         continue; // cleared: a birth paired in the pass before, or already known
-      const Index pk = extreme_entry(c);
-      if(pk == none())
+      const Entry pe = extreme_entry(c);
+      if(pe == no_entry())
         continue;
-      if(first_opposite(cell_at(pk)) == k) { // apparent pair: no column built
-        const Index r = cell_at(pk);
-        assert(partner_[r] == none());
-        partner_[r] = c;
-        partner_[c] = r;
+      const Index pr = entry_cell(pe);
+      if(first_opposite(pr) == k) { // apparent pair: no column built
+        assert(partner_[pr] == none());
+        partner_[pr] = c;
+        partner_[c] = pr;
         ++apparent_count;
         continue;
       }
-      heap_.clear();
-      push_entries(c, heap_, none());
-      const Index pivot = reduce_to_pivot(heap_, k);
-      if(pivot == none())
+      heap_.reset(pe);
+      push_entries(c, heap_, no_entry());
+      const Entry pivot = reduce_to_pivot(heap_, k);
+      if(pivot == no_entry())
         continue; // a zero column: c is positive
-      const Index r = cell_at(pivot);
+      const Index r = entry_cell(pivot);
       partner_[r] = c;
       partner_[c] = r;
       store(c, pivot, heap_);
@@ -238,7 +354,23 @@ public:
 
   // For a reducer that did not run reduce_dimension (lazy use): test
   // apparency on a table miss.
-  void set_lazy() { assume_apparent_on_miss_ = false; }
+  void set_lazy()
+  {
+    assume_apparent_on_miss_ = false;
+    apparent_.assign((std::size_t(n_) + 64) / 64, 0);
+  }
+  // Lazy use when every pair (j, partner r) whose column j may be needed
+  // came from a twist pass in the other direction, which stored r's column
+  // exactly when it was not apparent: a pair is apparent in one direction
+  // iff it is in the other (j the youngest facet of r, r the oldest
+  // co-facet of j). `stored` are those passes' bitmaps of stored columns.
+  void set_apparent_oracle(std::vector<const std::vector<std::uint64_t>*> stored)
+  {
+    other_stored_ = std::move(stored);
+    use_oracle_ = true;
+  }
+  const std::vector<std::uint64_t>& stored_bitmap() const { return stored_; }
+  bool is_stored(Index j) const { return (stored_[j >> 6] >> (j & 63)) & 1u; }
 
   // --- exhaustive reduction of the column of c (pairs known): writes the
   // cells of the canonical reduced column into `out`, in decreasing key.
@@ -246,15 +378,23 @@ public:
   {
     out.clear();
     const Index ck = key(c);
-    std::vector<Index>& h = top_heap_;
-    h.clear();
-    push_entries(c, h, none());
+    Column& h = top_heap_;
+    h.reset(entry(ck, c));
+    // Start from the standard-reduced column when it is stored: the same
+    // coset of earlier columns, so the same canonical result.
+    if(is_stored(c)) {
+      const auto* s = table_.find(c);
+      const Entry* e = pool_.data() + s->offset;
+      for(std::uint32_t i = 0; i < s->length; ++i)
+        h.push(e[i]);
+    } else
+      push_entries(c, h, no_entry());
     for(;;) {
-      const Index x = pop_odd(h);
-      if(x == none())
+      const Entry x = h.pop_odd();
+      if(x == no_entry())
         break;
-      const Index r = cell_at(x);
-      if(eliminable(r, ck)) {
+      const Index r = entry_cell(x);
+      if(eliminable(r, entry_key(x), ck)) {
         const Index j = partner_[r];
         ensure_column(j);
         add_column(j, h, x);
@@ -267,92 +407,100 @@ public:
   std::size_t stored_entries() const { return pool_.size(); }
   std::size_t memory_bytes() const
   {
-    std::size_t b = pool_.capacity() * sizeof(Index) + table_.memory_bytes() + heap_.capacity() * sizeof(Index) +
-                    top_heap_.capacity() * sizeof(Index);
+    std::size_t b = pool_.capacity() * sizeof(Entry) + table_.memory_bytes() + heap_.memory_bytes() +
+                    top_heap_.memory_bytes() + (apparent_.capacity() + stored_.capacity()) * sizeof(std::uint64_t);
     for(const auto& f : frames_)
-      b += f.heap.capacity() * sizeof(Index);
+      b += f.heap.memory_bytes();
     return b;
   }
   void release()
   {
-    std::vector<Index>().swap(pool_);
+    std::vector<Entry>().swap(pool_);
     table_.clear();
-    std::vector<Index>().swap(heap_);
-    std::vector<Index>().swap(top_heap_);
+    heap_ = Column();
+    top_heap_ = Column();
     frames_.clear();
+    std::vector<std::uint64_t>().swap(apparent_);
+    std::vector<std::uint64_t>().swap(stored_);
   }
 
 private:
   struct Frame
   {
     Index column = 0;
-    std::vector<Index> heap;
+    Column heap;
   };
 
-  void push_entries(Index c, std::vector<Index>& h, Index skip) const
+  // The partner of a row is read when the row is popped: fetch it now.
+  void prefetch_partner(Index r) const { __builtin_prefetch(partner_.data() + r); }
+
+  void push_entries(Index c, Column& h, Entry skip) const
   {
     Direction::for_each_entry(K_, Cell(c), [&](Cell f) {
-      const Index k = key(Index(f));
-      if(k != skip) {
-        h.push_back(k);
-        std::push_heap(h.begin(), h.end());
+      const Entry e = entry(Index(f));
+      if(e != skip) {
+        prefetch_partner(Index(f));
+        h.push(e);
       }
     });
   }
 
-  // Pops the largest key that occurs an odd number of times.
-  static Index pop_odd(std::vector<Index>& h)
+  bool known_apparent(Index j) const { return (apparent_[j >> 6] >> (j & 63)) & 1u; }
+  bool oracle_apparent(Index j) const
   {
-    while(!h.empty()) {
-      const Index x = h.front();
-      std::pop_heap(h.begin(), h.end());
-      h.pop_back();
-      if(!h.empty() && h.front() == x) {
-        std::pop_heap(h.begin(), h.end());
-        h.pop_back();
-        continue;
-      }
-      return x;
-    }
-    return none();
+    const Index r = partner_[j];
+    for(const auto* b : other_stored_)
+      if(((*b)[r >> 6] >> (r & 63)) & 1u)
+        return false;
+    return true;
   }
 
   // Whether the reduced column of j is available without computation.
-  bool available(Index j) const
+  bool available(Index j)
   {
-    if(table_.find(j))
-      return true;
     if(assume_apparent_on_miss_)
       return true;
+    if(known_apparent(j) || is_stored(j))
+      return true;
+    if(use_oracle_)
+      return oracle_apparent(j);
     const Index r = partner_[j];
-    return first_opposite(r) == key(j) && extreme_entry(j) == key(r);
+    const Index kr = key(r);
+    if(first_opposite(r) == key(j) && entry_key(extreme_entry(j)) == kr) {
+      apparent_[j >> 6] |= std::uint64_t(1) << (j & 63);
+      return true;
+    }
+    return false;
   }
 
-  // Adds the reduced column of j (pivot key `pivot`, already popped) to h.
-  void add_column(Index j, std::vector<Index>& h, Index pivot) const
+  // Adds the reduced column of j (pivot entry `pivot`, already popped) to h.
+  void add_column(Index j, Column& h, Entry pivot) const
   {
-    if(const auto* s = table_.find(j)) {
-      const Index* e = pool_.data() + s->offset;
+    if(!is_stored(j))
+      push_entries(j, h, pivot); // apparent: the column is its boundary
+    else {
+      const auto* s = table_.find(j);
+      const Entry* e = pool_.data() + s->offset;
       assert(e[0] == pivot);
       for(std::uint32_t i = 1; i < s->length; ++i) {
-        h.push_back(e[i]);
-        std::push_heap(h.begin(), h.end());
+        if constexpr(packed)
+          prefetch_partner(entry_cell(e[i]));
+        h.push(e[i]);
       }
-    } else
-      push_entries(j, h, pivot); // apparent: the column is its boundary
+    }
   }
 
   // Standard reduction of a working column up to its pivot, which stays
-  // popped; returns it (none() for a zero column). All needed columns are
-  // available (twist pass invariant).
-  Index reduce_to_pivot(std::vector<Index>& h, Index column_key)
+  // popped; returns it (no_entry() for a zero column). All needed columns
+  // are available (twist pass invariant).
+  Entry reduce_to_pivot(Column& h, Index column_key)
   {
     for(;;) {
-      const Index x = pop_odd(h);
-      if(x == none())
+      const Entry x = h.pop_odd();
+      if(x == no_entry())
         return x;
-      const Index r = cell_at(x);
-      if(!eliminable(r, column_key))
+      const Index r = entry_cell(x);
+      if(!eliminable(r, entry_key(x), column_key))
         return x;
       const Index j = partner_[r];
       ensure_column(j);
@@ -360,17 +508,18 @@ private:
     }
   }
 
-  void store(Index c, Index pivot, std::vector<Index>& h)
+  void store(Index c, Entry pivot, Column& h)
   {
     const std::uint64_t offset = pool_.size();
     pool_.push_back(pivot);
     for(;;) {
-      const Index x = pop_odd(h);
-      if(x == none())
+      const Entry x = h.pop_odd();
+      if(x == no_entry())
         break;
       pool_.push_back(x);
     }
     table_.insert(c, offset, std::uint32_t(pool_.size() - offset));
+    stored_[c >> 6] |= std::uint64_t(1) << (c & 63);
   }
 
   // Makes the standard-reduced column of j available, computing it and
@@ -385,19 +534,18 @@ private:
         frames_.emplace_back();
       Frame& f = frames_[depth++];
       f.column = j;
-      f.heap.clear();
-      push_entries(j, f.heap, none());
+      f.heap.reset(entry(j));
+      push_entries(j, f.heap, no_entry());
     };
     push_frame(j0);
     while(depth > 0) {
       Frame& f = frames_[depth - 1];
       const Index fk = key(f.column);
-      bool descended = false;
       for(;;) {
-        const Index x = pop_odd(f.heap);
-        assert(x != none()); // a known death column never reduces to zero
-        const Index r = cell_at(x);
-        if(!eliminable(r, fk)) {
+        const Entry x = f.heap.pop_odd();
+        assert(x != no_entry()); // a known death column never reduces to zero
+        const Index r = entry_cell(x);
+        if(!eliminable(r, entry_key(x), fk)) {
           assert(partner_[f.column] == r);
           store(f.column, x, f.heap);
           --depth;
@@ -407,14 +555,11 @@ private:
         if(available(j))
           add_column(j, f.heap, x);
         else {
-          f.heap.push_back(x); // retry after j is computed
-          std::push_heap(f.heap.begin(), f.heap.end());
-          push_frame(j); // may reallocate frames_: do not use f after this
-          descended = true;
+          f.heap.push(x); // retry after j is computed
+          push_frame(j);  // may reallocate frames_: do not use f after this
           break;
         }
       }
-      (void)descended;
     }
   }
 
@@ -423,11 +568,15 @@ private:
   const std::vector<Index>& position_;
   std::vector<Index>& partner_;
   Index n_;
-  std::vector<Index> pool_;
+  std::vector<Entry> pool_;
   Column_table<Index> table_;
-  std::vector<Index> heap_, top_heap_;
+  Column heap_, top_heap_;
+  std::vector<std::uint64_t> stored_;   // columns in the table (a bitmap over cells, local accesses, in front of the table's random ones)
+  std::vector<std::uint64_t> apparent_; // lazy use: columns known to be apparent
   std::vector<Frame> frames_;
   bool assume_apparent_on_miss_ = false; // set by reduce_dimension: all non-apparent columns are stored
+  bool use_oracle_ = false;
+  std::vector<const std::vector<std::uint64_t>*> other_stored_;
 };
 
 } // namespace internal
