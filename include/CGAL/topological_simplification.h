@@ -11,6 +11,7 @@
 #include <CGAL/Topological_simplification/complexes/cell_complex_traits.h>
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/complexes/Simplicial_complex.h>
+#include <CGAL/Topological_simplification/complexes/Triangulation_adapter_base.h>
 #include <CGAL/Topological_simplification/complexes/Triangulation_2_complex.h>
 #include <CGAL/Topological_simplification/complexes/Triangulation_3_complex.h>
 #include <CGAL/Topological_simplification/complexes/Triangulation_dD_complex.h>

@@ -8,8 +8,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_TRIANGULATION_2_COMPLEX_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
-#include <CGAL/Topological_simplification/complexes/Simplicial_complex.h>
-#include <CGAL/Topological_simplification/complexes/internal/triangulation_adapter_support.h>
+#include <CGAL/Topological_simplification/complexes/Triangulation_adapter_base.h>
 
 #include <cstdint>
 #include <vector>
@@ -35,9 +34,10 @@ namespace Topological_simplification {
 ///
 /// \tparam Tr a `CGAL::Triangulation_2` or a class derived from it.
 template <class Tr>
-class Triangulation_2_complex : public Simplicial_complex<void>
+class Triangulation_2_complex
+  : public Triangulation_adapter_base<Tr, typename Tr::Vertex_handle, typename Tr::Face_handle>
 {
-  using Base = Simplicial_complex<void>;
+  using Base = Triangulation_adapter_base<Tr, typename Tr::Vertex_handle, typename Tr::Face_handle>;
 
 public:
   /// The triangulation type.
@@ -48,90 +48,43 @@ public:
   using Vertex_handle = typename Tr::Vertex_handle;
   /// Face handles of the triangulation.
   using Face_handle = typename Tr::Face_handle;
+  /// Cell ids.
+  using Cell = typename Base::Cell;
 
   /// The finite part of `tr`.
   /// \throws Invalid_input when `tr` has no finite vertex.
-  explicit Triangulation_2_complex(const Tr& tr) : Triangulation_2_complex(tr, Build(tr)) {}
+  explicit Triangulation_2_complex(const Tr& tr) : Base(tr, collect(tr), "Triangulation_2_complex") {}
 
-  /// The triangulation.
-  const Tr& triangulation() const { return *tr_; }
-  /// The position of vertex `v`, read from the triangulation.
-  const Point& point(Cell v) const { return index_.handle(std::size_t(v))->point(); }
-  /// The vertex handle of vertex id `v`.
-  Vertex_handle vertex_handle(Cell v) const { return index_.handle(std::size_t(v)); }
-  /// The vertex id of a finite vertex `vh`, or `number_of_vertices()` for the infinite vertex.
-  Cell vertex_id(Vertex_handle vh) const { return Cell(index_.id(vh)); }
   /// The face handle of a 2-cell `c` (when `triangulation().dimension() == 2`).
-  Face_handle face_handle(Cell c) const { return faces_[std::size_t(c - offset(2))]; }
+  Face_handle face_handle(Cell c) const { return this->top_handle(c); }
   /// The cell id of a finite face `fh` (when `triangulation().dimension() == 2`),
   /// or `number_of_cells()` when it is infinite.
-  Cell cell_of(Face_handle fh) const
-  {
-    std::vector<std::uint32_t> v(3);
-    for(int i = 0; i < 3; ++i) {
-      const std::size_t id = index_.id(fh->vertex(i));
-      if(id >= index_.size())
-        return number_of_cells();
-      v[std::size_t(i)] = std::uint32_t(id);
-    }
-    return find_simplex(v);
-  }
+  Cell cell_of(Face_handle fh) const { return this->top_cell_of(fh, 3); }
 
 private:
-  struct Build
+  static typename Base::Input collect(const Tr& tr)
   {
-    internal::Vertex_handle_index<Vertex_handle> index;
-    std::vector<std::vector<std::uint32_t>> by_dimension, ids;
-    std::vector<Face_handle> faces;
-
-    explicit Build(const Tr& tr)
-    {
-      if(tr.number_of_vertices() == 0)
-        throw Invalid_input("Triangulation_2_complex: the triangulation has no finite vertex");
-      index.reserve(tr.number_of_vertices());
-      for(auto it = tr.finite_vertices_begin(); it != tr.finite_vertices_end(); ++it)
-        index.add(it);
-      const int d = tr.dimension();
-      by_dimension.assign(std::size_t(d) + 1, {});
-      std::vector<std::uint32_t>& out = by_dimension[std::size_t(d)];
-      Vertex_handle v[3];
-      if(d == 2) {
-        faces.reserve(tr.number_of_faces());
-        for(auto it = tr.finite_faces_begin(); it != tr.finite_faces_end(); ++it) {
-          for(int i = 0; i < 3; ++i)
-            v[i] = it->vertex(i);
-          internal::append_sorted_tuple(index, v, 3, out);
-          faces.push_back(it);
-        }
-      } else if(d == 1) {
-        for(auto it = tr.finite_edges_begin(); it != tr.finite_edges_end(); ++it) {
-          v[0] = it->first->vertex(Tr::cw(it->second));
-          v[1] = it->first->vertex(Tr::ccw(it->second));
-          internal::append_sorted_tuple(index, v, 2, out);
-        }
-      } else {
-        out.push_back(0);
+    if(tr.number_of_vertices() == 0)
+      throw Invalid_input("Triangulation_2_complex: the triangulation has no finite vertex");
+    typename Base::Input in;
+    const int d = tr.dimension();
+    const auto same = [](auto it) { return it; };
+    in.start(tr.finite_vertices_begin(), tr.finite_vertices_end(), tr.number_of_vertices(), d, same);
+    Vertex_handle v[2];
+    if(d == 2) {
+      in.add_tops(tr.finite_faces_begin(), tr.finite_faces_end(), tr.number_of_faces(), 3, same);
+    } else if(d == 1) {
+      for(auto it = tr.finite_edges_begin(); it != tr.finite_edges_end(); ++it) {
+        v[0] = it->first->vertex(Tr::cw(it->second));
+        v[1] = it->first->vertex(Tr::ccw(it->second));
+        in.add_top(v, 2);
       }
+    } else {
+      in.add_single_vertex();
     }
-  };
-
-  Triangulation_2_complex(const Tr& tr, Build&& b)
-    : Base(b.by_dimension, b.index.size(), b.ids, "Triangulation_2_complex"), tr_(&tr),
-      index_(std::move(b.index))
-  {
-    if(!b.faces.empty()) {
-      faces_.resize(b.faces.size());
-      const std::vector<std::uint32_t>& ids = b.ids.back();
-      for(std::size_t j = 0; j < ids.size(); ++j)
-        faces_[ids[j]] = b.faces[j];
-    }
+    return in;
   }
-
-  const Tr* tr_;
-  internal::Vertex_handle_index<Vertex_handle> index_;
-  std::vector<Face_handle> faces_;
 };
-
 } // namespace Topological_simplification
 } // namespace CGAL
 

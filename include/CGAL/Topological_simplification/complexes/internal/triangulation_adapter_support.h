@@ -3,8 +3,9 @@
 //
 // Shared by the triangulation adapters: dense vertex ids for vertex handles
 // (a vector of handles, and a hash map from the vertex's address to its id,
-// both built once), and the flat, sorted, per-dimension tuples of the top
-// simplices that Simplicial_structure takes.
+// both built once), and what an adapter collects from its triangulation:
+// the flat, sorted, per-dimension tuples of the top simplices that
+// Simplicial_structure takes, with the handles of the top simplices.
 //
 // Why a hash map and not vertex info: a `Triangulation_vertex_base_with_info`
 // would force the user's vertex type and write into the user's
@@ -70,6 +71,52 @@ void append_sorted_tuple(const VertexIndex& index, const VertexHandle* v, std::s
   std::sort(t, t + w);
   out.insert(out.end(), t, t + w);
 }
+
+// What an adapter collects from its triangulation before the base is built:
+// the vertex index, the sorted tuples of the top simplices (one dimension)
+// and, when the top simplices have handles, those handles in input order.
+template <class VertexHandle, class TopHandle>
+struct Triangulation_adapter_input
+{
+  Vertex_handle_index<VertexHandle> index;
+  std::vector<std::vector<std::uint32_t>> by_dimension;
+  std::vector<TopHandle> tops;
+
+  // Indexes the n finite vertices [begin, end) in that order and starts the
+  // tuples of dimension d (the top simplices all have it). `handle` turns
+  // an iterator into a VertexHandle.
+  template <class Iterator, class ToHandle>
+  void start(Iterator begin, Iterator end, std::size_t n, int d, ToHandle handle)
+  {
+    index.reserve(n);
+    for(Iterator it = begin; it != end; ++it)
+      index.add(handle(it));
+    by_dimension.assign(std::size_t(d) + 1, {});
+  }
+  // The n top simplices [begin, end) of w vertices each (`it->vertex(i)`),
+  // with their handles `handle(it)`.
+  template <class Iterator, class ToHandle>
+  void add_tops(Iterator begin, Iterator end, std::size_t n, std::size_t w, ToHandle handle)
+  {
+    VertexHandle v[simplicial_max_dimension + 1];
+    tops.reserve(n);
+    for(Iterator it = begin; it != end; ++it) {
+      for(std::size_t i = 0; i < w; ++i)
+        v[i] = it->vertex(int(i));
+      add_top(v, w, handle(it));
+    }
+  }
+  // One top simplex of vertices v[0..w), with its handle.
+  void add_top(const VertexHandle* v, std::size_t w, TopHandle h)
+  {
+    add_top(v, w);
+    tops.push_back(h);
+  }
+  // One top simplex without a handle (a degenerate triangulation's faces).
+  void add_top(const VertexHandle* v, std::size_t w) { append_sorted_tuple(index, v, w, by_dimension.back()); }
+  // The single vertex of a 0-dimensional triangulation.
+  void add_single_vertex() { by_dimension.back().push_back(0); }
+};
 
 } // namespace internal
 } // namespace Topological_simplification
