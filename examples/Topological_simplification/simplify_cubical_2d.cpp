@@ -48,16 +48,7 @@ int main(int argc, char** argv)
   const auto filtration = TS::make_lower_star_filtration(grid, value);
   const auto result = TS::simplify(grid, filtration, TS::Target::betti_numbers(target));
 
-  auto print = [](const char* what, const std::vector<std::size_t>& b) {
-    std::cout << what << " (b0, b1) = (" << b[0] << ", " << b[1] << ")\n";
-  };
-  print("input   ", result.input_betti);
-  print("target  ", result.target_betti);
-  print("result  ", result.betti);
-  for(const auto& w : result.warnings)
-    std::cout << "warning: " << w << "\n";
-  std::cout << result.iterations.size() << " iteration(s); " << result.cut_cells.size() << " cells cut, "
-            << result.filled_cells.size() << " cells filled\n";
+  std::cout << result.summary();
   for(const auto& it : result.iterations)
     std::cout << "  iteration " << it.iteration << ": " << it.minor[0] + it.minor[1] << " minor pairs, "
               << it.candidate_cuts << " cuts and " << it.candidate_fills << " fills proposed, " << it.selected_cuts
@@ -75,7 +66,5 @@ int main(int argc, char** argv)
     }
     std::cout << "\n";
   }
-  if(!result.maximal)
-    std::cout << "not maximal: " << result.reason << "\n";
   return result.maximal ? 0 : 3;
 }

@@ -49,22 +49,15 @@ int main(int argc, char** argv)
   const auto filtration = TS::make_lower_star_filtration(grid, value);
   const auto result = TS::simplify(grid, filtration, TS::Target::betti_numbers(target));
 
-  auto print = [](const char* what, const std::vector<std::size_t>& b) {
-    std::cout << what << " (b0, b1, b2) = (" << b[0] << ", " << b[1] << ", " << b[2] << ")\n";
-  };
-  print("input   ", result.input_betti);
-  print("target  ", result.target_betti);
-  print("result  ", result.betti);
-  for(const auto& w : result.warnings)
-    std::cout << "warning: " << w << "\n";
+  std::cout << result.summary();
   std::size_t cut_by_dim[3] = {0, 0, 0}, fill_by_dim[3] = {0, 0, 0};
   for(const auto& c : result.cut_cells)
     ++cut_by_dim[c.dimension];
   for(const auto& c : result.filled_cells)
     ++fill_by_dim[c.dimension];
-  std::cout << result.cut_cells.size() << " cells cut (removing components/handles/voids: " << cut_by_dim[0] << "/"
-            << cut_by_dim[1] << "/" << cut_by_dim[2] << " cells), " << result.filled_cells.size()
-            << " cells filled (" << fill_by_dim[0] << "/" << fill_by_dim[1] << "/" << fill_by_dim[2] << ")\n";
+  std::cout << "cells cut removing components/handles/voids: " << cut_by_dim[0] << "/" << cut_by_dim[1] << "/"
+            << cut_by_dim[2] << ", filled: " << fill_by_dim[0] << "/" << fill_by_dim[1] << "/" << fill_by_dim[2]
+            << "\n";
   for(const auto& it : result.iterations)
     std::cout << "  iteration " << it.iteration << ": minor pairs " << it.minor[0] << "/" << it.minor[1] << "/"
               << it.minor[2] << ", " << it.candidate_cuts << " cuts and " << it.candidate_fills << " fills proposed, "
@@ -72,7 +65,5 @@ int main(int argc, char** argv)
               << it.seconds_persistence + it.seconds_skeletons + it.seconds_candidates + it.seconds_selection +
                    it.seconds_migration
               << " s)\n";
-  if(!result.maximal)
-    std::cout << "not maximal: " << result.reason << "\n";
   return result.maximal ? 0 : 3;
 }

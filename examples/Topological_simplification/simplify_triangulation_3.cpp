@@ -57,17 +57,6 @@ int main(int argc, char** argv)
   const auto filtration = TS::make_lower_star_filtration(K, field);
   const auto result = TS::simplify(K, filtration, TS::Target::betti_numbers(target));
 
-  auto print = [](const char* what, const std::vector<std::size_t>& b) {
-    std::cout << what << " (b0, b1, b2) = (" << b[0] << ", " << b[1] << ", " << b[2] << ")\n";
-  };
-  print("input   ", result.input_betti);
-  print("target  ", result.target_betti);
-  print("result  ", result.betti);
-  std::cout << result.cut_cells.size() << " simplices cut, " << result.filled_cells.size() << " filled, in "
-            << result.iterations.size() << " iterations\n";
-  for(const auto& w : result.warnings)
-    std::cout << "warning: " << w << "\n";
-  if(!result.maximal)
-    std::cout << "not maximal: " << result.reason << "\n";
+  std::cout << result.summary();
   return result.maximal ? 0 : 3;
 }

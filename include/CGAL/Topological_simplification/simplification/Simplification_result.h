@@ -74,6 +74,30 @@ struct Simplification_result
   std::string reason;                           ///< why the result is not maximal (empty when it is)
   std::vector<std::string> warnings;            ///< e.g. a target above the input's Betti number, clamped
   double seconds = 0;                           ///< total time
+
+  /// A few lines for people: the Betti numbers of the input, the target and
+  /// the result, how many cells were cut and filled in how many iterations,
+  /// the warnings, and why the result is not maximal when it is not.
+  std::string summary() const
+  {
+    auto betti_line = [](const char* what, const std::vector<std::size_t>& b) {
+      std::string names, values;
+      for(std::size_t k = 0; k < b.size(); ++k) {
+        names += (k ? ", b" : "b") + std::to_string(k);
+        values += (k ? ", " : "") + std::to_string(b[k]);
+      }
+      return std::string(what) + " (" + names + ") = (" + values + ")\n";
+    };
+    std::string out = betti_line("input  ", input_betti) + betti_line("target ", target_betti) +
+                      betti_line("result ", betti);
+    out += std::to_string(cut_cells.size()) + " cells cut, " + std::to_string(filled_cells.size()) + " filled, in " +
+           std::to_string(iterations.size()) + " iteration(s)\n";
+    for(const std::string& w : warnings)
+      out += "warning: " + w + "\n";
+    if(!maximal)
+      out += "not maximal: " + reason + "\n";
+    return out;
+  }
 };
 
 } // namespace Topological_simplification
