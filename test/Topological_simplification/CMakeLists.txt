@@ -16,6 +16,7 @@ add_executable(toposimp_tests
   test_skeleton.cpp
   test_simplification.cpp
   test_simplicial_complexes.cpp
+  test_tetrahedral.cpp
   test_volume_io.cpp)
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
 # -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.

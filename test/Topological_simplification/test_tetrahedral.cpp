@@ -1,0 +1,395 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The tetrahedral path for meshes: TetGen tetrahedralization of closed
+// triangulated surfaces generated here (a torus, a double torus, a sphere
+// with a cavity), the whole pipeline to (1,0,0), and Marching Tetrahedra
+// with localized refinement on random Delaunay complexes, against
+// brute-force Z/2 homology of the shape complex and V - E + F counted here.
+
+#include <CGAL/Topological_simplification/shapes/contour_simplicial_shape.h>
+#include <CGAL/Topological_simplification/shapes/simplify_simplicial_shape.h>
+#include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <catch2/catch.hpp>
+
+#include "support/z2_homology.h"
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace TS = CGAL::Topological_simplification;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+namespace {
+
+// A torus around the z axis, outward oriented.
+TS::Triangle_soup torus_soup(double R, double r, int nu, int nv)
+{
+  TS::Triangle_soup s;
+  const double pi = std::acos(-1.0);
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j) {
+      const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
+      s.points.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+    }
+  auto id = [&](int i, int j) { return std::uint32_t(((i + nu) % nu) * nv + (j + nv) % nv); };
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j) {
+      s.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      s.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return s;
+}
+
+// The boundary of a union of unit voxels (in[i][j][k] for i < n), outward
+// oriented, each square as two triangles. The voxel set must not touch
+// itself along an edge or a vertex only.
+TS::Triangle_soup voxel_soup(const std::vector<std::array<int, 3>>& voxels)
+{
+  std::set<std::array<int, 3>> in(voxels.begin(), voxels.end());
+  std::map<std::array<int, 3>, std::uint32_t> ids;
+  TS::Triangle_soup s;
+  auto vertex = [&](std::array<int, 3> p) {
+    auto it = ids.find(p);
+    if(it != ids.end())
+      return it->second;
+    const std::uint32_t v = std::uint32_t(s.points.size());
+    s.points.emplace_back(p[0], p[1], p[2]);
+    ids.emplace(p, v);
+    return v;
+  };
+  for(const auto& x : voxels)
+    for(int a = 0; a < 3; ++a)
+      for(int dir = 0; dir < 2; ++dir) {
+        std::array<int, 3> y = x;
+        y[std::size_t(a)] += dir ? 1 : -1;
+        if(in.count(y))
+          continue;
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        std::array<std::uint32_t, 4> q;
+        const int off[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        for(int k = 0; k < 4; ++k) {
+          std::array<int, 3> p = x;
+          p[std::size_t(a)] += dir;
+          p[std::size_t(b)] += off[k][0];
+          p[std::size_t(c)] += off[k][1];
+          q[std::size_t(k)] = vertex(p);
+        }
+        if(!dir)
+          std::swap(q[1], q[3]);
+        s.triangles.push_back({q[0], q[1], q[2]});
+        s.triangles.push_back({q[0], q[2], q[3]});
+      }
+  return s;
+}
+
+std::vector<std::array<int, 3>> double_torus_voxels()
+{
+  std::vector<std::array<int, 3>> v;
+  for(int i = 0; i < 5; ++i)
+    for(int j = 0; j < 3; ++j)
+      if(!(j == 1 && (i == 1 || i == 3)))
+        v.push_back({i, j, 0});
+  return v;
+}
+
+std::vector<std::array<int, 3>> cavity_voxels()
+{
+  std::vector<std::array<int, 3>> v;
+  for(int i = 0; i < 4; ++i)
+    for(int j = 0; j < 4; ++j)
+      for(int k = 0; k < 4; ++k)
+        if(!(i >= 1 && i <= 2 && j >= 1 && j <= 2 && k >= 1 && k <= 2))
+          v.push_back({i, j, k});
+  return v;
+}
+
+// The inside test of a closed, consistently oriented soup.
+struct Side_test
+{
+  explicit Side_test(const TS::Triangle_soup& soup)
+  {
+    std::vector<std::vector<std::size_t>> polygons;
+    for(const auto& t : soup.triangles)
+      polygons.push_back({t[0], t[1], t[2]});
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup.points, polygons, mesh);
+  }
+  std::vector<char> operator()(const std::vector<Point>& points) const
+  {
+    CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
+    std::vector<char> in(points.size());
+    for(std::size_t i = 0; i < points.size(); ++i)
+      in[i] = side(points[i]) != CGAL::ON_UNBOUNDED_SIDE;
+    return in;
+  }
+  Mesh mesh;
+};
+
+double tetrahedra_volume(const TS::Tetrahedral_shape& s)
+{
+  double v = 0;
+  const auto& K = s.complex;
+  for(auto c = K.offset(3); c < K.offset(4); ++c) {
+    Point p[4];
+    int n = 0;
+    K.for_each_vertex(c, [&](std::uint64_t u) { p[n++] = K.point(u); });
+    v += std::abs(CGAL::volume(p[0], p[1], p[2], p[3]));
+  }
+  return v;
+}
+
+// Euler characteristic of a mesh counted here, and its connected components.
+std::pair<long long, std::size_t> euler_and_components(const Mesh& m)
+{
+  std::vector<std::size_t> parent(m.number_of_vertices());
+  for(std::size_t i = 0; i < parent.size(); ++i)
+    parent[i] = i;
+  std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
+    return parent[x] == x ? x : parent[x] = find(parent[x]);
+  };
+  std::set<std::pair<std::size_t, std::size_t>> edges;
+  for(auto f : m.faces()) {
+    std::vector<std::size_t> v;
+    for(auto u : CGAL::vertices_around_face(m.halfedge(f), m))
+      v.push_back(std::size_t(u));
+    for(std::size_t i = 0; i < v.size(); ++i) {
+      const std::size_t a = v[i], b = v[(i + 1) % v.size()];
+      edges.insert({std::min(a, b), std::max(a, b)});
+      parent[find(a)] = find(b);
+    }
+  }
+  std::set<std::size_t> roots;
+  for(auto u : m.vertices())
+    roots.insert(find(std::size_t(u)));
+  const long long chi = (long long)m.number_of_vertices() - (long long)edges.size() + (long long)m.number_of_faces();
+  return {chi, roots.size()};
+}
+
+void check_shape(const TS::Triangle_soup& soup, std::array<std::size_t, 3> betti, double resolution)
+{
+  TS::Tetrahedralization_options o;
+  o.resolution = resolution;
+  const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
+  INFO("fallback: " << shape.statistics.fallback_reason);
+  CHECK(shape.statistics.path == TS::Tetrahedralization_path::constrained);
+  CHECK(shape.complex.euler_characteristic() == 1);
+  CHECK(shape.statistics.tetrahedra > 100);
+  // The box is covered: the tetrahedra fill its volume.
+  const auto& b = shape.statistics.box;
+  const double box_volume = (b[3] - b[0]) * (b[4] - b[1]) * (b[5] - b[2]);
+  CHECK(std::abs(tetrahedra_volume(shape) - box_volume) < 1e-9 * box_volume);
+  // Every soup vertex is a negative vertex of the complex (on the surface).
+  std::size_t negative = 0;
+  for(double v : shape.values)
+    negative += v < 0;
+  CHECK(negative >= soup.points.size());
+
+  TS::Volume_simplification_options opt;
+  opt.simplify = false;
+  const auto analysis = TS::simplify_tetrahedral_shape(shape.complex, shape.values, opt);
+  CHECK(analysis.input_betti == std::vector<std::size_t>{betti[0], betti[1], betti[2]});
+  CHECK(analysis.grid == (std::array<std::uint64_t, 3>{{0, 0, 0}}));
+
+  opt.simplify = true;
+  opt.target = TS::Target::betti_numbers({1, 0, 0});
+  TS::Simplicial_contouring_statistics cs;
+  const auto r = TS::simplify_tetrahedral_shape(shape.complex, shape.values, opt, &cs);
+  INFO(r.mesh_report.to_string());
+  CHECK(r.maximal);
+  CHECK(r.betti == std::vector<std::size_t>{1, 0, 0});
+  CHECK(r.mesh_report.valid());
+  CHECK(r.mesh_matches);
+  CHECK(r.success());
+  CHECK(cs.rejected_faces == 0);
+  CHECK(r.cut_cells + r.filled_cells > 0);
+  const auto ec = euler_and_components(r.mesh);
+  CHECK(ec.second == 1);
+  CHECK(ec.first == 2);
+  // Labels: some face shows the change.
+  auto label = r.mesh.property_map<Mesh::Face_index, std::uint8_t>("f:label");
+  REQUIRE(label.second);
+  std::size_t changed = 0;
+  for(auto f : r.mesh.faces())
+    changed += label.first[f] != 0;
+  CHECK(changed > 0);
+}
+
+// A random Delaunay complex in the unit cube.
+TS::Simplicial_complex<Point> random_delaunay(std::mt19937& rng, int n)
+{
+  using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
+  using Tds = CGAL::Triangulation_data_structure_3<Vb>;
+  using DT = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<std::pair<Point, std::uint32_t>> pts;
+  for(int i = 0; i < n; ++i)
+    pts.emplace_back(Point(U(rng), U(rng), U(rng)), std::uint32_t(i));
+  DT dt(pts.begin(), pts.end());
+  std::vector<Point> points(static_cast<std::size_t>(n));
+  for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+    points[v->info()] = v->point();
+  std::vector<std::array<std::uint32_t, 4>> tets;
+  for(auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+    tets.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
+  return TS::Simplicial_complex<Point>(tets, points);
+}
+
+} // namespace
+
+TEST_CASE("Tetrahedral: a torus, tetrahedralized and simplified to a ball", "[tetrahedral]")
+{
+  check_shape(torus_soup(2.0, 0.7, 32, 16), {1, 1, 0}, 24);
+}
+
+TEST_CASE("Tetrahedral: a double torus, tetrahedralized and simplified to a ball", "[tetrahedral]")
+{
+  check_shape(voxel_soup(double_torus_voxels()), {1, 2, 0}, 24);
+}
+
+TEST_CASE("Tetrahedral: a sphere with a cavity, tetrahedralized and simplified to a ball", "[tetrahedral]")
+{
+  check_shape(voxel_soup(cavity_voxels()), {1, 0, 1}, 20);
+}
+
+TEST_CASE("Tetrahedral: a self-intersecting soup falls back to the Delaunay path", "[tetrahedral]")
+{
+  // Two tori crossing each other: the soup intersects itself.
+  TS::Triangle_soup a = torus_soup(2.0, 0.7, 24, 12);
+  const TS::Triangle_soup b = torus_soup(2.0, 0.7, 24, 12);
+  const std::uint32_t off = std::uint32_t(a.points.size());
+  for(const Point& p : b.points)
+    a.points.emplace_back(p.x() + 1.3, p.z(), p.y()); // rotated and shifted: interlocked and crossing
+  for(const auto& t : b.triangles)
+    a.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+  auto inside_nothing = [](const std::vector<Point>& p) { return std::vector<char>(p.size(), 0); };
+  TS::Tetrahedralization_options o;
+  o.resolution = 16;
+  const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(a, inside_nothing, o);
+  CHECK(shape.statistics.path == TS::Tetrahedralization_path::delaunay);
+  CHECK(!shape.statistics.fallback_reason.empty());
+  CHECK(shape.complex.euler_characteristic() == 1);
+  CHECK(shape.values.size() == std::size_t(shape.complex.number_of_vertices()));
+  // Surface vertices are in the shape thanks to delta.
+  std::size_t negative = 0;
+  for(double v : shape.values)
+    negative += v < 0;
+  CHECK(negative >= a.points.size() / 2);
+}
+
+TEST_CASE("Tetrahedral: bad inputs", "[tetrahedral]")
+{
+  auto none = [](const std::vector<Point>& p) { return std::vector<char>(p.size(), 0); };
+  TS::Triangle_soup s;
+  CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none), TS::Invalid_input);
+  s = torus_soup(2, 0.5, 8, 6);
+  s.triangles.push_back({0, 1, 9999});
+  CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none), TS::Invalid_input);
+  s = torus_soup(2, 0.5, 8, 6);
+  TS::Tetrahedralization_options o;
+  o.resolution = 0;
+  CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none, o), TS::Invalid_input);
+  auto wrong = [](const std::vector<Point>&) { return std::vector<char>(3, 0); };
+  CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, wrong), TS::Invalid_input);
+  s.triangles.assign(1, {0, 0, 1});
+  CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none), TS::Invalid_input);
+
+  std::mt19937 rng(7);
+  const auto K = random_delaunay(rng, 20);
+  TS::Volume_simplification_options opt;
+  CHECK_THROWS_AS(TS::simplify_tetrahedral_shape(K, std::vector<double>(3, 0.0), opt), TS::Invalid_input);
+  std::vector<double> values(std::size_t(K.number_of_vertices()), -1.0);
+  values[0] = std::nan("");
+  CHECK_THROWS_AS(TS::simplify_tetrahedral_shape(K, values, opt), TS::Invalid_input);
+  // Not a 3-ball: two tetrahedra sharing only an edge is pure but fine; three
+  // tetrahedra on one triangle is not.
+  const std::vector<std::array<int, 4>> fan = {{0, 1, 2, 3}, {0, 1, 2, 4}, {0, 1, 2, 5}};
+  const std::vector<Point> pts = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0),
+                                  Point(0, 0, 1), Point(0, 0, -1), Point(1, 1, 1)};
+  const TS::Simplicial_complex<Point> F3(fan, pts);
+  const std::vector<double> fv(6, -1.0);
+  const auto F = TS::make_lower_star_filtration(F3, fv);
+  Mesh m;
+  CHECK_THROWS_AS(TS::contour_simplicial_shape(F3, F, fv, m), TS::Invalid_input);
+}
+
+TEST_CASE("Tetrahedral: Marching Tetrahedra with refinement on random Delaunay complexes", "[tetrahedral]")
+{
+  std::mt19937 rng(2026);
+  std::size_t cases = 0, with_nontrivial = 0, with_border = 0, simplified = 0;
+  for(int iter = 0; iter < 120; ++iter) {
+    const int n = 20 + int(rng() % 40);
+    const auto K = random_delaunay(rng, n);
+    REQUIRE(K.euler_characteristic() == 1);
+    std::uniform_real_distribution<double> U(-1, 1);
+    std::vector<double> values(std::size_t(K.number_of_vertices()));
+    const double bias = U(rng) * 0.4;
+    for(double& v : values)
+      v = U(rng) + bias;
+    const auto F0 = TS::make_lower_star_filtration(K, values);
+    // Half of the cases: after simplification towards (1,0,0), or a random
+    // target, which cuts and fills and leaves nontrivial cells.
+    TS::Filtration<std::uint32_t> F = F0;
+    TS::Contouring_options copt;
+    if(iter % 2 == 1) {
+      const std::size_t b1 = rng() % 2, b2 = rng() % 2;
+      const auto s = TS::simplify(K, F0, TS::Target::betti_numbers({1, b1, b2}));
+      F = s.filtration;
+      for(const auto& c : s.cut_cells)
+        copt.cut_cells.push_back(c.cell);
+      for(const auto& c : s.filled_cells)
+        copt.filled_cells.push_back(c.cell);
+      simplified += !s.cut_cells.empty() || !s.filled_cells.empty();
+    }
+    const auto betti = toposimp_test::z2_betti_numbers(K, [&](std::uint64_t c) { return F.is_negative(std::size_t(c)); });
+    // Nontrivial cells counted here.
+    std::size_t nontrivial = 0;
+    for(std::uint64_t c = K.offset(1); c < K.number_of_cells(); ++c) {
+      bool all = true;
+      K.for_each_vertex(c, [&](std::uint64_t v) { all = all && F.is_negative(std::size_t(v)); });
+      nontrivial += all && !F.is_negative(std::size_t(c));
+    }
+    Mesh mesh;
+    const auto st = TS::contour_simplicial_shape(K, F, values, mesh, copt);
+    INFO("case " << iter << ", " << n << " points");
+    CHECK(st.nontrivial_cells == nontrivial);
+    CHECK(st.rejected_faces == 0);
+    with_nontrivial += nontrivial > 0;
+    with_border += st.border_triangles > 0;
+    const auto report = TS::check_mesh(mesh);
+    INFO(report.to_string());
+    std::array<std::size_t, 3> expected{{betti[0], betti[1], betti[2]}};
+    CHECK(betti[3] == 0);
+    if(betti[0] == 0) {
+      CHECK(mesh.number_of_faces() == 0);
+    } else {
+      CHECK(report.closed);
+      CHECK(report.edge_manifold);
+      CHECK(report.vertex_manifold);
+      CHECK(report.oriented_outward);
+      CHECK(report.betti_valid);
+      CHECK(report.betti == expected);
+      // Independently: V - E + F = 2 (b0 - b1 + b2) for the boundary of the solid.
+      const auto ec = euler_and_components(mesh);
+      CHECK(ec.first == 2 * ((long long)betti[0] - (long long)betti[1] + (long long)betti[2]));
+    }
+    ++cases;
+  }
+  CHECK(cases >= 100);
+  CHECK(with_nontrivial >= 10);
+  CHECK(with_border >= 10);
+  CHECK(simplified >= 10);
+}
