@@ -10,7 +10,9 @@
 // TetGen 1.5 builds a constrained quality tetrahedralization of it (-p, -q
 // radius-edge bound, -a maximum volume from `resolution`, -Q quiet), so the
 // surface is made of faces of the complex. TetGen rejects self-intersecting
-// or badly degenerate PLCs (in library mode it throws an int): then the
+// or badly degenerate PLCs (in library mode it throws an int, and version
+// 1.5 then crashes freeing its memory twice, so on POSIX systems TetGen runs
+// in a forked child process that sends the mesh back through a pipe): then the
 // surface points and the box are tetrahedralized without constraints
 // (Delaunay with the same quality and volume bounds) and the result says
 // which path was taken and why. Values: the unsigned distance to the soup
@@ -33,6 +35,14 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <tetgen.h>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <cerrno>
+#include <csignal>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -92,7 +102,7 @@ struct Tetrahedralization_statistics
   double seconds = 0;                      ///< wall-clock time, all included
   Tetrahedralization_path path = Tetrahedralization_path::constrained; ///< the path taken
   std::string fallback_reason;             ///< why the Delaunay path was taken (empty otherwise)
-  std::string switches;                    ///< the TetGen switches of the path taken
+  std::string switches;                    ///< the TetGen switches of the path taken (the Delaunay path refines a plain `Q` run with them)
   double delta = 0;                        ///< the offset subtracted from the values
   double mean_edge_length = 0;             ///< of the tetrahedralization
   std::array<double, 6> box{{0, 0, 0, 0, 0, 0}}; ///< the enlarged box: xmin, ymin, zmin, xmax, ymax, zmax
@@ -127,8 +137,9 @@ struct Tetgen_mesh
   std::vector<std::uint32_t> tetrahedra; // 4 per tetrahedron
 };
 
-// Runs TetGen; returns an empty string on success, else why it failed.
-inline std::string run_tetgen(const std::vector<double>& xyz, const std::vector<Triangle_soup::Triangle>& triangles,
+// Runs TetGen in this process; returns an empty string on success, else why
+// it failed.
+inline std::string run_tetgen_here(const std::vector<double>& xyz, const std::vector<Triangle_soup::Triangle>& triangles,
                               const std::array<std::uint32_t, 8>& corner, const std::string& switches,
                               Tetgen_mesh& result)
 {
@@ -161,8 +172,15 @@ inline std::string run_tetgen(const std::vector<double>& xyz, const std::vector<
   }
   std::vector<char> sw(switches.begin(), switches.end());
   sw.push_back('\0');
+  tetgenio delaunay;
   try {
-    tetrahedralize(sw.data(), &in, &out);
+    if(plc) {
+      tetrahedralize(sw.data(), &in, &out);
+    } else { // quality refinement (-r) of the Delaunay tetrahedralization
+      char plain[] = "Q";
+      tetrahedralize(plain, &in, &delaunay);
+      tetrahedralize(sw.data(), &delaunay, &out);
+    }
   } catch(int code) {
     return "TetGen failed with code " + std::to_string(code) +
            (code == 3 ? " (self-intersecting or overlapping facets)" : code == 1 ? " (out of memory)" : "");
@@ -190,6 +208,118 @@ inline std::string run_tetgen(const std::vector<double>& xyz, const std::vector<
       result.tetrahedra[4 * std::size_t(t) + std::size_t(q)] = id[std::size_t(v)];
     }
   return std::string();
+}
+
+#if defined(__unix__) || defined(__APPLE__)
+// Writes or reads all of a buffer through a pipe.
+inline bool write_all(int fd, const void* data, std::size_t n)
+{
+  const char* p = static_cast<const char*>(data);
+  while(n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if(w < 0 && errno == EINTR)
+      continue;
+    if(w <= 0)
+      return false;
+    p += w;
+    n -= std::size_t(w);
+  }
+  return true;
+}
+
+inline bool read_all(int fd, void* data, std::size_t n)
+{
+  char* p = static_cast<char*>(data);
+  while(n > 0) {
+    const ssize_t r = ::read(fd, p, n);
+    if(r < 0 && errno == EINTR)
+      continue;
+    if(r <= 0)
+      return false;
+    p += r;
+    n -= std::size_t(r);
+  }
+  return true;
+}
+#endif
+
+// Runs TetGen in a child process where fork() is available: TetGen 1.5
+// frees its memory twice when it gives up in library mode (terminatetetgen
+// frees it, then the destructor does), which crashes the process, so a
+// failure must not happen in ours. The child sends the mesh through a pipe.
+inline std::string run_tetgen(const std::vector<double>& xyz, const std::vector<Triangle_soup::Triangle>& triangles,
+                              const std::array<std::uint32_t, 8>& corner, const std::string& switches,
+                              Tetgen_mesh& result)
+{
+#if defined(__unix__) || defined(__APPLE__)
+  int fd[2];
+  if(::pipe(fd) != 0)
+    return run_tetgen_here(xyz, triangles, corner, switches, result);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = ::fork();
+  if(pid < 0) {
+    ::close(fd[0]);
+    ::close(fd[1]);
+    return run_tetgen_here(xyz, triangles, corner, switches, result);
+  }
+  if(pid == 0) { // the child: default signal handling, run, send, exit
+    ::close(fd[0]);
+    for(int sig : {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL})
+      std::signal(sig, SIG_DFL);
+    int status = 0;
+    std::string error;
+    try {
+      error = run_tetgen_here(xyz, triangles, corner, switches, result);
+    } catch(...) {
+      error = "TetGen failed (exception)";
+    }
+    const std::uint64_t head[3] = {std::uint64_t(error.size()), std::uint64_t(result.points.size()),
+                                   std::uint64_t(result.tetrahedra.size())};
+    bool ok = write_all(fd[1], head, sizeof(head)) && write_all(fd[1], error.data(), error.size());
+    if(ok && error.empty()) {
+      std::vector<double> p(3 * result.points.size());
+      for(std::size_t i = 0; i < result.points.size(); ++i)
+        for(int a = 0; a < 3; ++a)
+          p[3 * i + std::size_t(a)] = result.points[i][a];
+      ok = write_all(fd[1], p.data(), p.size() * sizeof(double)) &&
+           write_all(fd[1], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t));
+    }
+    status = ok ? 0 : 1;
+    ::close(fd[1]);
+    ::_exit(status);
+  }
+  ::close(fd[1]);
+  std::uint64_t head[3] = {0, 0, 0};
+  std::string error;
+  bool ok = read_all(fd[0], head, sizeof(head)) && head[0] < (std::uint64_t(1) << 20);
+  if(ok) {
+    error.resize(std::size_t(head[0]));
+    ok = read_all(fd[0], &error[0], error.size());
+  }
+  if(ok && error.empty()) {
+    std::vector<double> p(std::size_t(3 * head[1]));
+    result.tetrahedra.resize(std::size_t(head[2]));
+    ok = read_all(fd[0], p.data(), p.size() * sizeof(double)) &&
+         read_all(fd[0], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t));
+    result.points.clear();
+    result.points.reserve(std::size_t(head[1]));
+    for(std::size_t i = 0; ok && i < std::size_t(head[1]); ++i)
+      result.points.emplace_back(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+  }
+  ::close(fd[0]);
+  int status = 0;
+  while(::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if(WIFSIGNALED(status))
+    return "TetGen gave up and crashed (signal " + std::to_string(WTERMSIG(status)) +
+           "; it rejects self-intersecting or degenerate facets)";
+  if(!ok)
+    return "TetGen's process ended without a mesh";
+  return error;
+#else
+  return run_tetgen_here(xyz, triangles, corner, switches, result);
+#endif
 }
 
 inline std::string format_number(double x)
@@ -319,7 +449,7 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
   if(!error.empty()) {
     stats.path = Tetrahedralization_path::delaunay;
     stats.fallback_reason = error;
-    stats.switches = quality;
+    stats.switches = "r" + quality;
     const std::string second = internal::run_tetgen(xyz, triangles, corner, stats.switches, mesh);
     if(!second.empty())
       throw Invalid_input(who + "the constrained tetrahedralization failed (" + error +
