@@ -36,5 +36,8 @@
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+#include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
+#include <CGAL/Topological_simplification/shapes/contour_simplicial_shape.h>
+#include <CGAL/Topological_simplification/shapes/simplify_simplicial_shape.h>
 
 #endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_H
