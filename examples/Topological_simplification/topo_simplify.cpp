@@ -10,8 +10,11 @@
 // 3 a target or mesh check failed (outputs are still written).
 
 #include <CGAL/Topological_simplification/persistence/Persistence_diagram_svg.h>
+#include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
+#include <CGAL/Topological_simplification/shapes/mesh_to_volume.h>
+#include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
 
 #include <CLI/CLI.hpp>
@@ -43,7 +46,9 @@ const char* const description =
   "result. The shape is {value < iso} (--inside below) or {value > iso} (--inside above, CT style) of a\n"
   "3D volume: NRRD (.nrrd/.nhdr), MetaImage (.mha/.mhd), NumPy (.npy), MRC/CCP4 (.mrc/.map), legacy VTK\n"
   "(.vtk) or RAW (.raw with --raw-dims and --raw-type). Its topology is that of the inside voxels with\n"
-  "6-connectivity. Without INPUT, a built-in demo volume is simplified and the outputs are written into\n"
+  "6-connectivity. A mesh (.off, .obj, .ply, .stl; any triangle or polygon soup) is repaired and turned\n"
+  "into a signed distance grid (--resolution cells along its longest side) whose inside is where the\n"
+  "generalized winding number is at least 1/2 (--complex cubical). Without INPUT, a built-in demo volume is simplified and the outputs are written into\n"
   "the current folder.";
 
 const char* const examples =
@@ -52,6 +57,7 @@ const char* const examples =
   "  topo_simplify ct.nrrd --iso 300 --inside above --analyze --diagram d.svg\n"
   "  topo_simplify ct.nrrd --iso 300 --inside above --target 1,0,0 -o bone.ply --report r.json\n"
   "  topo_simplify vessels.mha --iso 0.5 --target 2,0,0 --measure prefer-fill -o v.obj\n"
+  "  topo_simplify scan.stl --target 1,0,0 --resolution 192 -o clean.ply\n"
   "  topo_simplify map.mrc --iso 0.1 --inside above --keep-persistence 0.05 -o m.off\n"
   "  topo_simplify skull.raw --raw-dims 256,256,256 --raw-type uint8 --iso 60 --inside above \\\n"
   "                --target 1,*,0 -o skull.stl          # '*' keeps every feature of a dimension\n"
@@ -61,7 +67,8 @@ const char* const examples =
 struct Options
 {
   std::string input, output, report, diagram, pairs, target, measure = "time", inside = "below";
-  std::string raw_dims, raw_type, raw_endian = "little";
+  std::string raw_dims, raw_type, raw_endian = "little", complex = "cubical";
+  std::uint64_t resolution = 128;
   double iso = 0, keep_persistence = -1, keep_percent = -1;
   std::size_t max_iterations = 1000;
   bool quiet = false, analyze = false;
@@ -216,6 +223,11 @@ int main(int argc, char** argv)
   app.add_option("--raw-type", opt.raw_type, "RAW input: uint8|int8|uint16|int16|uint32|int32|float32|float64");
   app.add_option("--raw-endian", opt.raw_endian, "RAW input: little (default) or big")
     ->check(CLI::IsMember({"little", "big"}));
+  app.add_option("--resolution", opt.resolution,
+                 "mesh input: cells of the signed distance grid along the longest side (default 128)")
+    ->check(CLI::Range(2, 4096));
+  app.add_option("--complex", opt.complex, "mesh input: the cell complex, cubical (a signed distance grid)")
+    ->check(CLI::IsMember({"cubical"}));
   app.footer(examples);
   try {
     app.parse(argc, argv);
@@ -280,12 +292,63 @@ int main(int argc, char** argv)
     TS::Volume_read_options ropt;
     if(!opt.raw_dims.empty() || !opt.raw_type.empty())
       ropt = TS::raw_read_options(opt.raw_dims, opt.raw_type, opt.raw_endian);
-    const TS::Scalar_volume volume = demo ? demo_volume() : TS::read_volume(opt.input, ropt);
+    const std::string in_ext = demo ? std::string() : TS::internal::lower_extension(opt.input);
+    const bool mesh_input = in_ext == ".off" || in_ext == ".obj" || in_ext == ".ply" || in_ext == ".stl";
+    json mesh_input_json;
+    TS::Scalar_volume volume;
+    if(mesh_input) {
+      if(app.count("--iso") || opt.inside != "below" || !opt.raw_dims.empty() || !opt.raw_type.empty())
+        throw TS::Invalid_input(opt.input + ": --iso, --inside and --raw-* do not apply to a mesh input");
+      TS::Mesh_read_report rr;
+      TS::Triangle_soup soup = TS::read_mesh(opt.input, &rr);
+      say("read: " + opt.input + ", " + rr.to_string());
+      const TS::Soup_repair_report rep = TS::repair_triangle_soup(soup);
+      say("repair: " + rep.to_string());
+      TS::Signed_distance_options sopt;
+      sopt.resolution = opt.resolution;
+      TS::Signed_distance_report srep;
+      volume = TS::signed_distance_volume(soup, sopt, &srep);
+      say("signed distance: " + std::to_string(volume.size[0]) + "x" + std::to_string(volume.size[1]) + "x" +
+          std::to_string(volume.size[2]) + " grid, " + std::to_string(srep.exact_distances) + " exact distances, " +
+          std::to_string(srep.inside_points) + " points inside");
+      mesh_input_json = {{"format", rr.format},
+                         {"vertices_read", rr.vertices_read},
+                         {"polygons_read", rr.polygons_read},
+                         {"polygons_triangulated", rr.polygons_triangulated},
+                         {"polygons_dropped", rr.polygons_dropped},
+                         {"stl_vertices_merged", rr.stl_vertices_merged},
+                         {"triangles_read", rr.triangles},
+                         {"vertices_welded", rep.vertices_welded},
+                         {"unused_vertices_removed", rep.unused_vertices_removed},
+                         {"repeated_index_faces_removed", rep.repeated_index_faces_removed},
+                         {"zero_area_faces_removed", rep.zero_area_faces_removed},
+                         {"duplicate_faces_removed", rep.duplicate_faces_removed},
+                         {"components", rep.components},
+                         {"closed_components", rep.closed_components},
+                         {"non_orientable_components", rep.non_orientable_components},
+                         {"inner_shells", rep.inner_shells},
+                         {"faces_flipped", rep.faces_flipped_for_consistency},
+                         {"components_reversed", rep.components_reversed},
+                         {"boundary_edges", rep.boundary_edges},
+                         {"non_manifold_edges", rep.non_manifold_edges},
+                         {"complex", opt.complex},
+                         {"resolution", opt.resolution},
+                         {"grid_points", srep.points},
+                         {"exact_distances", srep.exact_distances},
+                         {"inside_points", srep.inside_points},
+                         {"seconds_winding", srep.seconds_winding},
+                         {"seconds_distance", srep.seconds_distance}};
+    } else {
+      if(app.count("--resolution") || app.count("--complex"))
+        throw TS::Invalid_input("--resolution and --complex apply to a mesh input (.off, .obj, .ply, .stl) only");
+      volume = demo ? demo_volume() : TS::read_volume(opt.input, ropt);
+    }
     if(volume.dimension != 3)
       throw TS::Invalid_input((demo ? std::string("demo") : opt.input) + ": a 3D volume is needed, this one is " +
                               std::to_string(volume.dimension) + "D");
     const double t_read = seconds_since(t0);
-    say("read: " + (demo ? std::string("built-in demo volume (a noisy solid torus with voids and specks)")
+    if(!mesh_input)
+      say("read: " + (demo ? std::string("built-in demo volume (a noisy solid torus with voids and specks)")
                          : opt.input) +
         ", " + std::to_string(volume.size[0]) + "x" + std::to_string(volume.size[1]) + "x" +
         std::to_string(volume.size[2]) + " " + volume.source_type);
@@ -358,6 +421,8 @@ int main(int argc, char** argv)
                        {"inside", opt.inside},
                        {"cells", r.cells},
                        {"betti", betti_json(r.input_betti)}};
+    if(mesh_input)
+      report["mesh_input"] = mesh_input_json;
     report["target"] = opt.analyze ? json("analysis only")
                                    : json{{"rule", vopt.target.description(3)}, {"betti", r.target_betti}};
     report["achieved"] = {{"betti", betti_json(r.betti)}};

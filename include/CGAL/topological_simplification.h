@@ -30,6 +30,10 @@
 #include <CGAL/Topological_simplification/persistence/Persistence_diagram_svg.h>
 
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
+#include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
+#include <CGAL/Topological_simplification/shapes/winding_number.h>
+#include <CGAL/Topological_simplification/shapes/mesh_to_volume.h>
 
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>

@@ -11,6 +11,7 @@ add_executable(toposimp_tests
   test_complexes.cpp
   test_contouring.cpp
   test_filtration.cpp
+  test_mesh_input.cpp
   test_persistence.cpp
   test_selection.cpp
   test_skeleton.cpp

@@ -424,3 +424,43 @@ TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[progr
       CHECK_THAT(help.out, Catch::Contains(opt));
   }
 }
+
+TEST_CASE("topo_simplify: a mesh input (torus .off) simplified to a ball", "[programs][tool][mesh]")
+{
+  const std::string dir = fixtures::scratch_dir("tool_mesh");
+  // An analytic torus (R 2, r 0.75), written as OFF.
+  const int n = 48, m = 24;
+  const double pi = 3.14159265358979323846;
+  std::ostringstream off;
+  off << "OFF\n" << n * m << " " << 2 * n * m << " 0\n";
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < m; ++j) {
+      const double u = 2 * pi * i / n, v = 2 * pi * j / m;
+      off << (2 + 0.75 * std::cos(v)) * std::cos(u) << " " << (2 + 0.75 * std::cos(v)) * std::sin(u) << " "
+          << 0.75 * std::sin(v) << "\n";
+    }
+  auto id = [&](int i, int j) { return ((i + n) % n) * m + (j + m) % m; };
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < m; ++j)
+      off << "3 " << id(i, j) << " " << id(i + 1, j) << " " << id(i + 1, j + 1) << "\n3 " << id(i, j) << " "
+          << id(i + 1, j + 1) << " " << id(i, j + 1) << "\n";
+  const std::string input = dir + "/torus.off", out = dir + "/ball.off", report = dir + "/torus.json";
+  fixtures::write_file(input, off.str());
+  const Run r = run(tool + " " + input + " --target 1,0,0 --resolution 48 --complex cubical -o " + out +
+                      " --report " + report,
+                    dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const Off_mesh mesh = read_off(out);
+  REQUIRE(mesh.euler.size() == 1);
+  CHECK(mesh.euler[0] == 2);
+  const std::string rep = fixtures::read_file(report);
+  CHECK_THAT(rep, Catch::Contains("\"mesh_input\""));
+  CHECK_THAT(rep, Catch::Contains("\"closed_components\": 1"));
+  // Mesh-only and volume-only options are refused with exit code 2.
+  const Run iso = run(tool + " " + input + " --iso 1 --target 1,0,0 -o " + out, dir);
+  CHECK(iso.exit_code == 2);
+  const Run bad = run(tool + " " + dir + "/missing.stl --target 1,0,0 -o " + out, dir);
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("missing.stl"));
+}
