@@ -674,7 +674,7 @@ TEST_CASE("Fast_winding_number agrees with a brute-force solid-angle sum", "[mes
   std::vector<P> q;
   for(int i = 0; i < 400; ++i)
     q.emplace_back(x(g), x(g), z(g));
-  for(const Soup* s : {&closed, &open}) {
+  for(const Soup* s : std::vector<const Soup*>{&closed, &open}) {
     std::vector<double> exact(q.size());
     for(std::size_t i = 0; i < q.size(); ++i)
       exact[i] = brute_winding(*s, q[i]);
