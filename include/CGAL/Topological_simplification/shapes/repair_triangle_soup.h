@@ -43,7 +43,8 @@ struct Soup_repair_options
   /// Orient the faces consistently across manifold edges.
   bool orient = true;
   /// Then orient each closed component outward (positive signed volume), or inward when it
-  /// is nested inside an odd number of other closed components (a void's shell).
+  /// is nested inside an odd number of other closed components (a void's shell); open
+  /// components get a positive signed volume about the centre of their box.
   bool outward = true;
 };
 
@@ -60,7 +61,7 @@ struct Soup_repair_report
   std::size_t closed_components = 0;        ///< of those, the ones every edge of which is manifold
   std::size_t non_orientable_components = 0; ///< components that cannot be oriented consistently
   std::size_t faces_flipped_for_consistency = 0; ///< faces reversed by the consistent orientation
-  std::size_t components_reversed = 0;      ///< closed components reversed to face outward (or inward)
+  std::size_t components_reversed = 0;      ///< components reversed to face outward (or inward)
   std::size_t inner_shells = 0;             ///< closed components nested in an odd number of others
   std::size_t non_manifold_edges = 0;       ///< edges of more than two faces (left as they are)
   std::size_t boundary_edges = 0;           ///< edges of one face (left as they are)
@@ -178,7 +179,8 @@ inline double signed_volume6(const Triangle_soup& s, const std::vector<std::uint
 /// each component (faces connected across edges of exactly two faces) consistently by a
 /// breadth-first search, and with `options.outward` reverses each closed, orientable
 /// component whose signed volume has the wrong sign: positive for a shell nested in an even
-/// number of other closed components, negative (a void) for an odd number. Vertex order is
+/// number of other closed components, negative (a void) for an odd number; an open orientable
+/// component is reversed when its signed volume about the centre of its box is negative. Vertex order is
 /// kept (the first of each welded group survives); face order is kept.
 /// \throws Invalid_input when an index is out of range or the tolerance is negative or not finite.
 inline Soup_repair_report repair_triangle_soup(Triangle_soup& soup, const Soup_repair_options& options = {})
@@ -415,6 +417,35 @@ inline Soup_repair_report repair_triangle_soup(Triangle_soup& soup, const Soup_r
       }
     }
     shells.push_back(s);
+  }
+  // Open orientable components: positive signed volume about the centre of
+  // their box (outward for a closed surface with holes; arbitrary but
+  // harmless for a flat sheet).
+  for(std::size_t c = 0; c < nc; ++c) {
+    if(comp_closed[c] || !comp_orientable[c])
+      continue;
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for(std::uint32_t k = comp_start[c]; k < comp_start[c + 1]; ++k)
+      for(std::uint32_t v : soup.triangles[comp_faces[k]])
+        for(int a = 0; a < 3; ++a) {
+          lo[a] = std::min(lo[a], soup.points[v][a]);
+          hi[a] = std::max(hi[a], soup.points[v][a]);
+        }
+    double vol = 0;
+    for(std::uint32_t k = comp_start[c]; k < comp_start[c + 1]; ++k) {
+      const Triangle& t = soup.triangles[comp_faces[k]];
+      double p[3][3];
+      for(int v = 0; v < 3; ++v)
+        for(int a = 0; a < 3; ++a)
+          p[v][a] = soup.points[t[std::size_t(v)]][a] - (lo[a] + hi[a]) / 2;
+      vol += p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) - p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
+             p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
+    }
+    if(vol < 0) {
+      for(std::uint32_t k = comp_start[c]; k < comp_start[c + 1]; ++k)
+        std::swap(soup.triangles[comp_faces[k]][1], soup.triangles[comp_faces[k]][2]);
+      ++r.components_reversed;
+    }
   }
   for(const Shell& s : shells) {
     std::size_t depth = 0;
