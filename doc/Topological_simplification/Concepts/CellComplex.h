@@ -90,6 +90,10 @@ invariants above are the model's responsibility.
 \par Has models
 
 - `CGAL::Topological_simplification::Cubical_complex<D>`
+- `CGAL::Topological_simplification::Simplicial_complex<Point>`
+- `CGAL::Topological_simplification::Triangulation_2_complex<Tr>`
+- `CGAL::Topological_simplification::Triangulation_3_complex<Tr>`
+- `CGAL::Topological_simplification::Triangulation_dD_complex<Tr>`
 
 \sa `EmbeddedCellComplex`
 \sa `CGAL::Topological_simplification::is_cell_complex`

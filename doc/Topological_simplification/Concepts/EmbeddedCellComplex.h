@@ -33,6 +33,10 @@ compile with a readable `static_assert` message when it does not.
 \par Has models
 
 - `CGAL::Topological_simplification::Cubical_complex<D>`
+- `CGAL::Topological_simplification::Simplicial_complex<Point>` when `Point` is not `void`
+- `CGAL::Topological_simplification::Triangulation_2_complex<Tr>`
+- `CGAL::Topological_simplification::Triangulation_3_complex<Tr>`
+- `CGAL::Topological_simplification::Triangulation_dD_complex<Tr>`
 
 \sa `CellComplex`
 \sa `CGAL::Topological_simplification::is_embedded_cell_complex`
