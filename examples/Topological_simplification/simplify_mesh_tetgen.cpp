@@ -6,7 +6,10 @@
 // CGAL::Side_of_triangle_mesh as the inside test, simplifies the solid to a
 // ball (Betti numbers (1,0,0)) and writes the checked mesh.
 //
-//   simplify_mesh_tetgen [input.off|.obj|.ply|.stl [output.ply [resolution]]]
+//   simplify_mesh_tetgen [input.off|.obj|.ply|.stl [output.ply [resolution [uniform]]]]
+//
+// (`uniform`: one volume bound everywhere instead of sizes graded away
+// from the surface.)
 //
 // (The project's own mesh reader and winding numbers will replace
 // CGAL::IO::read_polygon_soup and Side_of_triangle_mesh here.)
@@ -70,6 +73,7 @@ int main(int argc, char** argv)
     TS::Tetrahedralization_options topt;
     if(argc > 3)
       topt.resolution = std::strtod(argv[3], nullptr);
+    topt.uniform_size = argc > 4 && std::string(argv[4]) == "uniform";
 
     // The inside test: Side_of_triangle_mesh on the soup as a mesh (closed input assumed).
     std::vector<std::vector<std::size_t>> polygons;
@@ -91,7 +95,13 @@ int main(int argc, char** argv)
     const auto& st = shape.statistics;
     std::cout << "tetrahedralization: " << st.vertices << " vertices, " << st.tetrahedra << " tetrahedra, "
               << (st.path == TS::Tetrahedralization_path::constrained ? "constrained" : "Delaunay fallback: " + st.fallback_reason)
-              << ", " << st.seconds << " s\n";
+              << ", " << st.seconds << " s\n"
+              << "  " << st.intersecting_pairs << " intersecting triangle pairs, " << st.dropped_triangles
+              << " triangles left out of the constraints, " << st.constrained_triangles << " constrained, switches " << st.switches << "\n"
+              << "  prepare " << st.seconds_prepare << " s, self-intersections " << st.seconds_self_intersections
+              << " s, TetGen " << st.seconds_tetgen << " s (" << st.tetgen_runs << " runs), transfer "
+              << st.seconds_transfer << " s, distances " << st.seconds_distances << " s, inside "
+              << st.seconds_inside << " s, complex " << st.seconds_complex << " s\n";
 
     TS::Volume_simplification_options opt;
     opt.target = TS::Target::betti_numbers({1, 0, 0});

@@ -5,22 +5,31 @@
 // tetrahedralized box (a ball, as the algorithms require) with one value per
 // vertex, negative inside the solid.
 //
-// Method. The soup's triangles are the constrained facets of a PLC inside
-// its bounding box enlarged by a margin (8 corners, 6 square facets), and
-// TetGen 1.5 builds a constrained quality tetrahedralization of it (-p, -q
-// radius-edge bound, -a maximum volume from `resolution`, -Q quiet), so the
-// surface is made of faces of the complex. TetGen rejects self-intersecting
-// or badly degenerate PLCs (in library mode it throws an int, and version
-// 1.5 then crashes freeing its memory twice, so on POSIX systems TetGen runs
-// in a forked child process that sends the mesh back through a pipe): then the
-// surface points and the box are tetrahedralized without constraints
-// (Delaunay with the same quality and volume bounds) and the result says
+// Method. The soup's points are welded (equal coordinates become one point)
+// and its triangles, minus the degenerate ones, are the constrained facets of
+// a PLC inside its bounding box enlarged by a margin (8 corners, 6 square
+// facets). Pairs of triangles that intersect other than in a shared edge or
+// vertex are found first (bounding-box filter and exact predicates) and
+// those triangles are left out of the constraints (they still count for the
+// distances and the inside test), so that TetGen 1.5 gets a PLC it accepts
+// and builds a constrained quality tetrahedralization of it (-p, -q
+// radius-edge bound, -Q quiet): the remaining surface is made of faces of
+// the complex. Sizes are graded: TetGen's quality refinement follows the
+// surface sampling, a point size (-m, one size per input point) bounds the
+// edge length near the surface by `resolution`, and a coarse volume bound
+// (-a) keeps far tetrahedra reasonable; `uniform_size` restores a single
+// volume bound everywhere. When TetGen still fails (in library mode it
+// throws an int, and version 1.5 then crashes freeing its memory twice, so
+// on POSIX systems TetGen runs in a forked child process that sends the mesh
+// back through a pipe), the surface points and the box are tetrahedralized
+// without constraints (Delaunay with the same bounds), and the result says
 // which path was taken and why. Values: the unsigned distance to the soup
 // (AABB tree of its triangles), negated where the caller's inside test says
 // inside, minus a small offset so that vertices on the surface are inside.
 //
-// Cost: TetGen's, plus one AABB distance query per vertex and one call of
-// the inside test on all vertices.
+// Cost: the self-intersection search, TetGen's, plus one AABB distance
+// query per vertex and one call of the inside test on all vertices; the
+// statistics time each of these sub-phases.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_TETRAHEDRALIZE_MESH_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_TETRAHEDRALIZE_MESH_H
@@ -33,6 +42,8 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
 
 #include <tetgen.h>
 
@@ -63,10 +74,22 @@ namespace Topological_simplification {
 /// Options of `tetrahedralize_mesh()`.
 struct Tetrahedralization_options
 {
-  /// Target number of tetrahedron edge lengths along the longest side of the
-  /// enlarged box; the maximum tetrahedron volume is that of a regular
-  /// tetrahedron of this edge length (at least 1).
+  /// Number of tetrahedron edge lengths along the longest side of the
+  /// enlarged box near the surface (at least 1): the edge length
+  /// h = longest side / `resolution` bounds the size of the tetrahedra at
+  /// the soup's points (TetGen's point sizes, -m); TetGen's quality
+  /// refinement grades the sizes away from the surface, up to
+  /// `far_size_factor` times h. With `uniform_size`, every tetrahedron is
+  /// bounded by the volume of a regular tetrahedron of edge h instead.
   double resolution = 64;
+  /// Far from the surface, tetrahedra are bounded by the volume of a regular
+  /// tetrahedron of edge `far_size_factor` times h (see `resolution`; at
+  /// least 1, and the edge is at most the longest side of the box).
+  double far_size_factor = 8;
+  /// Bound every tetrahedron by the volume of a regular tetrahedron of edge
+  /// h (see `resolution`), the same near and far from the surface: many
+  /// more tetrahedra, for comparisons.
+  bool uniform_size = false;
   /// The box is the bounding box of the soup enlarged on every side by this
   /// fraction of its longest side (> 0).
   double margin = 0.1;
@@ -79,8 +102,13 @@ struct Tetrahedralization_options
   double delta = -1;
   /// See `delta` (> 0).
   double delta_fraction = 1e-2;
+  /// Look for pairs of triangles that intersect other than in a shared edge
+  /// or vertex and leave them out of the constraints (TetGen rejects a
+  /// self-intersecting PLC). When false, a self-intersecting soup goes to
+  /// the Delaunay fallback.
+  bool drop_intersecting_triangles = true;
   /// Skip the constrained tetrahedralization and use the Delaunay fallback
-  /// directly (for tests and for soups known to be self-intersecting).
+  /// directly (for tests and comparisons).
   bool force_delaunay = false;
 };
 
@@ -88,23 +116,37 @@ struct Tetrahedralization_options
 /// Which tetrahedralization `tetrahedralize_mesh()` built.
 enum class Tetrahedralization_path
 {
-  constrained, ///< TetGen with the soup's triangles as constrained facets
+  constrained, ///< TetGen with the soup's triangles (those kept) as constrained facets
   delaunay     ///< TetGen without constraints (the soup's points and the box)
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
-/// What `tetrahedralize_mesh()` did.
+/// What `tetrahedralize_mesh()` did, with the time of every sub-phase
+/// (wall-clock seconds).
 struct Tetrahedralization_statistics
 {
   std::size_t vertices = 0;                ///< vertices of the complex
   std::size_t tetrahedra = 0;              ///< tetrahedra of the complex
-  std::size_t input_triangles = 0;         ///< non-degenerate soup triangles given to TetGen as facets
+  std::size_t input_points = 0;            ///< distinct points of the soup (after welding equal coordinates)
+  std::size_t input_triangles = 0;         ///< non-degenerate soup triangles (facets and distance primitives)
+  std::size_t intersecting_pairs = 0;      ///< pairs of those triangles meeting other than in a shared edge or vertex (duplicates included)
+  std::size_t dropped_triangles = 0;       ///< triangles left out of the constraints because of those pairs
+  std::size_t constrained_triangles = 0;   ///< triangles given to TetGen as facets (0 on the Delaunay path)
+  std::size_t tetgen_runs = 0;             ///< TetGen runs, failed ones included
   double seconds = 0;                      ///< wall-clock time, all included
+  double seconds_prepare = 0;              ///< checks, welding, the box, degenerate triangles
+  double seconds_self_intersections = 0;   ///< the search for intersecting triangle pairs
+  double seconds_tetgen = 0;               ///< inside TetGen (all runs, measured in the child process)
+  double seconds_transfer = 0;             ///< fork, sending the mesh back and waiting (all runs)
+  double seconds_distances = 0;            ///< the AABB tree and one distance query per vertex
+  double seconds_inside = 0;               ///< the caller's inside test
+  double seconds_complex = 0;              ///< building the Simplicial_complex and its Euler check
   Tetrahedralization_path path = Tetrahedralization_path::constrained; ///< the path taken
   std::string fallback_reason;             ///< why the Delaunay path was taken (empty otherwise)
   std::string switches;                    ///< the TetGen switches of the path taken (the Delaunay path refines a plain `Q` run with them)
   double delta = 0;                        ///< the offset subtracted from the values
   double mean_edge_length = 0;             ///< of the tetrahedralization
+  double surface_size = 0;                 ///< h, the edge length near the surface (see `Tetrahedralization_options::resolution`)
   std::array<double, 6> box{{0, 0, 0, 0, 0, 0}}; ///< the enlarged box: xmin, ymin, zmin, xmax, ymax, zmax
 };
 
@@ -133,26 +175,48 @@ namespace internal {
 // Raw output of one TetGen run.
 struct Tetgen_mesh
 {
-  std::vector<Triangle_soup::Point> points;
+  std::vector<double> xyz;               // 3 per point
   std::vector<std::uint32_t> tetrahedra; // 4 per tetrahedron
+  double tetgen_seconds = 0;             // inside tetrahedralize()
 };
+
+// One TetGen input: points (3 coordinates each, the 8 box corners last),
+// a size per point (-m) or none, the constrained triangles.
+struct Tetgen_input
+{
+  std::vector<double> xyz;
+  std::vector<double> sizes; // empty, or one per point
+  std::vector<Triangle_soup::Triangle> triangles;
+  std::array<std::uint32_t, 8> corner{{0, 0, 0, 0, 0, 0, 0, 0}};
+};
+
+inline void set_point_sizes(tetgenio& io, const std::vector<double>& sizes, double other)
+{
+  if(sizes.empty() || io.numberofpoints <= 0)
+    return;
+  delete[] io.pointmtrlist;
+  io.numberofpointmtrs = 1;
+  io.pointmtrlist = new REAL[std::size_t(io.numberofpoints)];
+  for(std::size_t i = 0; i < std::size_t(io.numberofpoints); ++i)
+    io.pointmtrlist[i] = i < sizes.size() ? sizes[i] : other;
+}
 
 // Runs TetGen in this process; returns an empty string on success, else why
 // it failed.
-inline std::string run_tetgen_here(const std::vector<double>& xyz, const std::vector<Triangle_soup::Triangle>& triangles,
-                              const std::array<std::uint32_t, 8>& corner, const std::string& switches,
-                              Tetgen_mesh& result)
+inline std::string run_tetgen_here(const Tetgen_input& input, const std::string& switches, Tetgen_mesh& result)
 {
   tetgenio in, out;
   in.firstnumber = 0;
-  in.numberofpoints = int(xyz.size() / 3);
-  in.pointlist = new REAL[xyz.size()];
-  std::copy(xyz.begin(), xyz.end(), in.pointlist);
+  in.numberofpoints = int(input.xyz.size() / 3);
+  in.pointlist = new REAL[input.xyz.size()];
+  std::copy(input.xyz.begin(), input.xyz.end(), in.pointlist);
+  const double far = input.sizes.empty() ? 0 : *std::max_element(input.sizes.begin(), input.sizes.end());
+  set_point_sizes(in, input.sizes, far);
   const bool plc = switches.find('p') != std::string::npos;
   if(plc) {
     // The six sides of the box (corner bit a set: maximum along axis a) and the triangles.
     static const int side[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
-    in.numberoffacets = int(6 + triangles.size());
+    in.numberoffacets = int(6 + input.triangles.size());
     in.facetlist = new tetgenio::facet[std::size_t(in.numberoffacets)];
     in.facetmarkerlist = new int[std::size_t(in.numberoffacets)];
     for(int f = 0; f < in.numberoffacets; ++f) {
@@ -166,19 +230,23 @@ inline std::string run_tetgen_here(const std::vector<double>& xyz, const std::ve
       P.numberofvertices = box ? 4 : 3;
       P.vertexlist = new int[std::size_t(P.numberofvertices)];
       for(int q = 0; q < P.numberofvertices; ++q)
-        P.vertexlist[q] = box ? int(corner[std::size_t(side[f][q])]) : int(triangles[std::size_t(f - 6)][std::size_t(q)]);
+        P.vertexlist[q] = box ? int(input.corner[std::size_t(side[f][q])])
+                              : int(input.triangles[std::size_t(f - 6)][std::size_t(q)]);
       in.facetmarkerlist[f] = box ? 1 : 2;
     }
   }
   std::vector<char> sw(switches.begin(), switches.end());
+  if(std::getenv("TSDBG")) { std::setvbuf(stdout, nullptr, _IONBF, 0); sw.erase(std::remove(sw.begin(), sw.end(), 'Q'), sw.end()); }
   sw.push_back('\0');
   tetgenio delaunay;
+  const auto t0 = std::chrono::steady_clock::now();
   try {
     if(plc) {
       tetrahedralize(sw.data(), &in, &out);
     } else { // quality refinement (-r) of the Delaunay tetrahedralization
       char plain[] = "Q";
       tetrahedralize(plain, &in, &delaunay);
+      set_point_sizes(delaunay, input.sizes, far);
       tetrahedralize(sw.data(), &delaunay, &out);
     }
   } catch(int code) {
@@ -187,13 +255,15 @@ inline std::string run_tetgen_here(const std::vector<double>& xyz, const std::ve
   } catch(const std::exception& e) {
     return std::string("TetGen failed: ") + e.what();
   }
+  result.tetgen_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if(out.numberoftetrahedra <= 0 || out.numberofcorners < 4)
     return "TetGen produced no tetrahedra";
   // Only the points of some tetrahedron are kept (TetGen lists unused and
   // duplicate input points too), renumbered in their order.
   const std::uint32_t unused = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> id(std::size_t(out.numberofpoints), unused);
-  result.points.clear();
+  result.xyz.clear();
+  result.xyz.reserve(3 * std::size_t(out.numberofpoints));
   result.tetrahedra.resize(4 * std::size_t(out.numberoftetrahedra));
   const int nc = out.numberofcorners;
   for(int t = 0; t < out.numberoftetrahedra; ++t)
@@ -202,8 +272,8 @@ inline std::string run_tetgen_here(const std::vector<double>& xyz, const std::ve
       if(v < 0 || v >= out.numberofpoints)
         return "TetGen returned a tetrahedron with an invalid vertex";
       if(id[std::size_t(v)] == unused) {
-        id[std::size_t(v)] = std::uint32_t(result.points.size());
-        result.points.emplace_back(out.pointlist[3 * v], out.pointlist[3 * v + 1], out.pointlist[3 * v + 2]);
+        id[std::size_t(v)] = std::uint32_t(result.xyz.size() / 3);
+        result.xyz.insert(result.xyz.end(), out.pointlist + 3 * std::size_t(v), out.pointlist + 3 * std::size_t(v) + 3);
       }
       result.tetrahedra[4 * std::size_t(t) + std::size_t(q)] = id[std::size_t(v)];
     }
@@ -247,65 +317,59 @@ inline bool read_all(int fd, void* data, std::size_t n)
 // frees its memory twice when it gives up in library mode (terminatetetgen
 // frees it, then the destructor does), which crashes the process, so a
 // failure must not happen in ours. The child sends the mesh through a pipe.
-inline std::string run_tetgen(const std::vector<double>& xyz, const std::vector<Triangle_soup::Triangle>& triangles,
-                              const std::array<std::uint32_t, 8>& corner, const std::string& switches,
-                              Tetgen_mesh& result)
+inline std::string run_tetgen(const Tetgen_input& input, const std::string& switches, Tetgen_mesh& result)
 {
 #if defined(__unix__) || defined(__APPLE__)
   int fd[2];
   if(::pipe(fd) != 0)
-    return run_tetgen_here(xyz, triangles, corner, switches, result);
+    return run_tetgen_here(input, switches, result);
   std::fflush(stdout);
   std::fflush(stderr);
   const pid_t pid = ::fork();
   if(pid < 0) {
     ::close(fd[0]);
     ::close(fd[1]);
-    return run_tetgen_here(xyz, triangles, corner, switches, result);
+    return run_tetgen_here(input, switches, result);
   }
   if(pid == 0) { // the child: default signal handling, run, send, exit
     ::close(fd[0]);
     for(int sig : {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL})
       std::signal(sig, SIG_DFL);
-    int status = 0;
     std::string error;
     try {
-      error = run_tetgen_here(xyz, triangles, corner, switches, result);
+      error = run_tetgen_here(input, switches, result);
     } catch(...) {
       error = "TetGen failed (exception)";
     }
-    const std::uint64_t head[3] = {std::uint64_t(error.size()), std::uint64_t(result.points.size()),
-                                   std::uint64_t(result.tetrahedra.size())};
-    bool ok = write_all(fd[1], head, sizeof(head)) && write_all(fd[1], error.data(), error.size());
-    if(ok && error.empty()) {
-      std::vector<double> p(3 * result.points.size());
-      for(std::size_t i = 0; i < result.points.size(); ++i)
-        for(int a = 0; a < 3; ++a)
-          p[3 * i + std::size_t(a)] = result.points[i][a];
-      ok = write_all(fd[1], p.data(), p.size() * sizeof(double)) &&
-           write_all(fd[1], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t));
+    if(!error.empty()) {
+      result.xyz.clear();
+      result.tetrahedra.clear();
     }
-    status = ok ? 0 : 1;
+    const std::uint64_t head[3] = {std::uint64_t(error.size()), std::uint64_t(result.xyz.size()),
+                                   std::uint64_t(result.tetrahedra.size())};
+    bool ok = write_all(fd[1], head, sizeof(head)) && write_all(fd[1], &result.tetgen_seconds, sizeof(double)) &&
+              write_all(fd[1], error.data(), error.size());
+    if(ok && error.empty())
+      ok = write_all(fd[1], result.xyz.data(), result.xyz.size() * sizeof(double)) &&
+           write_all(fd[1], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t));
     ::close(fd[1]);
-    ::_exit(status);
+    ::_exit(ok ? 0 : 1);
   }
   ::close(fd[1]);
   std::uint64_t head[3] = {0, 0, 0};
   std::string error;
-  bool ok = read_all(fd[0], head, sizeof(head)) && head[0] < (std::uint64_t(1) << 20);
+  bool ok = read_all(fd[0], head, sizeof(head)) && read_all(fd[0], &result.tetgen_seconds, sizeof(double)) &&
+            head[0] < (std::uint64_t(1) << 20) && head[1] < (std::uint64_t(1) << 36) &&
+            head[2] < (std::uint64_t(1) << 36);
   if(ok) {
     error.resize(std::size_t(head[0]));
     ok = read_all(fd[0], &error[0], error.size());
   }
   if(ok && error.empty()) {
-    std::vector<double> p(std::size_t(3 * head[1]));
+    result.xyz.resize(std::size_t(head[1]));
     result.tetrahedra.resize(std::size_t(head[2]));
-    ok = read_all(fd[0], p.data(), p.size() * sizeof(double)) &&
+    ok = read_all(fd[0], result.xyz.data(), result.xyz.size() * sizeof(double)) &&
          read_all(fd[0], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t));
-    result.points.clear();
-    result.points.reserve(std::size_t(head[1]));
-    for(std::size_t i = 0; ok && i < std::size_t(head[1]); ++i)
-      result.points.emplace_back(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
   }
   ::close(fd[0]);
   int status = 0;
@@ -318,8 +382,84 @@ inline std::string run_tetgen(const std::vector<double>& xyz, const std::vector<
     return "TetGen's process ended without a mesh";
   return error;
 #else
-  return run_tetgen_here(xyz, triangles, corner, switches, result);
+  return run_tetgen_here(input, switches, result);
 #endif
+}
+
+// Marks the triangles that meet another one other than in a shared edge or
+// vertex (of the welded indices), and counts such pairs: bounding boxes
+// first, then exact predicates. A triangle repeated (same three vertices)
+// counts as a pair, of which only the later one is marked.
+template <class K>
+std::size_t mark_intersecting_triangles(const std::vector<typename K::Point_3>& points,
+                                        const std::vector<Triangle_soup::Triangle>& triangles,
+                                        std::vector<char>& marked)
+{
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+  using Point = typename K::Point_3;
+  using Segment = typename K::Segment_3;
+  using Triangle = typename K::Triangle_3;
+  marked.assign(triangles.size(), 0);
+  std::vector<Box> boxes;
+  boxes.reserve(triangles.size());
+  for(std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto& T = triangles[t];
+    boxes.emplace_back(points[T[0]].bbox() + points[T[1]].bbox() + points[T[2]].bbox(), t);
+  }
+  std::size_t pairs = 0;
+  auto test = [&](const Box& A, const Box& B) {
+    std::size_t a = A.info(), b = B.info();
+    if(a > b)
+      std::swap(a, b);
+    const auto &S = triangles[a], &T = triangles[b];
+    int shared = 0, sa[3] = {-1, -1, -1}; // sa[i]: the position in T of S[i], or -1
+    for(int i = 0; i < 3; ++i)
+      for(int j = 0; j < 3; ++j)
+        if(S[std::size_t(i)] == T[std::size_t(j)]) {
+          sa[i] = j;
+          ++shared;
+        }
+    bool meet = false;
+    const Point &p0 = points[S[0]], &p1 = points[S[1]], &p2 = points[S[2]];
+    const Point &q0 = points[T[0]], &q1 = points[T[1]], &q2 = points[T[2]];
+    if(shared == 3) {
+      ++pairs;
+      marked[b] = 1; // a repeated triangle: one copy stays a constraint
+      return;
+    } else if(shared == 0) {
+      meet = CGAL::do_intersect(Triangle(p0, p1, p2), Triangle(q0, q1, q2));
+    } else if(shared == 1) {
+      // The edge of each opposite to the shared vertex against the other.
+      int i = 0;
+      while(sa[i] < 0)
+        ++i;
+      const int j = sa[i];
+      const Point& s1 = points[S[std::size_t((i + 1) % 3)]];
+      const Point& s2 = points[S[std::size_t((i + 2) % 3)]];
+      const Point& t1 = points[T[std::size_t((j + 1) % 3)]];
+      const Point& t2 = points[T[std::size_t((j + 2) % 3)]];
+      meet = CGAL::do_intersect(Segment(s1, s2), Triangle(q0, q1, q2)) ||
+             CGAL::do_intersect(Segment(t1, t2), Triangle(p0, p1, p2));
+    } else { // a shared edge: they overlap when coplanar on the same side of it
+      int i = 0;
+      while(sa[i] >= 0)
+        ++i; // the vertex of S off the edge
+      const Point& u = points[S[std::size_t((i + 1) % 3)]];
+      const Point& v = points[S[std::size_t((i + 2) % 3)]];
+      const Point& r = points[S[std::size_t(i)]];
+      int j = 0;
+      while(j == sa[(i + 1) % 3] || j == sa[(i + 2) % 3])
+        ++j; // the vertex of T off the edge
+      const Point& w = points[T[std::size_t(j)]];
+      meet = CGAL::coplanar(u, v, r, w) && CGAL::coplanar_orientation(u, v, r, w) == CGAL::POSITIVE;
+    }
+    if(meet) {
+      ++pairs;
+      marked[a] = marked[b] = 1;
+    }
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
+  return pairs;
 }
 
 inline std::string format_number(double x)
@@ -333,18 +473,20 @@ inline std::string format_number(double x)
 
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Tetrahedralizes the enlarged bounding box of `soup` with the soup's
-/// triangles as constrained facets (TetGen), falling back to an
-/// unconstrained Delaunay tetrahedralization of the soup's points and the box
-/// when TetGen rejects the facets (see the top of this header), and computes
-/// the value of every vertex: its distance to the soup, negated where
-/// `inside` says inside, minus `delta`.
+/// triangles as constrained facets (TetGen), less those that intersect
+/// another triangle, falling back to an unconstrained Delaunay
+/// tetrahedralization of the soup's points and the box when TetGen rejects
+/// the facets (see the top of this header), and computes the value of every
+/// vertex: its distance to the soup, negated where `inside` says inside,
+/// minus `delta`.
 ///
 /// \tparam InsideTest a callable taking `const std::vector<Triangle_soup::Point>&`
 ///         and returning `std::vector<char>` of the same size (non-zero: inside
 ///         the solid), e.g. generalized winding numbers, or
 ///         `CGAL::Side_of_triangle_mesh` on a closed mesh.
 /// \returns the complex (a triangulated ball: Euler characteristic 1), the
-///          values and statistics, including the path taken.
+///          values and statistics, including the path taken, what was left
+///          out of the constraints and the time of every sub-phase.
 /// \throws Invalid_input on an empty soup, an index out of range, a
 ///         non-finite point, a soup without a non-degenerate triangle, bad
 ///         options, an inside test returning the wrong number of answers, or
@@ -355,10 +497,20 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Point = Triangle_soup::Point;
-  const auto t_start = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  const auto t_start = Clock::now();
+  auto t_phase = t_start;
+  auto lap = [&t_phase]() {
+    const auto now = Clock::now();
+    const double s = std::chrono::duration<double>(now - t_phase).count();
+    t_phase = now;
+    return s;
+  };
   const std::string who = "tetrahedralize_mesh: ";
   if(!(options.resolution >= 1) || !std::isfinite(options.resolution))
     throw Invalid_input(who + "resolution must be a finite number >= 1");
+  if(!(options.far_size_factor >= 1) || !std::isfinite(options.far_size_factor))
+    throw Invalid_input(who + "far_size_factor must be a finite number >= 1");
   if(!(options.margin > 0) || !std::isfinite(options.margin))
     throw Invalid_input(who + "margin must be a finite number > 0");
   if(!(options.radius_edge_ratio >= 1.1) || !std::isfinite(options.radius_edge_ratio))
@@ -402,6 +554,32 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
   }
   const double box_longest = longest * (1 + 2 * options.margin);
 
+  // Welding: points with equal coordinates become one (TetGen would merge
+  // them anyway, and the intersection search compares indices).
+  std::vector<std::uint32_t> weld(soup.points.size());
+  std::vector<Point> points;
+  {
+    std::vector<std::uint32_t> order(soup.points.size());
+    for(std::size_t i = 0; i < order.size(); ++i)
+      order[i] = std::uint32_t(i);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
+      return soup.points[i] < soup.points[j] || (soup.points[i] == soup.points[j] && i < j);
+    });
+    std::vector<std::uint32_t> first(soup.points.size());
+    for(std::size_t k = 0; k < order.size(); ++k)
+      first[order[k]] = (k > 0 && soup.points[order[k]] == soup.points[order[k - 1]]) ? first[order[k - 1]] : order[k];
+    std::vector<std::uint32_t> id(soup.points.size(), std::numeric_limits<std::uint32_t>::max());
+    for(std::size_t i = 0; i < soup.points.size(); ++i) {
+      if(first[i] == i) {
+        id[i] = std::uint32_t(points.size());
+        points.push_back(soup.points[i]);
+      }
+    }
+    for(std::size_t i = 0; i < soup.points.size(); ++i)
+      weld[i] = id[first[i]];
+  }
+  stats.input_points = points.size();
+
   // Non-degenerate triangles (the facets and the distance primitives).
   std::vector<Triangle_soup::Triangle> triangles;
   std::vector<K::Triangle_3> primitives;
@@ -413,82 +591,136 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
       if(std::size_t(T[std::size_t(q)]) >= soup.points.size())
         throw Invalid_input(who + "triangle " + std::to_string(t) + " has vertex " + std::to_string(T[std::size_t(q)]) +
                             ", out of range: the soup has " + std::to_string(soup.points.size()) + " points");
-    const Point &p = soup.points[T[0]], &q = soup.points[T[1]], &r = soup.points[T[2]];
+    const Triangle_soup::Triangle W{{weld[T[0]], weld[T[1]], weld[T[2]]}};
+    const Point &p = points[W[0]], &q = points[W[1]], &r = points[W[2]];
     if(CGAL::collinear(p, q, r))
       continue;
-    triangles.push_back(T);
+    triangles.push_back(W);
     primitives.emplace_back(p, q, r);
   }
   if(triangles.empty())
     throw Invalid_input(who + "every triangle of the soup is degenerate");
   stats.input_triangles = triangles.size();
 
-  // TetGen input points: the soup's points, then the 8 box corners.
-  std::vector<double> xyz;
-  xyz.reserve(3 * (soup.points.size() + 8));
-  for(const Point& p : soup.points)
+  // TetGen input: the welded points, then the 8 box corners; the sizes.
+  internal::Tetgen_input input;
+  input.xyz.reserve(3 * (points.size() + 8));
+  for(const Point& p : points)
     for(int a = 0; a < 3; ++a)
-      xyz.push_back(CGAL::to_double(p[a]));
-  std::array<std::uint32_t, 8> corner;
+      input.xyz.push_back(CGAL::to_double(p[a]));
   for(std::uint32_t c = 0; c < 8; ++c) {
-    corner[c] = std::uint32_t(xyz.size() / 3);
+    input.corner[c] = std::uint32_t(input.xyz.size() / 3);
     for(int a = 0; a < 3; ++a)
-      xyz.push_back((c >> a & 1u) ? hi[a] : lo[a]);
+      input.xyz.push_back((c >> a & 1u) ? hi[a] : lo[a]);
   }
-
   const double h = box_longest / options.resolution;
-  const double max_volume = h * h * h / (6 * std::sqrt(2.0));
-  const std::string quality = "q" + internal::format_number(options.radius_edge_ratio) + "a" +
-                              internal::format_number(max_volume) + "Q";
+  stats.surface_size = h;
+  const double far_edge = options.uniform_size ? h : std::min(box_longest, options.far_size_factor * h);
+  const double max_volume = far_edge * far_edge * far_edge / (6 * std::sqrt(2.0));
+  std::string quality = "q" + internal::format_number(options.radius_edge_ratio) + "a" +
+                        internal::format_number(max_volume);
+  if(!options.uniform_size) {
+    // Point sizes (-m): h on the surface, the far edge at the corners.
+    quality += "m";
+    input.sizes.assign(points.size() + 8, h);
+    for(std::size_t c = 0; c < 8; ++c)
+      input.sizes[points.size() + c] = far_edge;
+  }
+  quality += "Q";
+  if(std::getenv("TSSW")) quality = std::getenv("TSSW");
+  stats.seconds_prepare = lap();
+
+  // Constraints: the triangles, less those meeting another one.
+  if(options.drop_intersecting_triangles && !options.force_delaunay) {
+    std::vector<char> marked;
+    stats.intersecting_pairs = internal::mark_intersecting_triangles<K>(points, triangles, marked);
+    input.triangles.reserve(triangles.size());
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+      if(!marked[t])
+        input.triangles.push_back(triangles[t]);
+    stats.dropped_triangles = triangles.size() - input.triangles.size();
+  } else {
+    input.triangles = triangles;
+  }
+  stats.seconds_self_intersections = lap();
+
   internal::Tetgen_mesh mesh;
+  auto run = [&](const std::string& switches) {
+    const auto t0 = Clock::now();
+    mesh.tetgen_seconds = 0;
+    const std::string e = internal::run_tetgen(input, switches, mesh);
+    ++stats.tetgen_runs;
+    const double all = std::chrono::duration<double>(Clock::now() - t0).count();
+    stats.seconds_tetgen += mesh.tetgen_seconds;
+    stats.seconds_transfer += std::max(0.0, all - mesh.tetgen_seconds);
+    return e;
+  };
   std::string error = "forced by the options";
   if(!options.force_delaunay) {
     stats.switches = "p" + quality;
-    error = internal::run_tetgen(xyz, triangles, corner, stats.switches, mesh);
+    stats.constrained_triangles = input.triangles.size();
+    error = run(stats.switches);
   }
   if(!error.empty()) {
     stats.path = Tetrahedralization_path::delaunay;
     stats.fallback_reason = error;
+    stats.constrained_triangles = 0;
     stats.switches = "r" + quality;
-    const std::string second = internal::run_tetgen(xyz, triangles, corner, stats.switches, mesh);
+    const std::string second = run(stats.switches);
     if(!second.empty())
       throw Invalid_input(who + "the constrained tetrahedralization failed (" + error +
                           ") and so did the Delaunay fallback (" + second + ")");
   }
+  lap();
+  const std::size_t nv = mesh.xyz.size() / 3;
+  std::vector<Point> vertices;
+  vertices.reserve(nv);
+  for(std::size_t v = 0; v < nv; ++v)
+    vertices.emplace_back(mesh.xyz[3 * v], mesh.xyz[3 * v + 1], mesh.xyz[3 * v + 2]);
+  std::vector<double>().swap(mesh.xyz);
+  if(mesh.tetrahedra.empty() || mesh.tetrahedra.size() % 4 != 0 ||
+     *std::max_element(mesh.tetrahedra.begin(), mesh.tetrahedra.end()) >= nv)
+    throw Invalid_input(who + "TetGen returned an inconsistent mesh");
+  stats.seconds_transfer += lap();
 
-  // Values.
-  using Primitive = CGAL::AABB_triangle_primitive<K, typename std::vector<K::Triangle_3>::const_iterator>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-  Tree tree(primitives.cbegin(), primitives.cend());
-  tree.accelerate_distance_queries();
-  const std::vector<char> in = inside(static_cast<const std::vector<Point>&>(mesh.points));
-  if(in.size() != mesh.points.size())
+  // Values: distances, then the inside test.
+  std::vector<double> values(nv);
+  {
+    using Primitive = CGAL::AABB_triangle_primitive<K, typename std::vector<K::Triangle_3>::const_iterator>;
+    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+    Tree tree(primitives.cbegin(), primitives.cend());
+    tree.accelerate_distance_queries();
+    for(std::size_t v = 0; v < nv; ++v)
+      values[v] = std::sqrt(CGAL::to_double(tree.squared_distance(vertices[v])));
+  }
+  stats.seconds_distances = lap();
+  const std::vector<char> in = inside(static_cast<const std::vector<Point>&>(vertices));
+  if(in.size() != nv)
     throw Invalid_input(who + "the inside test returned " + std::to_string(in.size()) + " answers for " +
-                        std::to_string(mesh.points.size()) + " points");
+                        std::to_string(nv) + " points");
+  stats.seconds_inside = lap();
   double edge_sum = 0;
   static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   for(std::size_t t = 0; t < mesh.tetrahedra.size(); t += 4)
     for(const auto& e : edge)
-      edge_sum += std::sqrt(CGAL::to_double(
-        CGAL::squared_distance(mesh.points[mesh.tetrahedra[t + std::size_t(e[0])]],
-                               mesh.points[mesh.tetrahedra[t + std::size_t(e[1])]])));
+      edge_sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(vertices[mesh.tetrahedra[t + std::size_t(e[0])]],
+                                                                   vertices[mesh.tetrahedra[t + std::size_t(e[1])]])));
   stats.mean_edge_length = edge_sum / double(6 * (mesh.tetrahedra.size() / 4));
   stats.delta = options.delta >= 0 ? options.delta : options.delta_fraction * stats.mean_edge_length;
-  std::vector<double> values(mesh.points.size());
-  for(std::size_t v = 0; v < mesh.points.size(); ++v) {
-    const double d = std::sqrt(CGAL::to_double(tree.squared_distance(mesh.points[v])));
-    values[v] = (in[v] ? -d : d) - stats.delta;
-  }
+  for(std::size_t v = 0; v < nv; ++v)
+    values[v] = (in[v] ? -values[v] : values[v]) - stats.delta;
+  stats.seconds_distances += lap();
 
   Simplex_array tets{3, std::move(mesh.tetrahedra)};
-  Simplicial_complex<Point> complex(std::vector<Simplex_array>{std::move(tets)}, std::move(mesh.points));
+  Simplicial_complex<Point> complex(std::vector<Simplex_array>{std::move(tets)}, std::move(vertices));
   const long long chi = complex.euler_characteristic();
   if(chi != 1)
     throw Invalid_input(who + "the tetrahedralization is not a ball (Euler characteristic " + std::to_string(chi) +
                         ", expected 1)");
   stats.vertices = std::size_t(complex.number_of_vertices());
   stats.tetrahedra = std::size_t(complex.number_of_cells(3));
-  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  stats.seconds_complex = lap();
+  stats.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
   return Tetrahedral_shape(std::move(complex), std::move(values), std::move(stats));
 }
 
