@@ -6,10 +6,10 @@
 // CGAL::Side_of_triangle_mesh as the inside test, simplifies the solid to a
 // ball (Betti numbers (1,0,0)) and writes the checked mesh.
 //
-//   simplify_mesh_tetgen [input.off|.obj|.ply|.stl [output.ply [resolution [uniform]]]]
+//   simplify_mesh_tetgen [input.off|.obj|.ply|.stl [output.ply [resolution [refine|uniform]]]]
 //
-// (`uniform`: one volume bound everywhere instead of sizes graded away
-// from the surface.)
+// (`refine`: TetGen's quality refinement instead of graded Steiner points;
+// `uniform`: that with one volume bound everywhere, as before.)
 //
 // (The project's own mesh reader and winding numbers will replace
 // CGAL::IO::read_polygon_soup and Side_of_triangle_mesh here.)
@@ -74,6 +74,7 @@ int main(int argc, char** argv)
     if(argc > 3)
       topt.resolution = std::strtod(argv[3], nullptr);
     topt.uniform_size = argc > 4 && std::string(argv[4]) == "uniform";
+    topt.tetgen_refinement = argc > 4 && std::string(argv[4]) == "refine";
 
     // The inside test: Side_of_triangle_mesh on the soup as a mesh (closed input assumed).
     std::vector<std::vector<std::size_t>> polygons;
@@ -98,7 +99,7 @@ int main(int argc, char** argv)
               << ", " << st.seconds << " s\n"
               << "  " << st.intersecting_pairs << " intersecting triangle pairs, " << st.dropped_triangles
               << " triangles left out of the constraints, " << st.constrained_triangles << " constrained, switches " << st.switches << "\n"
-              << "  prepare " << st.seconds_prepare << " s, self-intersections " << st.seconds_self_intersections
+              << "  prepare " << st.seconds_prepare << " s, Steiner points " << st.steiner_points << " in " << st.seconds_steiner << " s, self-intersections " << st.seconds_self_intersections
               << " s, TetGen " << st.seconds_tetgen << " s (" << st.tetgen_runs << " runs), transfer "
               << st.seconds_transfer << " s, distances " << st.seconds_distances << " s, inside "
               << st.seconds_inside << " s, complex " << st.seconds_complex << " s\n";

@@ -11,25 +11,35 @@
 // facets). Pairs of triangles that intersect other than in a shared edge or
 // vertex are found first (bounding-box filter and exact predicates) and
 // those triangles are left out of the constraints (they still count for the
-// distances and the inside test), so that TetGen 1.5 gets a PLC it accepts
-// and builds a constrained quality tetrahedralization of it (-p, -q
-// radius-edge bound, -Q quiet): the remaining surface is made of faces of
-// the complex. Sizes are graded: TetGen's quality refinement follows the
-// surface sampling, a point size (-m, one size per input point) bounds the
-// edge length near the surface by `resolution`, and a coarse volume bound
-// (-a) keeps far tetrahedra reasonable; `uniform_size` restores a single
-// volume bound everywhere. When TetGen still fails (in library mode it
-// throws an int, and version 1.5 then crashes freeing its memory twice, so
-// on POSIX systems TetGen runs in a forked child process that sends the mesh
-// back through a pipe), the surface points and the box are tetrahedralized
-// without constraints (Delaunay with the same bounds), and the result says
-// which path was taken and why. Values: the unsigned distance to the soup
-// (AABB tree of its triangles), negated where the caller's inside test says
-// inside, minus a small offset so that vertices on the surface are inside.
+// distances and the inside test), so that TetGen gets a PLC it accepts.
 //
-// Cost: the self-intersection search, TetGen's, plus one AABB distance
-// query per vertex and one call of the inside test on all vertices; the
-// statistics time each of these sub-phases.
+// Sizes. What matters for the topology of the shape complex (the cells whose
+// vertices are all inside) is that cells outside the solid have a vertex
+// outside, so vertices are needed off the surface near it; far from it
+// tetrahedra can be large. By default the vertices off the surface are
+// graded Steiner points given to TetGen with the PLC: the leaf centers of an
+// octree over the box whose cells are split while closer to the surface
+// than their diagonal, down to a size h = longest side / `resolution` (and
+// at most `far_size_factor` h anywhere). TetGen then only builds the
+// constrained Delaunay tetrahedralization (-p, without quality refinement,
+// which costs several times more): first without splitting the surface
+// (-Y), then with. Options select TetGen's quality refinement instead (-q
+// radius-edge bound, -m point size h at the soup's points, -a bound from
+// the far size), or a uniform volume bound from h.
+//
+// When TetGen still fails (in library mode it throws an int, and version 1.5
+// then crashes freeing its memory twice, so on POSIX systems TetGen runs in a
+// forked child process that sends the mesh back through a pipe), all points
+// and the box are tetrahedralized without constraints (Delaunay), and the
+// result says which path was taken and why. Values: the unsigned distance to
+// the soup (AABB tree of its triangles; 0 at the soup's points), negated
+// where the caller's inside test says inside (asked only for the vertices
+// off the surface), minus a small offset so that vertices on the surface are
+// inside.
+//
+// Cost: the self-intersection search, the octree (one distance query per
+// cell), TetGen's, one distance query per vertex TetGen adds and one call of
+// the inside test; the statistics time each of these sub-phases.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_TETRAHEDRALIZE_MESH_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_TETRAHEDRALIZE_MESH_H
@@ -75,26 +85,32 @@ namespace Topological_simplification {
 struct Tetrahedralization_options
 {
   /// Number of tetrahedron edge lengths along the longest side of the
-  /// enlarged box near the surface (at least 1): the edge length
-  /// h = longest side / `resolution` bounds the size of the tetrahedra at
-  /// the soup's points (TetGen's point sizes, -m); TetGen's quality
-  /// refinement grades the sizes away from the surface, up to
-  /// `far_size_factor` times h. With `uniform_size`, every tetrahedron is
-  /// bounded by the volume of a regular tetrahedron of edge h instead.
+  /// enlarged box near the surface (at least 1): h = longest side /
+  /// `resolution` is the spacing of the vertices off the surface near it
+  /// (graded Steiner points, see the top of this header), so that gaps and
+  /// features of the solid wider than about h are resolved; the spacing
+  /// doubles away from the surface up to `far_size_factor` times h. With
+  /// `tetgen_refinement`, h is TetGen's point size (-m) at the soup's points
+  /// instead, and with `uniform_size` every tetrahedron is bounded by the
+  /// volume of a regular tetrahedron of edge h.
   double resolution = 64;
-  /// Far from the surface, tetrahedra are bounded by the volume of a regular
-  /// tetrahedron of edge `far_size_factor` times h (see `resolution`; at
-  /// least 1, and the edge is at most the longest side of the box).
+  /// Far from the surface, tetrahedron edges are about `far_size_factor`
+  /// times h (see `resolution`; at least 1, and at most the longest side of
+  /// the box).
   double far_size_factor = 8;
-  /// Bound every tetrahedron by the volume of a regular tetrahedron of edge
-  /// h (see `resolution`), the same near and far from the surface: many
-  /// more tetrahedra, for comparisons.
+  /// Instead of the graded Steiner points, TetGen's quality refinement (-q
+  /// radius-edge bound, -m point sizes, -a volume bound from
+  /// `far_size_factor`): better-shaped tetrahedra, several times slower.
+  bool tetgen_refinement = false;
+  /// TetGen's quality refinement with every tetrahedron bounded by the
+  /// volume of a regular tetrahedron of edge h (see `resolution`), the same
+  /// near and far from the surface: many more tetrahedra, for comparisons.
   bool uniform_size = false;
   /// The box is the bounding box of the soup enlarged on every side by this
   /// fraction of its longest side (> 0).
   double margin = 0.1;
-  /// TetGen's radius-edge ratio bound (-q); at least 1.1 (TetGen may not
-  /// terminate below about 1.0).
+  /// TetGen's radius-edge ratio bound (-q) with `tetgen_refinement` or
+  /// `uniform_size`; at least 1.1 (TetGen may not terminate below about 1.0).
   double radius_edge_ratio = 1.414;
   /// The offset subtracted from every value so that vertices on the surface
   /// are inside; negative (default) for `delta_fraction` times the mean edge
@@ -132,21 +148,23 @@ struct Tetrahedralization_statistics
   std::size_t intersecting_pairs = 0;      ///< pairs of those triangles meeting other than in a shared edge or vertex (duplicates included)
   std::size_t dropped_triangles = 0;       ///< triangles left out of the constraints because of those pairs
   std::size_t constrained_triangles = 0;   ///< triangles given to TetGen as facets (0 on the Delaunay path)
+  std::size_t steiner_points = 0;          ///< graded Steiner points given to TetGen (0 with TetGen's refinement)
   std::size_t tetgen_runs = 0;             ///< TetGen runs, failed ones included
   double seconds = 0;                      ///< wall-clock time, all included
-  double seconds_prepare = 0;              ///< checks, welding, the box, degenerate triangles
+  double seconds_prepare = 0;              ///< checks, welding, the box, degenerate triangles, the AABB tree
+  double seconds_steiner = 0;              ///< the graded Steiner points (octree and their distances)
   double seconds_self_intersections = 0;   ///< the search for intersecting triangle pairs
   double seconds_tetgen = 0;               ///< inside TetGen (all runs, measured in the child process)
   double seconds_transfer = 0;             ///< fork, sending the mesh back and waiting (all runs)
-  double seconds_distances = 0;            ///< the AABB tree and one distance query per vertex
-  double seconds_inside = 0;               ///< the caller's inside test
+  double seconds_distances = 0;            ///< distance queries for the vertices TetGen added, and the values
+  double seconds_inside = 0;               ///< the caller's inside test (on the vertices off the surface)
   double seconds_complex = 0;              ///< building the Simplicial_complex and its Euler check
   Tetrahedralization_path path = Tetrahedralization_path::constrained; ///< the path taken
   std::string fallback_reason;             ///< why the Delaunay path was taken (empty otherwise)
-  std::string switches;                    ///< the TetGen switches of the path taken (the Delaunay path refines a plain `Q` run with them)
+  std::string switches;                    ///< the TetGen switches of the run kept (`r...`: the Delaunay path refines a plain `Q` run with them)
   double delta = 0;                        ///< the offset subtracted from the values
   double mean_edge_length = 0;             ///< of the tetrahedralization
-  double surface_size = 0;                 ///< h, the edge length near the surface (see `Tetrahedralization_options::resolution`)
+  double surface_size = 0;                 ///< h, the spacing near the surface (see `Tetrahedralization_options::resolution`)
   std::array<double, 6> box{{0, 0, 0, 0, 0, 0}}; ///< the enlarged box: xmin, ymin, zmin, xmax, ymax, zmax
 };
 
@@ -177,6 +195,7 @@ struct Tetgen_mesh
 {
   std::vector<double> xyz;               // 3 per point
   std::vector<std::uint32_t> tetrahedra; // 4 per tetrahedron
+  std::vector<std::uint32_t> origin;     // per point: its index in TetGen's output (input points first)
   double tetgen_seconds = 0;             // inside tetrahedralize()
 };
 
@@ -236,18 +255,21 @@ inline std::string run_tetgen_here(const Tetgen_input& input, const std::string&
     }
   }
   std::vector<char> sw(switches.begin(), switches.end());
-  if(std::getenv("TSDBG")) { std::setvbuf(stdout, nullptr, _IONBF, 0); sw.erase(std::remove(sw.begin(), sw.end(), 'Q'), sw.end()); }
   sw.push_back('\0');
   tetgenio delaunay;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     if(plc) {
       tetrahedralize(sw.data(), &in, &out);
-    } else { // quality refinement (-r) of the Delaunay tetrahedralization
+    } else { // Delaunay, then its quality refinement (-r) if asked
       char plain[] = "Q";
-      tetrahedralize(plain, &in, &delaunay);
-      set_point_sizes(delaunay, input.sizes, far);
-      tetrahedralize(sw.data(), &delaunay, &out);
+      if(switches.find('r') == std::string::npos) {
+        tetrahedralize(plain, &in, &out);
+      } else {
+        tetrahedralize(plain, &in, &delaunay);
+        set_point_sizes(delaunay, input.sizes, far);
+        tetrahedralize(sw.data(), &delaunay, &out);
+      }
     }
   } catch(int code) {
     return "TetGen failed with code " + std::to_string(code) +
@@ -263,6 +285,7 @@ inline std::string run_tetgen_here(const Tetgen_input& input, const std::string&
   const std::uint32_t unused = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> id(std::size_t(out.numberofpoints), unused);
   result.xyz.clear();
+  result.origin.clear();
   result.xyz.reserve(3 * std::size_t(out.numberofpoints));
   result.tetrahedra.resize(4 * std::size_t(out.numberoftetrahedra));
   const int nc = out.numberofcorners;
@@ -273,6 +296,7 @@ inline std::string run_tetgen_here(const Tetgen_input& input, const std::string&
         return "TetGen returned a tetrahedron with an invalid vertex";
       if(id[std::size_t(v)] == unused) {
         id[std::size_t(v)] = std::uint32_t(result.xyz.size() / 3);
+        result.origin.push_back(std::uint32_t(v));
         result.xyz.insert(result.xyz.end(), out.pointlist + 3 * std::size_t(v), out.pointlist + 3 * std::size_t(v) + 3);
       }
       result.tetrahedra[4 * std::size_t(t) + std::size_t(q)] = id[std::size_t(v)];
@@ -344,6 +368,7 @@ inline std::string run_tetgen(const Tetgen_input& input, const std::string& swit
     if(!error.empty()) {
       result.xyz.clear();
       result.tetrahedra.clear();
+      result.origin.clear();
     }
     const std::uint64_t head[3] = {std::uint64_t(error.size()), std::uint64_t(result.xyz.size()),
                                    std::uint64_t(result.tetrahedra.size())};
@@ -351,7 +376,8 @@ inline std::string run_tetgen(const Tetgen_input& input, const std::string& swit
               write_all(fd[1], error.data(), error.size());
     if(ok && error.empty())
       ok = write_all(fd[1], result.xyz.data(), result.xyz.size() * sizeof(double)) &&
-           write_all(fd[1], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t));
+           write_all(fd[1], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t)) &&
+           write_all(fd[1], result.origin.data(), result.origin.size() * sizeof(std::uint32_t));
     ::close(fd[1]);
     ::_exit(ok ? 0 : 1);
   }
@@ -368,8 +394,10 @@ inline std::string run_tetgen(const Tetgen_input& input, const std::string& swit
   if(ok && error.empty()) {
     result.xyz.resize(std::size_t(head[1]));
     result.tetrahedra.resize(std::size_t(head[2]));
-    ok = read_all(fd[0], result.xyz.data(), result.xyz.size() * sizeof(double)) &&
-         read_all(fd[0], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t));
+    result.origin.resize(std::size_t(head[1] / 3));
+    ok = head[1] % 3 == 0 && read_all(fd[0], result.xyz.data(), result.xyz.size() * sizeof(double)) &&
+         read_all(fd[0], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t)) &&
+         read_all(fd[0], result.origin.data(), result.origin.size() * sizeof(std::uint32_t));
   }
   ::close(fd[0]);
   int status = 0;
@@ -460,6 +488,57 @@ std::size_t mark_intersecting_triangles(const std::vector<typename K::Point_3>& 
   };
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
   return pairs;
+}
+
+// Graded Steiner points: an octree over the box, whose cells are split while
+// their center is closer to the surface than their diagonal and they are
+// larger than h (and always while larger than `far_edge`); the centers of
+// the leaves (slightly perturbed, inside the box, at least 0.3 h from the
+// surface) are the points, with their distance to the surface.
+template <class Distance>
+void graded_points(const double lo[3], const double hi[3], double h, double far_edge, const Distance& distance,
+                   std::vector<double>& xyz, std::vector<double>& dist)
+{
+  struct Cell { double c[3]; double s; };
+  std::vector<Cell> stack;
+  std::size_t n[3];
+  for(int a = 0; a < 3; ++a)
+    n[a] = std::max<std::size_t>(1, std::size_t(std::ceil((hi[a] - lo[a]) / far_edge - 1e-9)));
+  for(std::size_t i = 0; i < n[0]; ++i)
+    for(std::size_t j = 0; j < n[1]; ++j)
+      for(std::size_t k = 0; k < n[2]; ++k)
+        stack.push_back(Cell{{lo[0] + (double(i) + 0.5) * far_edge, lo[1] + (double(j) + 0.5) * far_edge,
+                              lo[2] + (double(k) + 0.5) * far_edge}, far_edge});
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  auto jitter = [&state]() { // in [-0.5, 0.5), deterministic
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return double(state >> 11) / double(std::uint64_t(1) << 53) - 0.5;
+  };
+  const double root3 = std::sqrt(3.0);
+  while(!stack.empty()) {
+    const Cell cell = stack.back();
+    stack.pop_back();
+    const double d = distance(cell.c[0], cell.c[1], cell.c[2]);
+    if(cell.s > 1.5 * h && d < root3 * cell.s) {
+      const double q = cell.s / 4;
+      for(int o = 0; o < 8; ++o)
+        stack.push_back(Cell{{cell.c[0] + ((o & 1) ? q : -q), cell.c[1] + ((o & 2) ? q : -q),
+                              cell.c[2] + ((o & 4) ? q : -q)}, cell.s / 2});
+      continue;
+    }
+    if(d < 0.3 * h)
+      continue;
+    double p[3];
+    bool in = true;
+    for(int a = 0; a < 3; ++a) {
+      p[a] = cell.c[a] + 0.1 * cell.s * jitter();
+      in = in && p[a] > lo[a] + 0.05 * h && p[a] < hi[a] - 0.05 * h;
+    }
+    if(!in)
+      continue;
+    xyz.insert(xyz.end(), p, p + 3);
+    dist.push_back(distance(p[0], p[1], p[2]));
+  }
 }
 
 inline std::string format_number(double x)
@@ -602,33 +681,62 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
     throw Invalid_input(who + "every triangle of the soup is degenerate");
   stats.input_triangles = triangles.size();
 
-  // TetGen input: the welded points, then the 8 box corners; the sizes.
+  // The distances to the soup: an AABB tree of its triangles.
+  using Primitive = CGAL::AABB_triangle_primitive<K, typename std::vector<K::Triangle_3>::const_iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  Tree tree(primitives.cbegin(), primitives.cend());
+  tree.accelerate_distance_queries();
+  auto distance = [&tree](double x, double y, double z) {
+    return std::sqrt(CGAL::to_double(tree.squared_distance(Point(x, y, z))));
+  };
+  stats.seconds_prepare = lap();
+
+  // TetGen input: the welded points, the 8 box corners, then the graded
+  // Steiner points; their distances (0 on the triangles).
   internal::Tetgen_input input;
+  std::vector<double> known; // distance of every TetGen input point
   input.xyz.reserve(3 * (points.size() + 8));
   for(const Point& p : points)
     for(int a = 0; a < 3; ++a)
       input.xyz.push_back(CGAL::to_double(p[a]));
+  {
+    std::vector<char> on(points.size(), 0);
+    for(const auto& T : triangles)
+      on[T[0]] = on[T[1]] = on[T[2]] = 1;
+    known.resize(points.size());
+    for(std::size_t i = 0; i < points.size(); ++i)
+      known[i] = on[i] ? 0.0 : std::sqrt(CGAL::to_double(tree.squared_distance(points[i])));
+  }
   for(std::uint32_t c = 0; c < 8; ++c) {
     input.corner[c] = std::uint32_t(input.xyz.size() / 3);
+    double q[3];
     for(int a = 0; a < 3; ++a)
-      input.xyz.push_back((c >> a & 1u) ? hi[a] : lo[a]);
+      input.xyz.push_back(q[a] = (c >> a & 1u) ? hi[a] : lo[a]);
+    known.push_back(distance(q[0], q[1], q[2]));
   }
   const double h = box_longest / options.resolution;
   stats.surface_size = h;
   const double far_edge = options.uniform_size ? h : std::min(box_longest, options.far_size_factor * h);
-  const double max_volume = far_edge * far_edge * far_edge / (6 * std::sqrt(2.0));
-  std::string quality = "q" + internal::format_number(options.radius_edge_ratio) + "a" +
-                        internal::format_number(max_volume);
-  if(!options.uniform_size) {
-    // Point sizes (-m): h on the surface, the far edge at the corners.
-    quality += "m";
-    input.sizes.assign(points.size() + 8, h);
-    for(std::size_t c = 0; c < 8; ++c)
-      input.sizes[points.size() + c] = far_edge;
+  const bool refine = options.uniform_size || options.tetgen_refinement;
+  std::string quality = "Q";
+  if(refine) {
+    const double max_volume = far_edge * far_edge * far_edge / (6 * std::sqrt(2.0));
+    quality = "q" + internal::format_number(options.radius_edge_ratio) + "a" + internal::format_number(max_volume);
+    if(!options.uniform_size) {
+      // Point sizes (-m): h on the surface, the far edge at the corners.
+      quality += "m";
+      input.sizes.assign(points.size() + 8, h);
+      for(std::size_t c = 0; c < 8; ++c)
+        input.sizes[points.size() + c] = far_edge;
+    }
+    quality += "Q";
+  } else {
+    internal::graded_points(lo, hi, h, far_edge, distance, input.xyz, known);
+    stats.steiner_points = input.xyz.size() / 3 - points.size() - 8;
   }
-  quality += "Q";
-  if(std::getenv("TSSW")) quality = std::getenv("TSSW");
-  stats.seconds_prepare = lap();
+  if(input.xyz.size() / 3 >= std::size_t(1) << 31)
+    throw Invalid_input(who + "too many points for TetGen; lower the resolution");
+  stats.seconds_steiner = lap();
 
   // Constraints: the triangles, less those meeting another one.
   if(options.drop_intersecting_triangles && !options.force_delaunay) {
@@ -655,17 +763,26 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
     stats.seconds_transfer += std::max(0.0, all - mesh.tetgen_seconds);
     return e;
   };
+  // Constrained: first without splitting the surface (-Y), where TetGen 1.5
+  // fails less often, then with.
   std::string error = "forced by the options";
   if(!options.force_delaunay) {
-    stats.switches = "p" + quality;
     stats.constrained_triangles = input.triangles.size();
-    error = run(stats.switches);
+    for(const std::string first : {"pY", "p"}) {
+      stats.switches = first + quality;
+      const std::string e = run(stats.switches);
+      if(e.empty()) {
+        error.clear();
+        break;
+      }
+      error = (error == "forced by the options" ? "" : error + "; ") + "-" + first + ": " + e;
+    }
   }
   if(!error.empty()) {
     stats.path = Tetrahedralization_path::delaunay;
     stats.fallback_reason = error;
     stats.constrained_triangles = 0;
-    stats.switches = "r" + quality;
+    stats.switches = refine ? "r" + quality : "Q";
     const std::string second = run(stats.switches);
     if(!second.empty())
       throw Invalid_input(who + "the constrained tetrahedralization failed (" + error +
@@ -673,31 +790,34 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
   }
   lap();
   const std::size_t nv = mesh.xyz.size() / 3;
+  if(mesh.tetrahedra.empty() || mesh.tetrahedra.size() % 4 != 0 || mesh.origin.size() != nv ||
+     *std::max_element(mesh.tetrahedra.begin(), mesh.tetrahedra.end()) >= nv)
+    throw Invalid_input(who + "TetGen returned an inconsistent mesh");
   std::vector<Point> vertices;
   vertices.reserve(nv);
   for(std::size_t v = 0; v < nv; ++v)
     vertices.emplace_back(mesh.xyz[3 * v], mesh.xyz[3 * v + 1], mesh.xyz[3 * v + 2]);
   std::vector<double>().swap(mesh.xyz);
-  if(mesh.tetrahedra.empty() || mesh.tetrahedra.size() % 4 != 0 ||
-     *std::max_element(mesh.tetrahedra.begin(), mesh.tetrahedra.end()) >= nv)
-    throw Invalid_input(who + "TetGen returned an inconsistent mesh");
   stats.seconds_transfer += lap();
 
-  // Values: distances, then the inside test.
+  // Values: distances (known for the input points), then the inside test on
+  // the vertices off the surface.
   std::vector<double> values(nv);
-  {
-    using Primitive = CGAL::AABB_triangle_primitive<K, typename std::vector<K::Triangle_3>::const_iterator>;
-    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-    Tree tree(primitives.cbegin(), primitives.cend());
-    tree.accelerate_distance_queries();
-    for(std::size_t v = 0; v < nv; ++v)
-      values[v] = std::sqrt(CGAL::to_double(tree.squared_distance(vertices[v])));
+  std::vector<Point> off;
+  std::vector<std::uint32_t> off_id;
+  for(std::size_t v = 0; v < nv; ++v) {
+    const std::size_t o = mesh.origin[v];
+    values[v] = o < known.size() ? known[o] : std::sqrt(CGAL::to_double(tree.squared_distance(vertices[v])));
+    if(values[v] > 0) {
+      off.push_back(vertices[v]);
+      off_id.push_back(std::uint32_t(v));
+    }
   }
   stats.seconds_distances = lap();
-  const std::vector<char> in = inside(static_cast<const std::vector<Point>&>(vertices));
-  if(in.size() != nv)
+  const std::vector<char> in = inside(static_cast<const std::vector<Point>&>(off));
+  if(in.size() != off.size())
     throw Invalid_input(who + "the inside test returned " + std::to_string(in.size()) + " answers for " +
-                        std::to_string(nv) + " points");
+                        std::to_string(off.size()) + " points");
   stats.seconds_inside = lap();
   double edge_sum = 0;
   static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
@@ -707,8 +827,11 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
                                                                    vertices[mesh.tetrahedra[t + std::size_t(e[1])]])));
   stats.mean_edge_length = edge_sum / double(6 * (mesh.tetrahedra.size() / 4));
   stats.delta = options.delta >= 0 ? options.delta : options.delta_fraction * stats.mean_edge_length;
-  for(std::size_t v = 0; v < nv; ++v)
-    values[v] = (in[v] ? -values[v] : values[v]) - stats.delta;
+  for(std::size_t i = 0; i < off.size(); ++i)
+    if(in[i])
+      values[off_id[i]] = -values[off_id[i]];
+  for(double& x : values)
+    x -= stats.delta;
   stats.seconds_distances += lap();
 
   Simplex_array tets{3, std::move(mesh.tetrahedra)};
