@@ -18,3 +18,8 @@ target_include_directories(persistence_benchmark SYSTEM PRIVATE "${PHAT_INCLUDE_
 add_executable(pipeline_benchmark pipeline_benchmark.cpp)
 target_link_libraries(pipeline_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
 target_compile_definitions(pipeline_benchmark PRIVATE TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# Closed meshes through the tetrahedral path (TetGen).
+add_executable(mesh_benchmark mesh_benchmark.cpp)
+target_link_libraries(mesh_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
+target_compile_definitions(mesh_benchmark PRIVATE TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -179,13 +179,35 @@ std::pair<long long, std::size_t> euler_and_components(const Mesh& m)
   return {chi, roots.size()};
 }
 
-void check_shape(const TS::Triangle_soup& soup, std::array<std::size_t, 3> betti, double resolution)
+void check_timers(const TS::Tetrahedralization_statistics& st)
+{
+  const double parts[] = {st.seconds_prepare, st.seconds_steiner,  st.seconds_self_intersections, st.seconds_tetgen,
+                          st.seconds_transfer, st.seconds_distances, st.seconds_inside, st.seconds_complex};
+  double sum = 0;
+  for(double x : parts) {
+    CHECK(x >= 0);
+    sum += x;
+  }
+  CHECK(st.seconds_tetgen > 0);
+  CHECK(st.tetgen_runs >= 1);
+  CHECK(sum <= st.seconds * 1.001 + 1e-3);
+  CHECK(sum >= 0.5 * st.seconds);
+}
+
+void check_shape(const TS::Triangle_soup& soup, std::array<std::size_t, 3> betti, double resolution,
+                 bool tetgen_refinement = false)
 {
   TS::Tetrahedralization_options o;
   o.resolution = resolution;
+  o.tetgen_refinement = tetgen_refinement;
   const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
   INFO("fallback: " << shape.statistics.fallback_reason);
   CHECK(shape.statistics.path == TS::Tetrahedralization_path::constrained);
+  CHECK(shape.statistics.intersecting_pairs == 0);
+  CHECK(shape.statistics.dropped_triangles == 0);
+  CHECK(shape.statistics.constrained_triangles == soup.triangles.size());
+  CHECK((shape.statistics.steiner_points > 0) == !tetgen_refinement);
+  check_timers(shape.statistics);
   CHECK(shape.complex.euler_characteristic() == 1);
   CHECK(shape.statistics.tetrahedra > 100);
   // The box is covered: the tetrahedra fill its volume.
@@ -255,6 +277,48 @@ TEST_CASE("Tetrahedral: a torus, tetrahedralized and simplified to a ball", "[te
   check_shape(torus_soup(2.0, 0.7, 32, 16), {1, 1, 0}, 24);
 }
 
+TEST_CASE("Tetrahedral: a torus through TetGen's quality refinement", "[tetrahedral]")
+{
+  check_shape(torus_soup(2.0, 0.7, 32, 16), {1, 1, 0}, 24, true);
+}
+
+TEST_CASE("Tetrahedral: graded sizes use far fewer tetrahedra than a uniform bound", "[tetrahedral]")
+{
+  const TS::Triangle_soup soup = torus_soup(2.0, 0.7, 32, 16);
+  TS::Tetrahedralization_options o;
+  o.resolution = 32;
+  const auto graded = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
+  o.uniform_size = true;
+  const auto uniform = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
+  CHECK(graded.statistics.path == TS::Tetrahedralization_path::constrained);
+  CHECK(uniform.statistics.path == TS::Tetrahedralization_path::constrained);
+  CHECK(3 * graded.statistics.tetrahedra < uniform.statistics.tetrahedra);
+  // Near the surface the spacing is about h: every Steiner point closer
+  // to the surface than h has a neighbour within 2 h (edges counted here).
+  const double h = graded.statistics.surface_size;
+  const auto& K = graded.complex;
+  std::vector<double> shortest(std::size_t(K.number_of_vertices()), 1e300);
+  for(auto c = K.offset(1); c < K.offset(2); ++c) {
+    std::uint64_t v[2];
+    int n = 0;
+    K.for_each_vertex(c, [&](std::uint64_t u) { v[n++] = u; });
+    const double l = std::sqrt(CGAL::squared_distance(K.point(v[0]), K.point(v[1])));
+    for(int i = 0; i < 2; ++i)
+      shortest[std::size_t(v[i])] = std::min(shortest[std::size_t(v[i])], l);
+  }
+  std::size_t near = 0;
+  for(std::size_t v = 0; v < shortest.size(); ++v) {
+    const double d = std::abs(graded.values[v] + graded.statistics.delta);
+    if(d > 0 && d < h) {
+      ++near;
+      CHECK(shortest[v] < 2 * h);
+    }
+  }
+  CHECK(near > 100);
+  // Far from the surface, tetrahedra are larger than h.
+  CHECK(graded.statistics.mean_edge_length > uniform.statistics.mean_edge_length);
+}
+
 TEST_CASE("Tetrahedral: a double torus, tetrahedralized and simplified to a ball", "[tetrahedral]")
 {
   check_shape(voxel_soup(double_torus_voxels()), {1, 2, 0}, 24);
@@ -265,7 +329,7 @@ TEST_CASE("Tetrahedral: a sphere with a cavity, tetrahedralized and simplified t
   check_shape(voxel_soup(cavity_voxels()), {1, 0, 1}, 20);
 }
 
-TEST_CASE("Tetrahedral: a self-intersecting soup falls back to the Delaunay path", "[tetrahedral]")
+TEST_CASE("Tetrahedral: a self-intersecting soup without dropping falls back to the Delaunay path", "[tetrahedral]")
 {
   // Two tori crossing each other: the soup intersects itself.
   TS::Triangle_soup a = torus_soup(2.0, 0.7, 24, 12);
@@ -278,9 +342,12 @@ TEST_CASE("Tetrahedral: a self-intersecting soup falls back to the Delaunay path
   auto inside_nothing = [](const std::vector<Point>& p) { return std::vector<char>(p.size(), 0); };
   TS::Tetrahedralization_options o;
   o.resolution = 16;
+  o.drop_intersecting_triangles = false;
   const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(a, inside_nothing, o);
   CHECK(shape.statistics.path == TS::Tetrahedralization_path::delaunay);
   CHECK(!shape.statistics.fallback_reason.empty());
+  CHECK(shape.statistics.constrained_triangles == 0);
+  CHECK(shape.statistics.tetgen_runs == 3);
   CHECK(shape.complex.euler_characteristic() == 1);
   CHECK(shape.values.size() == std::size_t(shape.complex.number_of_vertices()));
   // Surface vertices are in the shape thanks to delta.
@@ -288,6 +355,65 @@ TEST_CASE("Tetrahedral: a self-intersecting soup falls back to the Delaunay path
   for(double v : shape.values)
     negative += v < 0;
   CHECK(negative >= a.points.size() / 2);
+}
+
+TEST_CASE("Tetrahedral: intersecting triangles are left out of the constraints", "[tetrahedral]")
+{
+  // A torus and a box poking out of its tube: the union is a solid torus
+  // with a bump, Betti numbers (1, 1, 0).
+  const TS::Triangle_soup torus = torus_soup(2.0, 0.7, 32, 16);
+  TS::Triangle_soup box = voxel_soup({{{0, 0, 0}}});
+  for(Point& p : box.points)
+    p = Point(2.3 + 0.8 * p.x(), -0.4 + 0.8 * p.y(), -0.4 + 0.8 * p.z());
+  TS::Triangle_soup soup = torus;
+  const std::uint32_t off = std::uint32_t(soup.points.size());
+  soup.points.insert(soup.points.end(), box.points.begin(), box.points.end());
+  for(const auto& t : box.triangles)
+    soup.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+  // Independently: the crossing pairs, torus triangle against box triangle,
+  // brute force (each component alone is embedded).
+  std::size_t crossing = 0;
+  std::set<std::size_t> crossing_triangles;
+  for(std::size_t i = 0; i < torus.triangles.size(); ++i)
+    for(std::size_t j = 0; j < box.triangles.size(); ++j) {
+      const auto &T = torus.triangles[i], &B = box.triangles[j];
+      if(CGAL::do_intersect(Kernel::Triangle_3(torus.points[T[0]], torus.points[T[1]], torus.points[T[2]]),
+                            Kernel::Triangle_3(box.points[B[0]], box.points[B[1]], box.points[B[2]]))) {
+        ++crossing;
+        crossing_triangles.insert(i);
+        crossing_triangles.insert(torus.triangles.size() + j);
+      }
+    }
+  REQUIRE(crossing > 0);
+  const Side_test in_torus(torus), in_box(box);
+  auto inside = [&](const std::vector<Point>& p) {
+    std::vector<char> a = in_torus(p), b = in_box(p);
+    for(std::size_t i = 0; i < a.size(); ++i)
+      a[i] = a[i] || b[i];
+    return a;
+  };
+  TS::Tetrahedralization_options o;
+  o.resolution = 32;
+  const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(soup, inside, o);
+  const auto& st = shape.statistics;
+  INFO("fallback: " << st.fallback_reason);
+  CHECK(st.intersecting_pairs == crossing);
+  CHECK(st.dropped_triangles == crossing_triangles.size());
+  CHECK(st.constrained_triangles == soup.triangles.size() - crossing_triangles.size());
+  CHECK(st.path == TS::Tetrahedralization_path::constrained);
+  check_timers(st);
+  TS::Volume_simplification_options opt;
+  opt.simplify = false;
+  const auto analysis = TS::simplify_tetrahedral_shape(shape.complex, shape.values, opt);
+  CHECK(analysis.input_betti == std::vector<std::size_t>{1, 1, 0});
+
+  // A repeated triangle is one pair; one copy stays a constraint.
+  TS::Triangle_soup twice = torus;
+  twice.triangles.push_back(twice.triangles[5]);
+  const TS::Tetrahedral_shape s2 = TS::tetrahedralize_mesh(twice, Side_test(torus), o);
+  CHECK(s2.statistics.intersecting_pairs == 1);
+  CHECK(s2.statistics.dropped_triangles == 1);
+  CHECK(s2.statistics.path == TS::Tetrahedralization_path::constrained);
 }
 
 TEST_CASE("Tetrahedral: bad inputs", "[tetrahedral]")
@@ -301,6 +427,11 @@ TEST_CASE("Tetrahedral: bad inputs", "[tetrahedral]")
   s = torus_soup(2, 0.5, 8, 6);
   TS::Tetrahedralization_options o;
   o.resolution = 0;
+  CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none, o), TS::Invalid_input);
+  o = TS::Tetrahedralization_options();
+  o.far_size_factor = 0.5;
+  CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none, o), TS::Invalid_input);
+  o.far_size_factor = std::nan("");
   CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none, o), TS::Invalid_input);
   auto wrong = [](const std::vector<Point>&) { return std::vector<char>(3, 0); };
   CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, wrong), TS::Invalid_input);

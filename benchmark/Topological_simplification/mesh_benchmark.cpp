@@ -1,0 +1,144 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// End to end for closed meshes through the tetrahedral path: read, Step 1
+// (tetrahedralize_mesh() with its sub-phases, then the lower-star
+// filtration), Step 2 towards (1, 0, 0), Step 3 (contouring) and the checks,
+// on the meshes of ../shared/data/meshes/closed when present. Prints the
+// time of every phase, the total, peak RSS, the path taken, the Betti
+// numbers in and out and success; each case in its own process.
+//
+//   mesh_benchmark [--refine|--uniform] [resolution]      default: 64
+//
+// (--refine: TetGen's quality refinement instead of graded Steiner points;
+// --uniform: that with one volume bound everywhere, the former default.)
+
+#include "benchmark_support.h"
+
+#include <CGAL/Topological_simplification/shapes/simplify_simplicial_shape.h>
+#include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace TS = CGAL::Topological_simplification;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using namespace toposimp_bench;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+namespace {
+
+using Inside_test = std::function<std::vector<char>(const std::vector<Point>&)>;
+
+// Reading and the inside test, for now CGAL's polygon soup reader, repair
+// and orientation, and Side_of_triangle_mesh (closed input assumed). Once
+// merged, the package's read_mesh() and winding numbers replace the body of
+// this function.
+bool read_soup_and_inside_test(const std::string& path, TS::Triangle_soup& soup, Inside_test& inside)
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  if(!CGAL::IO::read_polygon_soup(path, points, polygons) || polygons.empty())
+    return false;
+  PMP::repair_polygon_soup(points, polygons);
+  PMP::orient_polygon_soup(points, polygons);
+  soup.points = points;
+  soup.triangles.clear();
+  for(const auto& p : polygons)
+    for(std::size_t k = 1; k + 1 < p.size(); ++k) // fan polygons into triangles
+      soup.triangles.push_back({std::uint32_t(p[0]), std::uint32_t(p[k]), std::uint32_t(p[k + 1])});
+  auto mesh = std::make_shared<Mesh>();
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, *mesh);
+  inside = [mesh](const std::vector<Point>& q) {
+    CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(*mesh);
+    std::vector<char> in(q.size());
+    for(std::size_t i = 0; i < q.size(); ++i)
+      in[i] = side(q[i]) != CGAL::ON_UNBOUNDED_SIDE;
+    return in;
+  };
+  return true;
+}
+
+std::string run_case(const std::string& path, const TS::Tetrahedralization_options& topt)
+{
+  return run_isolated([&]() {
+    const auto t0 = std::chrono::steady_clock::now();
+    TS::Triangle_soup soup;
+    Inside_test inside;
+    if(!read_soup_and_inside_test(path, soup, inside))
+      return std::string("cannot read ") + path;
+    const double t_read = seconds_since(t0);
+    const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(soup, inside, topt);
+    const auto& st = shape.statistics;
+    TS::Volume_simplification_options opt;
+    opt.target = TS::Target::betti_numbers({1, 0, 0});
+    const auto r = TS::simplify_tetrahedral_shape(shape.complex, shape.values, opt);
+    const double total = seconds_since(t0);
+    char line[2048];
+    int n = std::snprintf(
+      line, sizeof line,
+      "%-22s %7zu %8zu %8zu  %-11s (%zu,%zu,%zu)->(%zu,%zu,%zu) %-3s %7.2f %7.0f\n"
+      "    read %.2f | tetrahedralize %.2f [prepare %.2f, steiner %.2f (%zu pts), self-intersections %.2f "
+      "(%zu pairs, %zu dropped), tetgen %.2f (%zu runs, %s), transfer %.2f, distances %.2f, inside %.2f, complex %.2f]",
+      std::filesystem::path(path).filename().string().c_str(), soup.triangles.size(), st.vertices, st.tetrahedra,
+      st.path == TS::Tetrahedralization_path::constrained ? "constrained" : "Delaunay", r.input_betti[0],
+      r.input_betti[1], r.input_betti[2], r.betti[0], r.betti[1], r.betti[2], r.success() ? "ok" : "NO", total,
+      peak_rss_bytes() / 1e6, t_read, st.seconds, st.seconds_prepare, st.seconds_steiner, st.steiner_points,
+      st.seconds_self_intersections, st.intersecting_pairs, st.dropped_triangles, st.seconds_tetgen, st.tetgen_runs,
+      st.switches.c_str(), st.seconds_transfer, st.seconds_distances, st.seconds_inside, st.seconds_complex);
+    std::string out(line, std::size_t(std::max(0, std::min(n, int(sizeof line) - 1))));
+    for(const auto& p : r.phases) {
+      std::snprintf(line, sizeof line, " | %s %.2f", p.name.c_str(), p.seconds);
+      out += line;
+    }
+    if(!st.fallback_reason.empty())
+      out += "\n    fallback: " + st.fallback_reason;
+    return out;
+  });
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  TS::Tetrahedralization_options topt;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(a == "--refine")
+      topt.tetgen_refinement = true;
+    else if(a == "--uniform")
+      topt.uniform_size = true;
+    else
+      topt.resolution = std::strtod(argv[i], nullptr);
+  }
+  std::printf("closed mesh -> tetrahedra -> (1,0,0) -> checked mesh; resolution %g, %s; times in seconds\n",
+              topt.resolution,
+              topt.uniform_size ? "uniform size" : topt.tetgen_refinement ? "TetGen refinement" : "graded Steiner points");
+  std::printf("%-22s %7s %8s %8s  %-11s %-22s %-3s %7s %7s\n", "input", "tris", "verts", "tets", "path",
+              "Betti in->out", "", "total s", "peak MB");
+  const std::string dir = TOPOSIMP_SHARED_DATA_DIR "/meshes/closed/";
+  for(const char* file : {"fertility.off", "1002_tray_bottom.STL", "lucy.ply", "horse.ply"}) {
+    const std::string path = dir + file;
+    if(!std::filesystem::exists(path)) {
+      std::printf("%-22s skipped: %s not found\n", file, path.c_str());
+      continue;
+    }
+    std::printf("%s\n", run_case(path, topt).c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}
