@@ -62,7 +62,16 @@ inline double peak_rss_bytes()
   return double(u.ru_maxrss) * 1024.0;
 }
 
-// Runs `body` in a child process; `body` writes up to 1 KiB of result text
+// User plus system CPU time of this process so far, in seconds: on a shared
+// machine steadier than wall-clock time.
+inline double cpu_seconds()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// Runs `body` in a child process; `body` returns its result text, sent
 // into the pipe, returned here. The child's peak RSS is then its own.
 inline std::string run_isolated(const std::function<std::string()>& body)
 {
@@ -86,7 +95,7 @@ inline std::string run_isolated(const std::function<std::string()>& body)
   }
   close(fd[1]);
   std::string out;
-  char buf[1024];
+  char buf[4096];
   ssize_t r;
   while((r = read(fd[0], buf, sizeof buf)) > 0)
     out.append(buf, std::size_t(r));

@@ -30,6 +30,7 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
 {
   return run_isolated([&]() {
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = cpu_seconds();
     const TS::Scalar_volume volume = make();
     const double t_read = seconds_since(t0);
     TS::Volume_simplification_options opt;
@@ -40,7 +41,7 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     const auto t1 = std::chrono::steady_clock::now();
     const std::string out = std::filesystem::temp_directory_path() / "toposimp_pipeline_benchmark.ply";
     TS::write_mesh(out, r.mesh);
-    const double t_write = seconds_since(t1), total = seconds_since(t0);
+    const double t_write = seconds_since(t1), total = seconds_since(t0), cpu = cpu_seconds() - cpu0;
     const double cells = double(r.cells);
     std::string phases;
     char buf[256];
@@ -50,9 +51,23 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
       std::snprintf(buf, sizeof buf, " | %s %.2f", p.name.c_str(), p.seconds);
       phases += buf;
     }
-    std::snprintf(buf, sizeof buf, " | write %.2f", t_write);
+    std::snprintf(buf, sizeof buf, " | write %.2f\n     %zu iterations, %zu cells cut, %zu filled, mesh %zu vertices | cpu",
+                  t_write, r.iterations, r.cut_cells, r.filled_cells, r.mesh_report.vertices);
     phases += buf;
-    char line[1024];
+    std::snprintf(buf, sizeof buf, " %.2f s = %.3f us/cell", cpu, 1e6 * cpu / cells);
+    phases += buf;
+    // TOPOSIMP_BENCH_ITERATIONS=1: the phases of every iteration of Algorithm 1.
+    if(std::getenv("TOPOSIMP_BENCH_ITERATIONS"))
+      for(const auto& it : r.iteration_reports) {
+        std::snprintf(buf, sizeof buf,
+                      "\n      it %zu: pers %.2f skel %.2f cand %.2f sel %.2f migr %.2f; cuts %zu fills %zu "
+                      "conflicts %zu cut %zu filled %zu",
+                      it.iteration, it.seconds_persistence, it.seconds_skeletons, it.seconds_candidates,
+                      it.seconds_selection, it.seconds_migration, it.selected_cuts, it.selected_fills, it.conflicts,
+                      it.cells_cut, it.cells_filled);
+        phases += buf;
+      }
+    char line[4096];
     std::snprintf(line, sizeof line,
                   "%-22s %11.0f  (%zu,%zu,%zu)->(%zu,%zu,%zu) %-3s %8zu %7.1f %7.3f %8.0f %6.1f  %s\n    %s",
                   name.c_str(), cells, r.input_betti[0], r.input_betti[1], r.input_betti[2], r.betti[0], r.betti[1],

@@ -148,19 +148,20 @@ void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplificati
   phase("filtration", std::to_string(r.cells) + " cells, " + std::to_string(F.number_of_negative_cells()) +
                         " in the shape");
 
-  // The input's diagram and Betti numbers.
-  {
-    const Persistence<Cubical_complex<3>, Index> P(K, F, Persistence_options{false, false});
+  // The input's diagram and Betti numbers, from the persistence that the
+  // first iteration of Step 2 computes anyway (with generators; the pairs
+  // do not depend on them).
+  auto record_input = [&](const auto& P) {
     for(const auto& p : P.pairs())
       if(p.is_essential() || P.death_time(p) > P.birth_time(p))
         r.input_pairs.emplace_back(p.dimension, P.birth_time(p), P.death_time(p), P.is_active(p));
     r.input_betti = P.betti_numbers();
     r.input_betti.resize(3);
-    std::string b = "Betti numbers (" + std::to_string(r.input_betti[0]) + ", " + std::to_string(r.input_betti[1]) +
-                    ", " + std::to_string(r.input_betti[2]) + ")";
-    phase("persistence", b);
-  }
+    phase("persistence", "Betti numbers (" + std::to_string(r.input_betti[0]) + ", " +
+                           std::to_string(r.input_betti[1]) + ", " + std::to_string(r.input_betti[2]) + ")");
+  };
   if(!opt.simplify) {
+    record_input(Persistence<Cubical_complex<3>, Index>(K, F, Persistence_options{false, false}));
     r.betti = r.input_betti;
     r.maximal = true;
     return;
@@ -173,7 +174,8 @@ void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplificati
               .progress_callback([&](const std::string& m) {
                 if(opt.progress)
                   opt.progress("  " + m);
-              });
+              })
+              .input_persistence_callback(record_input);
   const auto s = simplify(K, F, opt.target, np);
   r.target_betti = s.target_betti;
   r.betti = s.betti;

@@ -35,7 +35,9 @@ struct Ignore
 /// \tparam Measure   a geometric measure (`Time_measure` by default)
 /// \tparam Visitor   called as `visitor(report, filtration)` after each iteration's migration
 /// \tparam Progress  called as `progress(message)` at the start of each phase
-template <class Measure = Time_measure, class Visitor = internal::Ignore, class Progress = internal::Ignore>
+/// \tparam Input     called as `input(persistence)` with the `Persistence` of the input filtration
+template <class Measure = Time_measure, class Visitor = internal::Ignore, class Progress = internal::Ignore,
+          class Input = internal::Ignore>
 struct Simplification_parameters
 {
   Measure measure{};                      ///< cost of a cut or a fill
@@ -43,12 +45,13 @@ struct Simplification_parameters
   Progress progress{};                    ///< phase messages
   std::size_t max_iterations = 1000;      ///< Algorithm 1 stops after this many iterations
   bool validate_input = true;             ///< check the input filtration first (O(cells * facets))
+  Input input{};                          ///< sees the input's persistence (first iteration)
 
   /// Replaces the geometric measure.
   template <class M>
-  Simplification_parameters<M, Visitor, Progress> geometric_measure(const M& m) const
+  Simplification_parameters<M, Visitor, Progress, Input> geometric_measure(const M& m) const
   {
-    return {m, visitor, progress, max_iterations, validate_input};
+    return {m, visitor, progress, max_iterations, validate_input, input};
   }
   /// Sets the maximum number of iterations of Algorithm 1 (at least 1).
   Simplification_parameters maximum_number_of_iterations(std::size_t k) const
@@ -59,15 +62,25 @@ struct Simplification_parameters
   }
   /// Sets the per-iteration visitor.
   template <class V>
-  Simplification_parameters<Measure, V, Progress> iteration_visitor(const V& v) const
+  Simplification_parameters<Measure, V, Progress, Input> iteration_visitor(const V& v) const
   {
-    return {measure, v, progress, max_iterations, validate_input};
+    return {measure, v, progress, max_iterations, validate_input, input};
   }
   /// Sets the progress callback.
   template <class P>
-  Simplification_parameters<Measure, Visitor, P> progress_callback(const P& p) const
+  Simplification_parameters<Measure, Visitor, P, Input> progress_callback(const P& p) const
   {
-    return {measure, visitor, p, max_iterations, validate_input};
+    return {measure, visitor, p, max_iterations, validate_input, input};
+  }
+  /// Sets a callback called once as `c(persistence)` with the
+  /// `Persistence` (pairs, generators, co-generators) of the input
+  /// filtration that the first iteration computes, so that a caller who
+  /// also needs the input's diagram or Betti numbers does not compute them
+  /// a second time. The reference is valid during the call only.
+  template <class C>
+  Simplification_parameters<Measure, Visitor, Progress, C> input_persistence_callback(const C& c) const
+  {
+    return {measure, visitor, progress, max_iterations, validate_input, c};
   }
   /// Whether to validate the input filtration against the complex first.
   Simplification_parameters validate_input_filtration(bool b) const
@@ -111,6 +124,17 @@ Topological_simplification::Simplification_parameters<Topological_simplification
 progress_callback(const P& p)
 {
   return Topological_simplification::Simplification_parameters<>().progress_callback(p);
+}
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// Starts a parameter chain with a callback that sees the input's persistence.
+template <class C>
+Topological_simplification::Simplification_parameters<Topological_simplification::Time_measure,
+                                                      Topological_simplification::internal::Ignore,
+                                                      Topological_simplification::internal::Ignore, C>
+input_persistence_callback(const C& c)
+{
+  return Topological_simplification::Simplification_parameters<>().input_persistence_callback(c);
 }
 
 /// \ingroup PkgTopologicalSimplificationSimplification

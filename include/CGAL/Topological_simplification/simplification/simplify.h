@@ -92,7 +92,8 @@ std::vector<bool> choose_major_pairs(const Persistence& P, int n, const Target& 
 /// \param filtration a filtration of `complex`; its shape is the set of cells of negative time
 /// \param target what to keep in each dimension
 /// \param np parameters built with `CGAL::parameters::geometric_measure()`,
-///        `maximum_number_of_iterations()`, `iteration_visitor()`, `progress_callback()`.
+///        `maximum_number_of_iterations()`, `iteration_visitor()`, `progress_callback()`,
+///        `input_persistence_callback()`.
 /// \throws Invalid_input when the filtration is not one of the complex, or
 ///         the measure returns a negative or non-finite cost.
 template <class Complex, class Index, class NP = Simplification_parameters<>>
@@ -123,6 +124,8 @@ Simplification_result<Index> simplify(const Complex& complex, const Filtration<I
     auto t0 = std::chrono::steady_clock::now();
     Persistence<Complex, Index> P(complex, F, Persistence_options{want_generators, want_generators});
     report.seconds_persistence = internal::seconds_since(t0);
+    if(iteration == 1) // only once: iteration 1 is never repeated
+      np.input(static_cast<const Persistence<Complex, Index>&>(P));
     const auto& pairs = P.pairs();
     const std::vector<bool> major =
       internal::choose_major_pairs(P, n, target, iteration == 1, major_cells, result);
