@@ -18,6 +18,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <support/betti_oracles.h>
@@ -557,6 +558,155 @@ TEST_CASE("mesh checks report failures and solid Betti numbers", "[mesh]")
     const auto r = TS::check_mesh(m);
     CHECK(r.valid());
     CHECK(r.betti == (std::array<std::size_t, 3>{{2, 0, 1}}));
+  }
+}
+
+namespace {
+
+// The oracle: CGAL's own global box intersection and predicates.
+std::size_t pmp_self_intersections(const Mesh& m)
+{
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(m, std::back_inserter(pairs));
+  return pairs.size();
+}
+
+// Checks the grid count against PMP, counted and stopping at the first.
+void compare_with_pmp(const Mesh& m, bool expect_grid = true)
+{
+  TS::internal::Self_intersection_statistics st;
+  const std::size_t ours = TS::internal::count_self_intersections(m, false, &st);
+  INFO(m.number_of_faces() << " faces, " << st.candidate_pairs << " candidate pairs, " << st.exact_pairs
+                           << " exact, fallback " << st.fallback);
+  CHECK(ours == pmp_self_intersections(m));
+  CHECK(TS::internal::count_self_intersections(m, true) ==
+        (CGAL::Polygon_mesh_processing::does_self_intersect(m) ? 1u : 0u));
+  if(expect_grid)
+    CHECK(!st.fallback);
+  const auto r = TS::check_mesh(m);
+  CHECK(r.self_intersecting_pairs == ours);
+  CHECK(r.self_intersection_free == (ours == 0));
+}
+
+Mesh::Vertex_index add_point(Mesh& m, double x, double y, double z) { return m.add_vertex(Point(x, y, z)); }
+
+} // namespace
+
+TEST_CASE("self-intersections: the grid count equals PMP::self_intersections", "[mesh]")
+{
+  std::mt19937 rng(12345);
+  SECTION("random faces on a small lattice: shared and coincident vertices, coplanar overlaps, folds")
+  {
+    for(int trial = 0; trial < 60; ++trial) {
+      Mesh m;
+      std::uniform_int_distribution<int> coord(0, 3 + trial % 4);
+      const int nv = 6 + trial % 30;
+      std::vector<Mesh::Vertex_index> v;
+      for(int i = 0; i < nv; ++i)
+        v.push_back(add_point(m, coord(rng) * 0.5, coord(rng) * 0.5, trial % 3 == 0 ? 0.0 : coord(rng) * 0.5));
+      // Duplicated positions: touching without sharing the vertex.
+      for(int i = 0; i < nv / 4; ++i) {
+        const Point p = m.point(v[std::size_t(i)]); // a copy: add_vertex may reallocate
+        v.push_back(m.add_vertex(p));
+      }
+      std::uniform_int_distribution<std::size_t> pick(0, v.size() - 1);
+      for(int f = 0; f < 4 * nv; ++f) {
+        const auto a = v[pick(rng)], b = v[pick(rng)], c = v[pick(rng)];
+        if(a != b && b != c && a != c)
+          m.add_face(a, b, c); // null_face (ignored) when not manifold
+      }
+      compare_with_pmp(m);
+    }
+  }
+  SECTION("contoured meshes with random vertices moved")
+  {
+    const Volume v = make_volume(14, 14, 14, [](double x, double y, double z) { return torus(x, y, z, 6.6, 6.4, 6.5, 3.9, 1.6); });
+    Mesh base;
+    TS::contour_cubical_shape(v.K, TS::make_lower_star_filtration(v.K, v.values), v.values, base);
+    compare_with_pmp(base);
+    std::vector<Mesh::Vertex_index> verts(base.vertices().begin(), base.vertices().end());
+    std::uniform_int_distribution<std::size_t> pick(0, verts.size() - 1);
+    std::uniform_real_distribution<double> shift(-1.5, 1.5);
+    for(int trial = 0; trial < 12; ++trial) {
+      Mesh m = base;
+      for(int k = 0; k < 1 + trial * 3; ++k) {
+        const auto x = verts[pick(rng)];
+        const Point p = m.point(x);
+        // Half of the moves onto lattice points: exact coplanarities.
+        m.point(x) = trial % 2 ? Point(std::round(p.x()), std::round(p.y()), p.z())
+                               : Point(p.x() + shift(rng), p.y() + shift(rng), p.z() + shift(rng));
+      }
+      compare_with_pmp(m);
+    }
+  }
+  SECTION("flat grids of triangles: coplanar neighbours, a far-away crossing, a vertex touching a face")
+  {
+    Mesh m;
+    const int n = 30;
+    std::vector<Mesh::Vertex_index> v;
+    for(int j = 0; j <= n; ++j)
+      for(int i = 0; i <= n; ++i)
+        v.push_back(add_point(m, i, j, 0));
+    auto at = [&](int i, int j) { return v[std::size_t(i + (n + 1) * j)]; };
+    for(int j = 0; j < n; ++j)
+      for(int i = 0; i < n; ++i) {
+        m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    compare_with_pmp(m);
+    CHECK(pmp_self_intersections(m) == 0);
+    SECTION("two crossing triangles far from the grid")
+    {
+      m.add_face(add_point(m, 100, 100, 100), add_point(m, 102, 100, 100), add_point(m, 101, 102, 100));
+      m.add_face(add_point(m, 101, 101, 99), add_point(m, 101, 101, 101), add_point(m, 101, 103, 100.5));
+      compare_with_pmp(m);
+      CHECK(pmp_self_intersections(m) == 1);
+    }
+    SECTION("a triangle whose vertex touches the grid without sharing a vertex")
+    {
+      m.add_face(add_point(m, 7.25, 3.5, 0), add_point(m, 8, 4, 3), add_point(m, 7, 5, 3));
+      compare_with_pmp(m);
+      CHECK(pmp_self_intersections(m) == 1);
+    }
+    SECTION("a coplanar triangle overlapping the grid")
+    {
+      m.add_face(add_point(m, 10.5, 10.25, 0), add_point(m, 12.5, 10.25, 0), add_point(m, 11.5, 12.5, 0));
+      compare_with_pmp(m);
+      CHECK(pmp_self_intersections(m) > 1);
+    }
+    SECTION("a coplanar fold along a shared edge, and a degenerate face")
+    {
+      const auto h = m.halfedge(at(n, 0), at(n, 1)); // a border edge
+      REQUIRE(h != Mesh::null_halfedge());
+      const auto x = add_point(m, n - 0.5, 0.75, 0); // folds back onto the grid
+      const bool border_first = m.is_border(h);
+      m.add_face(border_first ? at(n, 0) : at(n, 1), border_first ? x : at(n, 0), border_first ? at(n, 1) : x);
+      m.add_face(add_point(m, 50, 50, 50), add_point(m, 51, 51, 51), add_point(m, 52, 52, 52));
+      compare_with_pmp(m);
+      CHECK(pmp_self_intersections(m) >= 2);
+    }
+  }
+  SECTION("faces of very unequal sizes")
+  {
+    Mesh m;
+    for(int i = 0; i < 200; ++i)
+      m.add_face(add_point(m, i, 0, 0), add_point(m, i + 0.5, 0.01, 0), add_point(m, i, 0.5, 0.25));
+    m.add_face(add_point(m, -1000, -1000, 0.1), add_point(m, 1000, -1000, 0.1), add_point(m, 0, 1000, 0.1));
+    compare_with_pmp(m);
+    CHECK(pmp_self_intersections(m) == 200);
+  }
+  SECTION("a crowded cluster falls back to PMP, with the same count")
+  {
+    Mesh m;
+    std::uniform_real_distribution<double> jitter(0, 0.01);
+    for(int i = 0; i < 2000; ++i)
+      m.add_face(add_point(m, jitter(rng), jitter(rng), jitter(rng)), add_point(m, jitter(rng), jitter(rng), jitter(rng)),
+                 add_point(m, jitter(rng), jitter(rng), jitter(rng)));
+    for(int i = 1; i <= 10; ++i)
+      m.add_face(add_point(m, 10 * i, 0, 0), add_point(m, 10 * i + 1, 0, 0), add_point(m, 10 * i, 1, 0));
+    TS::internal::Self_intersection_statistics st;
+    CHECK(TS::internal::count_self_intersections(m, false, &st) == pmp_self_intersections(m));
+    CHECK(st.fallback);
   }
 }
 

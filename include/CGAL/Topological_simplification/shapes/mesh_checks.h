@@ -20,13 +20,14 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_MESH_CHECKS_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_MESH_CHECKS_H
 
+#include <CGAL/Topological_simplification/shapes/internal/self_intersections.h>
+
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -253,16 +254,13 @@ Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_c
   }
   r.vertex_manifold = r.non_manifold_vertices == 0;
 
+  std::size_t degenerate_faces = 0;
   if(r.triangle_mesh && r.faces > 0) {
-    if(options.count_self_intersections) {
-      std::vector<std::pair<F, F>> pairs;
-      PMP::self_intersections(mesh, std::back_inserter(pairs));
-      r.self_intersecting_pairs = pairs.size();
-      r.self_intersection_free = pairs.empty();
-    } else {
-      r.self_intersection_free = !PMP::does_self_intersect(mesh);
-      r.self_intersecting_pairs = r.self_intersection_free ? 0 : 1;
-    }
+    // Same count as PMP::self_intersections() (degenerate faces included).
+    internal::Self_intersection_statistics st;
+    r.self_intersecting_pairs = internal::count_self_intersections(mesh, !options.count_self_intersections, &st);
+    r.self_intersection_free = r.self_intersecting_pairs == 0;
+    degenerate_faces = st.degenerate_faces;
   } else if(!r.triangle_mesh) {
     r.self_intersection_checked = false;
   }
@@ -281,9 +279,10 @@ Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_c
       if(vertex_component[std::size_t(v)] == r.components) {
         vertex_component[std::size_t(v)] = c;
         ++r.shells[c].vertices;
-        if(lowest[c] == V() || mesh.point(v) < mesh.point(lowest[c]))
-          lowest[c] = v;
       }
+      // Outside the test above: shells that touch at a vertex each get one.
+      if(lowest[c] == V() || mesh.point(v) < mesh.point(lowest[c]))
+        lowest[c] = v;
     }
   }
   for(auto e : mesh.edges()) {
@@ -309,8 +308,10 @@ Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_c
     s.genus = (2 - s.euler_characteristic) / 2;
   }
 
-  // Nesting parity of each shell.
-  if(r.components > 1) {
+  // Nesting parity of each shell (a segment query cannot meet a degenerate face).
+  if(r.components > 1 && degenerate_faces > 0)
+    r.nesting_determined = false;
+  else if(r.components > 1) {
     using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
     using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
     Tree tree(faces(mesh).first, faces(mesh).second, mesh);
