@@ -90,10 +90,11 @@ public:
   std::size_t memory_bytes() const { return state_.capacity() * 4 + partner_.capacity() * sizeof(Index); }
 
   // Both sides share the arrays: they hold disjoint cells.
-  explicit Skeleton(const Filtration<Index>& F) : state_(F.size()), partner_(F.size(), no_partner)
+  explicit Skeleton(const Filtration<Index>& F) : partner_(F.size(), no_partner)
   {
+    state_.reserve(F.size()); // written once, not zeroed first
     for(std::size_t c = 0; c < F.size(); ++c)
-      state_[c] = F.is_negative(c) ? Shape_side::side_bit : Background_side::side_bit;
+      state_.push_back(F.is_negative(c) ? Shape_side::side_bit : Background_side::side_bit);
   }
 
   // Collapses the side `Side` of `F`, never removing a cell of `protect`
@@ -105,8 +106,12 @@ public:
     using Cell = typename Complex::Cell;
     const std::size_t m = Side::number_of_cells(F);
     alive_ += m;
-    for(std::size_t p = 0; p < m; ++p) {
-      const std::size_t c = Side::cell(F, p);
+    // In cell id order, not in priority order: the same words, written
+    // with local instead of random accesses (the side bits it reads stay).
+    const std::size_t n = state_.size();
+    for(std::size_t c = 0; c < n; ++c) {
+      if(!on<Side>(c))
+        continue;
       std::uint32_t count = 0;
       Side::up(K, Cell(c), [&](Cell u) { count += on<Side>(std::size_t(u)) ? 1u : 0u; });
       state_[c] = Side::side_bit | alive_bit | count;
@@ -131,12 +136,26 @@ public:
         revived.pop();
       } else {
         p = --next;
+        // The sweep reads cells in priority order, scattered in memory:
+        // fetch the word of a cell a few steps ahead.
+        if(next >= prefetch_distance)
+          prefetch(&state_[Side::cell(F, next - prefetch_distance)]);
       }
       try_collapse<Side>(K, F, Side::cell(F, p), revive);
     }
   }
 
 private:
+  static constexpr std::size_t prefetch_distance = 16;
+  static void prefetch(const void* p)
+  {
+#if defined(__GNUC__) || defined(__clang__)
+    __builtin_prefetch(p, 1);
+#else
+    (void)p;
+#endif
+  }
+
   template <class Side>
   bool on(std::size_t c) const { return (state_[c] & Side::side_bit) != 0; }
 
