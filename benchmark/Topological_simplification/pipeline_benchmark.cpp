@@ -14,6 +14,7 @@
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -39,7 +40,12 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     opt.target = TS::Target::betti_numbers({1, 0, 0});
     const auto r = TS::simplify_volume(volume, opt);
     const auto t1 = std::chrono::steady_clock::now();
-    const std::string out = std::filesystem::temp_directory_path() / "toposimp_pipeline_benchmark.ply";
+    // TOPOSIMP_BENCH_KEEP=dir keeps every case's mesh (to compare two builds).
+    const char* keep = std::getenv("TOPOSIMP_BENCH_KEEP");
+    std::string file = name;
+    std::replace(file.begin(), file.end(), ' ', '_');
+    const std::string out = keep ? std::string(keep) + "/" + file + ".ply"
+                                 : std::string(std::filesystem::temp_directory_path() / "toposimp_pipeline_benchmark.ply");
     TS::write_mesh(out, r.mesh);
     const double t_write = seconds_since(t1), total = seconds_since(t0), cpu = cpu_seconds() - cpu0;
     const double cells = double(r.cells);

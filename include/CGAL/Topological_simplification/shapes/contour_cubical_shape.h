@@ -67,6 +67,7 @@
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/shapes/internal/cube_contour_table.h>
+#include <CGAL/Topological_simplification/shapes/internal/flat_hash_map.h>
 
 #include <CGAL/Surface_mesh.h>
 
@@ -75,7 +76,6 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -256,9 +256,8 @@ private:
   {
     const PK E{(A[0] + B[0]) / 2, (A[1] + B[1]) / 2, (A[2] + B[2]) / 2};
     const std::uint64_t k = key(E) * 8;
-    auto it = shared_.find(k);
-    if(it != shared_.end())
-      return it->second;
+    if(const std::uint32_t* found = shared_.find(k))
+      return *found;
     double t = 0.5;
     if(is_real(B)) {
       const double fa = value(A), fb = value(B);
@@ -266,7 +265,7 @@ private:
         t = fa / (fa - fb);
     }
     const std::uint32_t v = new_vertex(lerp(position(A), position(B), clamp_t(t)));
-    shared_.emplace(k, v);
+    shared_.insert(k, v);
     return v;
   }
 
@@ -281,11 +280,10 @@ private:
         bit <<= 1;
       }
     const std::uint64_t k = key(C) * 8 + 1 + std::uint64_t(sub);
-    auto it = shared_.find(k);
-    if(it != shared_.end())
-      return it->second;
+    if(const std::uint32_t* found = shared_.find(k))
+      return *found;
     const std::uint32_t v = new_vertex(lerp(position(A), position(C), opt_.refined_crossing));
-    shared_.emplace(k, v);
+    shared_.insert(k, v);
     return v;
   }
 
@@ -352,10 +350,10 @@ private:
   {
     if(cube_label_.empty())
       return 0;
-    auto it = cube_label_.find(key(Q));
-    if(it == cube_label_.end())
+    const std::uint8_t* found = cube_label_.find(key(Q));
+    if(!found)
       return 0;
-    return (it->second & 2) ? std::uint8_t(Change_label::filled) : std::uint8_t(Change_label::cut);
+    return (*found & 2) ? std::uint8_t(Change_label::filled) : std::uint8_t(Change_label::cut);
   }
 
   void process_cube(std::uint64_t i, std::uint64_t j, std::uint64_t k, const std::array<Cube_configuration, 256>& table)
@@ -547,8 +545,8 @@ private:
   const Contouring_options& opt_;
   std::uint64_t n_[3], M_[3];
   std::vector<std::uint8_t> inside_;
-  std::unordered_map<std::uint64_t, std::uint8_t> cube_label_;
-  std::unordered_map<std::uint64_t, std::uint32_t> shared_;
+  internal::Flat_hash_map<std::uint8_t> cube_label_; // flat tables: millions of entries, no node each
+  internal::Flat_hash_map<std::uint32_t> shared_;
   std::vector<P3> points_;
   std::vector<Triangle> triangles_;
   Contouring_statistics stats_;
