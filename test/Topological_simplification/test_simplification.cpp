@@ -239,6 +239,50 @@ TEST_CASE("3D: a blob with a tunnel and a void", "[simplification][examples]")
     CHECK_FALSE(keep_tunnel.filtration.is_negative(K.vertex_cell(at(5, 5, z))));
 }
 
+TEST_CASE("simplify() with a moved filtration and the input persistence callback", "[simplification]")
+{
+  // A blob with a void and a tunnel as above, and a second component.
+  const TS::Cubical_complex<3> K({12, 12, 12});
+  auto at = [](int x, int y, int z) { return std::size_t(x + 12 * (y + 12 * z)); };
+  std::vector<double> v(1728, 1.0);
+  for(int z = 2; z <= 9; ++z)
+    for(int y = 2; y <= 6; ++y)
+      for(int x = 2; x <= 9; ++x)
+        v[at(x, y, z)] = -1.0 + 0.01 * x;
+  for(int z = 0; z <= 11; ++z)
+    v[at(5, 4, z)] = 0.3;
+  v[at(3, 3, 5)] = 0.1;
+  v[at(10, 9, 9)] = -0.5;
+  const auto F = TS::make_lower_star_filtration(K, v);
+  const std::vector<std::size_t> input = shape_betti(K, F); // independent: components + Euler characteristic
+  REQUIRE(input == std::vector<std::size_t>{2, 1, 1});
+  const auto copied = TS::simplify(K, F, TS::Target::betti_numbers({1, 0, 0}));
+  std::size_t calls = 0;
+  std::vector<std::size_t> seen_betti;
+  auto moved_input = F;
+  const auto moved = TS::simplify(K, std::move(moved_input), TS::Target::betti_numbers({1, 0, 0}),
+                                  CGAL::parameters::input_persistence_callback([&](const auto& P) {
+                                    ++calls;
+                                    seen_betti = P.betti_numbers();
+                                    CHECK(!P.pairs().empty());
+                                  }));
+  CHECK(calls == 1);
+  seen_betti.resize(3);
+  CHECK(seen_betti == input);
+  CHECK(moved.input_betti == input);
+  CHECK(moved.betti == std::vector<std::size_t>{1, 0, 0});
+  CHECK(shape_betti(K, moved.filtration) == std::vector<std::size_t>{1, 0, 0});
+  // The same simplification as with a copied filtration.
+  CHECK(moved.iterations.size() == copied.iterations.size());
+  CHECK(moved.cut_cells.size() == copied.cut_cells.size());
+  CHECK(moved.filled_cells.size() == copied.filled_cells.size());
+  bool same_shape = true;
+  for(std::size_t c = 0; c < F.size(); ++c)
+    same_shape = same_shape && moved.filtration.is_negative(c) == copied.filtration.is_negative(c) &&
+                 moved.filtration.position(c) == copied.filtration.position(c);
+  CHECK(same_shape);
+}
+
 TEST_CASE("Algorithm 1 on the explicit simplicial model", "[simplification][simplicial]")
 {
   std::mt19937_64 rng(8);

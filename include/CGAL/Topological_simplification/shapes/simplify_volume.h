@@ -144,7 +144,7 @@ void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplificati
                               volume.origin[2] - volume.spacing[2]});
   r.grid = n;
   r.cells = K.number_of_cells();
-  const Filtration<Index> F = make_lower_star_filtration<Index>(K, values, opt.iso, opt.inside);
+  Filtration<Index> F = make_lower_star_filtration<Index>(K, values, opt.iso, opt.inside);
   phase("filtration", std::to_string(r.cells) + " cells, " + std::to_string(F.number_of_negative_cells()) +
                         " in the shape");
 
@@ -176,7 +176,7 @@ void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplificati
                   opt.progress("  " + m);
               })
               .input_persistence_callback(record_input);
-  const auto s = simplify(K, F, opt.target, np);
+  const auto s = simplify(K, std::move(F), opt.target, np); // F is not needed after
   r.target_betti = s.target_betti;
   r.betti = s.betti;
   r.maximal = s.maximal;

@@ -100,6 +100,17 @@ template <class Complex, class Index, class NP = Simplification_parameters<>>
 Simplification_result<Index> simplify(const Complex& complex, const Filtration<Index>& filtration,
                                       const Target& target, const NP& np = NP())
 {
+  return simplify(complex, Filtration<Index>(filtration), target, np);
+}
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// The same as the overload above, with a filtration that the caller no
+/// longer needs: it becomes the result's filtration without a copy (one
+/// filtration in memory instead of two).
+template <class Complex, class Index, class NP = Simplification_parameters<>>
+Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&& filtration, const Target& target,
+                                      const NP& np = NP())
+{
   check_cell_complex<Complex>();
   using Measure = std::decay_t<decltype(np.measure)>;
   const auto t_start = std::chrono::steady_clock::now();
@@ -110,7 +121,7 @@ Simplification_result<Index> simplify(const Complex& complex, const Filtration<I
 
   const int n = complex.dimension();
   Simplification_result<Index> result;
-  result.filtration = filtration;
+  result.filtration = std::move(filtration);
   Filtration<Index>& F = result.filtration;
   std::vector<std::pair<Index, Index>> major_cells;
   std::size_t expected_minor = std::size_t(-1); // after a migration, by Proposition 5.1
