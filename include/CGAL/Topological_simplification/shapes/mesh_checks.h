@@ -75,7 +75,7 @@ struct Mesh_check_report
   bool vertex_manifold = true;            ///< no non-manifold vertex
   bool self_intersection_checked = true;  ///< false when skipped (`count_self_intersections` off and not closed)
   std::size_t self_intersecting_pairs = 0; ///< intersecting face pairs (1 when only detected, not counted)
-  bool self_intersection_free = true;      ///< `PMP::self_intersections` found none
+  bool self_intersection_free = true;      ///< no intersecting face pair, with the semantics and count of `PMP::self_intersections`
   bool nesting_determined = true;         ///< every shell's nesting parity was found
   std::size_t misoriented_shells = 0;     ///< shells whose signed volume has the wrong sign for their nesting
   bool oriented_outward = true;           ///< closed and no misoriented shell
