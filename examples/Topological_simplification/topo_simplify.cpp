@@ -15,6 +15,7 @@
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
 #include <CGAL/Topological_simplification/shapes/mesh_to_volume.h>
 #include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
+#include <CGAL/Topological_simplification/shapes/simplify_mesh.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
 
 #include <CLI/CLI.hpp>
@@ -46,10 +47,13 @@ const char* const description =
   "result. The shape is {value < iso} (--inside below) or {value > iso} (--inside above, CT style) of a\n"
   "3D volume: NRRD (.nrrd/.nhdr), MetaImage (.mha/.mhd), NumPy (.npy), MRC/CCP4 (.mrc/.map), legacy VTK\n"
   "(.vtk) or RAW (.raw with --raw-dims and --raw-type). Its topology is that of the inside voxels with\n"
-  "6-connectivity. A mesh (.off, .obj, .ply, .stl; any triangle or polygon soup) is repaired and turned\n"
-  "into a signed distance grid (--resolution cells along its longest side) whose inside is where the\n"
-  "generalized winding number is at least 1/2 (--complex cubical). Without INPUT, a built-in demo volume is simplified and the outputs are written into\n"
-  "the current folder.";
+  "6-connectivity. A mesh (.off, .obj, .ply, .stl; any triangle or polygon soup, open, non-manifold or\n"
+  "self-intersecting) is repaired; its solid is where the generalized winding number is at least 1/2.\n"
+  "It is simplified on a TetGen tetrahedralization of its enlarged box (--complex tetrahedral, the\n"
+  "default; --resolution = tetrahedron edges along the longest side, default 64) or on a signed\n"
+  "distance grid (--complex cubical; --resolution = cells along the longest side, default 128).\n"
+  "Without INPUT, a built-in demo volume is simplified and the outputs are written into the current\n"
+  "folder.";
 
 const char* const examples =
   "Examples:\n"
@@ -57,7 +61,10 @@ const char* const examples =
   "  topo_simplify ct.nrrd --iso 300 --inside above --analyze --diagram d.svg\n"
   "  topo_simplify ct.nrrd --iso 300 --inside above --target 1,0,0 -o bone.ply --report r.json\n"
   "  topo_simplify vessels.mha --iso 0.5 --target 2,0,0 --measure prefer-fill -o v.obj\n"
-  "  topo_simplify scan.stl --target 1,0,0 --resolution 192 -o clean.ply\n"
+  "  topo_simplify part.stl --analyze                      # the solid's Betti numbers\n"
+  "  topo_simplify part.stl --target 1,0,0 -o ball.ply     # tetrahedral complex (TetGen)\n"
+  "  topo_simplify scan.stl --target 1,0,0 --complex cubical --resolution 192 -o clean.ply\n"
+  "  topo_simplify soup.obj --target 1,1,0 --resolution 40 -o torus.off --report r.json\n"
   "  topo_simplify map.mrc --iso 0.1 --inside above --keep-persistence 0.05 -o m.off\n"
   "  topo_simplify skull.raw --raw-dims 256,256,256 --raw-type uint8 --iso 60 --inside above \\\n"
   "                --target 1,*,0 -o skull.stl          # '*' keeps every feature of a dimension\n"
@@ -67,8 +74,8 @@ const char* const examples =
 struct Options
 {
   std::string input, output, report, diagram, pairs, target, measure = "time", inside = "below";
-  std::string raw_dims, raw_type, raw_endian = "little", complex = "cubical";
-  std::uint64_t resolution = 128;
+  std::string raw_dims, raw_type, raw_endian = "little", complex = "tetrahedral";
+  std::uint64_t resolution = 0;
   double iso = 0, keep_persistence = -1, keep_percent = -1;
   std::size_t max_iterations = 1000;
   bool quiet = false, analyze = false;
@@ -224,10 +231,12 @@ int main(int argc, char** argv)
   app.add_option("--raw-endian", opt.raw_endian, "RAW input: little (default) or big")
     ->check(CLI::IsMember({"little", "big"}));
   app.add_option("--resolution", opt.resolution,
-                 "mesh input: cells of the signed distance grid along the longest side (default 128)")
+                 "mesh input: tetrahedron edges (tetrahedral, default 64) or grid cells (cubical, default 128) "
+                 "along the longest side, 2 to 4096")
     ->check(CLI::Range(2, 4096));
-  app.add_option("--complex", opt.complex, "mesh input: the cell complex, cubical (a signed distance grid)")
-    ->check(CLI::IsMember({"cubical"}));
+  app.add_option("--complex", opt.complex,
+                 "mesh input: the cell complex, tetrahedral (TetGen, default) or cubical (a signed distance grid)")
+    ->check(CLI::IsMember({"tetrahedral", "cubical"}));
   app.footer(examples);
   try {
     app.parse(argc, argv);
@@ -295,22 +304,23 @@ int main(int argc, char** argv)
     const std::string in_ext = demo ? std::string() : TS::internal::lower_extension(opt.input);
     const bool mesh_input = in_ext == ".off" || in_ext == ".obj" || in_ext == ".ply" || in_ext == ".stl";
     json mesh_input_json;
+    double t_read = 0;
     TS::Scalar_volume volume;
+    TS::Volume_simplification_result r;
+    std::vector<TS::Pipeline_phase> mesh_phases;
     if(mesh_input) {
       if(app.count("--iso") || opt.inside != "below" || !opt.raw_dims.empty() || !opt.raw_type.empty())
         throw TS::Invalid_input(opt.input + ": --iso, --inside and --raw-* do not apply to a mesh input");
       TS::Mesh_read_report rr;
-      TS::Triangle_soup soup = TS::read_mesh(opt.input, &rr);
+      const TS::Triangle_soup soup = TS::read_mesh(opt.input, &rr);
       say("read: " + opt.input + ", " + rr.to_string());
-      const TS::Soup_repair_report rep = TS::repair_triangle_soup(soup);
-      say("repair: " + rep.to_string());
-      TS::Signed_distance_options sopt;
-      sopt.resolution = opt.resolution;
-      TS::Signed_distance_report srep;
-      volume = TS::signed_distance_volume(soup, sopt, &srep);
-      say("signed distance: " + std::to_string(volume.size[0]) + "x" + std::to_string(volume.size[1]) + "x" +
-          std::to_string(volume.size[2]) + " grid, " + std::to_string(srep.exact_distances) + " exact distances, " +
-          std::to_string(srep.inside_points) + " points inside");
+      t_read = seconds_since(t0);
+      TS::Mesh_simplification_options mopt;
+      mopt.complex = opt.complex == "cubical" ? TS::Mesh_complex::cubical : TS::Mesh_complex::tetrahedral;
+      mopt.resolution = double(opt.resolution); // 0: the default of the complex
+      mopt.simplification = vopt;
+      TS::Mesh_simplification_result mr = TS::simplify_mesh(soup, mopt);
+      const auto& rep = mr.repair;
       mesh_input_json = {{"format", rr.format},
                          {"vertices_read", rr.vertices_read},
                          {"polygons_read", rr.polygons_read},
@@ -331,29 +341,52 @@ int main(int argc, char** argv)
                          {"components_reversed", rep.components_reversed},
                          {"boundary_edges", rep.boundary_edges},
                          {"non_manifold_edges", rep.non_manifold_edges},
-                         {"complex", opt.complex},
-                         {"resolution", opt.resolution},
-                         {"grid_points", srep.points},
-                         {"exact_distances", srep.exact_distances},
-                         {"inside_points", srep.inside_points},
-                         {"seconds_winding", srep.seconds_winding},
-                         {"seconds_distance", srep.seconds_distance}};
+                         {"complex", TS::to_string(mr.complex)},
+                         {"resolution", mr.resolution},
+                         {"winding_nodes", mr.winding_nodes}};
+      if(mr.complex == TS::Mesh_complex::tetrahedral) {
+        const auto& st = mr.tetrahedralization;
+        mesh_input_json["tetrahedralization"] = {
+          {"path", st.path == TS::Tetrahedralization_path::constrained ? "constrained" : "delaunay"},
+          {"fallback_reason", st.fallback_reason},
+          {"switches", st.switches},
+          {"vertices", st.vertices},
+          {"tetrahedra", st.tetrahedra},
+          {"input_triangles", st.input_triangles},
+          {"delta", st.delta},
+          {"mean_edge_length", st.mean_edge_length},
+          {"box", st.box},
+          {"seconds", st.seconds}};
+      } else {
+        const auto& sd = mr.signed_distance;
+        mesh_input_json["grid"] = {{"size", mr.grid},
+                                   {"points", sd.points},
+                                   {"exact_distances", sd.exact_distances},
+                                   {"inside_points", sd.inside_points},
+                                   {"degenerate_triangles", sd.degenerate_triangles},
+                                   {"seconds_winding", sd.seconds_winding},
+                                   {"seconds_distance", sd.seconds_distance}};
+        volume.size = mr.grid;
+        volume.source_type = "float64 (signed distance grid)";
+      }
+      mesh_phases = mr.phases;
+      r = std::move(mr.simplification);
+      // Only the pipeline's phases stay in r; the mesh phases are added to the timings below.
+      mesh_phases.resize(mesh_phases.size() - r.phases.size());
     } else {
       if(app.count("--resolution") || app.count("--complex"))
         throw TS::Invalid_input("--resolution and --complex apply to a mesh input (.off, .obj, .ply, .stl) only");
       volume = demo ? demo_volume() : TS::read_volume(opt.input, ropt);
-    }
-    if(volume.dimension != 3)
-      throw TS::Invalid_input((demo ? std::string("demo") : opt.input) + ": a 3D volume is needed, this one is " +
-                              std::to_string(volume.dimension) + "D");
-    const double t_read = seconds_since(t0);
-    if(!mesh_input)
+      if(volume.dimension != 3)
+        throw TS::Invalid_input((demo ? std::string("demo") : opt.input) + ": a 3D volume is needed, this one is " +
+                                std::to_string(volume.dimension) + "D");
+      t_read = seconds_since(t0);
       say("read: " + (demo ? std::string("built-in demo volume (a noisy solid torus with voids and specks)")
-                         : opt.input) +
-        ", " + std::to_string(volume.size[0]) + "x" + std::to_string(volume.size[1]) + "x" +
-        std::to_string(volume.size[2]) + " " + volume.source_type);
-
-    TS::Volume_simplification_result r = TS::simplify_volume(volume, vopt);
+                           : opt.input) +
+          ", " + std::to_string(volume.size[0]) + "x" + std::to_string(volume.size[1]) + "x" +
+          std::to_string(volume.size[2]) + " " + volume.source_type);
+      r = TS::simplify_volume(volume, vopt);
+    }
 
     // Outputs.
     t0 = std::chrono::steady_clock::now();
@@ -421,8 +454,13 @@ int main(int argc, char** argv)
                        {"inside", opt.inside},
                        {"cells", r.cells},
                        {"betti", betti_json(r.input_betti)}};
-    if(mesh_input)
+    if(mesh_input) {
       report["mesh_input"] = mesh_input_json;
+      if(mesh_input_json["complex"] == "tetrahedral") {
+        report["input"].erase("size");
+        report["input"]["type"] = "triangle soup on a tetrahedral complex";
+      }
+    }
     report["target"] = opt.analyze ? json("analysis only")
                                    : json{{"rule", vopt.target.description(3)}, {"betti", r.target_betti}};
     report["achieved"] = {{"betti", betti_json(r.betti)}};
@@ -459,6 +497,8 @@ int main(int argc, char** argv)
                         {"refined_cubes", r.contouring.refined_cubes}};
     }
     json timings = {{"read", t_read}};
+    for(const auto& ph : mesh_phases)
+      timings[ph.name] = ph.seconds;
     for(const auto& ph : r.phases)
       timings[ph.name] = ph.seconds;
     timings["write"] = t_write;

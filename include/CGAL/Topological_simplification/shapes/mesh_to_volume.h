@@ -77,6 +77,19 @@ struct Signed_distance_report
 /// \throws Invalid_input when the soup has no non-degenerate triangle, an index is out of
 /// range, a coordinate is not finite, or the options are out of range.
 inline Scalar_volume signed_distance_volume(const Triangle_soup& soup, const Signed_distance_options& options = {},
+                                            Signed_distance_report* report = nullptr);
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// As `signed_distance_volume(soup, options, report)`, with a winding number hierarchy of
+/// `soup` built by the caller (e.g. shared with another inside test); `options.beta` is
+/// then not used.
+/// \param soup the triangles
+/// \param winding the generalized winding number of `soup`
+/// \param options grid resolution and margin, band width
+/// \param report if not null, receives counts and timings
+/// \throws Invalid_input as `signed_distance_volume(soup, options, report)`.
+inline Scalar_volume signed_distance_volume(const Triangle_soup& soup, const Fast_winding_number& winding,
+                                            const Signed_distance_options& options = {},
                                             Signed_distance_report* report = nullptr)
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -147,7 +160,7 @@ inline Scalar_volume signed_distance_volume(const Triangle_soup& soup, const Sig
   auto t0 = Clock::now();
   std::vector<char> inside(std::size_t(np), 0);
   {
-    const Fast_winding_number W(soup, options.beta);
+    const Fast_winding_number& W = winding;
     std::size_t v = 0;
     for(std::uint64_t k = 0; k < n2; ++k)
       for(std::uint64_t j = 0; j < n1; ++j)
@@ -241,6 +254,20 @@ inline Scalar_volume signed_distance_volume(const Triangle_soup& soup, const Sig
     if(inside[v])
       vol.values[v] = -std::max(vol.values[v], tiny);
   rep.seconds_distance = std::chrono::duration<double>(Clock::now() - t0).count();
+  if(report)
+    *report = rep;
+  return vol;
+}
+
+inline Scalar_volume signed_distance_volume(const Triangle_soup& soup, const Signed_distance_options& options,
+                                            Signed_distance_report* report)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  const Fast_winding_number W(soup, options.beta);
+  const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Signed_distance_report rep;
+  Scalar_volume vol = signed_distance_volume(soup, W, options, &rep);
+  rep.seconds_winding += build;
   if(report)
     *report = rep;
   return vol;
