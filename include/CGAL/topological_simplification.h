@@ -44,5 +44,6 @@
 #include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
 #include <CGAL/Topological_simplification/shapes/contour_simplicial_shape.h>
 #include <CGAL/Topological_simplification/shapes/simplify_simplicial_shape.h>
+#include <CGAL/Topological_simplification/shapes/simplify_mesh.h>
 
 #endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_H

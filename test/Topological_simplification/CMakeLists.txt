@@ -16,6 +16,7 @@ add_executable(toposimp_tests
   test_selection.cpp
   test_skeleton.cpp
   test_simplification.cpp
+  test_simplify_mesh.cpp
   test_simplicial_complexes.cpp
   test_tetrahedral.cpp
   test_volume_io.cpp)
@@ -65,7 +66,15 @@ if(TOPOSIMP_BUILD_EXAMPLES)
   target_include_directories(toposimp_program_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(toposimp_program_tests PRIVATE
     TOPOSIMP_PERSISTENCE_DIAGRAM_EXE="$<TARGET_FILE:persistence_diagram>"
-    TOPOSIMP_TOPO_SIMPLIFY_EXE="$<TARGET_FILE:topo_simplify>")
+    TOPOSIMP_TOPO_SIMPLIFY_EXE="$<TARGET_FILE:topo_simplify>"
+    TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   add_dependencies(toposimp_program_tests persistence_diagram topo_simplify)
-  catch_discover_tests(toposimp_program_tests TEST_PREFIX "programs: " PROPERTIES LABELS programs)
+  # Tests of the shared data folder (tag [data]) skip at run time when it is
+  # absent; the slow ones (tag [slow], minutes) are labelled heavy.
+  catch_discover_tests(toposimp_program_tests TEST_SPEC "~[data]" TEST_PREFIX "programs: "
+                       PROPERTIES LABELS programs)
+  catch_discover_tests(toposimp_program_tests TEST_SPEC "[data]~[slow]" TEST_PREFIX "programs data: "
+                       PROPERTIES LABELS data)
+  catch_discover_tests(toposimp_program_tests TEST_SPEC "[data][slow]" TEST_PREFIX "programs slow: "
+                       PROPERTIES LABELS heavy)
 endif()

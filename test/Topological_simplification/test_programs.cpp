@@ -17,6 +17,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -25,6 +26,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
+#include <iomanip>
 #include <random>
 #include <sstream>
 #include <string>
@@ -463,4 +466,400 @@ TEST_CASE("topo_simplify: a mesh input (torus .off) simplified to a ball", "[pro
   const Run bad = run(tool + " " + dir + "/missing.stl --target 1,0,0 -o " + out, dir);
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("missing.stl"));
+}
+
+// ---------------------------------------------------------------------------
+// Mesh inputs through simplify_mesh(): both complexes, the shared data
+// (tag [data], skipped when the folder is absent), noise recovery, a sweep
+// of the noisy files for crashes and hangs, bad options.
+
+namespace {
+
+const std::string data_dir = TOPOSIMP_SHARED_DATA_DIR;
+
+bool have_data()
+{
+  std::error_code ec;
+  return std::filesystem::is_directory(data_dir + "/meshes/closed", ec);
+}
+
+// An independent count on an OFF file read back from disk: V - E + F over
+// the vertices used by faces and the distinct undirected edges, and the
+// connected components of the faces (union-find on faces sharing a vertex).
+struct Off_count
+{
+  bool ok = false;
+  long long vertices = 0, edges = 0, faces = 0, components = 0;
+  long long euler() const { return vertices - edges + faces; }
+};
+
+Off_count count_off(const std::string& path)
+{
+  Off_count c;
+  std::ifstream in(path);
+  std::string magic;
+  long long nv = 0, nf = 0, ne = 0;
+  if(!(in >> magic >> nv >> nf >> ne) || magic != "OFF" || nv < 0 || nf < 0)
+    return c;
+  std::string line;
+  std::getline(in, line);
+  for(long long i = 0; i < nv; ++i)
+    if(!std::getline(in, line))
+      return c;
+  std::vector<long long> parent(std::size_t(nf));
+  for(long long f = 0; f < nf; ++f)
+    parent[std::size_t(f)] = f;
+  auto find = [&](long long x) {
+    while(parent[std::size_t(x)] != x)
+      x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+    return x;
+  };
+  std::vector<long long> first_face(std::size_t(nv), -1);
+  std::set<std::pair<long long, long long>> edges;
+  for(long long f = 0; f < nf; ++f) {
+    if(!std::getline(in, line))
+      return c;
+    std::istringstream ls(line);
+    long long k = 0;
+    ls >> k;
+    if(k < 3)
+      return c;
+    std::vector<long long> v(std::size_t(k));
+    for(auto& x : v)
+      if(!(ls >> x) || x < 0 || x >= nv)
+        return c;
+    for(std::size_t i = 0; i < v.size(); ++i) {
+      const long long a = v[i], b = v[(i + 1) % v.size()];
+      edges.insert({std::min(a, b), std::max(a, b)});
+      if(first_face[std::size_t(a)] < 0)
+        first_face[std::size_t(a)] = f;
+      else
+        parent[std::size_t(find(f))] = find(first_face[std::size_t(a)]);
+    }
+  }
+  for(long long v = 0; v < nv; ++v)
+    c.vertices += first_face[std::size_t(v)] >= 0;
+  c.edges = static_cast<long long>(edges.size());
+  c.faces = nf;
+  for(long long f = 0; f < nf; ++f)
+    c.components += find(f) == f;
+  c.ok = true;
+  return c;
+}
+
+// "b0 = 1; ..." lines of --analyze on stdout.
+std::vector<long long> analyzed_betti(const std::string& out)
+{
+  std::vector<long long> b(3, -1);
+  std::istringstream ss(out);
+  std::string line;
+  while(std::getline(ss, line))
+    for(int k = 0; k < 3; ++k) {
+      const std::string key = "b" + std::to_string(k) + " = ";
+      if(line.compare(0, key.size(), key) == 0)
+        b[std::size_t(k)] = std::stoll(line.substr(key.size()));
+    }
+  return b;
+}
+
+struct Known_mesh
+{
+  const char* file;
+  long long b0, b1, b2;
+  int cubical_resolution, tetrahedral_resolution;
+};
+
+// Resolutions are the lowest that resolve each solid with some margin on
+// this machine (measured): plate_holes' small holes and fixed_top's thin
+// parts need 64 grid cells; fertility's thin arms need 24 tetrahedron edges
+// (TetGen rejects its facets, so the unconstrained Delaunay fallback runs,
+// whose solid at 16 has one handle too many).
+const Known_mesh fast_meshes[] = {
+  {"torus.off", 1, 1, 0, 48, 16},       {"eight.off", 1, 2, 0, 48, 16},
+  {"knot.off", 1, 1, 0, 48, 16},        {"mushroom.off", 1, 0, 0, 48, 16},
+  {"pinion.off", 1, 1, 0, 48, 16},      {"plate_holes.STL", 1, 5, 0, 64, 16},
+  {"gear_quads.obj", 1, 1, 0, 48, 16},
+};
+// Tetrahedral runs of 30 s to minutes each on this machine (TetGen's
+// constrained quality mesh of 20k-40k facets), so they carry [slow] (CTest
+// label heavy); their cubical runs are in the fast set below.
+// rockerArm_polygonal: TetGen's constrained run did not finish within
+// 100 s in some runs at resolution 16 (it finished in 25 s in another) —
+// see the report; it is checked through the cubical complex only by default.
+const Known_mesh slow_meshes[] = {
+  {"kitten_nf20k.off", 1, 1, 0, 48, 16},
+  {"fertility.off", 1, 4, 0, 48, 24},
+  {"fixed_top.ply", 1, 7, 0, 64, 16},
+  {"rockerArm_polygonal.obj", 1, 1, 0, 48, 16},
+};
+
+void check_analysis(const Known_mesh& m, const std::string& complex, const std::string& dir)
+{
+  const int res = complex == "cubical" ? m.cubical_resolution : m.tetrahedral_resolution;
+  const std::string report = dir + "/analysis.json";
+  const std::string command = "timeout 300 " + tool + " " + data_dir + "/meshes/closed/" + m.file +
+                              " --analyze -q --complex " + complex + " --resolution " + std::to_string(res) +
+                              " --report " + report;
+  const Run r = run(command, dir);
+  INFO(command << "\n" << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(analyzed_betti(r.out) == std::vector<long long>{m.b0, m.b1, m.b2});
+  const std::string rep = fixtures::read_file(report);
+  CHECK_THAT(rep, Catch::Contains("\"mesh_input\""));
+  CHECK_THAT(rep, Catch::Contains("\"complex\": \"" + complex + "\""));
+  CHECK_THAT(rep, Catch::Contains(complex == "cubical" ? "\"grid\"" : "\"tetrahedralization\""));
+}
+
+// A closed quad mesh of a torus (R, r) around the z axis, appended to an OFF body.
+struct Soup_writer
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<int, 3>> triangles;
+  void grid(int n, int m, const std::function<std::array<double, 3>(double, double)>& f, bool wrap_v)
+  {
+    const int base = int(points.size());
+    const int rows = wrap_v ? m : m + 1;
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < rows; ++j)
+        points.push_back(f(double(i) / n, double(j) / m));
+    auto id = [&](int i, int j) { return base + ((i + n) % n) * rows + (wrap_v ? (j + m) % m : j); };
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < m; ++j) {
+        triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+  }
+  std::string off() const
+  {
+    std::ostringstream s;
+    s << std::setprecision(17) << "OFF\n" << points.size() << " " << triangles.size() << " 0\n";
+    for(const auto& p : points)
+      s << p[0] << " " << p[1] << " " << p[2] << "\n";
+    for(const auto& t : triangles)
+      s << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+    return s.str();
+  }
+};
+
+const double pi = 3.14159265358979323846;
+
+void add_torus(Soup_writer& w, double R, double r)
+{
+  w.grid(48, 24, [=](double u, double v) {
+    const double a = 2 * pi * u, b = 2 * pi * v;
+    return std::array<double, 3>{(R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b)};
+  }, true);
+}
+
+// A sphere (UV, poles collapsed to rings of repeated points: the repair welds them).
+void add_sphere(Soup_writer& w, double cx, double cy, double cz, double r)
+{
+  w.grid(16, 8, [=](double u, double v) {
+    const double a = 2 * pi * u, b = pi * v;
+    return std::array<double, 3>{cx + r * std::sin(b) * std::cos(a), cy + r * std::sin(b) * std::sin(a), cz + r * std::cos(b)};
+  }, false);
+}
+
+// A closed tube (capsule) of radius r along the segment p-q.
+void add_tube(Soup_writer& w, std::array<double, 3> p, std::array<double, 3> q, double r)
+{
+  const std::array<double, 3> d{q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const std::array<double, 3> e{d[0] / len, d[1] / len, d[2] / len};
+  // Two unit vectors orthogonal to e.
+  std::array<double, 3> a = std::abs(e[2]) < 0.9 ? std::array<double, 3>{0, 0, 1} : std::array<double, 3>{1, 0, 0};
+  const double dot = a[0] * e[0] + a[1] * e[1] + a[2] * e[2];
+  a = {a[0] - dot * e[0], a[1] - dot * e[1], a[2] - dot * e[2]};
+  const double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  a = {a[0] / na, a[1] / na, a[2] / na};
+  const std::array<double, 3> b{e[1] * a[2] - e[2] * a[1], e[2] * a[0] - e[0] * a[2], e[0] * a[1] - e[1] * a[0]};
+  // Capsule: parameter v in [0, 1] runs over cap, cylinder, cap.
+  w.grid(16, 24, [=](double u, double v) {
+    const double t = 2 * pi * u;
+    double along, rad;
+    if(v < 0.25) { // first cap: angle 0..pi/2
+      const double s = v / 0.25 * pi / 2;
+      along = -r * std::cos(s);
+      rad = r * std::sin(s);
+    } else if(v > 0.75) {
+      const double s = (1 - v) / 0.25 * pi / 2;
+      along = len + r * std::cos(s);
+      rad = r * std::sin(s);
+    } else {
+      along = (v - 0.25) / 0.5 * len;
+      rad = r;
+    }
+    std::array<double, 3> x;
+    for(int k = 0; k < 3; ++k)
+      x[std::size_t(k)] = p[std::size_t(k)] + along * e[std::size_t(k)] +
+                          rad * (std::cos(t) * a[std::size_t(k)] + std::sin(t) * b[std::size_t(k)]);
+    return x;
+  }, false);
+}
+
+std::string noisy_torus_off()
+{
+  Soup_writer w;
+  add_torus(w, 2, 0.75);
+  // Two thin handles across the hole, their ends buried in the tube (the
+  // soup self-intersects there), and three specks off the torus.
+  add_tube(w, {-2.2, 0, 0.35}, {2.2, 0, 0.35}, 0.14);
+  add_tube(w, {0, -2.2, -0.35}, {0, 2.2, -0.35}, 0.14);
+  add_sphere(w, 0, 0, 1.6, 0.2);
+  add_sphere(w, 3.4, 0, 0, 0.2);
+  add_sphere(w, -1.2, 2.4, 1.0, 0.2);
+  return w.off();
+}
+
+} // namespace
+
+TEST_CASE("topo_simplify: the closed data meshes' solid Betti numbers through both complexes",
+          "[programs][tool][mesh][data]")
+{
+  if(!have_data())
+    SUCCEED("shared data folder absent: skipped");
+  else {
+    const std::string dir = fixtures::scratch_dir("tool_mesh_analyze");
+    for(const Known_mesh& m : fast_meshes)
+      for(const std::string complex : {"cubical", "tetrahedral"})
+        check_analysis(m, complex, dir);
+    for(const Known_mesh& m : slow_meshes)
+      check_analysis(m, "cubical", dir);
+  }
+}
+
+TEST_CASE("topo_simplify: the large closed data meshes through the tetrahedral complex",
+          "[programs][tool][mesh][data][slow]")
+{
+  if(!have_data())
+    SUCCEED("shared data folder absent: skipped");
+  else {
+    const std::string dir = fixtures::scratch_dir("tool_mesh_analyze_slow");
+    for(const Known_mesh& m : slow_meshes)
+      check_analysis(m, "tetrahedral", dir);
+  }
+}
+
+TEST_CASE("topo_simplify: data meshes simplified to genus 0, checked on the file", "[programs][tool][mesh][data]")
+{
+  if(!have_data())
+    SUCCEED("shared data folder absent: skipped");
+  else {
+    const std::string dir = fixtures::scratch_dir("tool_mesh_genus0");
+    // 1002_tray_bottom (genus 23) is left out: its walls are so thin that the
+    // grid needs 128 cells to see it at all (an empty solid at 96) and the
+    // tetrahedral path needs minutes.
+    const std::pair<const char*, const char*> cases[] = {{"eight.off", "tetrahedral --resolution 16"},
+                                                         {"fertility.off", "cubical --resolution 48"},
+                                                         {"plate_holes.STL", "cubical --resolution 64"},
+                                                         {"fixed_top.ply", "cubical --resolution 64"}};
+    for(const auto& c : cases) {
+      const std::string out = dir + "/ball.off", report = dir + "/ball.json";
+      std::filesystem::remove(out);
+      const std::string command = "timeout 300 " + tool + " " + data_dir + "/meshes/closed/" + c.first +
+                                  " --target 1,0,0 -q --complex " + c.second + " -o " + out + " --report " + report;
+      const Run r = run(command, dir);
+      INFO(command << "\n" << r.err);
+      REQUIRE(r.exit_code == 0);
+      const Off_count k = count_off(out);
+      REQUIRE(k.ok);
+      CHECK(k.faces > 0);
+      CHECK(k.euler() == 2);
+      CHECK(k.components == 1);
+      CHECK_THAT(fixtures::read_file(report), Catch::Contains("\"success\": true"));
+    }
+  }
+}
+
+TEST_CASE("topo_simplify: a torus with handles and specks in the soup is recovered", "[programs][tool][mesh]")
+{
+  const std::string dir = fixtures::scratch_dir("tool_mesh_noise");
+  const std::string input = dir + "/noisy_torus.off";
+  fixtures::write_file(input, noisy_torus_off());
+  for(const std::string complex : {"cubical --resolution 64", "tetrahedral --resolution 20"}) {
+    const std::string out = dir + "/clean.off", report = dir + "/clean.json";
+    std::filesystem::remove(out);
+    const std::string command = tool + " " + input + " --target 1,1,0 --complex " + complex + " -o " + out +
+                                " --report " + report;
+    const Run r = run(command, dir);
+    INFO(command << "\n" << r.err);
+    REQUIRE(r.exit_code == 0);
+    // The noise was seen: 1 + 3 specks components, 1 + 2 handles.
+    CHECK_THAT(r.err, Catch::Contains("input Betti numbers (4, 3, 0)"));
+    const Off_count k = count_off(out);
+    REQUIRE(k.ok);
+    CHECK(k.euler() == 0);
+    CHECK(k.components == 1);
+  }
+}
+
+TEST_CASE("topo_simplify: every noisy and Thingi10K data file ends with 0, 2 or 3, never a crash or hang",
+          "[programs][tool][mesh][data]")
+{
+  if(!have_data())
+    SUCCEED("shared data folder absent: skipped");
+  else {
+    const std::string dir = fixtures::scratch_dir("tool_mesh_sweep");
+    std::vector<std::string> files;
+    for(const char* sub : {"/meshes/noisy", "/meshes/thingi10k"})
+      for(const auto& e : std::filesystem::directory_iterator(data_dir + sub))
+        files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    REQUIRE(files.size() >= 20);
+    std::map<int, int> codes;
+    for(const auto& f : files)
+      for(const std::string complex : {"cubical --resolution 24", "tetrahedral --resolution 12"}) {
+        // timeout exits 124 on a hang; a crash shows as 128 + signal.
+        const std::string command =
+          "timeout 120 " + tool + " " + f + " --target 1,0,0 -q --complex " + complex + " -o " + dir + "/o.off";
+        const Run r = run(command, dir);
+        INFO(command << "\n" << r.err);
+        CHECK((r.exit_code == 0 || r.exit_code == 2 || r.exit_code == 3));
+        if(r.exit_code == 2)
+          CHECK(count_lines(r.err) == 1);
+        ++codes[r.exit_code];
+      }
+    INFO("exit 0: " << codes[0] << ", 2: " << codes[2] << ", 3: " << codes[3]);
+    CHECK(codes[0] > 0);
+  }
+}
+
+TEST_CASE("topo_simplify: bad mesh options exit 2 with one line naming the option or file",
+          "[programs][tool][mesh][errors]")
+{
+  const std::string dir = fixtures::scratch_dir("tool_mesh_bad");
+  Soup_writer w;
+  add_torus(w, 2, 0.75);
+  const std::string good = dir + "/torus.off";
+  fixtures::write_file(good, w.off());
+  fixtures::write_file(dir + "/garbage.off", "OFF\n3 1 0\n0 0 0\n1 zz 0\n");
+  fixtures::write_file(dir + "/range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  fixtures::write_file(dir + "/flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n");
+  fixtures::write_file(dir + "/vol.npy", fixtures::npy_file(1, "<f8", false, {4, 4, 4},
+                                                            fixtures::encode(fixtures::Kind::float64,
+                                                                             std::vector<double>(64, 1.0), false)));
+  const std::string o = " -o " + dir + "/o.off --target 1,0,0";
+  const std::pair<std::string, std::string> cases[] = {
+    {tool + " " + good + " --resolution 0" + o, "--resolution"},
+    {tool + " " + good + " --resolution 1" + o, "--resolution"},
+    {tool + " " + good + " --resolution many" + o, "--resolution"},
+    {tool + " " + good + " --complex foo" + o, "--complex"},
+    {tool + " " + dir + "/missing.ply" + o, "missing.ply"},
+    {tool + " " + dir + "/garbage.off" + o, "garbage.off"},
+    {tool + " " + dir + "/range.off" + o, "range.off"},
+    {tool + " " + dir + "/flat.off" + o, ""},
+    {tool + " " + dir + "/vol.npy --complex cubical" + o, "--complex"},
+    {tool + " " + good + " --inside above" + o, "--inside"},
+  };
+  for(const auto& c : cases) {
+    const Run r = run(c.first, dir);
+    INFO(c.first << "\n" << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::Contains(c.second));
+  }
+  const Run help = run(tool + " --help", dir);
+  CHECK(help.exit_code == 0);
+  for(const char* s : {"--complex", "--resolution", "tetrahedral", "cubical", ".stl --target 1,0,0"})
+    CHECK_THAT(help.out, Catch::Contains(s));
 }

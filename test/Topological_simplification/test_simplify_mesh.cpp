@@ -1,0 +1,178 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// simplify_mesh(): a triangle soup through both complexes. The oracle is the
+// construction: an analytic torus (Betti numbers (1, 1, 0)), optionally with
+// a disjoint sphere, and the output mesh's Euler characteristic and
+// components counted here from its faces.
+
+#include <CGAL/Topological_simplification/shapes/simplify_mesh.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace TS = CGAL::Topological_simplification;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+
+void add_torus(TS::Triangle_soup& s, double cx, double R, double r, int n, int m)
+{
+  const std::uint32_t base = std::uint32_t(s.points.size());
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < m; ++j) {
+      const double a = 2 * pi * i / n, b = 2 * pi * j / m;
+      s.points.emplace_back(cx + (R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a),
+                            r * std::sin(b));
+    }
+  auto id = [&](int i, int j) { return base + std::uint32_t(((i + n) % n) * m + (j + m) % m); };
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < m; ++j) {
+      s.triangles.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
+      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
+    }
+}
+
+// V - E + F and components (union-find on faces through shared vertices) of a mesh.
+std::pair<long long, long long> euler_and_components(const TS::Volume_simplification_result::Mesh& mesh)
+{
+  std::vector<std::vector<std::size_t>> faces;
+  for(auto f : mesh.faces()) {
+    std::vector<std::size_t> v;
+    for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      v.push_back(std::size_t(mesh.target(h)));
+    faces.push_back(v);
+  }
+  std::set<std::pair<std::size_t, std::size_t>> edges;
+  std::set<std::size_t> vertices;
+  std::vector<std::size_t> parent(faces.size());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) {
+    while(parent[x] != x)
+      x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::map<std::size_t, std::size_t> first;
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(std::size_t i = 0; i < faces[f].size(); ++i) {
+      const std::size_t a = faces[f][i], b = faces[f][(i + 1) % faces[f].size()];
+      edges.insert({std::min(a, b), std::max(a, b)});
+      vertices.insert(a);
+      const auto it = first.find(a);
+      if(it == first.end())
+        first[a] = f;
+      else
+        parent[find(f)] = find(it->second);
+    }
+  long long components = 0;
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    components += find(f) == f;
+  return {static_cast<long long>(vertices.size()) - static_cast<long long>(edges.size()) +
+            static_cast<long long>(faces.size()),
+          components};
+}
+
+bool has_phase(const TS::Mesh_simplification_result& r, const std::string& name)
+{
+  for(const auto& p : r.phases)
+    if(p.name == name)
+      return true;
+  return false;
+}
+
+} // namespace
+
+TEST_CASE("simplify_mesh: a torus soup through both complexes", "[mesh][simplify_mesh]")
+{
+  TS::Triangle_soup soup;
+  add_torus(soup, 0, 2, 0.75, 40, 20);
+  for(TS::Mesh_complex c : {TS::Mesh_complex::tetrahedral, TS::Mesh_complex::cubical}) {
+    INFO(TS::to_string(c));
+    TS::Mesh_simplification_options o;
+    o.complex = c;
+    o.resolution = c == TS::Mesh_complex::cubical ? 40 : 14;
+    std::vector<std::string> lines;
+    o.simplification.progress = [&](const std::string& l) { lines.push_back(l); };
+    o.simplification.simplify = false;
+    const TS::Mesh_simplification_result a = TS::simplify_mesh(soup, o);
+    CHECK(a.complex == c);
+    CHECK(a.resolution == o.resolution);
+    CHECK(a.simplification.input_betti == std::vector<std::size_t>{1, 1, 0});
+    CHECK(a.repair.closed_components == 1);
+    CHECK(has_phase(a, "repair"));
+    CHECK(has_phase(a, "winding number"));
+    CHECK(has_phase(a, c == TS::Mesh_complex::cubical ? "signed distance" : "tetrahedralization"));
+    CHECK(has_phase(a, "persistence"));
+    CHECK(lines.size() >= a.phases.size());
+    if(c == TS::Mesh_complex::cubical) {
+      CHECK(a.grid[0] > 40);
+      CHECK(a.signed_distance.inside_points > 0);
+      CHECK(a.tetrahedralization.tetrahedra == 0);
+    } else {
+      CHECK(a.tetrahedralization.tetrahedra > 0);
+      CHECK(a.tetrahedralization.path == TS::Tetrahedralization_path::constrained);
+      CHECK(a.grid[0] == 0);
+    }
+
+    o.simplification.simplify = true;
+    o.simplification.target = TS::Target::betti_numbers({1, 0, 0});
+    const TS::Mesh_simplification_result s = TS::simplify_mesh(soup, o);
+    CHECK(s.success());
+    CHECK(s.simplification.betti == std::vector<std::size_t>{1, 0, 0});
+    const auto ec = euler_and_components(s.simplification.mesh);
+    CHECK(ec.first == 2);
+    CHECK(ec.second == 1);
+  }
+}
+
+TEST_CASE("simplify_mesh: defaults and bad options", "[mesh][simplify_mesh][errors]")
+{
+  CHECK(TS::default_mesh_resolution(TS::Mesh_complex::tetrahedral) == 64);
+  CHECK(TS::default_mesh_resolution(TS::Mesh_complex::cubical) == 128);
+  CHECK(TS::Mesh_simplification_options().complex == TS::Mesh_complex::tetrahedral);
+  TS::Triangle_soup soup;
+  add_torus(soup, 0, 2, 0.75, 12, 6);
+  auto fails = [&](TS::Mesh_complex c, double res, double beta) {
+    TS::Mesh_simplification_options o;
+    o.complex = c;
+    o.resolution = res;
+    o.beta = beta;
+    o.simplification.simplify = false;
+    CHECK_THROWS_AS(TS::simplify_mesh(soup, o), TS::Invalid_input);
+  };
+  fails(TS::Mesh_complex::cubical, 1, 2);
+  fails(TS::Mesh_complex::cubical, 10.5, 2);
+  fails(TS::Mesh_complex::cubical, 5000, 2);
+  fails(TS::Mesh_complex::tetrahedral, -1, 2);
+  fails(TS::Mesh_complex::tetrahedral, 0.5, 2);
+  fails(TS::Mesh_complex::tetrahedral, std::nan(""), 2);
+  fails(TS::Mesh_complex::cubical, 16, 0);
+  TS::Mesh_simplification_options o;
+  CHECK_THROWS_AS(TS::simplify_mesh(TS::Triangle_soup(), o), TS::Invalid_input);
+  // Only degenerate triangles: nothing left after the repair.
+  TS::Triangle_soup flat;
+  flat.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  flat.triangles = {{{0, 1, 2}}};
+  CHECK_THROWS_AS(TS::simplify_mesh(flat, o), TS::Invalid_input);
+}
+
+TEST_CASE("signed_distance_volume with a shared winding number equals the plain call", "[mesh][simplify_mesh]")
+{
+  TS::Triangle_soup soup;
+  add_torus(soup, 0, 2, 0.75, 16, 8);
+  TS::Signed_distance_options o;
+  o.resolution = 16;
+  const TS::Fast_winding_number w(soup, o.beta);
+  const TS::Scalar_volume a = TS::signed_distance_volume(soup, o);
+  const TS::Scalar_volume b = TS::signed_distance_volume(soup, w, o);
+  CHECK(a.size == b.size);
+  CHECK(a.values == b.values);
+}
