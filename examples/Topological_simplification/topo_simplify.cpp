@@ -319,7 +319,16 @@ int main(int argc, char** argv)
       mopt.complex = opt.complex == "cubical" ? TS::Mesh_complex::cubical : TS::Mesh_complex::tetrahedral;
       mopt.resolution = double(opt.resolution); // 0: the default of the complex
       mopt.simplification = vopt;
-      TS::Mesh_simplification_result mr = TS::simplify_mesh(soup, mopt);
+      TS::Mesh_simplification_result mr;
+      try {
+        mr = TS::simplify_mesh(soup, mopt);
+      } catch(const TS::Invalid_input& e) { // name the file
+        std::string what = e.what();
+        const std::string prefix = "Topological_simplification: ";
+        if(what.compare(0, prefix.size(), prefix) == 0)
+          what = what.substr(prefix.size());
+        throw TS::Invalid_input(opt.input + ": " + what);
+      }
       const auto& rep = mr.repair;
       mesh_input_json = {{"format", rr.format},
                          {"vertices_read", rr.vertices_read},
