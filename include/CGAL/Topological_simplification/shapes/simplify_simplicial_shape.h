@@ -17,6 +17,7 @@
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/shapes/contour_simplicial_shape.h>
+#include <CGAL/Topological_simplification/shapes/internal/shape_pipeline.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
 #include <CGAL/Topological_simplification/simplification/geometric_measures.h>
@@ -40,108 +41,27 @@ void simplify_tetrahedral_impl(const Simplicial_complex<KPoint>& K, const std::v
                                const Volume_simplification_options& opt, const Measure& measure,
                                Volume_simplification_result& r, Simplicial_contouring_statistics& cstats)
 {
-  using Clock = std::chrono::steady_clock;
-  using Complex = Simplicial_complex<KPoint>;
-  auto t0 = Clock::now();
-  auto phase = [&](const std::string& name, const std::string& detail) {
-    const double s = internal::seconds_since(t0);
-    r.phases.push_back({name, s});
-    if(opt.progress)
-      opt.progress(name + ": " + detail + " (" + std::to_string(s).substr(0, std::to_string(s).find('.') + 3) + " s)");
-    t0 = Clock::now();
-  };
+  Phase_clock<Volume_simplification_options, Volume_simplification_result> phase(opt, r);
   // Step 1.
   r.cells = K.number_of_cells();
-  const Filtration<Index> F = make_lower_star_filtration<Index>(K, values, opt.iso, opt.inside);
+  Filtration<Index> F = make_lower_star_filtration<Index>(K, values, opt.iso, opt.inside);
   phase("filtration", std::to_string(r.cells) + " cells, " + std::to_string(F.number_of_negative_cells()) +
                         " in the shape");
-
-  // The input's diagram and Betti numbers.
-  {
-    const Persistence<Complex, Index> P(K, F, Persistence_options{false, false});
-    for(const auto& p : P.pairs())
-      if(p.is_essential() || P.death_time(p) > P.birth_time(p))
-        r.input_pairs.emplace_back(p.dimension, P.birth_time(p), P.death_time(p), P.is_active(p));
-    r.input_betti = P.betti_numbers();
-    r.input_betti.resize(3);
-    phase("persistence", "Betti numbers (" + std::to_string(r.input_betti[0]) + ", " +
-                           std::to_string(r.input_betti[1]) + ", " + std::to_string(r.input_betti[2]) + ")");
-  }
-  if(!opt.simplify) {
-    r.betti = r.input_betti;
-    r.maximal = true;
-    return;
-  }
-
-  // Step 2.
-  auto np = CGAL::parameters::geometric_measure(measure)
-              .maximum_number_of_iterations(opt.max_iterations)
-              .validate_input_filtration(false)
-              .progress_callback([&](const std::string& m) {
-                if(opt.progress)
-                  opt.progress("  " + m);
-              });
-  const auto s = simplify(K, F, opt.target, np);
-  r.target_betti = s.target_betti;
-  r.betti = s.betti;
-  r.maximal = s.maximal;
-  r.reason = s.reason;
-  r.warnings = s.warnings;
-  r.iterations = s.iterations.size();
-  r.cut_cells = s.cut_cells.size();
-  r.filled_cells = s.filled_cells.size();
-  for(const auto& it : s.iterations) {
-    Iteration_report<std::uint64_t> c;
-    c.iteration = it.iteration;
-    c.active = it.active;
-    c.major = it.major;
-    c.minor = it.minor;
-    c.candidate_cuts = it.candidate_cuts;
-    c.candidate_fills = it.candidate_fills;
-    c.conflicts = it.conflicts;
-    c.selected_cuts = it.selected_cuts;
-    c.selected_fills = it.selected_fills;
-    c.cells_cut = it.cells_cut;
-    c.cells_filled = it.cells_filled;
-    c.flow = it.flow;
-    c.seconds_persistence = it.seconds_persistence;
-    c.seconds_skeletons = it.seconds_skeletons;
-    c.seconds_candidates = it.seconds_candidates;
-    c.seconds_selection = it.seconds_selection;
-    c.seconds_migration = it.seconds_migration;
-    r.iteration_reports.push_back(std::move(c));
-  }
-  phase("simplification", std::to_string(r.iterations) + " iteration(s), " + std::to_string(r.cut_cells) +
-                            " cells cut, " + std::to_string(r.filled_cells) + " filled, Betti numbers (" +
-                            std::to_string(r.betti[0]) + ", " + std::to_string(r.betti[1]) + ", " +
-                            std::to_string(r.betti[2]) + ")" + (r.maximal ? "" : ", NOT maximal: " + r.reason));
-  if(!opt.contour)
-    return;
-
-  // Step 3 and the checks.
-  Contouring_options copt;
-  for(const auto& c : s.cut_cells)
-    copt.cut_cells.push_back(std::uint64_t(c.cell));
-  for(const auto& c : s.filled_cells)
-    copt.filled_cells.push_back(std::uint64_t(c.cell));
-  std::vector<double> f(values.size());
-  for(std::size_t v = 0; v < values.size(); ++v)
-    f[v] = opt.inside == Inside::below ? values[v] - opt.iso : opt.iso - values[v];
-  cstats = contour_simplicial_shape(K, s.filtration, f, r.mesh, copt);
-  r.contouring.cubes_visited = cstats.tetrahedra_visited;
-  r.contouring.refined_cubes = cstats.refined_tetrahedra;
-  r.contouring.table_cubes = cstats.tetrahedra_visited - cstats.refined_tetrahedra;
-  r.contouring.nontrivial_cells = cstats.nontrivial_cells;
-  r.contouring.vertices = cstats.vertices;
-  r.contouring.faces = cstats.faces;
-  r.contouring.rejected_faces = cstats.rejected_faces;
-  phase("contouring", std::to_string(cstats.vertices) + " vertices, " + std::to_string(cstats.faces) + " faces, " +
-                        std::to_string(cstats.nontrivial_cells) + " nontrivial cells refined");
-  r.mesh_report = check_mesh(r.mesh);
-  r.mesh_matches = r.mesh_report.betti_valid && r.betti.size() == 3 &&
-                   std::equal(r.betti.begin(), r.betti.end(), r.mesh_report.betti.begin());
-  phase("checks", r.mesh_matches ? "closed, manifold, outward, no self-intersection, solid Betti numbers match"
-                                 : "FAILED: " + r.mesh_report.to_string());
+  // Steps 2 and 3; the tetrahedron counts go into the cube counters.
+  run_shape_pipeline(K, std::move(F), values, opt, measure, r, phase,
+                     [&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
+                         Volume_simplification_result& out) {
+                       cstats = contour_simplicial_shape(K, G, f, out.mesh, copt);
+                       out.contouring.cubes_visited = cstats.tetrahedra_visited;
+                       out.contouring.refined_cubes = cstats.refined_tetrahedra;
+                       out.contouring.table_cubes = cstats.tetrahedra_visited - cstats.refined_tetrahedra;
+                       out.contouring.nontrivial_cells = cstats.nontrivial_cells;
+                       out.contouring.vertices = cstats.vertices;
+                       out.contouring.faces = cstats.faces;
+                       out.contouring.rejected_faces = cstats.rejected_faces;
+                       return std::to_string(cstats.vertices) + " vertices, " + std::to_string(cstats.faces) +
+                              " faces, " + std::to_string(cstats.nontrivial_cells) + " nontrivial cells refined";
+                     });
 }
 
 } // namespace internal
@@ -185,16 +105,9 @@ Volume_simplification_result simplify_tetrahedral_shape(const Simplicial_complex
   Simplicial_contouring_statistics cstats;
   auto run = [&](auto index_tag) {
     using Index = decltype(index_tag);
-    switch(options.measure) {
-    case Measure_kind::size: internal::simplify_tetrahedral_impl<Index>(K, values, options, Size_measure(), r, cstats); break;
-    case Measure_kind::prefer_cut:
-      internal::simplify_tetrahedral_impl<Index>(K, values, options, Prefer_cut_measure(), r, cstats);
-      break;
-    case Measure_kind::prefer_fill:
-      internal::simplify_tetrahedral_impl<Index>(K, values, options, Prefer_fill_measure(), r, cstats);
-      break;
-    default: internal::simplify_tetrahedral_impl<Index>(K, values, options, Time_measure(), r, cstats);
-    }
+    internal::with_measure(options.measure, [&](const auto& measure) {
+      internal::simplify_tetrahedral_impl<Index>(K, values, options, measure, r, cstats);
+    });
   };
   if(std::uint64_t(K.number_of_cells()) < std::uint64_t(std::numeric_limits<std::uint32_t>::max()))
     run(std::uint32_t());

@@ -16,6 +16,7 @@
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
+#include <CGAL/Topological_simplification/shapes/internal/shape_pipeline.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 #include <CGAL/Topological_simplification/simplification/geometric_measures.h>
 #include <CGAL/Topological_simplification/simplification/simplify.h>
@@ -127,15 +128,7 @@ template <class Index, class Measure>
 void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplification_options& opt, const Measure& measure,
                           Volume_simplification_result& r)
 {
-  using Clock = std::chrono::steady_clock;
-  auto t0 = Clock::now();
-  auto phase = [&](const std::string& name, const std::string& detail) {
-    const double s = internal::seconds_since(t0);
-    r.phases.push_back({name, s});
-    if(opt.progress)
-      opt.progress(name + ": " + detail + " (" + std::to_string(s).substr(0, std::to_string(s).find('.') + 3) + " s)");
-    t0 = Clock::now();
-  };
+  Phase_clock<Volume_simplification_options, Volume_simplification_result> phase(opt, r);
   // Step 1.
   std::array<std::uint64_t, 3> n;
   const std::vector<double> values = padded_values<Index>(volume, opt.iso, opt.inside, n);
@@ -147,89 +140,14 @@ void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplificati
   Filtration<Index> F = make_lower_star_filtration<Index>(K, values, opt.iso, opt.inside);
   phase("filtration", std::to_string(r.cells) + " cells, " + std::to_string(F.number_of_negative_cells()) +
                         " in the shape");
-
-  // The input's diagram and Betti numbers, from the persistence that the
-  // first iteration of Step 2 computes anyway (with generators; the pairs
-  // do not depend on them).
-  auto record_input = [&](const auto& P) {
-    for(const auto& p : P.pairs())
-      if(p.is_essential() || P.death_time(p) > P.birth_time(p))
-        r.input_pairs.emplace_back(p.dimension, P.birth_time(p), P.death_time(p), P.is_active(p));
-    r.input_betti = P.betti_numbers();
-    r.input_betti.resize(3);
-    phase("persistence", "Betti numbers (" + std::to_string(r.input_betti[0]) + ", " +
-                           std::to_string(r.input_betti[1]) + ", " + std::to_string(r.input_betti[2]) + ")");
-  };
-  if(!opt.simplify) {
-    record_input(Persistence<Cubical_complex<3>, Index>(K, F, Persistence_options{false, false}));
-    r.betti = r.input_betti;
-    r.maximal = true;
-    return;
-  }
-
-  // Step 2.
-  auto np = CGAL::parameters::geometric_measure(measure)
-              .maximum_number_of_iterations(opt.max_iterations)
-              .validate_input_filtration(false)
-              .progress_callback([&](const std::string& m) {
-                if(opt.progress)
-                  opt.progress("  " + m);
-              })
-              .input_persistence_callback(record_input);
-  const auto s = simplify(K, std::move(F), opt.target, np); // F is not needed after
-  r.target_betti = s.target_betti;
-  r.betti = s.betti;
-  r.maximal = s.maximal;
-  r.reason = s.reason;
-  r.warnings = s.warnings;
-  r.iterations = s.iterations.size();
-  r.cut_cells = s.cut_cells.size();
-  r.filled_cells = s.filled_cells.size();
-  for(const auto& it : s.iterations) {
-    Iteration_report<std::uint64_t> c;
-    c.iteration = it.iteration;
-    c.active = it.active;
-    c.major = it.major;
-    c.minor = it.minor;
-    c.candidate_cuts = it.candidate_cuts;
-    c.candidate_fills = it.candidate_fills;
-    c.conflicts = it.conflicts;
-    c.selected_cuts = it.selected_cuts;
-    c.selected_fills = it.selected_fills;
-    c.cells_cut = it.cells_cut;
-    c.cells_filled = it.cells_filled;
-    c.flow = it.flow;
-    c.seconds_persistence = it.seconds_persistence;
-    c.seconds_skeletons = it.seconds_skeletons;
-    c.seconds_candidates = it.seconds_candidates;
-    c.seconds_selection = it.seconds_selection;
-    c.seconds_migration = it.seconds_migration;
-    r.iteration_reports.push_back(std::move(c));
-  }
-  phase("simplification", std::to_string(r.iterations) + " iteration(s), " + std::to_string(r.cut_cells) +
-                            " cells cut, " + std::to_string(r.filled_cells) + " filled, Betti numbers (" +
-                            std::to_string(r.betti[0]) + ", " + std::to_string(r.betti[1]) + ", " +
-                            std::to_string(r.betti[2]) + ")" + (r.maximal ? "" : ", NOT maximal: " + r.reason));
-  if(!opt.contour)
-    return;
-
-  // Step 3 and the checks.
-  Contouring_options copt;
-  for(const auto& c : s.cut_cells)
-    copt.cut_cells.push_back(std::uint64_t(c.cell));
-  for(const auto& c : s.filled_cells)
-    copt.filled_cells.push_back(std::uint64_t(c.cell));
-  std::vector<double> f(values.size());
-  for(std::size_t v = 0; v < values.size(); ++v)
-    f[v] = opt.inside == Inside::below ? values[v] - opt.iso : opt.iso - values[v];
-  r.contouring = contour_cubical_shape(K, s.filtration, f, r.mesh, copt);
-  phase("contouring", std::to_string(r.contouring.vertices) + " vertices, " + std::to_string(r.contouring.faces) +
-                        " faces");
-  r.mesh_report = check_mesh(r.mesh);
-  r.mesh_matches = r.mesh_report.betti_valid && r.betti.size() == 3 &&
-                   std::equal(r.betti.begin(), r.betti.end(), r.mesh_report.betti.begin());
-  phase("checks", r.mesh_matches ? "closed, manifold, outward, no self-intersection, solid Betti numbers match"
-                                 : "FAILED: " + r.mesh_report.to_string());
+  // Steps 2 and 3.
+  run_shape_pipeline(K, std::move(F), values, opt, measure, r, phase,
+                     [&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
+                         Volume_simplification_result& out) {
+                       out.contouring = contour_cubical_shape(K, G, f, out.mesh, copt);
+                       return std::to_string(out.contouring.vertices) + " vertices, " +
+                              std::to_string(out.contouring.faces) + " faces";
+                     });
 }
 
 } // namespace internal
@@ -252,12 +170,9 @@ inline Volume_simplification_result simplify_volume(const Scalar_volume& volume,
     cells *= 2 * (volume.size[std::size_t(a)] + 2) - 1;
   auto run = [&](auto index_tag) {
     using Index = decltype(index_tag);
-    switch(options.measure) {
-    case Measure_kind::size: internal::simplify_volume_impl<Index>(volume, options, Size_measure(), r); break;
-    case Measure_kind::prefer_cut: internal::simplify_volume_impl<Index>(volume, options, Prefer_cut_measure(), r); break;
-    case Measure_kind::prefer_fill: internal::simplify_volume_impl<Index>(volume, options, Prefer_fill_measure(), r); break;
-    default: internal::simplify_volume_impl<Index>(volume, options, Time_measure(), r);
-    }
+    internal::with_measure(options.measure, [&](const auto& measure) {
+      internal::simplify_volume_impl<Index>(volume, options, measure, r);
+    });
   };
   if(cells < std::uint64_t(std::numeric_limits<std::uint32_t>::max()))
     run(std::uint32_t());
