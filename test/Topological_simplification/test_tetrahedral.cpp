@@ -18,6 +18,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <chrono>
+
 #include <catch2/catch.hpp>
 
 #include "support/z2_homology.h"
@@ -446,6 +448,9 @@ TEST_CASE("Tetrahedral: bad inputs", "[tetrahedral]")
   CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none, o), TS::Invalid_input);
   o.far_size_factor = std::nan("");
   CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none, o), TS::Invalid_input);
+  o = TS::Tetrahedralization_options();
+  o.tetgen_time_limit = 0;
+  CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none, o), TS::Invalid_input);
   auto wrong = [](const std::vector<Point>&) { return std::vector<char>(3, 0); };
   CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, wrong), TS::Invalid_input);
   s.triangles.assign(1, {0, 0, 1});
@@ -537,3 +542,18 @@ TEST_CASE("Tetrahedral: Marching Tetrahedra with refinement on random Delaunay c
   CHECK(with_border >= 10);
   CHECK(simplified >= 10);
 }
+
+#if defined(__unix__) || defined(__APPLE__)
+TEST_CASE("Tetrahedral: a TetGen run over its time limit is stopped, not waited for", "[tetrahedral]")
+{
+  // No tetrahedralization of this torus takes under a microsecond: both
+  // paths are stopped, which is an error naming the limit, not a hang.
+  const TS::Triangle_soup s = torus_soup(2, 0.5, 64, 32);
+  auto none = [](const std::vector<Point>& p) { return std::vector<char>(p.size(), 0); };
+  TS::Tetrahedralization_options o;
+  o.tetgen_time_limit = 1e-6;
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH(TS::tetrahedralize_mesh(s, none, o), Catch::Matchers::Contains("did not finish within 1e-06 s"));
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60);
+}
+#endif

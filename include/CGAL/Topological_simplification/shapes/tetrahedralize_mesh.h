@@ -60,6 +60,7 @@
 #if defined(__unix__) || defined(__APPLE__)
 #include <cerrno>
 #include <csignal>
+#include <poll.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -112,6 +113,10 @@ struct Tetrahedralization_options
   /// TetGen's radius-edge ratio bound (-q) with `tetgen_refinement` or
   /// `uniform_size`; at least 1.1 (TetGen may not terminate below about 1.0).
   double radius_edge_ratio = 1.414;
+  /// Seconds after which a TetGen run is stopped and counts as failed (then
+  /// the next path is tried); TetGen can loop for ever on some inputs. Only
+  /// where TetGen runs in a child process (POSIX); > 0.
+  double tetgen_time_limit = 600;
   /// The offset subtracted from every value so that vertices on the surface
   /// are inside; negative (default) for `delta_fraction` times the mean edge
   /// length of the tetrahedralization.
@@ -321,10 +326,25 @@ inline bool write_all(int fd, const void* data, std::size_t n)
   return true;
 }
 
-inline bool read_all(int fd, void* data, std::size_t n)
+// Reads n bytes unless the deadline passes first (then sets timed_out).
+inline bool read_all(int fd, void* data, std::size_t n, std::chrono::steady_clock::time_point deadline,
+                     bool& timed_out)
 {
   char* p = static_cast<char*>(data);
   while(n > 0) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if(left.count() <= 0) {
+      timed_out = true;
+      return false;
+    }
+    pollfd pfd{fd, POLLIN, 0};
+    const int ready = ::poll(&pfd, 1, int(std::min<long long>(left.count(), 1000)));
+    if(ready < 0 && errno == EINTR)
+      continue;
+    if(ready < 0)
+      return false;
+    if(ready == 0)
+      continue; // re-check the deadline
     const ssize_t r = ::read(fd, p, n);
     if(r < 0 && errno == EINTR)
       continue;
@@ -341,7 +361,10 @@ inline bool read_all(int fd, void* data, std::size_t n)
 // frees its memory twice when it gives up in library mode (terminatetetgen
 // frees it, then the destructor does), which crashes the process, so a
 // failure must not happen in ours. The child sends the mesh through a pipe.
-inline std::string run_tetgen(const Tetgen_input& input, const std::string& switches, Tetgen_mesh& result)
+// TetGen can also loop for ever on some inputs (seen with its quality
+// refinement): the child is killed after `time_limit` seconds.
+inline std::string run_tetgen(const Tetgen_input& input, const std::string& switches, Tetgen_mesh& result,
+                              double time_limit)
 {
 #if defined(__unix__) || defined(__APPLE__)
   int fd[2];
@@ -382,26 +405,40 @@ inline std::string run_tetgen(const Tetgen_input& input, const std::string& swit
     ::_exit(ok ? 0 : 1);
   }
   ::close(fd[1]);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<long long>(std::min(time_limit, 1e9) * 1000));
+  bool timed_out = false;
   std::uint64_t head[3] = {0, 0, 0};
   std::string error;
-  bool ok = read_all(fd[0], head, sizeof(head)) && read_all(fd[0], &result.tetgen_seconds, sizeof(double)) &&
+  bool ok = read_all(fd[0], head, sizeof(head), deadline, timed_out) &&
+            read_all(fd[0], &result.tetgen_seconds, sizeof(double), deadline, timed_out) &&
             head[0] < (std::uint64_t(1) << 20) && head[1] < (std::uint64_t(1) << 36) &&
             head[2] < (std::uint64_t(1) << 36);
   if(ok) {
     error.resize(std::size_t(head[0]));
-    ok = read_all(fd[0], &error[0], error.size());
+    ok = read_all(fd[0], &error[0], error.size(), deadline, timed_out);
   }
   if(ok && error.empty()) {
     result.xyz.resize(std::size_t(head[1]));
     result.tetrahedra.resize(std::size_t(head[2]));
     result.origin.resize(std::size_t(head[1] / 3));
-    ok = head[1] % 3 == 0 && read_all(fd[0], result.xyz.data(), result.xyz.size() * sizeof(double)) &&
-         read_all(fd[0], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t)) &&
-         read_all(fd[0], result.origin.data(), result.origin.size() * sizeof(std::uint32_t));
+    ok = head[1] % 3 == 0 &&
+         read_all(fd[0], result.xyz.data(), result.xyz.size() * sizeof(double), deadline, timed_out) &&
+         read_all(fd[0], result.tetrahedra.data(), result.tetrahedra.size() * sizeof(std::uint32_t), deadline,
+                  timed_out) &&
+         read_all(fd[0], result.origin.data(), result.origin.size() * sizeof(std::uint32_t), deadline, timed_out);
   }
   ::close(fd[0]);
+  if(timed_out)
+    ::kill(pid, SIGKILL);
   int status = 0;
   while(::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if(timed_out)
+    {
+    char limit[32];
+    std::snprintf(limit, sizeof(limit), "%g", time_limit);
+    return std::string("TetGen did not finish within ") + limit + " s (stopped)";
   }
   if(WIFSIGNALED(status))
     return "TetGen gave up and crashed (signal " + std::to_string(WTERMSIG(status)) +
@@ -410,6 +447,7 @@ inline std::string run_tetgen(const Tetgen_input& input, const std::string& swit
     return "TetGen's process ended without a mesh";
   return error;
 #else
+  (void)time_limit;
   return run_tetgen_here(input, switches, result);
 #endif
 }
@@ -594,6 +632,8 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
     throw Invalid_input(who + "margin must be a finite number > 0");
   if(!(options.radius_edge_ratio >= 1.1) || !std::isfinite(options.radius_edge_ratio))
     throw Invalid_input(who + "radius_edge_ratio must be a finite number >= 1.1");
+  if(!(options.tetgen_time_limit > 0))
+    throw Invalid_input(who + "tetgen_time_limit must be > 0 (seconds)");
   if(!(options.delta_fraction > 0) || !std::isfinite(options.delta_fraction))
     throw Invalid_input(who + "delta_fraction must be a finite number > 0");
   if(!std::isfinite(options.delta))
@@ -756,7 +796,7 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
   auto run = [&](const std::string& switches) {
     const auto t0 = Clock::now();
     mesh.tetgen_seconds = 0;
-    const std::string e = internal::run_tetgen(input, switches, mesh);
+    const std::string e = internal::run_tetgen(input, switches, mesh, options.tetgen_time_limit);
     ++stats.tetgen_runs;
     const double all = std::chrono::duration<double>(Clock::now() - t0).count();
     stats.seconds_tetgen += mesh.tetgen_seconds;
