@@ -8,10 +8,11 @@
 // time of every phase, the total, peak RSS, the path taken, the Betti
 // numbers in and out and success; each case in its own process.
 //
-//   mesh_benchmark [--refine|--uniform] [resolution]      default: 64
+//   mesh_benchmark [--refine|--uniform] [--no-gaps] [resolution]      default: 64
 //
 // (--refine: TetGen's quality refinement instead of graded Steiner points;
-// --uniform: that with one volume bound everywhere, the former default.)
+// --uniform: that with one volume bound everywhere, the former default;
+// --no-gaps: without the gap refinement.)
 
 #include "benchmark_support.h"
 
@@ -93,14 +94,27 @@ std::string run_case(const std::string& path, const TS::Tetrahedralization_optio
       line, sizeof line,
       "%-22s %7zu %8zu %8zu  %-11s (%zu,%zu,%zu)->(%zu,%zu,%zu) %-3s %7.2f %7.0f\n"
       "    read %.2f | tetrahedralize %.2f [prepare %.2f, steiner %.2f (%zu pts), self-intersections %.2f "
-      "(%zu pairs, %zu dropped), tetgen %.2f (%zu runs, %s), transfer %.2f, distances %.2f, inside %.2f, complex %.2f]",
+      "(%zu pairs, %zu dropped), tetgen %.2f (%zu runs, %s), transfer %.2f, distances %.2f, inside %.2f, gaps %.2f, complex %.2f]",
       std::filesystem::path(path).filename().string().c_str(), soup.triangles.size(), st.vertices, st.tetrahedra,
       st.path == TS::Tetrahedralization_path::constrained ? "constrained" : "Delaunay", r.input_betti[0],
       r.input_betti[1], r.input_betti[2], r.betti[0], r.betti[1], r.betti[2], r.success() ? "ok" : "NO", total,
       peak_rss_bytes() / 1e6, t_read, st.seconds, st.seconds_prepare, st.seconds_steiner, st.steiner_points,
       st.seconds_self_intersections, st.intersecting_pairs, st.dropped_triangles, st.seconds_tetgen, st.tetgen_runs,
-      st.switches.c_str(), st.seconds_transfer, st.seconds_distances, st.seconds_inside, st.seconds_complex);
+      st.switches.c_str(), st.seconds_transfer, st.seconds_distances, st.seconds_inside, st.seconds_gaps, st.seconds_complex);
     std::string out(line, std::size_t(std::max(0, std::min(n, int(sizeof line) - 1))));
+    if(topt.refine_gaps) {
+      out += "\n    gaps: " + std::to_string(st.gap_inside_queries) + " samples tested, " +
+             std::to_string(st.gap_vertices) + " vertices added; splits per round";
+      const char* dim[3] = {"edges", "triangles", "tetrahedra"};
+      for(std::size_t d = 0; d < 3; ++d) {
+        out += std::string(" | ") + dim[d] + " (" + std::to_string(st.gap_candidates[d]) + " examined):";
+        for(std::size_t k : st.gap_splits[d])
+          out += " " + std::to_string(k);
+        if(st.gap_skipped[d])
+          out += ", " + std::to_string(st.gap_skipped[d]) + " skipped";
+      }
+    }
+    out += "\n   ";
     for(const auto& p : r.phases) {
       std::snprintf(line, sizeof line, " | %s %.2f", p.name.c_str(), p.seconds);
       out += line;
@@ -122,12 +136,16 @@ int main(int argc, char** argv)
       topt.tetgen_refinement = true;
     else if(a == "--uniform")
       topt.uniform_size = true;
+    else if(a == "--no-gaps")
+      topt.refine_gaps = false;
     else
       topt.resolution = std::strtod(argv[i], nullptr);
   }
-  std::printf("closed mesh -> tetrahedra -> (1,0,0) -> checked mesh; resolution %g, %s; times in seconds\n",
-              topt.resolution,
-              topt.uniform_size ? "uniform size" : topt.tetgen_refinement ? "TetGen refinement" : "graded Steiner points");
+  std::printf("closed mesh -> tetrahedra -> (1,0,0) -> checked mesh; resolution %g, %s, gap refinement %s; times in "
+              "seconds\n",
+              topt.resolution, 
+              topt.uniform_size ? "uniform size" : topt.tetgen_refinement ? "TetGen refinement" : "graded Steiner points",
+              topt.refine_gaps ? "on" : "off");
   std::printf("%-22s %7s %8s %8s  %-11s %-22s %-3s %7s %7s\n", "input", "tris", "verts", "tets", "path",
               "Betti in->out", "", "total s", "peak MB");
   const std::string dir = TOPOSIMP_SHARED_DATA_DIR "/meshes/closed/";

@@ -71,6 +71,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -126,6 +127,30 @@ struct Tetrahedralization_options
   /// Skip the constrained tetrahedralization and use the Delaunay fallback
   /// directly (for tests and comparisons).
   bool force_delaunay = false;
+  /// Gap refinement (default on): after the values, every edge, then
+  /// triangle, then tetrahedron whose vertices are all inside (negative) is
+  /// tested at sample points strictly inside it (edges: at 1/2, 1/4 and 3/4;
+  /// triangles and tetrahedra: the centroid and the midpoints between it and
+  /// every vertex), with one call of the inside test per dimension and
+  /// round; samples within a vertex's distance to the soup of that vertex
+  /// are inside without asking. Where a sample is outside, it becomes a new
+  /// vertex (value: its distance to the soup, minus `delta`) and every
+  /// tetrahedron containing the simplex is star-subdivided from it (an edge
+  /// splits each of its tetrahedra into two, a triangle into three, a
+  /// tetrahedron into four), so that gaps and slots narrower than the
+  /// spacing are not closed by simplices spanning them. A sample the inside
+  /// test puts outside but closer than 2 `delta` to the soup is ambiguous
+  /// (on the surface) and does not cause a split; a split that would make a
+  /// tetrahedron flat or inverted (exact orientation) is skipped. The dual
+  /// case, simplices with all vertices outside that cross the solid, is not
+  /// refined: on the constrained path the soup's triangles are faces of the
+  /// complex and the tetrahedra inside the solid have all their vertices
+  /// inside, so the solid is always covered.
+  bool refine_gaps = true;
+  /// Rounds of the gap refinement per dimension (at least 1): a round after
+  /// the first only retries the simplices whose split was skipped, since
+  /// every simplex a split creates has the new (outside) vertex.
+  int gap_rounds = 3;
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -158,7 +183,16 @@ struct Tetrahedralization_statistics
   double seconds_transfer = 0;             ///< fork, sending the mesh back and waiting (all runs)
   double seconds_distances = 0;            ///< distance queries for the vertices TetGen added, and the values
   double seconds_inside = 0;               ///< the caller's inside test (on the vertices off the surface)
+  double seconds_gaps = 0;                 ///< the gap refinement (see `Tetrahedralization_options::refine_gaps`)
   double seconds_complex = 0;              ///< building the Simplicial_complex and its Euler check
+  /// Gap refinement: `gap_splits[d - 1][r]` simplices of dimension d (1, 2, 3) split in round r.
+  std::array<std::vector<std::size_t>, 3> gap_splits;
+  /// Gap refinement: simplices of dimension d with all vertices inside examined, over all rounds (index d - 1).
+  std::array<std::size_t, 3> gap_candidates{{0, 0, 0}};
+  /// Gap refinement: simplices of dimension d with an outside sample left unsplit at the end (index d - 1).
+  std::array<std::size_t, 3> gap_skipped{{0, 0, 0}};
+  std::size_t gap_inside_queries = 0;      ///< gap refinement: sample points given to the inside test
+  std::size_t gap_vertices = 0;            ///< gap refinement: vertices added (one per split)
   Tetrahedralization_path path = Tetrahedralization_path::constrained; ///< the path taken
   std::string fallback_reason;             ///< why the Delaunay path was taken (empty otherwise)
   std::string switches;                    ///< the TetGen switches of the run kept (`r...`: the Delaunay path refines a plain `Q` run with them)
@@ -541,6 +575,216 @@ void graded_points(const double lo[3], const double hi[3], double h, double far_
   }
 }
 
+// Gap refinement (see `Tetrahedralization_options::refine_gaps`): the
+// simplices of dimension d (1, 2, 3) whose vertices are all negative are
+// tested at sample points strictly inside them; where a sample is outside
+// (and farther than `epsilon` from the soup), it becomes a new vertex with a
+// positive value and every tetrahedron containing the simplex is
+// star-subdivided from it. Every simplex so created contains the new
+// vertex, so no new all-negative simplex appears: a round only retries the
+// simplices whose split was skipped (it would have made a flat or inverted
+// tetrahedron). `tets` is the flat array, 4 per tetrahedron.
+template <class Point, class InsideTest, class Distance>
+void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std::vector<std::uint32_t>& tets,
+                 InsideTest& inside, const Distance& distance, double delta, double epsilon, int max_rounds,
+                 Tetrahedralization_statistics& stats, const std::string& who)
+{
+  using Key = std::array<std::uint32_t, 4>; // sorted vertices, padded with `none`
+  const std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  // Tetrahedra around every vertex.
+  std::vector<std::vector<std::uint32_t>> around(vertices.size());
+  for(std::size_t t = 0; t < tets.size(); t += 4)
+    for(std::size_t q = 0; q < 4; ++q)
+      around[tets[t + q]].push_back(std::uint32_t(t / 4));
+  auto radius = [&](std::uint32_t v) { return -(values[v] + delta); }; // distance to the soup, inside vertices
+  for(int d = 1; d <= 3; ++d) {
+    const std::size_t n = std::size_t(d) + 1;
+    std::vector<Key> done; // sorted: simplices found inside, ambiguous or split
+    for(int round = 0; round < max_rounds; ++round) {
+      // The all-negative simplices of dimension d not examined yet.
+      std::vector<Key> cells;
+      for(std::size_t t = 0; t < tets.size(); t += 4) {
+        std::uint32_t neg[4];
+        std::size_t k = 0;
+        for(std::size_t q = 0; q < 4; ++q)
+          if(values[tets[t + q]] < 0)
+            neg[k++] = tets[t + q];
+        if(k < n)
+          continue;
+        std::sort(neg, neg + k);
+        for(unsigned mask = 0; mask < (1u << k); ++mask) {
+          std::size_t bits = 0;
+          for(std::size_t q = 0; q < k; ++q)
+            bits += mask >> q & 1u;
+          if(bits != n)
+            continue;
+          Key key{{none, none, none, none}};
+          std::size_t m = 0;
+          for(std::size_t q = 0; q < k; ++q)
+            if(mask >> q & 1u)
+              key[m++] = neg[q];
+          cells.push_back(key);
+        }
+      }
+      std::sort(cells.begin(), cells.end());
+      cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+      if(!done.empty())
+        cells.erase(std::remove_if(cells.begin(), cells.end(),
+                                   [&](const Key& c) { return std::binary_search(done.begin(), done.end(), c); }),
+                    cells.end());
+      stats.gap_candidates[std::size_t(d - 1)] += cells.size();
+      if(cells.empty())
+        break;
+      // Samples (barycentric weights all positive): edges 1/2, 1/4, 3/4;
+      // triangles and tetrahedra the centroid and the midpoints between it
+      // and every vertex. Those inside a ball around a vertex of radius its
+      // distance to the soup are inside without asking.
+      std::vector<Point> samples;
+      std::vector<std::uint32_t> owner;
+      for(std::size_t c = 0; c < cells.size(); ++c) {
+        const Key& s = cells[c];
+        double x[4][3];
+        for(std::size_t q = 0; q < n; ++q)
+          for(int a = 0; a < 3; ++a)
+            x[q][a] = CGAL::to_double(vertices[s[q]][a]);
+        std::vector<std::array<double, 4>> weights;
+        if(d == 1) {
+          weights = {{{0.5, 0.5, 0, 0}}, {{0.75, 0.25, 0, 0}}, {{0.25, 0.75, 0, 0}}};
+        } else {
+          std::array<double, 4> g{{0, 0, 0, 0}};
+          for(std::size_t q = 0; q < n; ++q)
+            g[q] = 1.0 / double(n);
+          weights.push_back(g);
+          for(std::size_t q = 0; q < n; ++q) {
+            std::array<double, 4> w = g;
+            for(std::size_t r = 0; r < n; ++r)
+              w[r] = 0.5 * g[r] + (r == q ? 0.5 : 0.0);
+            weights.push_back(w);
+          }
+        }
+        for(const auto& w : weights) {
+          double p[3] = {0, 0, 0};
+          for(std::size_t q = 0; q < n; ++q)
+            for(int a = 0; a < 3; ++a)
+              p[a] += w[q] * x[q][a];
+          bool certain = false;
+          for(std::size_t q = 0; q < n && !certain; ++q) {
+            const double r = radius(s[q]);
+            const double dx = p[0] - x[q][0], dy = p[1] - x[q][1], dz = p[2] - x[q][2];
+            certain = r > 0 && dx * dx + dy * dy + dz * dz < 0.98 * r * r;
+          }
+          if(!certain) {
+            samples.emplace_back(p[0], p[1], p[2]);
+            owner.push_back(std::uint32_t(c));
+          }
+        }
+      }
+      stats.gap_inside_queries += samples.size();
+      const std::vector<char> in = inside(static_cast<const std::vector<Point>&>(samples));
+      if(in.size() != samples.size())
+        throw Invalid_input(who + "the inside test returned " + std::to_string(in.size()) + " answers for " +
+                            std::to_string(samples.size()) + " points");
+      // Per cell, its outside samples far enough from the soup, farthest first.
+      std::vector<std::vector<std::pair<double, std::uint32_t>>> outside(cells.size());
+      for(std::size_t i = 0; i < samples.size(); ++i)
+        if(!in[i]) {
+          const double dist = distance(samples[i]);
+          if(dist > epsilon)
+            outside[owner[i]].emplace_back(-dist, std::uint32_t(i));
+        }
+      std::size_t splits = 0, skipped = 0;
+      std::vector<Key> retry;
+      std::vector<std::uint32_t> star;
+      for(std::size_t c = 0; c < cells.size(); ++c) {
+        if(outside[c].empty())
+          continue;
+        std::sort(outside[c].begin(), outside[c].end());
+        const Key& s = cells[c];
+        star.clear();
+        for(std::uint32_t t : around[s[0]]) {
+          std::size_t found = 0;
+          for(std::size_t q = 0; q < n; ++q)
+            for(std::size_t r = 0; r < 4; ++r)
+              found += tets[4 * std::size_t(t) + r] == s[q];
+          if(found == n)
+            star.push_back(t);
+        }
+        // The first sample for which every new tetrahedron keeps the
+        // orientation of the one it comes from (exact predicate).
+        const Point* chosen = nullptr;
+        double chosen_distance = 0;
+        for(const auto& o : outside[c]) {
+          const Point& p = samples[o.second];
+          bool ok = !star.empty();
+          for(std::size_t i = 0; i < star.size() && ok; ++i) {
+            const std::uint32_t* T = &tets[4 * std::size_t(star[i])];
+            const CGAL::Orientation before =
+              CGAL::orientation(vertices[T[0]], vertices[T[1]], vertices[T[2]], vertices[T[3]]);
+            for(std::size_t r = 0; r < 4 && ok; ++r) {
+              if(std::find(s.begin(), s.begin() + std::ptrdiff_t(n), T[r]) == s.begin() + std::ptrdiff_t(n))
+                continue;
+              const Point* P[4] = {&vertices[T[0]], &vertices[T[1]], &vertices[T[2]], &vertices[T[3]]};
+              P[r] = &p;
+              ok = before != CGAL::COPLANAR && CGAL::orientation(*P[0], *P[1], *P[2], *P[3]) == before;
+            }
+          }
+          if(ok) {
+            chosen = &p;
+            chosen_distance = -o.first;
+            break;
+          }
+        }
+        if(!chosen) {
+          ++skipped;
+          retry.push_back(s);
+          continue;
+        }
+        const std::uint32_t m = std::uint32_t(vertices.size());
+        if(vertices.size() >= std::size_t(none) - 1)
+          throw Invalid_input(who + "too many vertices after the gap refinement");
+        vertices.push_back(*chosen);
+        values.push_back(chosen_distance - delta);
+        around.emplace_back();
+        for(std::uint32_t t : star) {
+          std::array<std::uint32_t, 4> T;
+          std::copy(tets.begin() + 4 * std::ptrdiff_t(t), tets.begin() + 4 * std::ptrdiff_t(t) + 4, T.begin());
+          for(std::uint32_t w : T) {
+            auto& A = around[w];
+            A.erase(std::find(A.begin(), A.end(), t));
+          }
+          bool first = true;
+          for(std::size_t r = 0; r < 4; ++r) {
+            if(std::find(s.begin(), s.begin() + std::ptrdiff_t(n), T[r]) == s.begin() + std::ptrdiff_t(n))
+              continue;
+            std::array<std::uint32_t, 4> U = T;
+            U[r] = m;
+            const std::uint32_t u = first ? t : std::uint32_t(tets.size() / 4);
+            if(first)
+              std::copy(U.begin(), U.end(), tets.begin() + 4 * std::ptrdiff_t(t));
+            else
+              tets.insert(tets.end(), U.begin(), U.end());
+            first = false;
+            for(std::uint32_t w : U)
+              around[w].push_back(u);
+          }
+        }
+        ++splits;
+      }
+      stats.gap_splits[std::size_t(d - 1)].push_back(splits);
+      stats.gap_skipped[std::size_t(d - 1)] = skipped;
+      // Everything examined is done, except the skipped ones (retried).
+      std::sort(retry.begin(), retry.end());
+      std::vector<Key> examined;
+      std::set_difference(cells.begin(), cells.end(), retry.begin(), retry.end(), std::back_inserter(examined));
+      std::vector<Key> merged;
+      std::merge(done.begin(), done.end(), examined.begin(), examined.end(), std::back_inserter(merged));
+      done.swap(merged);
+      if(splits == 0)
+        break;
+    }
+  }
+}
+
 inline std::string format_number(double x)
 {
   char buffer[64];
@@ -598,6 +842,8 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
     throw Invalid_input(who + "delta_fraction must be a finite number > 0");
   if(!std::isfinite(options.delta))
     throw Invalid_input(who + "delta must be finite");
+  if(options.gap_rounds < 1)
+    throw Invalid_input(who + "gap_rounds must be at least 1");
   if(soup.points.empty() || soup.triangles.empty())
     throw Invalid_input(who + "the triangle soup is empty");
   if(soup.points.size() >= std::size_t(1) << 30)
@@ -833,6 +1079,15 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
   for(double& x : values)
     x -= stats.delta;
   stats.seconds_distances += lap();
+
+  if(options.refine_gaps) {
+    const std::size_t before = vertices.size();
+    auto point_distance = [&tree](const Point& p) { return std::sqrt(CGAL::to_double(tree.squared_distance(p))); };
+    internal::refine_gaps(vertices, values, mesh.tetrahedra, inside, point_distance, stats.delta, 2 * stats.delta,
+                          options.gap_rounds, stats, who);
+    stats.gap_vertices = vertices.size() - before;
+  }
+  stats.seconds_gaps = lap();
 
   Simplex_array tets{3, std::move(mesh.tetrahedra)};
   Simplicial_complex<Point> complex(std::vector<Simplex_array>{std::move(tets)}, std::move(vertices));
