@@ -22,8 +22,10 @@
 
 #include "support/z2_homology.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -182,7 +184,7 @@ std::pair<long long, std::size_t> euler_and_components(const Mesh& m)
 void check_timers(const TS::Tetrahedralization_statistics& st)
 {
   const double parts[] = {st.seconds_prepare, st.seconds_steiner,  st.seconds_self_intersections, st.seconds_tetgen,
-                          st.seconds_transfer, st.seconds_distances, st.seconds_inside, st.seconds_complex};
+                          st.seconds_transfer, st.seconds_distances, st.seconds_inside, st.seconds_gaps, st.seconds_complex};
   double sum = 0;
   for(double x : parts) {
     CHECK(x >= 0);
@@ -536,4 +538,183 @@ TEST_CASE("Tetrahedral: Marching Tetrahedra with refinement on random Delaunay c
   CHECK(with_nontrivial >= 10);
   CHECK(with_border >= 10);
   CHECK(simplified >= 10);
+}
+
+namespace {
+
+// A square ring of unit voxels around a hole squeezed to w x w (the x and y
+// coordinates 0, 1, 2, 3 become 0, 1, 1 + w, 2 + w), rotated by the unit
+// quaternion q and shifted by 0.5: a solid torus whose hole is w wide.
+TS::Triangle_soup narrow_ring_soup(double w, std::array<double, 4> q = {{1, 0, 0, 0}})
+{
+  std::vector<std::array<int, 3>> voxels;
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j)
+      if(i != 1 || j != 1)
+        voxels.push_back({i, j, 0});
+  TS::Triangle_soup s = voxel_soup(voxels);
+  auto squeeze = [w](double x) { return x <= 1 ? x : x <= 2 ? 1 + (x - 1) * w : x - 1 + w; };
+  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const double a = q[0] / n, b = q[1] / n, c = q[2] / n, d = q[3] / n;
+  const double R[3][3] = {{a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)},
+                          {2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)},
+                          {2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d}};
+  for(Point& p : s.points) {
+    const double x[3] = {squeeze(p.x()), squeeze(p.y()), p.z()};
+    double y[3];
+    for(int r = 0; r < 3; ++r)
+      y[r] = 0.5 + R[r][0] * x[0] + R[r][1] * x[1] + R[r][2] * x[2];
+    p = Point(y[0], y[1], y[2]);
+  }
+  return s;
+}
+
+// Whether a cell of the shape's complex has all its vertices negative.
+struct All_negative
+{
+  const TS::Tetrahedral_shape& s;
+  bool operator()(std::uint64_t c) const
+  {
+    bool all = true;
+    s.complex.for_each_vertex(c, [&](std::uint64_t v) { all = all && s.values[std::size_t(v)] < 0; });
+    return all;
+  }
+};
+
+// Brute-force distance from p to the soup.
+double soup_distance(const TS::Triangle_soup& soup, const Point& p)
+{
+  double d2 = std::numeric_limits<double>::infinity();
+  for(const auto& t : soup.triangles) {
+    const Kernel::Triangle_3 T(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]]);
+    if(!T.is_degenerate())
+      d2 = std::min(d2, CGAL::to_double(CGAL::squared_distance(p, T)));
+  }
+  return std::sqrt(d2);
+}
+
+// The refined complex: a ball covering the box with non-flat tetrahedra of
+// one orientation, and every simplex whose vertices are all negative has its
+// centroid inside the solid or within 2 delta of the surface (the ambiguous
+// case the refinement leaves), against Side_of_triangle_mesh and distances
+// computed here. Returns the number of simplices with all vertices negative.
+std::size_t check_refined(const TS::Triangle_soup& soup, const TS::Tetrahedral_shape& shape)
+{
+  const auto& K = shape.complex;
+  CHECK(K.euler_characteristic() == 1);
+  const auto& b = shape.statistics.box;
+  const double box_volume = (b[3] - b[0]) * (b[4] - b[1]) * (b[5] - b[2]);
+  CHECK(std::abs(tetrahedra_volume(shape) - box_volume) < 1e-9 * box_volume);
+  std::size_t flat = 0;
+  for(auto c = K.offset(3); c < K.offset(4); ++c) {
+    Point p[4];
+    int n = 0;
+    K.for_each_vertex(c, [&](std::uint64_t u) { p[n++] = K.point(u); });
+    flat += CGAL::orientation(p[0], p[1], p[2], p[3]) == CGAL::COPLANAR;
+  }
+  CHECK(flat == 0);
+  const All_negative negative{shape};
+  std::vector<Point> centroids;
+  for(std::uint64_t c = K.offset(1); c < K.number_of_cells(); ++c) {
+    if(!negative(c))
+      continue;
+    double x[3] = {0, 0, 0};
+    int n = 0;
+    K.for_each_vertex(c, [&](std::uint64_t u) {
+      for(int a = 0; a < 3; ++a)
+        x[a] += CGAL::to_double(K.point(u)[a]);
+      ++n;
+    });
+    centroids.emplace_back(x[0] / n, x[1] / n, x[2] / n);
+  }
+  const std::vector<char> in = Side_test(soup)(centroids);
+  std::size_t bad = 0;
+  for(std::size_t i = 0; i < centroids.size(); ++i)
+    if(!in[i] && soup_distance(soup, centroids[i]) > 2 * shape.statistics.delta * (1 + 1e-9))
+      ++bad;
+  CHECK(bad == 0);
+  return centroids.size();
+}
+
+std::vector<std::size_t> brute_force_betti(const TS::Tetrahedral_shape& shape)
+{
+  return toposimp_test::z2_betti_numbers(shape.complex, All_negative{shape});
+}
+
+} // namespace
+
+TEST_CASE("Tetrahedral: a hole narrower than the spacing is kept by the gap refinement", "[tetrahedral]")
+{
+  const TS::Triangle_soup soup = narrow_ring_soup(0.1);
+  TS::Tetrahedralization_options o;
+  o.resolution = 6; // spacing about 0.42, the hole 0.1 wide
+  o.refine_gaps = false;
+  const TS::Tetrahedral_shape plain = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
+  REQUIRE(plain.statistics.path == TS::Tetrahedralization_path::constrained);
+  CHECK(plain.statistics.gap_vertices == 0);
+  CHECK(plain.statistics.gap_inside_queries == 0);
+  // Without: the hole is filled by tetrahedra spanning it.
+  const auto before = brute_force_betti(plain);
+  CHECK(before == std::vector<std::size_t>{1, 0, 0, 0});
+
+  o.refine_gaps = true;
+  const TS::Tetrahedral_shape refined = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
+  REQUIRE(refined.statistics.path == TS::Tetrahedralization_path::constrained);
+  const auto& st = refined.statistics;
+  CHECK(st.gap_vertices > 0);
+  CHECK(st.gap_inside_queries > 0);
+  std::size_t splits = 0;
+  for(const auto& rounds : st.gap_splits) {
+    CHECK(!rounds.empty());
+    CHECK(rounds.size() <= std::size_t(o.gap_rounds));
+    for(std::size_t k : rounds)
+      splits += k;
+  }
+  CHECK(splits == st.gap_vertices);
+  CHECK(st.gap_skipped == (std::array<std::size_t, 3>{{0, 0, 0}}));
+  CHECK(st.vertices == plain.statistics.vertices + st.gap_vertices);
+  CHECK(st.tetrahedra > plain.statistics.tetrahedra);
+  CHECK(st.seconds_gaps > 0);
+  check_timers(st);
+  // With: the ring's handle, by brute force and by the package's analysis.
+  CHECK(brute_force_betti(refined) == std::vector<std::size_t>{1, 1, 0, 0});
+  TS::Volume_simplification_options opt;
+  opt.simplify = false;
+  const auto analysis = TS::simplify_tetrahedral_shape(refined.complex, refined.values, opt);
+  CHECK(analysis.input_betti == std::vector<std::size_t>{1, 1, 0});
+  check_refined(soup, refined);
+  // The unrefined complex fails the check the refined one passes.
+  const All_negative negative{plain};
+  std::vector<Point> centroids;
+  for(std::uint64_t c = plain.complex.offset(3); c < plain.complex.number_of_cells(); ++c)
+    if(negative(c)) {
+      double x[3] = {0, 0, 0};
+      plain.complex.for_each_vertex(c, [&](std::uint64_t u) {
+        for(int a = 0; a < 3; ++a)
+          x[a] += CGAL::to_double(plain.complex.point(u)[a]) / 4;
+      });
+      centroids.emplace_back(x[0], x[1], x[2]);
+    }
+  const std::vector<char> in = Side_test(soup)(centroids);
+  CHECK(std::count(in.begin(), in.end(), 0) > 0);
+}
+
+TEST_CASE("Tetrahedral: after the gap refinement, simplices with all vertices inside are inside", "[tetrahedral]")
+{
+  std::mt19937 rng(20260);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for(int trial = 0; trial < 6; ++trial) {
+    const double w = 0.05 + 0.1 * (U(rng) + 1);
+    const std::array<double, 4> q{{U(rng), U(rng), U(rng), U(rng)}};
+    const TS::Triangle_soup soup =
+      trial < 4 ? narrow_ring_soup(w, q) : trial == 4 ? torus_soup(2.0, 0.7, 24, 12) : voxel_soup(double_torus_voxels());
+    TS::Tetrahedralization_options o;
+    o.resolution = 4 + 2 * (trial % 3);
+    INFO("trial " << trial << ", w " << w << ", resolution " << o.resolution);
+    const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
+    CHECK(shape.statistics.path == TS::Tetrahedralization_path::constrained);
+    CHECK(check_refined(soup, shape) > 0);
+    if(trial < 4)
+      CHECK(brute_force_betti(shape) == std::vector<std::size_t>{1, 1, 0, 0});
+  }
 }
