@@ -5,7 +5,8 @@
 // (tetrahedralize_mesh() with its sub-phases, then the lower-star
 // filtration), Step 2 towards (1, 0, 0), Step 3 (contouring) and the checks,
 // on the meshes of ../shared/data/meshes/closed when present. Prints the
-// time of every phase, the total, peak RSS, the path taken, the Betti
+// time of every phase ("read" includes the repair and the winding number
+// hierarchy), the total, peak RSS, the path taken, the Betti
 // numbers in and out and success; each case in its own process.
 //
 //   mesh_benchmark [--refine|--uniform] [--no-gaps] [resolution]      default: 64
@@ -16,15 +17,12 @@
 
 #include "benchmark_support.h"
 
+#include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
+#include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/simplify_simplicial_shape.h>
 #include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
+#include <CGAL/Topological_simplification/shapes/winding_number.h>
 
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
-#include <CGAL/Side_of_triangle_mesh.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -35,40 +33,26 @@
 #include <vector>
 
 namespace TS = CGAL::Topological_simplification;
-namespace PMP = CGAL::Polygon_mesh_processing;
 using namespace toposimp_bench;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
-using Mesh = CGAL::Surface_mesh<Point>;
 
 namespace {
 
 using Inside_test = std::function<std::vector<char>(const std::vector<Point>&)>;
 
-// Reading and the inside test, for now CGAL's polygon soup reader, repair
-// and orientation, and Side_of_triangle_mesh (closed input assumed). Once
-// merged, the package's read_mesh() and winding numbers replace the body of
-// this function.
+// Reading and the inside test, as simplify_mesh() does them: the package's
+// reader, repair and generalized winding numbers.
 bool read_soup_and_inside_test(const std::string& path, TS::Triangle_soup& soup, Inside_test& inside)
 {
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons) || polygons.empty())
-    return false;
-  PMP::repair_polygon_soup(points, polygons);
-  PMP::orient_polygon_soup(points, polygons);
-  soup.points = points;
-  soup.triangles.clear();
-  for(const auto& p : polygons)
-    for(std::size_t k = 1; k + 1 < p.size(); ++k) // fan polygons into triangles
-      soup.triangles.push_back({std::uint32_t(p[0]), std::uint32_t(p[k]), std::uint32_t(p[k + 1])});
-  auto mesh = std::make_shared<Mesh>();
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, *mesh);
-  inside = [mesh](const std::vector<Point>& q) {
-    CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(*mesh);
+  soup = TS::read_mesh(path);
+  TS::repair_triangle_soup(soup);
+  auto winding = std::make_shared<TS::Fast_winding_number>(soup);
+  inside = [winding](const std::vector<Point>& q) {
+    const std::vector<double> w = (*winding)(q);
     std::vector<char> in(q.size());
     for(std::size_t i = 0; i < q.size(); ++i)
-      in[i] = side(q[i]) != CGAL::ON_UNBOUNDED_SIDE;
+      in[i] = w[i] >= 0.5;
     return in;
   };
   return true;

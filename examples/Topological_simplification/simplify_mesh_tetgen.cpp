@@ -1,25 +1,20 @@
 // Copyright (c) 2026 The Topological_simplification authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The tetrahedral path for a closed mesh: reads a polygon soup (or builds a
-// torus when no file is given), tetrahedralizes its box with TetGen, takes
-// CGAL::Side_of_triangle_mesh as the inside test, simplifies the solid to a
-// ball (Betti numbers (1,0,0)) and writes the checked mesh.
+// The tetrahedral path for a mesh, step by step (simplify_mesh() does all of
+// this in one call): reads a mesh file into a triangle soup (or builds a
+// torus when no file is given), repairs it, takes its generalized winding
+// number as the inside test, tetrahedralizes its box with TetGen,
+// simplifies the solid to a ball (Betti numbers (1,0,0)) and writes the
+// checked mesh.
 //
 //   simplify_mesh_tetgen [input.off|.obj|.ply|.stl [output.ply [resolution [refine|uniform]]]]
 //
 // (`refine`: TetGen's quality refinement instead of graded Steiner points;
 // `uniform`: that with one volume bound everywhere, as before.)
-//
-// (The project's own mesh reader and winding numbers will replace
-// CGAL::IO::read_polygon_soup and Side_of_triangle_mesh here.)
 
 #include <CGAL/topological_simplification.h>
 
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Side_of_triangle_mesh.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -28,10 +23,8 @@
 #include <vector>
 
 namespace TS = CGAL::Topological_simplification;
-namespace PMP = CGAL::Polygon_mesh_processing;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
-using Mesh = CGAL::Surface_mesh<Point>;
 
 static TS::Triangle_soup torus(double R, double r, int nu, int nv)
 {
@@ -56,16 +49,9 @@ int main(int argc, char** argv)
   try {
     TS::Triangle_soup soup;
     if(argc > 1) {
-      std::vector<Point> points;
-      std::vector<std::vector<std::size_t>> polygons;
-      if(!CGAL::IO::read_polygon_soup(argv[1], points, polygons)) {
-        std::cerr << "cannot read " << argv[1] << "\n";
-        return 1;
-      }
-      soup.points = points;
-      for(const auto& p : polygons)
-        for(std::size_t k = 1; k + 1 < p.size(); ++k) // fan polygons into triangles
-          soup.triangles.push_back({std::uint32_t(p[0]), std::uint32_t(p[k]), std::uint32_t(p[k + 1])});
+      TS::Mesh_read_report read;
+      soup = TS::read_mesh(argv[1], &read);
+      std::cout << read.to_string() << "\n";
     } else {
       soup = torus(2.0, 0.7, 48, 24);
     }
@@ -76,19 +62,15 @@ int main(int argc, char** argv)
     topt.uniform_size = argc > 4 && std::string(argv[4]) == "uniform";
     topt.tetgen_refinement = argc > 4 && std::string(argv[4]) == "refine";
 
-    // The inside test: Side_of_triangle_mesh on the soup as a mesh (closed input assumed).
-    std::vector<std::vector<std::size_t>> polygons;
-    for(const auto& t : soup.triangles)
-      polygons.push_back({t[0], t[1], t[2]});
-    std::vector<Point> points = soup.points;
-    PMP::orient_polygon_soup(points, polygons);
-    Mesh surface;
-    PMP::polygon_soup_to_polygon_mesh(points, polygons, surface);
+    std::cout << "repair: " << TS::repair_triangle_soup(soup).to_string() << "\n";
+    // The inside test: generalized winding number at least 1/2, sensible for
+    // open, self-intersecting and non-manifold soups too.
+    const TS::Fast_winding_number winding(soup);
     auto inside = [&](const std::vector<Point>& q) {
-      CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(surface);
+      const std::vector<double> w = winding(q);
       std::vector<char> in(q.size());
       for(std::size_t i = 0; i < q.size(); ++i)
-        in[i] = side(q[i]) != CGAL::ON_UNBOUNDED_SIDE;
+        in[i] = w[i] >= 0.5;
       return in;
     };
 
