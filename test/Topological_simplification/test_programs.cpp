@@ -580,17 +580,14 @@ const Known_mesh fast_meshes[] = {
   {"pinion.off", 1, 1, 0, 48, 16},      {"plate_holes.STL", 1, 5, 0, 64, 16},
   {"gear_quads.obj", 1, 1, 0, 48, 16},
 };
-// Tetrahedral runs of 30 s to minutes each on this machine (TetGen's
-// constrained quality mesh of 20k-40k facets), so they carry [slow] (CTest
-// label heavy); their cubical runs are in the fast set below.
-// rockerArm_polygonal: TetGen's constrained run did not finish within
-// 100 s in some runs at resolution 16 (it finished in 25 s in another) —
-// see the report; it is checked through the cubical complex only by default.
+// Larger meshes: the tetrahedral complex resolves them at 32 (a few seconds
+// each, with the gap refinement; 1002_tray_bottom's genus 23 too, which the
+// grid only sees at 128 cells).
 const Known_mesh slow_meshes[] = {
-  {"kitten_nf20k.off", 1, 1, 0, 48, 16},
-  {"fertility.off", 1, 4, 0, 48, 24},
-  {"fixed_top.ply", 1, 7, 0, 64, 16},
-  {"rockerArm_polygonal.obj", 1, 1, 0, 48, 16},
+  {"kitten_nf20k.off", 1, 1, 0, 48, 32},
+  {"fertility.off", 1, 4, 0, 48, 32},
+  {"fixed_top.ply", 1, 7, 0, 64, 32},
+  {"rockerArm_polygonal.obj", 1, 1, 0, 48, 32},
 };
 
 void check_analysis(const Known_mesh& m, const std::string& complex, const std::string& dir)
@@ -729,15 +726,16 @@ TEST_CASE("topo_simplify: the closed data meshes' solid Betti numbers through bo
   }
 }
 
-TEST_CASE("topo_simplify: the large closed data meshes through the tetrahedral complex",
-          "[programs][tool][mesh][data][slow]")
+TEST_CASE("topo_simplify: the larger closed data meshes through the tetrahedral complex",
+          "[programs][tool][mesh][data]")
 {
   if(!have_data())
     SUCCEED("shared data folder absent: skipped");
   else {
-    const std::string dir = fixtures::scratch_dir("tool_mesh_analyze_slow");
+    const std::string dir = fixtures::scratch_dir("tool_mesh_analyze_larger");
     for(const Known_mesh& m : slow_meshes)
       check_analysis(m, "tetrahedral", dir);
+    check_analysis({"1002_tray_bottom.STL", 1, 23, 0, 128, 32}, "tetrahedral", dir);
   }
 }
 
@@ -747,9 +745,7 @@ TEST_CASE("topo_simplify: data meshes simplified to genus 0, checked on the file
     SUCCEED("shared data folder absent: skipped");
   else {
     const std::string dir = fixtures::scratch_dir("tool_mesh_genus0");
-    // 1002_tray_bottom (genus 23) is left out: its walls are so thin that the
-    // grid needs 128 cells to see it at all (an empty solid at 96) and the
-    // tetrahedral path needs minutes.
+    // 1002_tray_bottom (genus 23) has its own case below.
     const std::pair<const char*, const char*> cases[] = {{"eight.off", "tetrahedral --resolution 16"},
                                                          {"fertility.off", "cubical --resolution 48"},
                                                          {"plate_holes.STL", "cubical --resolution 64"},
@@ -772,9 +768,9 @@ TEST_CASE("topo_simplify: data meshes simplified to genus 0, checked on the file
   }
 }
 
-// 1002_tray_bottom (genus 23): the tetrahedral complex at 16 resolves it
-// (23 s for the analysis here); the grid needs 128 cells.
-TEST_CASE("topo_simplify: 1002_tray_bottom simplified to genus 0", "[programs][tool][mesh][data][slow]")
+// 1002_tray_bottom (genus 23): the tetrahedral complex at 32 resolves it;
+// the grid needs 128 cells.
+TEST_CASE("topo_simplify: 1002_tray_bottom simplified to genus 0", "[programs][tool][mesh][data]")
 {
   if(!have_data())
     SUCCEED("shared data folder absent: skipped");
@@ -782,7 +778,7 @@ TEST_CASE("topo_simplify: 1002_tray_bottom simplified to genus 0", "[programs][t
     const std::string dir = fixtures::scratch_dir("tool_mesh_tray");
     const std::string out = dir + "/ball.off";
     const std::string command = "timeout 600 " + tool + " " + data_dir +
-                                "/meshes/closed/1002_tray_bottom.STL --target 1,0,0 -q --resolution 16 -o " + out;
+                                "/meshes/closed/1002_tray_bottom.STL --target 1,0,0 -q --resolution 32 -o " + out;
     const Run r = run(command, dir);
     INFO(command << "\n" << r.err);
     REQUIRE(r.exit_code == 0);
@@ -820,13 +816,12 @@ TEST_CASE("topo_simplify: a torus with handles and specks in the soup is recover
   check_noise_recovery("cubical --resolution 64");
 }
 
-// Hidden: on this self-intersecting soup (the tubes' ends are buried in the
-// torus) TetGen's constrained run, in tetrahedralize_mesh's child process,
-// did not terminate (over 10 minutes) — a known hang of the tetrahedral
-// path, reported; run with the tag [known_hang].
-TEST_CASE("topo_simplify: the noisy torus through the tetrahedral complex", "[.][known_hang][programs][tool][mesh]")
+// The same soup is self-intersecting (the tubes' ends are buried in the
+// torus): the intersecting triangles are left out of TetGen's constraints.
+// At 48 tetrahedron edges the specks and handles are all resolved.
+TEST_CASE("topo_simplify: the noisy torus through the tetrahedral complex", "[programs][tool][mesh]")
 {
-  check_noise_recovery("tetrahedral --resolution 20");
+  check_noise_recovery("tetrahedral --resolution 48");
 }
 
 void sweep(const std::string& complex, const std::set<std::string>& excluded)
@@ -864,16 +859,14 @@ TEST_CASE("topo_simplify: every noisy and Thingi10K data file ends with 0, 2 or 
     sweep("cubical --resolution 24", {});
 }
 
-// The default complex on the same files: 1 to 21 s each here. Two files are
-// left out, known hangs of TetGen's constrained run in tetrahedralize_mesh
-// (over 120 s at resolution 12, reported): cycloidal.ply and featuretype.STL.
+// The default complex on the same files (under a second each here).
 TEST_CASE("topo_simplify: the noisy and Thingi10K files through the tetrahedral complex",
-          "[programs][tool][mesh][data][slow]")
+          "[programs][tool][mesh][data]")
 {
   if(!have_data())
     SUCCEED("shared data folder absent: skipped");
   else
-    sweep("tetrahedral --resolution 12", {"cycloidal.ply", "featuretype.STL"});
+    sweep("tetrahedral --resolution 12", {});
 }
 
 TEST_CASE("topo_simplify: bad mesh options exit 2 with one line naming the option or file",

@@ -684,9 +684,11 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
         break;
       // Samples (barycentric weights all positive): edges 1/2, 1/4, 3/4;
       // triangles and tetrahedra the centroid (more samples there tripled
-      // the cost and split almost nothing more on the benchmark meshes). Those inside a ball around a vertex of radius its
-      // distance to the soup are inside without asking.
+      // the cost and split almost nothing more on the benchmark meshes). Those
+      // inside a ball around a vertex of radius its distance to the soup are
+      // inside, and those on the surface are ambiguous, without asking.
       std::vector<Point> samples;
+      std::vector<double> sample_distance;
       std::vector<std::uint32_t> owner;
       for(std::size_t c = 0; c < cells.size(); ++c) {
         const Key& s = cells[c];
@@ -714,8 +716,15 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
             const double dx = p[0] - x[q][0], dy = p[1] - x[q][1], dz = p[2] - x[q][2];
             certain = r > 0 && dx * dx + dy * dy + dz * dz < 0.98 * r * r;
           }
-          if(!certain) {
-            samples.emplace_back(p[0], p[1], p[2]);
+          if(certain)
+            continue;
+          // A sample on the surface (within epsilon) is never split at:
+          // the distance query, cheaper than the inside test, settles it.
+          const Point sp(p[0], p[1], p[2]);
+          const double dist = distance(sp);
+          if(dist > epsilon) {
+            samples.push_back(sp);
+            sample_distance.push_back(dist);
             owner.push_back(std::uint32_t(c));
           }
         }
@@ -728,11 +737,8 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
       // Per cell, its outside samples far enough from the soup, farthest first.
       std::vector<std::vector<std::pair<double, std::uint32_t>>> outside(cells.size());
       for(std::size_t i = 0; i < samples.size(); ++i)
-        if(!in[i]) {
-          const double dist = distance(samples[i]);
-          if(dist > epsilon)
-            outside[owner[i]].emplace_back(-dist, std::uint32_t(i));
-        }
+        if(!in[i])
+          outside[owner[i]].emplace_back(-sample_distance[i], std::uint32_t(i));
       std::size_t splits = 0, skipped = 0;
       std::vector<Key> retry;
       std::vector<std::uint32_t> star;
