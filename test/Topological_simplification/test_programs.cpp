@@ -791,7 +791,8 @@ TEST_CASE("topo_simplify: 1002_tray_bottom simplified to genus 0", "[programs][t
 
 void check_noise_recovery(const std::string& complex)
 {
-  const std::string dir = fixtures::scratch_dir("tool_mesh_noise");
+  // One folder per complex: CTest runs the two cases in parallel.
+  const std::string dir = fixtures::scratch_dir("tool_mesh_noise_" + complex.substr(0, complex.find(' ')));
   const std::string input = dir + "/noisy_torus.off";
   fixtures::write_file(input, noisy_torus_off());
   {
