@@ -57,6 +57,7 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_CONTOUR_SIMPLICIAL_SHAPE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_CONTOUR_SIMPLICIAL_SHAPE_H
 
+#include <CGAL/Topological_simplification/shapes/internal/labelled_mesh_output.h>
 #include <CGAL/Topological_simplification/complexes/Simplicial_complex.h>
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
@@ -189,22 +190,7 @@ public:
     apex_offset_ = 0.25 * std::sqrt(shortest);
     for(const auto& b : border_)
       process_border(b.first, b.second);
-    out.clear();
-    out.reserve(typename Mesh::size_type(points_.size()), typename Mesh::size_type(3 * triangles_.size() / 2),
-                typename Mesh::size_type(triangles_.size()));
-    for(const auto& p : points_)
-      out.add_vertex(Point(p[0], p[1], p[2]));
-    auto label = out.template add_property_map<typename Mesh::Face_index, std::uint8_t>("f:label", 0).first;
-    for(const Triangle& t : triangles_) {
-      const auto f = out.add_face(typename Mesh::Vertex_index(t.v[0]), typename Mesh::Vertex_index(t.v[1]),
-                                  typename Mesh::Vertex_index(t.v[2]));
-      if(f == Mesh::null_face())
-        ++stats_.rejected_faces;
-      else
-        label[f] = t.label;
-    }
-    stats_.vertices = std::size_t(out.number_of_vertices());
-    stats_.faces = std::size_t(out.number_of_faces());
+    write_labelled_triangles(points_, triangles_, out, stats_);
     return stats_;
   }
 
