@@ -42,13 +42,8 @@ void simplify_tetrahedral_impl(const Simplicial_complex<KPoint>& K, const std::v
                                Volume_simplification_result& r, Simplicial_contouring_statistics& cstats)
 {
   Phase_clock<Volume_simplification_options, Volume_simplification_result> phase(opt, r);
-  // Step 1.
-  r.cells = K.number_of_cells();
-  Filtration<Index> F = make_lower_star_filtration<Index>(K, values, opt.iso, opt.inside);
-  phase("filtration", std::to_string(r.cells) + " cells, " + std::to_string(F.number_of_negative_cells()) +
-                        " in the shape");
-  // Steps 2 and 3; the tetrahedron counts go into the cube counters.
-  run_shape_pipeline(K, std::move(F), values, opt, measure, r, phase,
+  // Steps 1 to 3; the tetrahedron counts go into the cube counters.
+  run_shape_pipeline<Index>(K, values, opt, measure, r, phase,
                      [&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
                          Volume_simplification_result& out) {
                        cstats = contour_simplicial_shape(K, G, f, out.mesh, copt);

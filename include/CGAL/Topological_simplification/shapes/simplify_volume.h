@@ -129,19 +129,15 @@ void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplificati
                           Volume_simplification_result& r)
 {
   Phase_clock<Volume_simplification_options, Volume_simplification_result> phase(opt, r);
-  // Step 1.
+  // Step 1: the padded grid.
   std::array<std::uint64_t, 3> n;
   const std::vector<double> values = padded_values<Index>(volume, opt.iso, opt.inside, n);
   const Cubical_complex<3> K(n, volume.spacing,
                              {volume.origin[0] - volume.spacing[0], volume.origin[1] - volume.spacing[1],
                               volume.origin[2] - volume.spacing[2]});
   r.grid = n;
-  r.cells = K.number_of_cells();
-  Filtration<Index> F = make_lower_star_filtration<Index>(K, values, opt.iso, opt.inside);
-  phase("filtration", std::to_string(r.cells) + " cells, " + std::to_string(F.number_of_negative_cells()) +
-                        " in the shape");
-  // Steps 2 and 3.
-  run_shape_pipeline(K, std::move(F), values, opt, measure, r, phase,
+  // Steps 1 (filtration), 2 and 3.
+  run_shape_pipeline<Index>(K, values, opt, measure, r, phase,
                      [&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
                          Volume_simplification_result& out) {
                        out.contouring = contour_cubical_shape(K, G, f, out.mesh, copt);

@@ -15,6 +15,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SHAPE_PIPELINE_H
 
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
@@ -76,16 +77,20 @@ void with_measure(Kind kind, Run run)
   }
 }
 
-// Steps 2 and 3 and the checks on a 3D complex K with its lower-star
-// filtration F of `values` (one per vertex, as given to the filtration).
+// Step 1 (the lower-star filtration of `values`, one per vertex of the 3D
+// complex K), Steps 2 and 3 and the checks.
 // `contour(filtration, contouring_options, f, result)` extracts the mesh
 // into result.mesh, fills result.contouring and returns the detail of the
 // "contouring" phase; f is value - iso (or iso - value), negative inside.
 template <class Index, class Complex, class Options, class Result, class Measure, class Contour>
-void run_shape_pipeline(const Complex& K, Filtration<Index>&& F, const std::vector<double>& values,
-                        const Options& opt, const Measure& measure, Result& r, Phase_clock<Options, Result>& phase,
-                        Contour contour)
+void run_shape_pipeline(const Complex& K, const std::vector<double>& values, const Options& opt, const Measure& measure,
+                        Result& r, Phase_clock<Options, Result>& phase, Contour contour)
 {
+  r.cells = K.number_of_cells();
+  Filtration<Index> F = make_lower_star_filtration<Index>(K, values, opt.iso, opt.inside);
+  phase("filtration", std::to_string(r.cells) + " cells, " + std::to_string(F.number_of_negative_cells()) +
+                        " in the shape");
+
   // The input's diagram and Betti numbers, from the persistence that the
   // first iteration of Step 2 computes anyway (with generators; the pairs
   // do not depend on them).
