@@ -18,6 +18,10 @@
 //  - dimensions 1..n-2: twist reduction (clearing by the pairs of the
 //    dimension above), apparent pairs detected without building columns,
 //    non-apparent reduced columns stored in one pool.
+//  - the union-find nodes are compact on cubical grids (vertex ids, cube
+//    indices: one entry per node, not per cell), each with the elder key
+//    next to its parent; large cell-indexed arrays are advised for huge
+//    pages (their accesses follow the filtration order, random in space).
 //
 // Generators (canonical: the column of d after exhaustive reduction) and
 // co-generators (the column of b after exhaustive reduction of the
@@ -29,10 +33,11 @@
 //    co-facet in S, S the component of d among top cells joined by birth
 //    (n-1)-cells whose partner is older than d; co-generator {d, r}, r the
 //    older root at the merge (omitted when it is the outside node);
-//  - middle dimensions: exhaustive reduction of the column of d (stored
-//    columns of the twist pass) and, for co-generators, a lazy exhaustive
-//    reduction of the anti-transposed column of b that computes, on
-//    demand, only the columns it needs.
+//  - middle dimensions: exhaustive reduction of the column of d, starting
+//    from its stored column of the twist pass and, for co-generators, a
+//    lazy exhaustive reduction of the anti-transposed column of b that
+//    computes, on demand, only the columns it needs (a needed column is
+//    apparent exactly when the twist pass did not store its partner's).
 // All are checked against a dense exhaustive reduction in the tests.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_H
