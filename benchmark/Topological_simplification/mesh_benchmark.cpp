@@ -87,8 +87,13 @@ std::string run_case(const std::string& path, const TS::Tetrahedralization_optio
       st.switches.c_str(), st.seconds_transfer, st.seconds_distances, st.seconds_inside, st.seconds_gaps, st.seconds_complex);
     std::string out(line, std::size_t(std::max(0, std::min(n, int(sizeof line) - 1))));
     if(topt.refine_gaps) {
-      out += "\n    gaps: " + std::to_string(st.gap_inside_queries) + " samples tested, " +
-             std::to_string(st.gap_vertices) + " vertices added; splits per round";
+      out += "\n    gaps: " +
+             (st.gap_sides_from_regions ? "sides from " + std::to_string(st.gap_regions) + " regions (" +
+                                            std::to_string(st.gap_unknown_regions) + " unknown, " +
+                                            std::to_string(st.gap_blocked_tetrahedra) + " tets blocked), "
+                                        : std::string("sides from samples, ")) +
+             std::to_string(st.gap_inside_queries) + " inside queries, " + std::to_string(st.gap_vertices) +
+             " vertices added; splits per round";
       const char* dim[3] = {"edges", "triangles", "tetrahedra"};
       for(std::size_t d = 0; d < 3; ++d) {
         out += std::string(" | ") + dim[d] + " (" + std::to_string(st.gap_candidates[d]) + " examined):";

@@ -423,6 +423,17 @@ TEST_CASE("Tetrahedral: intersecting triangles are left out of the constraints",
   opt.simplify = false;
   const auto analysis = TS::simplify_tetrahedral_shape(shape.complex, shape.values, opt);
   CHECK(analysis.input_betti == std::vector<std::size_t>{1, 1, 0});
+  // The gap refinement took the sides from the regions, with the tetrahedra
+  // meeting a dropped triangle left to the samples; the same splits as with
+  // samples everywhere.
+  CHECK(st.gap_sides_from_regions);
+  CHECK(st.gap_blocked_tetrahedra > 0);
+  CHECK(st.gap_unknown_regions == 0);
+  o.gap_sides_from_regions = false;
+  const TS::Tetrahedral_shape sampled = TS::tetrahedralize_mesh(soup, inside, o);
+  CHECK(sampled.statistics.gap_vertices == st.gap_vertices);
+  CHECK(sampled.statistics.tetrahedra == st.tetrahedra);
+  o.gap_sides_from_regions = true;
 
   // A repeated triangle is one pair; one copy stays a constraint.
   TS::Triangle_soup twice = torus;
@@ -663,14 +674,29 @@ TEST_CASE("Tetrahedral: a hole narrower than the spacing is kept by the gap refi
   CHECK(before == std::vector<std::size_t>{1, 0, 0, 0});
 
   o.refine_gaps = true;
+  // Sides from samples only (every sample asked), then from the regions
+  // (none asked): the same splits.
+  o.gap_sides_from_regions = false;
+  const TS::Tetrahedral_shape sampled = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
+  CHECK(!sampled.statistics.gap_sides_from_regions);
+  CHECK(sampled.statistics.gap_inside_queries > 0);
+  o.gap_sides_from_regions = true;
   const TS::Tetrahedral_shape refined = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
   REQUIRE(refined.statistics.path == TS::Tetrahedralization_path::constrained);
   const auto& st = refined.statistics;
+  CHECK(st.gap_sides_from_regions);
+  CHECK(st.gap_regions == 2); // the solid ring and the space around it
+  CHECK(st.gap_unknown_regions == 0);
+  CHECK(st.gap_blocked_tetrahedra == 0);
+  CHECK(st.gap_inside_queries == 0);
   CHECK(st.gap_vertices > 0);
-  CHECK(st.gap_inside_queries > 0);
+  CHECK(st.gap_vertices == sampled.statistics.gap_vertices);
+  CHECK(st.tetrahedra == sampled.statistics.tetrahedra);
+  CHECK(brute_force_betti(sampled) == std::vector<std::size_t>{1, 1, 0, 0});
+  check_refined(soup, sampled);
   std::size_t splits = 0;
+  CHECK(!st.gap_splits[0].empty()); // edges span the hole
   for(const auto& rounds : st.gap_splits) {
-    CHECK(!rounds.empty());
     CHECK(rounds.size() <= std::size_t(o.gap_rounds));
     for(std::size_t k : rounds)
       splits += k;
@@ -716,11 +742,16 @@ TEST_CASE("Tetrahedral: after the gap refinement, simplices with all vertices in
     TS::Tetrahedralization_options o;
     o.resolution = 4 + 2 * (trial % 3);
     INFO("trial " << trial << ", w " << w << ", resolution " << o.resolution);
-    const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
-    CHECK(shape.statistics.path == TS::Tetrahedralization_path::constrained);
-    CHECK(check_refined(soup, shape) > 0);
-    if(trial < 4)
-      CHECK(brute_force_betti(shape) == std::vector<std::size_t>{1, 1, 0, 0});
+    for(const bool regions : {true, false}) {
+      INFO("sides from regions: " << regions);
+      o.gap_sides_from_regions = regions;
+      const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
+      CHECK(shape.statistics.path == TS::Tetrahedralization_path::constrained);
+      CHECK(shape.statistics.gap_sides_from_regions == regions);
+      CHECK(check_refined(soup, shape) > 0);
+      if(trial < 4)
+        CHECK(brute_force_betti(shape) == std::vector<std::size_t>{1, 1, 0, 0});
+    }
   }
 }
 #if defined(__unix__) || defined(__APPLE__)

@@ -56,6 +56,7 @@
 
 #include <CGAL/Topological_simplification/complexes/Simplicial_complex.h>
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/shapes/internal/gap_refinement.h>
 #include <CGAL/Topological_simplification/shapes/io/Triangle_soup.h>
 
 #include <CGAL/AABB_traits.h>
@@ -161,6 +162,17 @@ struct Tetrahedralization_options
   /// complex and the tetrahedra inside the solid have all their vertices
   /// inside, so the solid is always covered.
   bool refine_gaps = true;
+  /// With the gap refinement, take the side of a simplex from the regions
+  /// of the constrained tetrahedralization (default) where the soup allows
+  /// it: TetGen kept every constrained triangle as a face (-Y) and the soup
+  /// is closed (every edge in an even number of triangles). Two tetrahedra
+  /// sharing a face that is not a soup triangle are then on the same side,
+  /// a region's side is read from the inside verdicts of its vertices off
+  /// the surface (which must agree; otherwise the region stays unknown),
+  /// and the tetrahedra meeting a triangle left out of the constraints stay
+  /// unknown. Samples of simplices on a known side need no inside query.
+  /// When false, or where a side is unknown, every sample is asked.
+  bool gap_sides_from_regions = true;
   /// Rounds of the gap refinement per dimension (at least 1): a round after
   /// the first only retries the simplices whose split was skipped, since
   /// every simplex a split creates has the new (outside) vertex.
@@ -207,6 +219,12 @@ struct Tetrahedralization_statistics
   std::array<std::size_t, 3> gap_skipped{{0, 0, 0}};
   std::size_t gap_inside_queries = 0;      ///< gap refinement: sample points given to the inside test
   std::size_t gap_vertices = 0;            ///< gap refinement: vertices added (one per split)
+  /// Gap refinement: whether the sides of the tetrahedra came from the regions of the constrained
+  /// tetrahedralization (closed soup, all its triangles faces), so that samples needed no inside query.
+  bool gap_sides_from_regions = false;
+  std::size_t gap_regions = 0;             ///< gap refinement: regions of the tetrahedralization bounded by the soup
+  std::size_t gap_unknown_regions = 0;     ///< gap refinement: regions whose side stayed unknown (their samples are asked)
+  std::size_t gap_blocked_tetrahedra = 0;  ///< gap refinement: tetrahedra meeting a triangle left out of the constraints (their samples are asked)
   Tetrahedralization_path path = Tetrahedralization_path::constrained; ///< the path taken
   std::string fallback_reason;             ///< why the Delaunay path was taken (empty otherwise)
   std::string switches;                    ///< the TetGen switches of the run kept (`r...`: the Delaunay path refines a plain `Q` run with them)
@@ -622,216 +640,6 @@ void graded_points(const double lo[3], const double hi[3], double h, double far_
   }
 }
 
-// Gap refinement (see `Tetrahedralization_options::refine_gaps`): the
-// simplices of dimension d (1, 2, 3) whose vertices are all negative are
-// tested at sample points strictly inside them; where a sample is outside
-// (and farther than `epsilon` from the soup), it becomes a new vertex with a
-// positive value and every tetrahedron containing the simplex is
-// star-subdivided from it. Every simplex so created contains the new
-// vertex, so no new all-negative simplex appears: a round only retries the
-// simplices whose split was skipped (it would have made a flat or inverted
-// tetrahedron). `tets` is the flat array, 4 per tetrahedron.
-template <class Point, class InsideTest, class Distance>
-void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std::vector<std::uint32_t>& tets,
-                 InsideTest& inside, const Distance& distance, double delta, double epsilon, int max_rounds,
-                 Tetrahedralization_statistics& stats, const std::string& who)
-{
-  using Key = std::array<std::uint32_t, 4>; // sorted vertices, padded with `none`
-  const std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-  // Tetrahedra around every vertex.
-  std::vector<std::vector<std::uint32_t>> around(vertices.size());
-  for(std::size_t t = 0; t < tets.size(); t += 4)
-    for(std::size_t q = 0; q < 4; ++q)
-      around[tets[t + q]].push_back(std::uint32_t(t / 4));
-  auto radius = [&](std::uint32_t v) { return -(values[v] + delta); }; // distance to the soup, inside vertices
-  for(int d = 1; d <= 3; ++d) {
-    const std::size_t n = std::size_t(d) + 1;
-    std::vector<Key> done; // sorted: simplices found inside, ambiguous or split
-    for(int round = 0; round < max_rounds; ++round) {
-      // The all-negative simplices of dimension d not examined yet.
-      std::vector<Key> cells;
-      for(std::size_t t = 0; t < tets.size(); t += 4) {
-        std::uint32_t neg[4];
-        std::size_t k = 0;
-        for(std::size_t q = 0; q < 4; ++q)
-          if(values[tets[t + q]] < 0)
-            neg[k++] = tets[t + q];
-        if(k < n)
-          continue;
-        std::sort(neg, neg + k);
-        for(unsigned mask = 0; mask < (1u << k); ++mask) {
-          std::size_t bits = 0;
-          for(std::size_t q = 0; q < k; ++q)
-            bits += mask >> q & 1u;
-          if(bits != n)
-            continue;
-          Key key{{none, none, none, none}};
-          std::size_t m = 0;
-          for(std::size_t q = 0; q < k; ++q)
-            if(mask >> q & 1u)
-              key[m++] = neg[q];
-          cells.push_back(key);
-        }
-      }
-      std::sort(cells.begin(), cells.end());
-      cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-      if(!done.empty())
-        cells.erase(std::remove_if(cells.begin(), cells.end(),
-                                   [&](const Key& c) { return std::binary_search(done.begin(), done.end(), c); }),
-                    cells.end());
-      stats.gap_candidates[std::size_t(d - 1)] += cells.size();
-      if(cells.empty())
-        break;
-      // Samples (barycentric weights all positive): edges 1/2, 1/4, 3/4;
-      // triangles and tetrahedra the centroid (more samples there tripled
-      // the cost and split almost nothing more on the benchmark meshes). Those
-      // inside a ball around a vertex of radius its distance to the soup are
-      // inside, and those on the surface are ambiguous, without asking.
-      std::vector<Point> samples;
-      std::vector<double> sample_distance;
-      std::vector<std::uint32_t> owner;
-      for(std::size_t c = 0; c < cells.size(); ++c) {
-        const Key& s = cells[c];
-        double x[4][3];
-        for(std::size_t q = 0; q < n; ++q)
-          for(int a = 0; a < 3; ++a)
-            x[q][a] = CGAL::to_double(vertices[s[q]][a]);
-        std::vector<std::array<double, 4>> weights;
-        if(d == 1) {
-          weights = {{{0.5, 0.5, 0, 0}}, {{0.75, 0.25, 0, 0}}, {{0.25, 0.75, 0, 0}}};
-        } else {
-          std::array<double, 4> g{{0, 0, 0, 0}};
-          for(std::size_t q = 0; q < n; ++q)
-            g[q] = 1.0 / double(n);
-          weights.push_back(g);
-        }
-        for(const auto& w : weights) {
-          double p[3] = {0, 0, 0};
-          for(std::size_t q = 0; q < n; ++q)
-            for(int a = 0; a < 3; ++a)
-              p[a] += w[q] * x[q][a];
-          bool certain = false;
-          for(std::size_t q = 0; q < n && !certain; ++q) {
-            const double r = radius(s[q]);
-            const double dx = p[0] - x[q][0], dy = p[1] - x[q][1], dz = p[2] - x[q][2];
-            certain = r > 0 && dx * dx + dy * dy + dz * dz < 0.98 * r * r;
-          }
-          if(certain)
-            continue;
-          // A sample on the surface (within epsilon) is never split at:
-          // the distance query, cheaper than the inside test, settles it.
-          const Point sp(p[0], p[1], p[2]);
-          const double dist = distance(sp);
-          if(dist > epsilon) {
-            samples.push_back(sp);
-            sample_distance.push_back(dist);
-            owner.push_back(std::uint32_t(c));
-          }
-        }
-      }
-      stats.gap_inside_queries += samples.size();
-      const std::vector<char> in = inside(static_cast<const std::vector<Point>&>(samples));
-      if(in.size() != samples.size())
-        throw Invalid_input(who + "the inside test returned " + std::to_string(in.size()) + " answers for " +
-                            std::to_string(samples.size()) + " points");
-      // Per cell, its outside samples far enough from the soup, farthest first.
-      std::vector<std::vector<std::pair<double, std::uint32_t>>> outside(cells.size());
-      for(std::size_t i = 0; i < samples.size(); ++i)
-        if(!in[i])
-          outside[owner[i]].emplace_back(-sample_distance[i], std::uint32_t(i));
-      std::size_t splits = 0, skipped = 0;
-      std::vector<Key> retry;
-      std::vector<std::uint32_t> star;
-      for(std::size_t c = 0; c < cells.size(); ++c) {
-        if(outside[c].empty())
-          continue;
-        std::sort(outside[c].begin(), outside[c].end());
-        const Key& s = cells[c];
-        star.clear();
-        for(std::uint32_t t : around[s[0]]) {
-          std::size_t found = 0;
-          for(std::size_t q = 0; q < n; ++q)
-            for(std::size_t r = 0; r < 4; ++r)
-              found += tets[4 * std::size_t(t) + r] == s[q];
-          if(found == n)
-            star.push_back(t);
-        }
-        // The first sample for which every new tetrahedron keeps the
-        // orientation of the one it comes from (exact predicate).
-        const Point* chosen = nullptr;
-        double chosen_distance = 0;
-        for(const auto& o : outside[c]) {
-          const Point& p = samples[o.second];
-          bool ok = !star.empty();
-          for(std::size_t i = 0; i < star.size() && ok; ++i) {
-            const std::uint32_t* T = &tets[4 * std::size_t(star[i])];
-            const CGAL::Orientation before =
-              CGAL::orientation(vertices[T[0]], vertices[T[1]], vertices[T[2]], vertices[T[3]]);
-            for(std::size_t r = 0; r < 4 && ok; ++r) {
-              if(std::find(s.begin(), s.begin() + std::ptrdiff_t(n), T[r]) == s.begin() + std::ptrdiff_t(n))
-                continue;
-              const Point* P[4] = {&vertices[T[0]], &vertices[T[1]], &vertices[T[2]], &vertices[T[3]]};
-              P[r] = &p;
-              ok = before != CGAL::COPLANAR && CGAL::orientation(*P[0], *P[1], *P[2], *P[3]) == before;
-            }
-          }
-          if(ok) {
-            chosen = &p;
-            chosen_distance = -o.first;
-            break;
-          }
-        }
-        if(!chosen) {
-          ++skipped;
-          retry.push_back(s);
-          continue;
-        }
-        const std::uint32_t m = std::uint32_t(vertices.size());
-        if(vertices.size() >= std::size_t(none) - 1)
-          throw Invalid_input(who + "too many vertices after the gap refinement");
-        vertices.push_back(*chosen);
-        values.push_back(chosen_distance - delta);
-        around.emplace_back();
-        for(std::uint32_t t : star) {
-          std::array<std::uint32_t, 4> T;
-          std::copy(tets.begin() + 4 * std::ptrdiff_t(t), tets.begin() + 4 * std::ptrdiff_t(t) + 4, T.begin());
-          for(std::uint32_t w : T) {
-            auto& A = around[w];
-            A.erase(std::find(A.begin(), A.end(), t));
-          }
-          bool first = true;
-          for(std::size_t r = 0; r < 4; ++r) {
-            if(std::find(s.begin(), s.begin() + std::ptrdiff_t(n), T[r]) == s.begin() + std::ptrdiff_t(n))
-              continue;
-            std::array<std::uint32_t, 4> U = T;
-            U[r] = m;
-            const std::uint32_t u = first ? t : std::uint32_t(tets.size() / 4);
-            if(first)
-              std::copy(U.begin(), U.end(), tets.begin() + 4 * std::ptrdiff_t(t));
-            else
-              tets.insert(tets.end(), U.begin(), U.end());
-            first = false;
-            for(std::uint32_t w : U)
-              around[w].push_back(u);
-          }
-        }
-        ++splits;
-      }
-      stats.gap_splits[std::size_t(d - 1)].push_back(splits);
-      stats.gap_skipped[std::size_t(d - 1)] = skipped;
-      // Everything examined is done, except the skipped ones (retried).
-      std::sort(retry.begin(), retry.end());
-      std::vector<Key> examined;
-      std::set_difference(cells.begin(), cells.end(), retry.begin(), retry.end(), std::back_inserter(examined));
-      std::vector<Key> merged;
-      std::merge(done.begin(), done.end(), examined.begin(), examined.end(), std::back_inserter(merged));
-      done.swap(merged);
-      if(splits == 0)
-        break;
-    }
-  }
-}
-
 inline std::string format_number(double x)
 {
   char buffer[64];
@@ -1133,9 +941,68 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
 
   if(options.refine_gaps) {
     const std::size_t before = vertices.size();
+    // The soup's triangles in TetGen's vertex ids: the surface that bounds
+    // the regions, when TetGen kept the constrained ones unsplit (-Y); the
+    // dropped ones block the tetrahedra they meet.
+    std::vector<internal::Vertex_triple> surface, dropped;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> surface_edges;
+    std::vector<signed char> tet_side;
+    if(options.gap_sides_from_regions && stats.path == Tetrahedralization_path::constrained &&
+       stats.switches.compare(0, 2, "pY") == 0) {
+      const std::uint32_t unset = std::numeric_limits<std::uint32_t>::max();
+      std::vector<std::uint32_t> vertex_of(points.size(), unset);
+      for(std::size_t v = 0; v < nv; ++v)
+        if(mesh.origin[v] < points.size())
+          vertex_of[mesh.origin[v]] = std::uint32_t(v);
+      bool all = true;
+      auto to_tetgen = [&](const std::vector<Triangle_soup::Triangle>& from, std::vector<internal::Vertex_triple>& to) {
+        for(const auto& T : from) {
+          const std::uint32_t a = vertex_of[T[0]], b = vertex_of[T[1]], c = vertex_of[T[2]];
+          if(a == unset || b == unset || c == unset)
+            all = false;
+          else
+            to.push_back(internal::sorted_triple(a, b, c));
+        }
+        std::sort(to.begin(), to.end());
+        to.erase(std::unique(to.begin(), to.end()), to.end());
+      };
+      to_tetgen(input.triangles, surface);
+      to_tetgen(triangles, dropped);
+      {
+        std::vector<internal::Vertex_triple> rest;
+        std::set_difference(dropped.begin(), dropped.end(), surface.begin(), surface.end(), std::back_inserter(rest));
+        dropped.swap(rest);
+      }
+      if(all) {
+        std::vector<signed char> vertex_side(nv, internal::side_unknown);
+        for(std::size_t i = 0; i < off.size(); ++i) {
+          // Only vertices clearly off the surface vote (values are +-distance - delta).
+          const double dist = in[i] ? -values[off_id[i]] - stats.delta : values[off_id[i]] + stats.delta;
+          if(dist > stats.delta)
+            vertex_side[off_id[i]] = in[i] ? internal::side_inside : internal::side_outside;
+        }
+        internal::Region_summary regions;
+        tet_side =
+          internal::tetrahedron_sides(vertices, mesh.tetrahedra, surface, dropped, vertex_side, inside, regions, who);
+        stats.gap_regions = regions.regions;
+        stats.gap_unknown_regions = regions.unknown_regions;
+        stats.gap_blocked_tetrahedra = regions.blocked_tetrahedra;
+        stats.gap_inside_queries += regions.inside_queries;
+      }
+      if(tet_side.empty())
+        surface.clear();
+      for(const auto& t : surface) {
+        surface_edges.emplace_back(t[0], t[1]);
+        surface_edges.emplace_back(t[0], t[2]);
+        surface_edges.emplace_back(t[1], t[2]);
+      }
+      std::sort(surface_edges.begin(), surface_edges.end());
+      surface_edges.erase(std::unique(surface_edges.begin(), surface_edges.end()), surface_edges.end());
+    }
+    stats.gap_sides_from_regions = !tet_side.empty();
     auto point_distance = [&tree](const Point& p) { return std::sqrt(CGAL::to_double(tree.squared_distance(p))); };
-    internal::refine_gaps(vertices, values, mesh.tetrahedra, inside, point_distance, stats.delta, 2 * stats.delta,
-                          options.gap_rounds, stats, who);
+    internal::refine_gaps(vertices, values, mesh.tetrahedra, tet_side, surface_edges, surface, inside, point_distance,
+                          stats.delta, 2 * stats.delta, options.gap_rounds, stats, who);
     stats.gap_vertices = vertices.size() - before;
   }
   stats.seconds_gaps = lap();
