@@ -736,6 +736,11 @@ TEST_CASE("topo_simplify: the larger closed data meshes through the tetrahedral 
     for(const Known_mesh& m : slow_meshes)
       check_analysis(m, "tetrahedral", dir);
     check_analysis({"1002_tray_bottom.STL", 1, 23, 0, 128, 32}, "tetrahedral", dir);
+    // The two speed-benchmark statues at the default resolution: lucy has
+    // slots about 1/1000 of its height wide, which a bridge across once
+    // turned into a handle.
+    check_analysis({"lucy.ply", 1, 0, 0, 0, 64}, "tetrahedral", dir);
+    check_analysis({"horse.ply", 1, 0, 0, 0, 64}, "tetrahedral", dir);
   }
 }
 

@@ -155,7 +155,10 @@ struct Tetrahedralization_options
   /// tetrahedron into four), so that gaps and slots narrower than the
   /// spacing are not closed by simplices spanning them. A sample the inside
   /// test puts outside but closer than 2 `delta` to the soup is ambiguous
-  /// (on the surface) and does not cause a split; a split that would make a
+  /// (on the surface) and does not cause a split; on a side known from the
+  /// regions (see `gap_sides_from_regions`) a sample splits when it is
+  /// farther than `delta`, so that only slots narrower than 2 `delta`, which
+  /// the offset closes anyway, are closed; a split that would make a
   /// tetrahedron flat or inverted (exact orientation) is skipped. The dual
   /// case, simplices with all vertices outside that cross the solid, is not
   /// refined: on the constrained path the soup's triangles are faces of the
@@ -1002,7 +1005,7 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
     stats.gap_sides_from_regions = !tet_side.empty();
     auto point_distance = [&tree](const Point& p) { return std::sqrt(CGAL::to_double(tree.squared_distance(p))); };
     internal::refine_gaps(vertices, values, mesh.tetrahedra, tet_side, surface_edges, surface, inside, point_distance,
-                          stats.delta, 2 * stats.delta, options.gap_rounds, stats, who);
+                          stats.delta, 2 * stats.delta, stats.delta, options.gap_rounds, stats, who);
     stats.gap_vertices = vertices.size() - before;
   }
   stats.seconds_gaps = lap();

@@ -317,7 +317,8 @@ std::vector<signed char> tetrahedron_sides(const std::vector<Point>& vertices, c
 // Gap refinement: the simplices of dimension d (1, 2, 3) whose vertices are
 // all negative and that pass outside the solid are star-subdivided from an
 // outside sample point farther than `epsilon` from the soup, which becomes a
-// vertex with a positive value. Outside means: the side of a tetrahedron
+// vertex with a positive value (farther than `epsilon_known` on a known
+// side). Outside means: the side of a tetrahedron
 // containing the simplex, when `tet_side` knows it (the simplex is then not
 // on `surface_edges` / `surface`, which are sorted vertex pairs and
 // triples); otherwise the inside test at the sample points. Every simplex so
@@ -330,7 +331,8 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
                  std::vector<signed char>& tet_side,
                  const std::vector<std::pair<std::uint32_t, std::uint32_t>>& surface_edges,
                  const std::vector<Vertex_triple>& surface, InsideTest& inside, const Distance& distance,
-                 double delta, double epsilon, int max_rounds, Statistics& stats, const std::string& who)
+                 double delta, double epsilon, double epsilon_known, int max_rounds, Statistics& stats,
+                 const std::string& who)
 {
   using Key = std::array<std::uint32_t, 4>; // sorted vertices, padded with `none`
   const std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
@@ -439,9 +441,12 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
           }
           // A sample on the surface (within epsilon) is never split at:
           // the distance query, cheaper than the inside test, settles it.
+          // On a known side the only condition is a positive value for the
+          // new vertex (epsilon_known, delta): a slot narrower than 2 delta
+          // is closed by the offset anyway.
           const Point sp(p[0], p[1], p[2]);
           const double dist = distance(sp);
-          if(dist > epsilon) {
+          if(dist > (side == side_outside ? epsilon_known : epsilon)) {
             samples.push_back(sp);
             sample_distance.push_back(dist);
             owner.push_back(std::uint32_t(c));
