@@ -7,6 +7,10 @@
 #ifndef TOPOSIMP_BENCHMARK_SUPPORT_H
 #define TOPOSIMP_BENCHMARK_SUPPORT_H
 
+// Every benchmark is one translation unit: it gets topo_simplify's operator
+// new (large arrays on transparent huge pages), peers included.
+#include <CGAL/Topological_simplification/huge_page_allocation.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdint>

@@ -9,6 +9,7 @@
 // Exit codes: 0 target reached and mesh verified; 2 bad input or usage;
 // 3 a target or mesh check failed (outputs are still written).
 
+#include <CGAL/Topological_simplification/huge_page_allocation.h> // this program's operator new: large arrays on huge pages
 #include <CGAL/Topological_simplification/persistence/Persistence_diagram_svg.h>
 #include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>

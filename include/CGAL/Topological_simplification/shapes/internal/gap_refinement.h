@@ -23,6 +23,7 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_GAP_REFINEMENT_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_GAP_REFINEMENT_H
 
+#include <CGAL/Topological_simplification/complexes/internal/simplicial_structure.h>
 #include <CGAL/Topological_simplification/exceptions.h>
 
 #include <CGAL/Kernel/global_functions.h>
@@ -123,48 +124,51 @@ std::vector<signed char> tetrahedron_sides(const std::vector<Point>& vertices, c
       return {};
   }
   // Face neighbours from the sorted faces (a face shared by two
-  // tetrahedra appears twice in a row); faces on the surface do not join.
-  struct Face
-  {
-    Vertex_triple v;
-    std::uint32_t slot; // 4 * tetrahedron + opposite corner
-    bool operator<(const Face& o) const { return v < o.v; }
-  };
-  std::vector<Face> faces;
-  faces.reserve(4 * nt);
+  // tetrahedra appears twice in a row; radix sort of the vertex triples);
+  // faces on the surface do not join.
+  std::vector<std::uint32_t> faces(12 * nt); // slot 4 t + q: the face opposite corner q
   for(std::size_t t = 0; t < nt; ++t) {
     const std::uint32_t* T = &tets[4 * t];
-    const std::uint32_t slot = std::uint32_t(4 * t);
-    faces.push_back(Face{sorted_triple(T[1], T[2], T[3]), slot});
-    faces.push_back(Face{sorted_triple(T[0], T[2], T[3]), slot + 1});
-    faces.push_back(Face{sorted_triple(T[0], T[1], T[3]), slot + 2});
-    faces.push_back(Face{sorted_triple(T[0], T[1], T[2]), slot + 3});
+    for(std::size_t q = 0; q < 4; ++q) {
+      const Vertex_triple f = sorted_triple(T[q == 0 ? 1 : 0], T[q <= 1 ? 2 : 1], T[q <= 2 ? 3 : 2]);
+      std::copy(f.begin(), f.end(), faces.begin() + std::ptrdiff_t(3 * (4 * t + q)));
+    }
   }
-  std::sort(faces.begin(), faces.end());
+  std::vector<std::uint32_t> order;
+  {
+    Sort_workspace ws;
+    sort_tuples(faces, 4 * nt, 3, vertices.size(), order, ws);
+  }
+  auto face = [&](std::uint32_t slot) {
+    return Vertex_triple{{faces[3 * std::size_t(slot)], faces[3 * std::size_t(slot) + 1], faces[3 * std::size_t(slot) + 2]}};
+  };
   std::vector<std::uint32_t> neighbour(4 * nt, none); // across a face off the surface
   std::vector<std::uint32_t> adjacent(4 * nt, none);  // across any face
   std::size_t s = 0, surface_faces_found = 0;
-  for(std::size_t i = 0; i < faces.size();) {
+  for(std::size_t i = 0; i < order.size();) {
+    const Vertex_triple f = face(order[i]);
     std::size_t j = i + 1;
-    while(j < faces.size() && faces[j].v == faces[i].v)
+    while(j < order.size() && face(order[j]) == f)
       ++j;
     if(j - i > 2)
       return {}; // not a manifold tetrahedralization: do not guess
-    while(s < surface.size() && surface[s] < faces[i].v)
+    while(s < surface.size() && surface[s] < f)
       ++s;
-    const bool on_surface = s < surface.size() && surface[s] == faces[i].v;
+    const bool on_surface = s < surface.size() && surface[s] == f;
     surface_faces_found += on_surface ? 1 : 0;
     if(j - i == 2) {
-      adjacent[faces[i].slot] = faces[i + 1].slot / 4;
-      adjacent[faces[i + 1].slot] = faces[i].slot / 4;
+      const std::uint32_t a = order[i], b = order[i + 1];
+      adjacent[a] = b / 4;
+      adjacent[b] = a / 4;
       if(!on_surface) {
-        neighbour[faces[i].slot] = faces[i + 1].slot / 4;
-        neighbour[faces[i + 1].slot] = faces[i].slot / 4;
+        neighbour[a] = b / 4;
+        neighbour[b] = a / 4;
       }
     }
     i = j;
   }
-  std::vector<Face>().swap(faces);
+  std::vector<std::uint32_t>().swap(faces);
+  std::vector<std::uint32_t>().swap(order);
   if(surface_faces_found != surface.size())
     return {}; // a soup triangle is not a face (split or missing): regions leak
   // Blocked: the tetrahedra meeting a dropped triangle (exact test), found

@@ -1,0 +1,93 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Opt-in, for programs: include this header in exactly ONE translation unit
+// of an executable (never in a library) to replace the global operator new
+// and delete so that every large allocation asks Linux for transparent huge
+// pages before its first touch. The pipelines allocate arrays of tens to
+// thousands of megabytes, touch them once and free them phase after phase;
+// with 4 KiB pages each first touch is a page fault (costly in a virtual
+// machine) and random accesses miss the TLB. `topo_simplify` and the
+// benchmarks include it; on this package's test machine it saves a quarter
+// to a third of the time of a mesh or volume run. It changes nothing where
+// the kernel refuses (THP "never") or outside Linux, and it is what glibc's
+// `GLIBC_TUNABLES=glibc.malloc.hugetlb=1` does for the whole process.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_HUGE_PAGE_ALLOCATION_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_HUGE_PAGE_ALLOCATION_H
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace CGAL {
+namespace Topological_simplification {
+namespace internal {
+
+// Allocations from this size on hold at least one aligned 2 MiB page.
+constexpr std::size_t huge_allocation_threshold = std::size_t(4) << 20;
+
+inline void* allocate_with_huge_pages(std::size_t n) noexcept
+{
+  void* p = std::malloc(n == 0 ? 1 : n);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if(p != nullptr && n >= huge_allocation_threshold) {
+    const std::uintptr_t huge = std::uintptr_t(1) << 21;
+    const std::uintptr_t a = (std::uintptr_t(p) + huge - 1) & ~(huge - 1);
+    const std::uintptr_t b = (std::uintptr_t(p) + n) & ~(huge - 1);
+    if(b > a)
+      (void)madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
+  }
+#endif
+  return p;
+}
+
+inline void* allocate_or_throw(std::size_t n)
+{
+  for(;;) {
+    if(void* p = allocate_with_huge_pages(n))
+      return p;
+    std::new_handler h = std::get_new_handler();
+    if(h == nullptr)
+      throw std::bad_alloc();
+    h();
+  }
+}
+
+} // namespace internal
+} // namespace Topological_simplification
+} // namespace CGAL
+
+// The replaceable global allocation functions (not the aligned ones, whose
+// defaults stay paired with their own deletes).
+void* operator new(std::size_t n) { return CGAL::Topological_simplification::internal::allocate_or_throw(n); }
+void* operator new[](std::size_t n) { return CGAL::Topological_simplification::internal::allocate_or_throw(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept
+{
+  try {
+    return CGAL::Topological_simplification::internal::allocate_or_throw(n);
+  } catch(...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept
+{
+  try {
+    return CGAL::Topological_simplification::internal::allocate_or_throw(n);
+  } catch(...) {
+    return nullptr;
+  }
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_HUGE_PAGE_ALLOCATION_H
