@@ -39,15 +39,18 @@
 //
 // Cost: the self-intersection search, the octree (one distance query per
 // cell), TetGen's, one distance query per vertex TetGen adds and one call of
-// the inside test, then the gap refinement (one inside query per sample not
-// certified by a vertex's distance, one call per dimension and round); the
-// statistics time each of these sub-phases.
+// the inside test, then the gap refinement (on a closed soup one sort of the
+// faces for the regions and distance queries at the samples of simplices
+// outside; otherwise one inside query per sample not certified by a
+// vertex's distance, one call per dimension and round, see
+// internal/gap_refinement.h); the statistics time each of these sub-phases.
 //
 // Gaps. A simplex whose vertices are all inside is in the shape (lower-star
 // filtration) even when it spans a gap or slot of the solid narrower than
 // the spacing, which closes holes. So, unless switched off
 // (`Tetrahedralization_options::refine_gaps`), such edges, then triangles,
-// then tetrahedra are tested at sample points and star-subdivided at an
+// then tetrahedra are tested (by the regions of the tetrahedralization where
+// the soup is closed, at sample points otherwise) and star-subdivided at an
 // outside sample, which becomes a vertex with a positive value; all this on
 // the flat tetrahedron array, before the complex is built.
 
