@@ -571,23 +571,27 @@ struct Known_mesh
 
 // Resolutions are the lowest that resolve each solid with some margin on
 // this machine (measured): plate_holes' small holes and fixed_top's thin
-// parts need 64 grid cells; fertility's thin arms need 24 tetrahedron edges
-// (TetGen rejects its facets, so the unconstrained Delaunay fallback runs,
-// whose solid at 16 has one handle too many).
+// parts need 64 grid cells. The tetrahedral complex resolves these at 16
+// (fertility's self-intersecting triangles are left out of the constraints
+// and its regions are blocked there).
 const Known_mesh fast_meshes[] = {
   {"torus.off", 1, 1, 0, 48, 16},       {"eight.off", 1, 2, 0, 48, 16},
   {"knot.off", 1, 1, 0, 48, 16},        {"mushroom.off", 1, 0, 0, 48, 16},
   {"pinion.off", 1, 1, 0, 48, 16},      {"plate_holes.STL", 1, 5, 0, 64, 16},
-  {"gear_quads.obj", 1, 1, 0, 48, 16},
+  {"gear_quads.obj", 1, 1, 0, 48, 16},   {"thepart_degenerated.off", 1, 2, 0, 48, 16},
+  {"fertility_polygonal_binary.off", 1, 4, 0, 48, 16},
 };
 // Larger meshes: the tetrahedral complex resolves them at 32 (a few seconds
-// each, with the gap refinement; 1002_tray_bottom's genus 23 too, which the
-// grid only sees at 128 cells).
+// each, with the gap refinement; 1002_tray_bottom's genus 23 too). A cubical
+// resolution 0: the grid does not resolve the solid at any practical
+// resolution (neptune's trident is thinner than a cell of a 128 grid and
+// falls apart), so only the tetrahedral complex is asked.
 const Known_mesh slow_meshes[] = {
   {"kitten_nf20k.off", 1, 1, 0, 48, 32},
   {"fertility.off", 1, 4, 0, 48, 32},
   {"fixed_top.ply", 1, 7, 0, 64, 32},
   {"rockerArm_polygonal.obj", 1, 1, 0, 48, 32},
+  {"neptune.off", 1, 3, 0, 0, 16},
 };
 
 void check_analysis(const Known_mesh& m, const std::string& complex, const std::string& dir)
@@ -722,7 +726,8 @@ TEST_CASE("topo_simplify: the closed data meshes' solid Betti numbers through bo
       for(const std::string complex : {"cubical", "tetrahedral"})
         check_analysis(m, complex, dir);
     for(const Known_mesh& m : slow_meshes)
-      check_analysis(m, "cubical", dir);
+      if(m.cubical_resolution > 0)
+        check_analysis(m, "cubical", dir);
   }
 }
 
