@@ -77,7 +77,9 @@ using Gudhi_bitmap = Gudhi::cubical_complex::Bitmap_cubical_complex<Gudhi::cubic
 int main(int argc, char** argv)
 {
   std::vector<std::uint64_t> sizes = {128, 192};
-  double phat_max = 30e6, gudhi_max = 30e6;
+  // PHAT holds about 100 B/cell and GUDHI about 60 B/cell: 192^3 (56 M cells)
+  // fits in this machine's 24 GB, 256^3 (133 M) would not for PHAT.
+  double phat_max = 60e6, gudhi_max = 60e6;
   bool only_ours = false;
   for(int i = 1; i < argc; ++i) {
     if(!std::strcmp(argv[i], "--sizes") && i + 1 < argc) {
