@@ -62,17 +62,18 @@ int main(int argc, char** argv)
                     s, 1e6 * s / cells, peak_rss_bytes() / 1e6, peak_rss_bytes() / cells,
                     r.maximal ? "maximal" : ("NOT maximal: " + r.reason).c_str());
       out += buf;
-      std::snprintf(buf, sizeof buf, "  %-4s %-16s %-14s %-11s %8s %8s %8s %8s %8s\n", "it", "minor b0/b1/b2",
-                    "cuts/fills", "selected", "pers s", "skel s", "cand s", "select s", "migr s");
+      std::snprintf(buf, sizeof buf, "  %-4s %-16s %-14s %-11s %8s %8s %8s %8s %8s %8s\n", "it", "minor b0/b1/b2",
+                    "cuts/fills", "selected", "pers s", "skel s", "cand s", "select s", "migr s", "betti s");
       out += buf;
       for(const auto& it : r.iterations) {
         char minor[64], cand[64], sel[64];
         std::snprintf(minor, sizeof minor, "%zu/%zu/%zu", it.minor[0], it.minor[1], it.minor[2]);
         std::snprintf(cand, sizeof cand, "%zu/%zu", it.candidate_cuts, it.candidate_fills);
         std::snprintf(sel, sizeof sel, "%zu/%zu", it.selected_cuts, it.selected_fills);
-        std::snprintf(buf, sizeof buf, "  %-4zu %-16s %-14s %-11s %8.2f %8.2f %8.2f %8.2f %8.2f\n", it.iteration, minor,
-                      cand, sel, it.seconds_persistence, it.seconds_skeletons, it.seconds_candidates,
-                      it.seconds_selection, it.seconds_migration);
+        std::snprintf(buf, sizeof buf, "  %-4zu %-16s %-14s %-11s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f%s\n", it.iteration,
+                      minor, cand, sel, it.seconds_persistence, it.seconds_skeletons, it.seconds_candidates,
+                      it.seconds_selection, it.seconds_migration, it.seconds_betti_check,
+                      it.from_betti_numbers ? "  (from the Betti check)" : "");
         out += buf;
       }
       return out;

@@ -63,7 +63,7 @@ int main(int argc, char** argv)
               << it.minor[2] << ", " << it.candidate_cuts << " cuts and " << it.candidate_fills << " fills proposed, "
               << it.selected_cuts << " and " << it.selected_fills << " selected, " << it.conflicts << " conflicts ("
               << it.seconds_persistence + it.seconds_skeletons + it.seconds_candidates + it.seconds_selection +
-                   it.seconds_migration
+                   it.seconds_migration + it.seconds_betti_check
               << " s)\n";
   return result.maximal ? 0 : 3;
 }

@@ -17,6 +17,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <random>
 
@@ -402,4 +403,127 @@ TEST_CASE("random batch, 2D smooth fields: every case reaches its target", "[sim
 TEST_CASE("random batch, 3D smooth fields: every case reaches its target", "[simplification][batch]")
 {
   random_batch<3>(batch_size(80), 202);
+}
+
+namespace {
+
+// The exact Betti numbers that end Algorithm 1 against the independent
+// oracle and against persistence, for the shape of `F`.
+template <class Complex>
+void check_shape_betti_numbers(const Complex& K, const Filtration32& F)
+{
+  std::vector<std::size_t> b;
+  REQUIRE(TS::internal::shape_betti_numbers(K, F, b));
+  CHECK(b == shape_betti(K, F));
+  auto persistence = TS::Persistence<Complex, std::uint32_t>(K, F, TS::Persistence_options{false, false}).betti_numbers();
+  persistence.resize(std::size_t(K.dimension()));
+  CHECK(b == persistence);
+}
+
+// Algorithm 1 ended by the Betti check and by a last persistence: the same
+// filtration, the same cells, the same outcome.
+template <class Complex>
+bool same_with_final_persistence(const Complex& K, const Filtration32& F, const TS::Target& target)
+{
+  const auto quick = simplify_checked(K, F, target);
+  const auto full = TS::simplify(K, F, target, CGAL::parameters::final_persistence_check(true));
+  CHECK(quick.maximal == full.maximal);
+  CHECK(quick.betti == full.betti);
+  CHECK(quick.reason == full.reason);
+  REQUIRE(quick.iterations.size() == full.iterations.size());
+  const auto& q = quick.iterations.back();
+  const auto& f = full.iterations.back();
+  CHECK_FALSE(f.from_betti_numbers);
+  CHECK(q.from_betti_numbers == (quick.iterations.size() > 1 && quick.maximal));
+  CHECK(q.active == f.active);
+  CHECK(q.major == f.major);
+  CHECK(q.minor == f.minor);
+  auto sorted = [](std::vector<std::pair<std::uint32_t, std::uint32_t>> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  CHECK(sorted(q.major_pairs) == sorted(f.major_pairs));
+  CHECK(quick.cut_cells.size() == full.cut_cells.size());
+  CHECK(quick.filled_cells.size() == full.filled_cells.size());
+  bool same = true;
+  for(std::size_t c = 0; c < F.size(); ++c)
+    same = same && quick.filtration.position(c) == full.filtration.position(c);
+  CHECK(same);
+  return q.from_betti_numbers;
+}
+
+} // namespace
+
+TEST_CASE("exact Betti numbers of a shape: union-find, duality and Euler characteristic", "[simplification][betti_check]")
+{
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> iso(-0.3, 0.3);
+  for(int t = 0; t < 30; ++t) {
+    INFO("case " << t);
+    const TS::Cubical_complex<1> K1({std::uint64_t(5 + t)});
+    check_shape_betti_numbers(K1, TS::make_lower_star_filtration(K1, smooth_field(K1, 1.5, rng), iso(rng)));
+    const TS::Cubical_complex<2> K2({std::uint64_t(8 + t), 20});
+    check_shape_betti_numbers(K2, TS::make_lower_star_filtration(K2, smooth_field(K2, 2.0, rng), iso(rng)));
+    const TS::Cubical_complex<3> K3({9, std::uint64_t(6 + t / 3), 11});
+    check_shape_betti_numbers(K3, TS::make_lower_star_filtration(K3, smooth_field(K3, 2.0, rng), iso(rng)));
+  }
+  const auto K = toposimp_test::kuhn_triangulation<3>({6, 5, 5});
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for(int t = 0; t < 20; ++t) {
+    std::vector<double> values(K.number_of_vertices());
+    for(double& x : values)
+      x = u(rng);
+    check_shape_betti_numbers(K, TS::make_lower_star_filtration(K, values, iso(rng)));
+  }
+  // Two middle dimensions: the Euler characteristic does not separate them.
+  const TS::Cubical_complex<4> K4({4, 4, 4, 4});
+  std::vector<double> values(std::size_t(K4.number_of_vertices()), -1.0);
+  std::vector<std::size_t> b;
+  CHECK_FALSE(TS::internal::shape_betti_numbers(K4, TS::make_lower_star_filtration(K4, values), b));
+}
+
+TEST_CASE("the Betti check ends Algorithm 1 as a last persistence would", "[simplification][betti_check]")
+{
+  std::mt19937_64 rng(47);
+  int ended_by_check = 0;
+  for(int t = 0; t < 40; ++t) {
+    INFO("case " << t);
+    const TS::Cubical_complex<3> K({std::uint64_t(10 + t % 7), 12, 14});
+    const auto values = smooth_field(K, 2.5, rng);
+    const auto F = TS::make_lower_star_filtration(K, values, std::uniform_real_distribution<double>(-0.3, 0.3)(rng));
+    const auto before = shape_betti(K, F);
+    std::vector<std::size_t> target{std::min<std::size_t>(before[0], 1 + std::size_t(t % 2)), std::size_t(t % 3 == 0),
+                                    0};
+    ended_by_check += same_with_final_persistence(K, F, TS::Target::betti_numbers(target));
+  }
+  CHECK(ended_by_check > 20);
+  // Fields where the first migration leaves minor pairs (their cuts and
+  // fills conflicted with chosen ones): the first check fails, the second
+  // ends.
+  for(std::uint64_t seed : {5, 2}) {
+    INFO("seed " << seed);
+    std::mt19937_64 field_rng(seed);
+    const std::uint64_t a = seed == 5 ? 28 : 36;
+    const TS::Cubical_complex<3> K({a, a, a});
+    const auto F = TS::make_lower_star_filtration(K, smooth_field(K, 2.0, field_rng));
+    CHECK(same_with_final_persistence(K, F, TS::Target::betti_numbers({1, 0, 0})));
+    const auto r = TS::simplify(K, F, TS::Target::betti_numbers({1, 0, 0}));
+    REQUIRE(r.iterations.size() == 3);
+    CHECK(r.iterations[1].active != r.iterations[1].major);
+  }
+  // An unreachable target (no component but a handle): every check fails.
+  {
+    const TS::Cubical_complex<3> K({12, 12, 14});
+    const auto F = TS::make_lower_star_filtration(K, smooth_field(K, 2.5, rng));
+    same_with_final_persistence(K, F, TS::Target::betti_numbers({0, 1, 0}));
+  }
+  const TS::Cubical_complex<2> K2({30, 30});
+  for(int t = 0; t < 20; ++t) {
+    INFO("2D case " << t);
+    const auto F = TS::make_lower_star_filtration(K2, smooth_field(K2, 2.0, rng), 0.1);
+    same_with_final_persistence(K2, F, TS::Target::betti_numbers({1, 0}));
+  }
+  const TS::Cubical_complex<1> K1({40});
+  const auto F1 = TS::make_lower_star_filtration(K1, smooth_field(K1, 1.5, rng));
+  same_with_final_persistence(K1, F1, TS::Target::betti_numbers({1}));
 }

@@ -51,11 +51,19 @@ struct Iteration_report
   std::size_t cells_cut = 0;                     ///< cells migrated out of the shape
   std::size_t cells_filled = 0;                  ///< cells migrated into the shape
   std::int64_t flow = 0;                         ///< value of the maximum flows (scaled integer weights)
+  /// The counts of this record come from the exact Betti numbers of the
+  /// shape, not from a persistence computation: the last record, when the
+  /// check after the previous migration found the target reached. Then
+  /// `active` and `major` are those Betti numbers, `minor` is zero and
+  /// `major_pairs` are the major pairs of the previous iteration, which
+  /// Proposition 5.1 keeps.
+  bool from_betti_numbers = false;
   double seconds_persistence = 0;                ///< time of persistence and (co-)generators
   double seconds_skeletons = 0;                  ///< time of the two skeletons
   double seconds_candidates = 0;                 ///< time of the cuts and fills
   double seconds_selection = 0;                  ///< time of the conflict graph and the minimum cut
   double seconds_migration = 0;                  ///< time of the migration
+  double seconds_betti_check = 0;                ///< time of the exact Betti numbers after the migration
 };
 
 /// \ingroup PkgTopologicalSimplificationSimplification
@@ -69,7 +77,7 @@ struct Simplification_result
   std::vector<Iteration_report<Index>> iterations; ///< one per iteration, including the last one that found nothing to do
   std::vector<std::size_t> input_betti;         ///< Betti numbers of the input shape
   std::vector<std::size_t> target_betti;        ///< the number of features the target keeps, per dimension (after clamping)
-  std::vector<std::size_t> betti;               ///< Betti numbers of the simplified shape, from its persistence
+  std::vector<std::size_t> betti;               ///< Betti numbers of the simplified shape (persistence or exact count)
   bool maximal = false;                         ///< no minor pair is left: `betti == target_betti`
   std::string reason;                           ///< why the result is not maximal (empty when it is)
   std::vector<std::string> warnings;            ///< e.g. a target above the input's Betti number, clamped

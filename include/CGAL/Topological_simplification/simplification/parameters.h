@@ -46,12 +46,13 @@ struct Simplification_parameters
   std::size_t max_iterations = 1000;      ///< Algorithm 1 stops after this many iterations
   bool validate_input = true;             ///< check the input filtration first (O(cells * facets))
   Input input{};                          ///< sees the input's persistence (first iteration)
+  bool final_persistence = false;         ///< end with a persistence of the result instead of the Betti check
 
   /// Replaces the geometric measure.
   template <class M>
   Simplification_parameters<M, Visitor, Progress, Input> geometric_measure(const M& m) const
   {
-    return {m, visitor, progress, max_iterations, validate_input, input};
+    return {m, visitor, progress, max_iterations, validate_input, input, final_persistence};
   }
   /// Sets the maximum number of iterations of Algorithm 1 (at least 1).
   Simplification_parameters maximum_number_of_iterations(std::size_t k) const
@@ -64,13 +65,13 @@ struct Simplification_parameters
   template <class V>
   Simplification_parameters<Measure, V, Progress, Input> iteration_visitor(const V& v) const
   {
-    return {measure, v, progress, max_iterations, validate_input, input};
+    return {measure, v, progress, max_iterations, validate_input, input, final_persistence};
   }
   /// Sets the progress callback.
   template <class P>
   Simplification_parameters<Measure, Visitor, P, Input> progress_callback(const P& p) const
   {
-    return {measure, visitor, p, max_iterations, validate_input, input};
+    return {measure, visitor, p, max_iterations, validate_input, input, final_persistence};
   }
   /// Sets a callback called once as `c(persistence)` with the
   /// `Persistence` (pairs, generators, co-generators) of the input
@@ -80,13 +81,25 @@ struct Simplification_parameters
   template <class C>
   Simplification_parameters<Measure, Visitor, Progress, C> input_persistence_callback(const C& c) const
   {
-    return {measure, visitor, progress, max_iterations, validate_input, c};
+    return {measure, visitor, progress, max_iterations, validate_input, c, final_persistence};
   }
   /// Whether to validate the input filtration against the complex first.
   Simplification_parameters validate_input_filtration(bool b) const
   {
     Simplification_parameters p = *this;
     p.validate_input = b;
+    return p;
+  }
+  /// How Algorithm 1 learns that no minor pair is left after a migration.
+  /// By default (false), on complexes of dimension 1 to 3 it counts the
+  /// Betti numbers of the new shape exactly (union-find and Euler
+  /// characteristic) and stops when they are those of the target; when
+  /// true, it computes the persistence of the new filtration, as the paper
+  /// does. Both end with the same filtration.
+  Simplification_parameters final_persistence_check(bool b) const
+  {
+    Simplification_parameters p = *this;
+    p.final_persistence = b;
     return p;
   }
 };
@@ -142,6 +155,13 @@ input_persistence_callback(const C& c)
 inline Topological_simplification::Simplification_parameters<> validate_input_filtration(bool b)
 {
   return Topological_simplification::Simplification_parameters<>().validate_input_filtration(b);
+}
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// Starts a parameter chain saying whether Algorithm 1 ends with a persistence computation.
+inline Topological_simplification::Simplification_parameters<> final_persistence_check(bool b)
+{
+  return Topological_simplification::Simplification_parameters<>().final_persistence_check(b);
 }
 
 } // namespace parameters

@@ -5,6 +5,9 @@
 // active pairs -> skeletons that protect the (co-)generators of the active
 // pairs -> cuts and fills of the minor pairs -> conflict graph -> minimum
 // cut -> migration, until no minor pair is left or none has a cut or a fill.
+// After a migration, an exact count of the new shape's Betti numbers tells
+// whether the target is reached, which spares the paper's last persistence
+// computation (it would only confirm that no minor pair is left).
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SIMPLIFY_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SIMPLIFY_H
@@ -13,6 +16,7 @@
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
+#include <CGAL/Topological_simplification/persistence/internal/shape_betti_numbers.h>
 #include <CGAL/Topological_simplification/simplification/Simplification_result.h>
 #include <CGAL/Topological_simplification/simplification/Target.h>
 #include <CGAL/Topological_simplification/simplification/geometric_measures.h>
@@ -298,8 +302,38 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     F.migrate(fill_cells, cut_cells);
     report.seconds_migration = internal::seconds_since(t0);
     expected_minor = minor_pairs.size() - report.selected_cuts - report.selected_fills;
+
+    // Exact final check. In the new filtration the active k-pairs number
+    // b_k of the new shape and include the major k-pairs (Proposition 5.1),
+    // so Betti numbers equal to the major counts mean that no minor pair is
+    // left: the persistence of the next iteration would find nothing to do.
+    bool reached = false;
+    std::vector<std::size_t> final_betti;
+    if(!np.final_persistence) {
+      np.progress("iteration " + std::to_string(iteration) + ": Betti numbers");
+      t0 = std::chrono::steady_clock::now();
+      if(internal::shape_betti_numbers(complex, static_cast<const Filtration<Index>&>(F), final_betti)) {
+        reached = final_betti == result.target_betti;
+        if(!reached && expected_minor == 0)
+          expected_minor = std::size_t(-1); // minor pairs are left after all: compute their generators
+      }
+      report.seconds_betti_check = internal::seconds_since(t0);
+    }
     np.visitor(static_cast<const Iteration_report<Index>&>(report), static_cast<const Filtration<Index>&>(F));
     result.iterations.push_back(std::move(report));
+    if(reached) {
+      Iteration_report<Index> last;
+      last.iteration = iteration + 1;
+      last.from_betti_numbers = true;
+      last.active = final_betti;
+      last.major = final_betti;
+      last.minor.assign(std::size_t(n), 0);
+      last.major_pairs = major_cells;
+      result.iterations.push_back(std::move(last));
+      result.betti = final_betti;
+      result.maximal = true;
+      break;
+    }
   }
   result.seconds = internal::seconds_since(t_start);
   return result;
