@@ -45,9 +45,18 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
     for(int i = 0; i < 3; ++i)
       protect_background.insert(F.cell(std::uniform_int_distribution<std::size_t>(split, n - 1)(rng)));
 
-  TS::internal::Skeleton<std::uint32_t> S(F);
+  // The state word of the complex (a byte on small cubical grids), and the
+  // 32-bit one as a reference: the same collapse.
+  TS::internal::Skeleton<std::uint32_t, typename TS::internal::Skeleton_state<Complex>::type> S(F);
   S.template collapse<Shape_side>(K, F, protect_shape);
   S.template collapse<Background_side>(K, F, protect_background);
+  TS::internal::Skeleton<std::uint32_t, std::uint32_t> R(F);
+  R.template collapse<Shape_side>(K, F, protect_shape);
+  R.template collapse<Background_side>(K, F, protect_background);
+  bool same = R.number_of_removed_pairs() == S.number_of_removed_pairs();
+  for(std::size_t c = 0; c < n; ++c)
+    same = same && R.is_alive(c) == S.is_alive(c) && R.is_isolated(c) == S.is_isolated(c) && R.partner(c) == S.partner(c);
+  CHECK(same);
 
   // Shape side: the skeleton is a subcomplex with the topology of the shape,
   // keeps the protected cells, and has no simple pair left.

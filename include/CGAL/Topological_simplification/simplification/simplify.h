@@ -191,7 +191,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     // Skeletons that keep every cell of the (co-)generators of active pairs.
     np.progress("iteration " + std::to_string(iteration) + ": skeletons");
     t0 = std::chrono::steady_clock::now();
-    internal::Skeleton<Index> S(F);
+    internal::Skeleton<Index, typename internal::Skeleton_state<Complex>::type> S(F);
     {
       std::vector<Index> generator_cells, cogenerator_cells;
       for(int k = 0; k < n; ++k)
