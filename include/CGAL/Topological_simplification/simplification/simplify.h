@@ -307,14 +307,16 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     // b_k of the new shape and include the major k-pairs (Proposition 5.1),
     // so Betti numbers equal to the major counts mean that no minor pair is
     // left: the persistence of the next iteration would find nothing to do.
+    // Only when Proposition 5.1 predicts that none is left (otherwise the
+    // counts could not match and the next iteration needs its persistence).
     bool reached = false;
     std::vector<std::size_t> final_betti;
-    if(!np.final_persistence) {
+    if(!np.final_persistence && expected_minor == 0) {
       np.progress("iteration " + std::to_string(iteration) + ": Betti numbers");
       t0 = std::chrono::steady_clock::now();
       if(internal::shape_betti_numbers(complex, static_cast<const Filtration<Index>&>(F), final_betti)) {
         reached = final_betti == result.target_betti;
-        if(!reached && expected_minor == 0)
+        if(!reached)
           expected_minor = std::size_t(-1); // minor pairs are left after all: compute their generators
       }
       report.seconds_betti_check = internal::seconds_since(t0);
