@@ -45,7 +45,7 @@ namespace Topological_simplification {
 namespace internal {
 
 // Side of a tetrahedron or region: inside, outside, or not known.
-enum : signed char { side_unknown = -1, side_outside = 0, side_inside = 1 };
+constexpr signed char side_unknown = -1, side_outside = 0, side_inside = 1;
 
 using Vertex_triple = std::array<std::uint32_t, 3>;
 
