@@ -50,10 +50,11 @@ int main(int argc, char** argv)
     const std::string full = run_isolated([&]() {
       const TS::Cubical_complex<3> grid({n, n, n});
       const std::vector<float> field = smooth_random_field(n, 6.0, 7);
-      const auto f = TS::make_lower_star_filtration(grid, field);
+      auto f = TS::make_lower_star_filtration(grid, field);
       const double cells = double(grid.number_of_cells());
       const auto t0 = std::chrono::steady_clock::now();
-      const auto r = TS::simplify(grid, f, TS::Target::betti_numbers({1, 0, 0}),
+      // Handed over, as the pipelines do: simplify() works in place.
+      const auto r = TS::simplify(grid, std::move(f), TS::Target::betti_numbers({1, 0, 0}),
                                   CGAL::parameters::validate_input_filtration(false));
       const double s = seconds_since(t0);
       std::string out;

@@ -32,11 +32,21 @@ namespace internal {
 // Allocations from this size on hold at least one aligned 2 MiB page.
 constexpr std::size_t huge_allocation_threshold = std::size_t(4) << 20;
 
+// TOPOSIMP_HUGE_PAGES=0 in the environment switches the advice off.
+inline bool huge_pages_wanted() noexcept
+{
+  static const bool wanted = [] {
+    const char* v = std::getenv("TOPOSIMP_HUGE_PAGES");
+    return v == nullptr || v[0] != '0';
+  }();
+  return wanted;
+}
+
 inline void* allocate_with_huge_pages(std::size_t n) noexcept
 {
   void* p = std::malloc(n == 0 ? 1 : n);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if(p != nullptr && n >= huge_allocation_threshold) {
+  if(p != nullptr && n >= huge_allocation_threshold && huge_pages_wanted()) {
     const std::uintptr_t huge = std::uintptr_t(1) << 21;
     const std::uintptr_t a = (std::uintptr_t(p) + huge - 1) & ~(huge - 1);
     const std::uintptr_t b = (std::uintptr_t(p) + n) & ~(huge - 1);
