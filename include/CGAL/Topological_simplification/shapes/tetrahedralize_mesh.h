@@ -951,7 +951,6 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
     // the regions, when TetGen kept the constrained ones unsplit (-Y); the
     // dropped ones block the tetrahedra they meet.
     std::vector<internal::Vertex_triple> surface, dropped;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> surface_edges;
     std::vector<signed char> tet_side;
     if(options.gap_sides_from_regions && stats.path == Tetrahedralization_path::constrained &&
        stats.switches.compare(0, 2, "pY") == 0) {
@@ -995,19 +994,10 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
         stats.gap_blocked_tetrahedra = regions.blocked_tetrahedra;
         stats.gap_inside_queries += regions.inside_queries;
       }
-      if(tet_side.empty())
-        surface.clear();
-      for(const auto& t : surface) {
-        surface_edges.emplace_back(t[0], t[1]);
-        surface_edges.emplace_back(t[0], t[2]);
-        surface_edges.emplace_back(t[1], t[2]);
-      }
-      std::sort(surface_edges.begin(), surface_edges.end());
-      surface_edges.erase(std::unique(surface_edges.begin(), surface_edges.end()), surface_edges.end());
     }
     stats.gap_sides_from_regions = !tet_side.empty();
     auto point_distance = [&tree](const Point& p) { return std::sqrt(CGAL::to_double(tree.squared_distance(p))); };
-    internal::refine_gaps(vertices, values, mesh.tetrahedra, tet_side, surface_edges, surface, inside, point_distance,
+    internal::refine_gaps(vertices, values, mesh.tetrahedra, tet_side, surface, inside, point_distance,
                           stats.delta, 2 * stats.delta, stats.delta, options.gap_rounds, stats, who);
     stats.gap_vertices = vertices.size() - before;
   }

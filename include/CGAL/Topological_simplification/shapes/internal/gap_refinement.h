@@ -90,7 +90,6 @@ struct Region_summary
   std::size_t unknown_regions = 0;  // whose side stays unknown
   std::size_t inside_queries = 0;   // centroids given to the inside test
   std::size_t blocked_tetrahedra = 0; // meeting a dropped triangle: side unknown
-  bool used = false;                // whether the surface allowed regions at all
 };
 
 // The side of every tetrahedron (flat array `tets`, 4 per tetrahedron) from
@@ -308,7 +307,6 @@ std::vector<signed char> tetrahedron_sides(const std::vector<Point>& vertices, c
       ++summary.unknown_regions;
   }
   summary.regions = regions;
-  summary.used = true;
   std::vector<signed char> side(nt, side_unknown);
   for(std::size_t t = 0; t < nt; ++t)
     if(region[t] != none) {
@@ -324,17 +322,14 @@ std::vector<signed char> tetrahedron_sides(const std::vector<Point>& vertices, c
 // vertex with a positive value (farther than `epsilon_known` on a known
 // side). Outside means: the side of a tetrahedron
 // containing the simplex, when `tet_side` knows it (the simplex is then not
-// on `surface_edges` / `surface`, which are sorted vertex pairs and
-// triples); otherwise the inside test at the sample points. Every simplex so
+// on `surface`, sorted vertex triples, or one of their edges); otherwise the inside test at the sample points. Every simplex so
 // created contains the new vertex, so no new all-negative simplex appears: a
 // round only retries the simplices whose split was skipped (it would have
 // made a flat or inverted tetrahedron). `tets` is the flat array, 4 per
 // tetrahedron; `tet_side` (empty or one per tetrahedron) is kept in step.
 template <class Point, class InsideTest, class Distance, class Statistics>
 void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std::vector<std::uint32_t>& tets,
-                 std::vector<signed char>& tet_side,
-                 const std::vector<std::pair<std::uint32_t, std::uint32_t>>& surface_edges,
-                 const std::vector<Vertex_triple>& surface, InsideTest& inside, const Distance& distance,
+                 std::vector<signed char>& tet_side, const std::vector<Vertex_triple>& surface, InsideTest& inside, const Distance& distance,
                  double delta, double epsilon, double epsilon_known, int max_rounds, Statistics& stats,
                  const std::string& who)
 {
@@ -347,6 +342,16 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
     for(std::size_t q = 0; q < 4; ++q)
       around[tets[t + q]].push_back(std::uint32_t(t / 4));
   auto radius = [&](std::uint32_t v) { return -(values[v] + delta); }; // distance to the soup, inside vertices
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> surface_edges;
+  if(sides) {
+    for(const auto& t : surface) {
+      surface_edges.emplace_back(t[0], t[1]);
+      surface_edges.emplace_back(t[0], t[2]);
+      surface_edges.emplace_back(t[1], t[2]);
+    }
+    std::sort(surface_edges.begin(), surface_edges.end());
+    surface_edges.erase(std::unique(surface_edges.begin(), surface_edges.end()), surface_edges.end());
+  }
   auto on_surface = [&](const Key& s, int d) {
     if(d == 1)
       return std::binary_search(surface_edges.begin(), surface_edges.end(), std::make_pair(s[0], s[1]));
