@@ -322,16 +322,11 @@ private:
         continue;
       const Index e = order_[p];
       Index ends[2] = {none(), none()};
-      int m = 0;
-      K_.for_each_facet(Cell(e), [&](Cell v) {
-        if(m < 2)
-          ends[m] = Index(v);
-        ++m;
-      });
+      const int m = internal::edge_end_nodes(K_, nodes, Cell(e), ends);
       if(m != 2)
         throw Invalid_input("persistence: edge " + std::to_string(e) + " has " + std::to_string(m) +
                             " facets; union-find needs two");
-      Index a = uf.find(nodes.vertex_node(Cell(ends[0]))), b = uf.find(nodes.vertex_node(Cell(ends[1])));
+      Index a = uf.find(ends[0]), b = uf.find(ends[1]);
       if(a == b)
         continue;
       if(uf.key(a) > uf.key(b))
@@ -369,13 +364,8 @@ private:
       if(dim_at(p) != n_ - 1)
         continue;
       const Index s = order_[p];
-      Index ends[2] = {outside, outside};
-      int m = 0;
-      K_.for_each_cofacet(Cell(s), [&](Cell c) {
-        if(m < 2)
-          ends[m] = nodes.top_node(c);
-        ++m;
-      });
+      Index ends[2];
+      const int m = internal::dual_edge_end_nodes(K_, nodes, Cell(s), outside, ends);
       if(m > 2) { // not a pseudo-manifold: reduction instead
         std::fill(partner_.begin(), partner_.end(), none());
         for(auto& d : dim_at_position_)

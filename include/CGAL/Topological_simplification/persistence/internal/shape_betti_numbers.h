@@ -67,13 +67,7 @@ bool shape_betti_numbers(const Complex& K, const Filtration<Index>& F, std::vect
       if(k != 1)
         continue;
       Index ends[2] = {0, 0};
-      int m = 0;
-      K.for_each_facet(Cell(c), [&](Cell v) {
-        if(m < 2)
-          ends[m] = nodes.vertex_node(v);
-        ++m;
-      });
-      if(m != 2)
+      if(edge_end_nodes(K, nodes, Cell(c), ends) != 2)
         return false;
       vertex_merges += unite(vertices, ends[0], ends[1]) ? 1 : 0;
     } else if(dual) {
@@ -83,13 +77,8 @@ bool shape_betti_numbers(const Complex& K, const Filtration<Index>& F, std::vect
       }
       if(k != n - 1)
         continue;
-      Index ends[2] = {outside, outside};
-      int m = 0;
-      K.for_each_cofacet(Cell(c), [&](Cell t) {
-        if(m < 2)
-          ends[m] = nodes.top_node(t);
-        ++m;
-      });
+      Index ends[2];
+      const int m = dual_edge_end_nodes(K, nodes, Cell(c), outside, ends);
       if(m > 2)
         return false;
       if(m > 0) // no co-facet: a zero column of the anti-transposed matrix, as in Persistence

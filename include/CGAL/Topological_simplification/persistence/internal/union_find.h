@@ -142,6 +142,37 @@ private:
   std::uint64_t top_count_ = 0;
 };
 
+// The nodes of the two vertices of edge `e` in `ends`; returns the number of
+// its facets (2 for an edge; the nodes of the first two are kept).
+template <class Complex, class Index>
+int edge_end_nodes(const Complex& K, const Union_find_nodes<Complex, Index>& nodes, typename Complex::Cell e,
+                   Index ends[2])
+{
+  int m = 0;
+  K.for_each_facet(e, [&](typename Complex::Cell v) {
+    if(m < 2)
+      ends[m] = nodes.vertex_node(v);
+    ++m;
+  });
+  return m;
+}
+
+// Dually, the nodes of the top cells on both sides of the (n-1)-cell `s`,
+// `outside` for a side without one; returns the number of its co-facets.
+template <class Complex, class Index>
+int dual_edge_end_nodes(const Complex& K, const Union_find_nodes<Complex, Index>& nodes, typename Complex::Cell s,
+                        Index outside, Index ends[2])
+{
+  ends[0] = ends[1] = outside;
+  int m = 0;
+  K.for_each_cofacet(s, [&](typename Complex::Cell t) {
+    if(m < 2)
+      ends[m] = nodes.top_node(t);
+    ++m;
+  });
+  return m;
+}
+
 } // namespace internal
 } // namespace Topological_simplification
 } // namespace CGAL
