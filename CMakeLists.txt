@@ -39,6 +39,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(TetGen REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(Topological_simplification INTERFACE)
 add_library(CGAL::Topological_simplification ALIAS Topological_simplification)
@@ -47,7 +48,7 @@ target_include_directories(Topological_simplification INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(Topological_simplification INTERFACE cxx_std_17)
 target_link_libraries(Topological_simplification INTERFACE
-  CGAL::CGAL Boost::headers Eigen3::Eigen ZLIB::ZLIB TetGen::TetGen)
+  CGAL::CGAL Boost::headers Eigen3::Eigen ZLIB::ZLIB TetGen::TetGen Threads::Threads)
 set_target_properties(Topological_simplification PROPERTIES EXPORT_NAME Topological_simplification)
 
 # --- install: headers, target, package config --------------------------------

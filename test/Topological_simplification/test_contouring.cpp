@@ -581,6 +581,14 @@ void compare_with_pmp(const Mesh& m, bool expect_grid = true)
   CHECK(ours == pmp_self_intersections(m));
   CHECK(TS::internal::count_self_intersections(m, true) ==
         (CGAL::Polygon_mesh_processing::does_self_intersect(m) ? 1u : 0u));
+  // Any number of threads: the same count and statistics.
+  for(std::size_t threads : {1, 2, 3, 7}) {
+    TS::internal::Self_intersection_statistics t;
+    CHECK(TS::internal::count_self_intersections(m, false, &t, threads) == ours);
+    CHECK(t.candidate_pairs == st.candidate_pairs);
+    CHECK(t.exact_pairs == st.exact_pairs);
+    CHECK(TS::internal::count_self_intersections(m, true, nullptr, threads) == (ours > 0 ? 1u : 0u));
+  }
   if(expect_grid)
     CHECK(!st.fallback);
   const auto r = TS::check_mesh(m);

@@ -18,7 +18,8 @@
 // the exact predicates of the kernel. The certificates only ever conclude
 // "disjoint", and only when this is exactly true, so the count is that of
 // the exact predicates. A grid that would be unbalanced (very unequal face
-// sizes) falls back to PMP::self_intersections().
+// sizes) falls back to PMP::self_intersections(). The grid cells are
+// tested by several threads on large meshes; the count is the same.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SELF_INTERSECTIONS_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SELF_INTERSECTIONS_H
@@ -30,8 +31,13 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <exception>
+#include <functional>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -146,6 +152,21 @@ inline bool certainly_unfolded(const Vec3& p, const Vec3& q, const Vec3& r, cons
   return std::isfinite(d) && std::isfinite(bound) && d < -bound;
 }
 
+// Threads for the pair tests: one for small meshes, else the hardware's
+// (at most 8); TOPOSIMP_THREADS=N in the environment sets the number.
+inline std::size_t self_intersection_threads(std::uint64_t pairs_bound)
+{
+  if(const char* v = std::getenv("TOPOSIMP_THREADS")) {
+    const long n = std::strtol(v, nullptr, 10);
+    if(n >= 1)
+      return std::size_t(std::min(n, 64L));
+  }
+  if(pairs_bound < 200000)
+    return 1;
+  const unsigned h = std::thread::hardware_concurrency();
+  return h == 0 ? 1 : std::min<std::size_t>(h, 8);
+}
+
 // Statistics of one run, for the benchmarks and the tests.
 struct Self_intersection_statistics
 {
@@ -157,9 +178,10 @@ struct Self_intersection_statistics
 
 // The number of degenerate faces plus intersecting face pairs (as
 // PMP::self_intersections() counts them); with stop_at_first, 0 or 1.
+// `threads`: how many test the pairs, 0 for self_intersection_threads().
 template <class Point>
 std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool stop_at_first,
-                                     Self_intersection_statistics* statistics = nullptr)
+                                     Self_intersection_statistics* statistics = nullptr, std::size_t threads = 0)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   using Mesh = CGAL::Surface_mesh<Point>;
@@ -301,7 +323,7 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
   typename K::Do_intersect_3 do_intersect = K().do_intersect_3_object();
 
   // The semantics of PMP (see the top of this header) for faces x, y.
-  auto intersect = [&](const Face& x, const Face& y) -> bool {
+  auto intersect = [&](const Face& x, const Face& y, std::size_t& exact_pairs) -> bool {
     const std::array<std::uint32_t, 3>& hv = x.v;
     const std::array<std::uint32_t, 3>& gv = y.v;
     int shared = 0;
@@ -320,7 +342,7 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
                             s = std::uint32_t(mesh.target(mesh.next(o)));
         if(certainly_unfolded(vec(p), vec(q), vec(r), vec(s)))
           return false;
-        ++st.exact_pairs;
+        ++exact_pairs;
         return CGAL::coplanar(point(q), point(r), point(p), point(s)) &&
                CGAL::coplanar_orientation(point(p), point(q), point(r), point(s)) == CGAL::POSITIVE;
       }
@@ -336,42 +358,93 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
       const std::uint32_t b = hv[(i + 1) % 3], c = hv[(i + 2) % 3], d = gv[(j + 1) % 3], e = gv[(j + 2) % 3];
       if(shared == 1 && certainly_only_vertex(vec(hv[i]), vec(b), vec(c), vec(d), vec(e)))
         return false;
-      ++st.exact_pairs;
+      ++exact_pairs;
       const auto t1 = triangle(point(hv[0]), point(hv[1]), point(hv[2]));
       const auto t2 = triangle(point(gv[0]), point(gv[1]), point(gv[2]));
       return do_intersect(t1, segment(point(d), point(e))) || do_intersect(t2, segment(point(b), point(c)));
     }
     if(certainly_disjoint({{vec(hv[0]), vec(hv[1]), vec(hv[2])}}, {{vec(gv[0]), vec(gv[1]), vec(gv[2])}}))
       return false;
-    ++st.exact_pairs;
+    ++exact_pairs;
     return do_intersect(triangle(point(hv[0]), point(hv[1]), point(hv[2])),
                         triangle(point(gv[0]), point(gv[1]), point(gv[2])));
   };
 
-  for(std::size_t c = 0; c < cells; ++c)
-    for(std::uint32_t a = start[c]; a < start[c + 1]; ++a) {
-      const Face& x = faces[members[a]];
-      for(std::uint32_t b = a + 1; b < start[c + 1]; ++b) {
-        const Face& y = faces[members[b]];
-        bool overlap = true;
-        for(std::size_t k = 0; k < 3 && overlap; ++k)
-          overlap = x.box[k] <= y.box[k + 3] && y.box[k] <= x.box[k + 3];
-        if(!overlap)
-          continue;
-        // Count the pair in the cell of the minimum corner of the common box only.
-        const std::size_t home = std::size_t(cell(double(std::max(x.box[0], y.box[0])), 0) +
-                                             g[0] * (cell(double(std::max(x.box[1], y.box[1])), 1) +
-                                                     g[1] * cell(double(std::max(x.box[2], y.box[2])), 2)));
-        if(home != c)
-          continue;
-        ++st.candidate_pairs;
-        if(intersect(x, y)) {
-          ++found;
-          if(stop_at_first)
-            return 1;
+  // The cells are independent: contiguous ranges of about equal work, one
+  // per thread, each with its own counters, so that the counts do not
+  // depend on the number of threads.
+  struct Counts
+  {
+    std::size_t found = 0, candidates = 0, exact = 0;
+    std::exception_ptr error;
+  };
+  std::atomic<bool> stop{false};
+  auto run_cells = [&](std::size_t c_begin, std::size_t c_end, Counts& out) {
+    try {
+      for(std::size_t c = c_begin; c < c_end && !stop.load(std::memory_order_relaxed); ++c)
+        for(std::uint32_t a = start[c]; a < start[c + 1]; ++a) {
+          const Face& x = faces[members[a]];
+          for(std::uint32_t b = a + 1; b < start[c + 1]; ++b) {
+            const Face& y = faces[members[b]];
+            bool overlap = true;
+            for(std::size_t k = 0; k < 3 && overlap; ++k)
+              overlap = x.box[k] <= y.box[k + 3] && y.box[k] <= x.box[k + 3];
+            if(!overlap)
+              continue;
+            // Count the pair in the cell of the minimum corner of the common box only.
+            const std::size_t home = std::size_t(cell(double(std::max(x.box[0], y.box[0])), 0) +
+                                                 g[0] * (cell(double(std::max(x.box[1], y.box[1])), 1) +
+                                                         g[1] * cell(double(std::max(x.box[2], y.box[2])), 2)));
+            if(home != c)
+              continue;
+            ++out.candidates;
+            if(intersect(x, y, out.exact)) {
+              ++out.found;
+              if(stop_at_first) {
+                stop = true;
+                return;
+              }
+            }
+          }
         }
-      }
+    } catch(...) {
+      out.error = std::current_exception();
+      stop = true;
     }
+  };
+  if(threads == 0)
+    threads = self_intersection_threads(pairs_bound);
+  std::vector<Counts> counts(threads);
+  if(threads == 1) {
+    run_cells(0, std::size_t(cells), counts[0]);
+  } else {
+    std::vector<std::size_t> bounds{0};
+    std::uint64_t work = 0;
+    for(std::size_t c = 0; c < cells && bounds.size() < threads; ++c) {
+      const std::uint64_t m = start[c + 1] - start[c];
+      work += m * (m - 1) / 2;
+      if(work * threads >= pairs_bound * bounds.size())
+        bounds.push_back(c + 1);
+    }
+    while(bounds.size() <= threads)
+      bounds.push_back(std::size_t(cells));
+    bounds.back() = std::size_t(cells);
+    std::vector<std::thread> pool;
+    for(std::size_t t = 1; t < threads; ++t)
+      pool.emplace_back(run_cells, bounds[t], bounds[t + 1], std::ref(counts[t]));
+    run_cells(bounds[0], bounds[1], counts[0]);
+    for(auto& th : pool)
+      th.join();
+  }
+  for(const Counts& k : counts) {
+    if(k.error)
+      std::rethrow_exception(k.error);
+    found += k.found;
+    st.candidate_pairs += k.candidates;
+    st.exact_pairs += k.exact;
+  }
+  if(stop_at_first && found > 0)
+    return 1;
   return found;
 }
 
