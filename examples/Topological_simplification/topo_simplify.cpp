@@ -490,7 +490,15 @@ int main(int argc, char** argv)
                                {"selected_cuts", it.selected_cuts},
                                {"selected_fills", it.selected_fills},
                                {"cells_cut", it.cells_cut},
-                               {"cells_filled", it.cells_filled}});
+                               {"cells_filled", it.cells_filled},
+                               {"from_betti_numbers", it.from_betti_numbers},
+                               {"seconds",
+                                {{"persistence", it.seconds_persistence},
+                                 {"skeletons", it.seconds_skeletons},
+                                 {"candidates", it.seconds_candidates},
+                                 {"selection", it.seconds_selection},
+                                 {"migration", it.seconds_migration},
+                                 {"betti_check", it.seconds_betti_check}}}});
     report["iteration_reports"] = per_iteration;
     if(!opt.analyze) {
       const auto& m = r.mesh_report;

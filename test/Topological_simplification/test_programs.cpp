@@ -352,7 +352,8 @@ TEST_CASE("topo_simplify end to end: synthetic shapes with noise reach their tar
     for(const char* key : {"\"input\"", "\"cells\"", "\"betti\"", "\"target\"", "\"achieved\"", "\"maximal\": true",
                            "\"iterations\"", "\"cuts\"", "\"fills\"", "\"mesh\"", "\"vertices\"", "\"faces\"",
                            "\"closed\": true", "\"manifold\": true", "\"self_intersections\": 0", "\"timings\"",
-                           "\"peak_memory_bytes\""})
+                           "\"peak_memory_bytes\"", "\"iteration_reports\"", "\"from_betti_numbers\"",
+                           "\"skeletons\""})
       CHECK_THAT(rep, Catch::Contains(key));
   }
 }

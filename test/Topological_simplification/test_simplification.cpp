@@ -395,6 +395,47 @@ int batch_size(int sample)
 
 } // namespace
 
+TEST_CASE("iteration reports convert to another index type member for member", "[simplification]")
+{
+  const TS::Cubical_complex<2> K({7, 7});
+  const auto F = TS::make_lower_star_filtration(K, ring_field(-0.5, 0.05));
+  const auto r = TS::simplify(K, F, TS::Target::betti_numbers({1, 0}));
+  REQUIRE(r.iterations.size() == 2);
+  for(const auto& it : r.iterations) {
+    const TS::Iteration_report<std::uint64_t> c(it);
+    CHECK(c.iteration == it.iteration);
+    CHECK(c.active == it.active);
+    CHECK(c.major == it.major);
+    CHECK(c.minor == it.minor);
+    CHECK(c.candidate_cuts == it.candidate_cuts);
+    CHECK(c.candidate_fills == it.candidate_fills);
+    CHECK(c.conflicts == it.conflicts);
+    CHECK(c.selected_cuts == it.selected_cuts);
+    CHECK(c.selected_fills == it.selected_fills);
+    CHECK(c.cells_cut == it.cells_cut);
+    CHECK(c.cells_filled == it.cells_filled);
+    CHECK(c.flow == it.flow);
+    CHECK(c.from_betti_numbers == it.from_betti_numbers);
+    CHECK(c.seconds_persistence == it.seconds_persistence);
+    CHECK(c.seconds_skeletons == it.seconds_skeletons);
+    CHECK(c.seconds_candidates == it.seconds_candidates);
+    CHECK(c.seconds_selection == it.seconds_selection);
+    CHECK(c.seconds_migration == it.seconds_migration);
+    CHECK(c.seconds_betti_check == it.seconds_betti_check);
+    REQUIRE(c.major_pairs.size() == it.major_pairs.size());
+    for(std::size_t i = 0; i < c.major_pairs.size(); ++i) {
+      CHECK(c.major_pairs[i].first == it.major_pairs[i].first);
+      // The essential component keeps the "no death cell" mark.
+      if(it.major_pairs[i].second == std::numeric_limits<std::uint32_t>::max())
+        CHECK(c.major_pairs[i].second == std::numeric_limits<std::uint64_t>::max());
+      else
+        CHECK(c.major_pairs[i].second == it.major_pairs[i].second);
+    }
+  }
+  CHECK(r.iterations.back().from_betti_numbers);
+  CHECK_FALSE(r.iterations.back().major_pairs.empty());
+}
+
 TEST_CASE("random batch, 2D smooth fields: every case reaches its target", "[simplification][batch]")
 {
   random_batch<2>(batch_size(120), 101);

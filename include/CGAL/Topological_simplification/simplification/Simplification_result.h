@@ -13,6 +13,7 @@
 #include <CGAL/Topological_simplification/simplification/geometric_measures.h>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -64,6 +65,28 @@ struct Iteration_report
   double seconds_selection = 0;                  ///< time of the conflict graph and the minimum cut
   double seconds_migration = 0;                  ///< time of the migration
   double seconds_betti_check = 0;                ///< time of the exact Betti numbers after the migration
+
+  Iteration_report() = default;
+  /// The same record with cell ids of another index type (the death cell of
+  /// an essential class stays the maximum of the index type). Every member
+  /// above is copied here.
+  template <class Other>
+  explicit Iteration_report(const Iteration_report<Other>& o)
+    : iteration(o.iteration), active(o.active), major(o.major), minor(o.minor), candidate_cuts(o.candidate_cuts),
+      candidate_fills(o.candidate_fills), conflicts(o.conflicts), selected_cuts(o.selected_cuts),
+      selected_fills(o.selected_fills), cells_cut(o.cells_cut), cells_filled(o.cells_filled), flow(o.flow),
+      from_betti_numbers(o.from_betti_numbers), seconds_persistence(o.seconds_persistence),
+      seconds_skeletons(o.seconds_skeletons), seconds_candidates(o.seconds_candidates),
+      seconds_selection(o.seconds_selection), seconds_migration(o.seconds_migration),
+      seconds_betti_check(o.seconds_betti_check)
+  {
+    auto id = [](Other c) {
+      return c == std::numeric_limits<Other>::max() ? std::numeric_limits<Index>::max() : Index(c);
+    };
+    major_pairs.reserve(o.major_pairs.size());
+    for(const auto& bd : o.major_pairs)
+      major_pairs.emplace_back(id(bd.first), id(bd.second));
+  }
 };
 
 /// \ingroup PkgTopologicalSimplificationSimplification

@@ -127,27 +127,8 @@ void run_shape_pipeline(const Complex& K, const std::vector<double>& values, con
   r.iterations = s.iterations.size();
   r.cut_cells = s.cut_cells.size();
   r.filled_cells = s.filled_cells.size();
-  for(const auto& it : s.iterations) {
-    typename decltype(r.iteration_reports)::value_type c;
-    c.iteration = it.iteration;
-    c.active = it.active;
-    c.major = it.major;
-    c.minor = it.minor;
-    c.candidate_cuts = it.candidate_cuts;
-    c.candidate_fills = it.candidate_fills;
-    c.conflicts = it.conflicts;
-    c.selected_cuts = it.selected_cuts;
-    c.selected_fills = it.selected_fills;
-    c.cells_cut = it.cells_cut;
-    c.cells_filled = it.cells_filled;
-    c.flow = it.flow;
-    c.seconds_persistence = it.seconds_persistence;
-    c.seconds_skeletons = it.seconds_skeletons;
-    c.seconds_candidates = it.seconds_candidates;
-    c.seconds_selection = it.seconds_selection;
-    c.seconds_migration = it.seconds_migration;
-    r.iteration_reports.push_back(std::move(c));
-  }
+  for(const auto& it : s.iterations)
+    r.iteration_reports.emplace_back(it);
   phase("simplification", std::to_string(r.iterations) + " iteration(s), " + std::to_string(r.cut_cells) +
                             " cells cut, " + std::to_string(r.filled_cells) + " filled, Betti numbers " +
                             betti_text(r.betti) + (r.maximal ? "" : ", NOT maximal: " + r.reason));
