@@ -252,17 +252,22 @@ std::string cube_stl_binary(const std::string& header)
   return s;
 }
 
-// `read_mesh(path)` must throw an Invalid_input whose one-line message names
-// the file and contains `needle`.
+// `read_mesh(path)` must throw a Mesh_read_error (a File_read_error) whose
+// one-line message names the file and contains `needle`.
 void check_error(const std::string& path, const std::string& needle)
 {
   INFO("file " << path);
   try {
     TS::read_mesh(path);
     FAIL("no error for " << path);
-  } catch(const TS::Invalid_input& e) {
+  } catch(const TS::File_read_error& e) {
     const std::string m = e.what();
     INFO("message: " << m);
+    CHECK(dynamic_cast<const TS::Mesh_read_error*>(&e) != nullptr);
+    CHECK(e.file() == path);
+    // "Topological_simplification: FILE: PROBLEM", control characters shown as '?'.
+    CHECK(m.rfind("Topological_simplification: ", 0) == 0);
+    CHECK(m.size() == std::string("Topological_simplification: ").size() + e.file().size() + 2 + e.problem().size());
     CHECK(m.find(std::filesystem::path(path).filename().string()) != std::string::npos);
     CHECK(m.find('\n') == std::string::npos);
     CHECK(m.find(needle) != std::string::npos);

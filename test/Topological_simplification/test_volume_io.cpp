@@ -57,6 +57,10 @@ void check_error(const std::string& path, const std::string& needle, const TS::V
   } catch(const TS::Volume_read_error& e) {
     const std::string m = e.what();
     INFO("message: " << m);
+    const TS::File_read_error& base = e; // the same one-line form as the mesh reader's errors
+    // "Topological_simplification: FILE: PROBLEM", control characters shown as '?'.
+    CHECK(m.rfind("Topological_simplification: ", 0) == 0);
+    CHECK(m.size() == std::string("Topological_simplification: ").size() + base.file().size() + 2 + base.problem().size());
     CHECK(m.find(std::filesystem::path(path).filename().string()) != std::string::npos);
     CHECK(m.find('\n') == std::string::npos);
     CHECK(m.find(needle) != std::string::npos);

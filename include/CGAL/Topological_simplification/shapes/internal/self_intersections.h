@@ -37,6 +37,7 @@
 #include <cstdlib>
 #include <exception>
 #include <functional>
+#include <system_error>
 #include <thread>
 #include <type_traits>
 #include <utility>
@@ -430,8 +431,13 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
       bounds.push_back(std::size_t(cells));
     bounds.back() = std::size_t(cells);
     std::vector<std::thread> pool;
-    for(std::size_t t = 1; t < threads; ++t)
-      pool.emplace_back(run_cells, bounds[t], bounds[t + 1], std::ref(counts[t]));
+    for(std::size_t t = 1; t < threads; ++t) {
+      try {
+        pool.emplace_back(run_cells, bounds[t], bounds[t + 1], std::ref(counts[t]));
+      } catch(const std::system_error&) { // no thread to be had: this one does the range
+        run_cells(bounds[t], bounds[t + 1], counts[t]);
+      }
+    }
     run_cells(bounds[0], bounds[1], counts[0]);
     for(auto& th : pool)
       th.join();

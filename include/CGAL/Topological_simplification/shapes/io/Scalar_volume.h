@@ -142,27 +142,11 @@ struct Volume_read_options
 /// Thrown by the volume readers. `what()` is one line naming the file and the problem, for
 /// example `Topological_simplification: neghip.nrrd: data is truncated: 287496 bytes expected,
 /// 1000 found`.
-class Volume_read_error : public Invalid_input
+class Volume_read_error : public File_read_error
 {
 public:
   /// An error reading `file`: `problem` says what is wrong.
-  Volume_read_error(const std::string& file, const std::string& problem)
-    : Invalid_input(one_line(file + ": " + problem)), file_(file), problem_(problem)
-  {}
-  /// The file as given to the reader.
-  const std::string& file() const { return file_; }
-  /// The problem, without the file name.
-  const std::string& problem() const { return problem_; }
-
-private:
-  static std::string one_line(std::string s)
-  {
-    for(char& c : s)
-      if(static_cast<unsigned char>(c) < 32 || c == 127)
-        c = '?';
-    return s;
-  }
-  std::string file_, problem_;
+  Volume_read_error(const std::string& file, const std::string& problem) : File_read_error(file, problem) {}
 };
 
 } // namespace Topological_simplification

@@ -38,27 +38,11 @@ namespace Topological_simplification {
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Thrown by `read_mesh()`. `what()` is one line naming the file and the problem, for example
 /// `Topological_simplification: cube.off: face 3: vertex index 12 out of range (8 vertices)`.
-class Mesh_read_error : public Invalid_input
+class Mesh_read_error : public File_read_error
 {
 public:
   /// An error reading `file`: `problem` says what is wrong.
-  Mesh_read_error(const std::string& file, const std::string& problem)
-    : Invalid_input(one_line(file + ": " + problem)), file_(file), problem_(problem)
-  {}
-  /// The file as given to the reader.
-  const std::string& file() const { return file_; }
-  /// The problem, without the file name.
-  const std::string& problem() const { return problem_; }
-
-private:
-  static std::string one_line(std::string s)
-  {
-    for(char& c : s)
-      if(static_cast<unsigned char>(c) < 32 || c == 127)
-        c = '?';
-    return s;
-  }
-  std::string file_, problem_;
+  Mesh_read_error(const std::string& file, const std::string& problem) : File_read_error(file, problem) {}
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
