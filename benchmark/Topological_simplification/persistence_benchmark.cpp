@@ -120,25 +120,28 @@ int main(int argc, char** argv)
                      v.dims, [path, n, f]() { return read_raw(path, n, f); }, v.iso, TS::Inside::above});
   }
 
-  std::printf("persistence of lower-star filtrations (Release, single thread); peak RSS per case, own process\n");
+  std::printf("persistence of lower-star filtrations (Release; \"ours\" with its default threads: two where the machine\n"
+              "has them, dimension 0 beside the reduction; \"ours-1t\" on one thread; PHAT and GUDHI on one);\n"
+              "peak RSS per case, own process; ratios against \"ours\"\n");
   std::printf("%-22s %10s %-8s %9s %8s %9s %7s  %s\n", "case", "cells", "method", "time s", "us/cell", "peak MB", "B/cell",
               "notes");
   for(const Case& c : cases) {
     const TS::Cubical_complex<3> grid(c.dims);
     const double cells = double(grid.number_of_cells());
     double ours_seconds = 0;
-    for(int method = 0; method < (only_ours ? 1 : 3); ++method) {
-      if(method == 1 && cells > phat_max) {
+    // 0 ours, 1 ours on one thread, 2 PHAT, 3 GUDHI
+    for(int method = 0; method < (only_ours ? 2 : 4); ++method) {
+      if(method == 2 && cells > phat_max) {
         std::printf("%-22s %10.0f %-8s skipped (> %.0f cells)\n", c.name.c_str(), cells, "PHAT", phat_max);
         continue;
       }
-      if(method == 2 && cells > gudhi_max) {
+      if(method == 3 && cells > gudhi_max) {
         std::printf("%-22s %10.0f %-8s skipped (> %.0f cells)\n", c.name.c_str(), cells, "GUDHI", gudhi_max);
         continue;
       }
       const std::string out = run_isolated([&]() -> std::string {
         std::vector<float> field = c.field();
-        if(method == 2) {
+        if(method == 3) {
           // GUDHI: the same vertex-based lower-star values on every cell.
           const auto F = TS::make_lower_star_filtration(grid, field, c.iso, c.inside);
           std::vector<float>().swap(field);
@@ -168,7 +171,7 @@ int main(int argc, char** argv)
         }
         const auto F = TS::make_lower_star_filtration(grid, field, c.iso, c.inside);
         std::vector<float>().swap(field);
-        if(method == 1) {
+        if(method == 2) {
           // PHAT: the boundary matrix in filtration order; only the reduction is timed.
           phat::boundary_matrix<> m;
           m.set_num_cols(phat::index(F.size()));
@@ -186,8 +189,10 @@ int main(int argc, char** argv)
           const double s = seconds_since(t0);
           return row("PHAT", s, cells, std::to_string(pairs.get_num_pairs()) + " pairs");
         }
+        TS::Persistence_options options;
+        options.threads = method == 1 ? 1 : 0;
         const auto t0 = std::chrono::steady_clock::now();
-        const auto per = TS::compute_persistence(grid, F);
+        const auto per = TS::compute_persistence(grid, F, options);
         const double s = seconds_since(t0);
         const auto& st = per.statistics();
         const auto b = per.betti_numbers();
@@ -202,6 +207,8 @@ int main(int argc, char** argv)
                       per.pairs().size() - b[0] * 0, b[0], b[1], b[2], gen, st.setup_seconds, st.union_find_seconds,
                       st.reduction_seconds, st.pairs_seconds, st.generators_seconds, st.generator_seconds_by_kind[0], st.generator_seconds_by_kind[1], st.generator_seconds_by_kind[2], st.generator_seconds_by_kind[3], st.apparent_pairs, st.stored_columns,
                       st.stored_entries, (double(st.peak_bytes) + double(F.memory_bytes())) / cells);
+        if(method == 1)
+          return row("ours-1t", s, cells, extra);
         return "ours:" + std::to_string(s) + "\n" + row("ours", s, cells, extra);
       });
       std::string text = out;

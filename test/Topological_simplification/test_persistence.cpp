@@ -120,6 +120,25 @@ void check_persistence(const Complex& K, const TS::Filtration<std::uint32_t>& F,
   REQUIRE(!ref.used_union_find_dimension_0());
   if(K.dimension() >= 1)
     REQUIRE(per.used_union_find_dimension_0());
+  // One thread, and two (dimension 0 beside the middle reduction): the same
+  // pairs, generators and co-generators, bit for bit.
+  for(std::size_t threads : {1, 2}) {
+    TS::Persistence_options o;
+    o.threads = threads;
+    const auto other = TS::compute_persistence(K, F, o);
+    REQUIRE(other.pairs() == per.pairs());
+    for(int k = 0; k <= K.dimension(); ++k) {
+      REQUIRE(other.active_pairs(k) == per.active_pairs(k));
+      for(std::size_t i : per.active_pairs(k)) {
+        const auto g = per.generator(i), h = other.generator(i);
+        REQUIRE(std::vector<std::uint32_t>(g.begin(), g.end()) == std::vector<std::uint32_t>(h.begin(), h.end()));
+        if(!per.pairs()[i].is_essential()) {
+          const auto cg = per.cogenerator(i), ch = other.cogenerator(i);
+          REQUIRE(std::vector<std::uint32_t>(cg.begin(), cg.end()) == std::vector<std::uint32_t>(ch.begin(), ch.end()));
+        }
+      }
+    }
+  }
 
   // Active counts: brute-force Betti numbers of the shape.
   const auto shape = [&](Cell c) { return F.is_negative(std::size_t(c)); };

@@ -18,6 +18,9 @@
 //  - dimensions 1..n-2: twist reduction (clearing by the pairs of the
 //    dimension above), apparent pairs detected without building columns,
 //    non-apparent reduced columns stored in one pool.
+//  - dimension 0 runs on a second thread, beside the middle reduction,
+//    when the machine has one and the complex is large (they share no
+//    data that one writes and the other reads); the result is the same;
 //  - the union-find nodes are compact on cubical grids (vertex ids, cube
 //    indices: one entry per node, not per cell), each with the elder key
 //    next to its parent; large cell-indexed arrays are advised for huge
@@ -54,9 +57,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -72,6 +78,11 @@ struct Persistence_options
   /// Dimensions 0 and n-1 by union-find (default). When false, every
   /// dimension goes through column reduction (a reference path for tests).
   bool use_union_find = true;
+  /// Threads: 0 (default) for two on a machine that has them when the
+  /// complex has 2^20 cells or more, else one. With two, the union-find of
+  /// dimension 0 runs while the middle dimensions are reduced (they share no
+  /// data it writes); the result is the same, bit for bit.
+  std::size_t threads = 0;
 };
 
 /// \ingroup PkgTopologicalSimplificationPersistence
@@ -249,19 +260,58 @@ private:
       stats_.union_find_seconds += since(t);
     }
     const int reduce_to = options_.use_union_find ? 1 : 0;
+    // Dimension 0 writes the partners of vertices and of the edges that
+    // join two components, and its own union-find; the middle reduction
+    // reads and writes the partners of higher cells and of the youngest
+    // edges of cycles, which never join two components, and only reads the
+    // rest. So the two may run at the same time.
+    const bool with_uf0 = options_.use_union_find && n_ >= 1;
+    std::vector<std::pair<Index, Index>> uf0_roots;
+    std::size_t uf0_bytes = 0;
+    double uf0_seconds = 0;
+    std::exception_ptr uf0_error;
+    auto run_uf0 = [&]() {
+      try {
+        const auto t0 = Clock::now();
+        uf0_bytes = dimension_0_union_find(uf0_roots);
+        uf0_seconds = since(t0);
+      } catch(...) {
+        uf0_error = std::current_exception();
+      }
+    };
+    std::thread uf0_thread;
+    if(with_uf0 && reduce_from >= reduce_to && use_two_threads()) {
+      try {
+        uf0_thread = std::thread(run_uf0);
+      } catch(const std::system_error&) { // no second thread: in turn below
+      }
+    }
     t = Clock::now();
-    for(int k = reduce_from; k >= reduce_to; --k) {
-      reducers_.emplace_back(new Reducer(K_, order_, position_, partner_));
-      reducer_dim_.push_back(k);
-      reducers_.back()->reduce_dimension(k + 1, [&](Index p) { return int(dim_at_position_[p]); }, stats_.apparent_pairs);
-      note_memory(reducers_memory());
+    try {
+      for(int k = reduce_from; k >= reduce_to; --k) {
+        reducers_.emplace_back(new Reducer(K_, order_, position_, partner_));
+        reducer_dim_.push_back(k);
+        reducers_.back()->reduce_dimension(k + 1, [&](Index p) { return int(dim_at_position_[p]); },
+                                           stats_.apparent_pairs);
+        note_memory(reducers_memory());
+      }
+    } catch(...) {
+      if(uf0_thread.joinable())
+        uf0_thread.join();
+      throw;
     }
     stats_.reduction_seconds = since(t);
-    if(options_.use_union_find && n_ >= 1) {
-      t = Clock::now();
-      dimension_0_union_find();
+    if(uf0_thread.joinable())
+      uf0_thread.join();
+    else if(with_uf0)
+      run_uf0();
+    if(uf0_error)
+      std::rethrow_exception(uf0_error);
+    if(with_uf0) {
+      note_memory(uf0_bytes + reducers_memory());
+      root_at_merge_.insert(root_at_merge_.end(), uf0_roots.begin(), uf0_roots.end());
       uf0_ = true;
-      stats_.union_find_seconds += since(t);
+      stats_.union_find_seconds += uf0_seconds;
     }
     for(const auto& r : reducers_) {
       stats_.stored_columns += r->stored_columns();
@@ -308,12 +358,14 @@ private:
 
   // Dimension 0: vertices and edges in filtration order, elder rule. Roots
   // keep the position of their oldest vertex.
-  void dimension_0_union_find()
+  // Pairs of dimension 0; the (death edge, older root) of the active ones go
+  // to `roots`. Returns the bytes of its union-find. Touches no member but
+  // the partners of vertices and of death edges (see compute()).
+  std::size_t dimension_0_union_find(std::vector<std::pair<Index, Index>>& roots)
   {
     const internal::Union_find_nodes<Complex, Index> nodes(K_);
     const std::size_t nv = nodes.vertex_count();
     internal::Keyed_union_find<Index> uf(nv);
-    note_memory(uf.memory_bytes() + reducers_memory());
     for(std::size_t v = 0; v < nv; ++v) // vertex (or cell) order: local reads
       uf.init(Index(v), pos(Index(nodes.vertex_cell(Index(v)))));
     const Index split = Index(F_.number_of_negative_cells());
@@ -337,8 +389,16 @@ private:
       partner_[bc] = e;
       partner_[e] = bc;
       if(pb < split && p >= split)
-        root_at_merge_.emplace_back(e, Index(nodes.vertex_cell(a)));
+        roots.emplace_back(e, Index(nodes.vertex_cell(a)));
     }
+    return uf.memory_bytes();
+  }
+
+  bool use_two_threads() const
+  {
+    if(options_.threads != 0)
+      return options_.threads >= 2;
+    return std::size_t(N_) >= (std::size_t(1) << 20) && std::thread::hardware_concurrency() >= 2;
   }
 
   // Dimension n-1 by duality. Runs first; returns false, with the partner
