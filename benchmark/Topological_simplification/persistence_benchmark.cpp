@@ -204,7 +204,7 @@ int main(int argc, char** argv)
         std::snprintf(extra, sizeof extra,
                       "%zu pairs; betti %zu,%zu,%zu; gen+cogen %zu cells; setup %.2f uf %.2f red %.2f pairs %.2f gen %.2f s (uf0 %.2f top %.2f mid %.2f comid %.2f); "
                       "apparent %zu stored %zu cols %zu entries; own peak %.1f B/cell",
-                      per.pairs().size() - b[0] * 0, b[0], b[1], b[2], gen, st.setup_seconds, st.union_find_seconds,
+                      per.pairs().size(), b[0], b[1], b[2], gen, st.setup_seconds, st.union_find_seconds,
                       st.reduction_seconds, st.pairs_seconds, st.generators_seconds, st.generator_seconds_by_kind[0], st.generator_seconds_by_kind[1], st.generator_seconds_by_kind[2], st.generator_seconds_by_kind[3], st.apparent_pairs, st.stored_columns,
                       st.stored_entries, (double(st.peak_bytes) + double(F.memory_bytes())) / cells);
         if(method == 1)

@@ -357,10 +357,10 @@ private:
   }
 
   // Dimension 0: vertices and edges in filtration order, elder rule. Roots
-  // keep the position of their oldest vertex.
-  // Pairs of dimension 0; the (death edge, older root) of the active ones go
-  // to `roots`. Returns the bytes of its union-find. Touches no member but
-  // the partners of vertices and of death edges (see compute()).
+  // keep the position of their oldest vertex. The (death edge, older root)
+  // of the active pairs go to `roots`; returns the bytes of its union-find.
+  // Writes no member but the partners of vertices and of death edges (see
+  // compute()).
   std::size_t dimension_0_union_find(std::vector<std::pair<Index, Index>>& roots)
   {
     const internal::Union_find_nodes<Complex, Index> nodes(K_);

@@ -322,14 +322,16 @@ std::vector<signed char> tetrahedron_sides(const std::vector<Point>& vertices, c
 // vertex with a positive value (farther than `epsilon_known` on a known
 // side). Outside means: the side of a tetrahedron
 // containing the simplex, when `tet_side` knows it (the simplex is then not
-// on `surface`, sorted vertex triples, or one of their edges); otherwise the inside test at the sample points. Every simplex so
+// on `surface`, sorted vertex triples, or one of their edges); otherwise
+// the inside test at the sample points. Every simplex so
 // created contains the new vertex, so no new all-negative simplex appears: a
 // round only retries the simplices whose split was skipped (it would have
 // made a flat or inverted tetrahedron). `tets` is the flat array, 4 per
 // tetrahedron; `tet_side` (empty or one per tetrahedron) is kept in step.
 template <class Point, class InsideTest, class Distance, class Statistics>
 void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std::vector<std::uint32_t>& tets,
-                 std::vector<signed char>& tet_side, const std::vector<Vertex_triple>& surface, InsideTest& inside, const Distance& distance,
+                 std::vector<signed char>& tet_side, const std::vector<Vertex_triple>& surface, InsideTest& inside,
+                 const Distance& distance,
                  double delta, double epsilon, double epsilon_known, int max_rounds, Statistics& stats,
                  const std::string& who)
 {
