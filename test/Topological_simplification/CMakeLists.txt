@@ -36,6 +36,14 @@ target_compile_definitions(toposimp_tests PRIVATE
 catch_discover_tests(toposimp_tests TEST_SPEC "~[data]" TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 catch_discover_tests(toposimp_tests TEST_SPEC "[data]" TEST_PREFIX "data: " PROPERTIES LABELS data)
 
+# The threaded paths against one thread, in a small program of its own that
+# CI also builds with ThreadSanitizer.
+add_executable(toposimp_thread_check thread_check.cpp)
+target_link_libraries(toposimp_thread_check PRIVATE CGAL::Topological_simplification)
+target_compile_options(toposimp_thread_check PRIVATE -UNDEBUG -Wall -Wextra -Wno-maybe-uninitialized)
+add_test(NAME threads_give_the_same_results COMMAND toposimp_thread_check)
+set_tests_properties(threads_give_the_same_results PROPERTIES LABELS "unit;threads")
+
 # The concept check must fail to compile with a message naming what is missing.
 add_test(NAME concept_check_names_missing_requirement
   COMMAND "${CMAKE_CXX_COMPILER}" -std=c++17 -fsyntax-only

@@ -382,6 +382,14 @@ void random_batch(int cases, std::uint64_t seed)
     CHECK(r.betti == target);
     reached += (r.maximal && after == target);
     with_work += (before != target);
+    if(t % 4 == 0) { // two threads (persistence, skeletons): the same filtration, cell for cell
+      const auto r2 = TS::simplify(K, F, TS::Target::betti_numbers(target), CGAL::parameters::number_of_threads(2));
+      bool same = r2.iterations.size() == r.iterations.size() && r2.cut_cells.size() == r.cut_cells.size() &&
+                  r2.filled_cells.size() == r.filled_cells.size();
+      for(std::size_t c = 0; same && c < F.size(); ++c)
+        same = r2.filtration.position(c) == r.filtration.position(c);
+      CHECK(same);
+    }
   }
   CHECK(reached == cases);
   CHECK(with_work > cases / 2);

@@ -57,6 +57,17 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
   for(std::size_t c = 0; c < n; ++c)
     same = same && R.is_alive(c) == S.is_alive(c) && R.is_isolated(c) == S.is_isolated(c) && R.partner(c) == S.partner(c);
   CHECK(same);
+  // Both sides at once, on one thread and on two: the same collapse, word for word.
+  for(bool two : {false, true}) {
+    TS::internal::Skeleton<std::uint32_t, typename TS::internal::Skeleton_state<Complex>::type> B(F);
+    B.collapse_both(K, F, protect_shape, protect_background, two);
+    bool same_both = B.number_of_removed_pairs() == S.number_of_removed_pairs() &&
+                     B.number_of_alive_cells() == S.number_of_alive_cells();
+    for(std::size_t c = 0; c < n; ++c)
+      same_both = same_both && B.is_alive(c) == S.is_alive(c) && B.is_isolated(c) == S.is_isolated(c) &&
+                  B.is_protected(c) == S.is_protected(c) && B.partner(c) == S.partner(c);
+    CHECK(same_both);
+  }
 
   // Shape side: the skeleton is a subcomplex with the topology of the shape,
   // keeps the protected cells, and has no simple pair left.

@@ -47,12 +47,13 @@ struct Simplification_parameters
   bool validate_input = true;             ///< check the input filtration first (O(cells * facets))
   Input input{};                          ///< sees the input's persistence (first iteration)
   bool final_persistence = false;         ///< end with a persistence of the result instead of the Betti check
+  std::size_t threads = 0;                ///< 0: two on large complexes when the machine has them; else this many
 
   /// Replaces the geometric measure.
   template <class M>
   Simplification_parameters<M, Visitor, Progress, Input> geometric_measure(const M& m) const
   {
-    return {m, visitor, progress, max_iterations, validate_input, input, final_persistence};
+    return {m, visitor, progress, max_iterations, validate_input, input, final_persistence, threads};
   }
   /// Sets the maximum number of iterations of Algorithm 1 (at least 1).
   Simplification_parameters maximum_number_of_iterations(std::size_t k) const
@@ -65,13 +66,13 @@ struct Simplification_parameters
   template <class V>
   Simplification_parameters<Measure, V, Progress, Input> iteration_visitor(const V& v) const
   {
-    return {measure, v, progress, max_iterations, validate_input, input, final_persistence};
+    return {measure, v, progress, max_iterations, validate_input, input, final_persistence, threads};
   }
   /// Sets the progress callback.
   template <class P>
   Simplification_parameters<Measure, Visitor, P, Input> progress_callback(const P& p) const
   {
-    return {measure, visitor, p, max_iterations, validate_input, input, final_persistence};
+    return {measure, visitor, p, max_iterations, validate_input, input, final_persistence, threads};
   }
   /// Sets a callback called once as `c(persistence)` with the
   /// `Persistence` (pairs, generators, co-generators) of the input
@@ -81,7 +82,7 @@ struct Simplification_parameters
   template <class C>
   Simplification_parameters<Measure, Visitor, Progress, C> input_persistence_callback(const C& c) const
   {
-    return {measure, visitor, progress, max_iterations, validate_input, c, final_persistence};
+    return {measure, visitor, progress, max_iterations, validate_input, c, final_persistence, threads};
   }
   /// Whether to validate the input filtration against the complex first.
   Simplification_parameters validate_input_filtration(bool b) const
@@ -100,6 +101,17 @@ struct Simplification_parameters
   {
     Simplification_parameters p = *this;
     p.final_persistence = b;
+    return p;
+  }
+  /// How many threads the phases that have a second one use (persistence:
+  /// dimension 0 beside the middle reduction; skeletons: the background
+  /// side beside the shape side): 0 (default) for two on a machine that has
+  /// them when the complex has 2^20 cells or more, 1 for one. The result is
+  /// the same, bit for bit, whatever the number.
+  Simplification_parameters number_of_threads(std::size_t k) const
+  {
+    Simplification_parameters p = *this;
+    p.threads = k;
     return p;
   }
 };
@@ -162,6 +174,13 @@ inline Topological_simplification::Simplification_parameters<> validate_input_fi
 inline Topological_simplification::Simplification_parameters<> final_persistence_check(bool b)
 {
   return Topological_simplification::Simplification_parameters<>().final_persistence_check(b);
+}
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// Starts a parameter chain with the number of threads.
+inline Topological_simplification::Simplification_parameters<> number_of_threads(std::size_t k)
+{
+  return Topological_simplification::Simplification_parameters<>().number_of_threads(k);
 }
 
 } // namespace parameters

@@ -30,6 +30,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -97,7 +98,7 @@ std::vector<bool> choose_major_pairs(const Persistence& P, int n, const Target& 
 /// \param target what to keep in each dimension
 /// \param np parameters built with `CGAL::parameters::geometric_measure()`,
 ///        `maximum_number_of_iterations()`, `iteration_visitor()`, `progress_callback()`,
-///        `input_persistence_callback()`.
+///        `input_persistence_callback()`, `number_of_threads()`.
 /// \throws Invalid_input when the filtration is not one of the complex, or
 ///         the measure returns a negative or non-finite cost.
 template <class Complex, class Index, class NP = Simplification_parameters<>>
@@ -129,6 +130,8 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
   Filtration<Index>& F = result.filtration;
   std::vector<std::pair<Index, Index>> major_cells;
   std::size_t expected_minor = std::size_t(-1); // after a migration, by Proposition 5.1
+  const bool two_threads = np.threads != 0 ? np.threads >= 2
+                                           : F.size() >= (std::size_t(1) << 20) && std::thread::hardware_concurrency() >= 2;
 
   for(std::size_t iteration = 1;; ++iteration) {
     Iteration_report<Index> report;
@@ -137,7 +140,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     const bool want_generators = expected_minor != 0;
     np.progress("iteration " + std::to_string(iteration) + ": persistence");
     auto t0 = std::chrono::steady_clock::now();
-    Persistence<Complex, Index> P(complex, F, Persistence_options{want_generators, want_generators});
+    Persistence<Complex, Index> P(complex, F, Persistence_options{want_generators, want_generators, true, np.threads});
     report.seconds_persistence = internal::seconds_since(t0);
     if(iteration == 1) // only once: iteration 1 is never repeated
       np.input(static_cast<const Persistence<Complex, Index>&>(P));
@@ -202,8 +205,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
             for(auto c : P.cogenerator(i))
               cogenerator_cells.push_back(Index(c));
         }
-      S.template collapse<internal::Shape_side>(complex, F, generator_cells);
-      S.template collapse<internal::Background_side>(complex, F, cogenerator_cells);
+      S.collapse_both(complex, F, generator_cells, cogenerator_cells, two_threads);
     }
     report.seconds_skeletons = internal::seconds_since(t0);
 

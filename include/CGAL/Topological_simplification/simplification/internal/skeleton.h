@@ -9,9 +9,12 @@
 // position down (peeling the shape from its surface inward); on the
 // background side "up" is facets and it goes from the lowest position up.
 //
-// Data: one state word per cell (alive, protected, side and swept flags, and
-// the number of alive up-neighbours on the same side; a byte on cubical
-// grids up to 3D, 32 bits otherwise) and one partner id per cell;
+// Data: per side, one state word per cell (alive, protected, on-this-side
+// and swept flags, and the number of alive up-neighbours on the same side; a
+// byte on cubical grids up to 3D, 32 bits otherwise), and one partner id per
+// cell. Each side reads and writes only its own words and the partners of
+// its own cells, so the two collapses can run at the same time on two
+// threads with the same result as one after the other;
 // candidates come from a sweep in priority order plus a heap of the cells
 // that an earlier removal made collapsible again. The sweep is memory
 // bound (cells in priority order are scattered): positions are read only
@@ -24,9 +27,12 @@
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <queue>
 #include <stdexcept>
+#include <system_error>
+#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -87,7 +93,7 @@ struct Skeleton_state<Cubical_complex<D>>
   using type = std::conditional_t<(2 * D <= 7), std::uint8_t, std::uint32_t>;
 };
 
-// State of the collapse of one side; cells of the other side are ignored.
+// State of the collapses of both sides.
 template <class Index, class State = std::uint32_t>
 class Skeleton
 {
@@ -95,57 +101,102 @@ class Skeleton
   static constexpr int bits = int(8 * sizeof(State));
 
 public:
-  // From the top: alive, protected, on the shape side, on the background
-  // side (so that side tests read the word that the collapse reads anyway
-  // instead of the filtration's position array), passed by the sweep; the
-  // low bits count the alive up-neighbours on the same side.
+  // From the top: alive, protected, on this side (so that side tests read
+  // the word that the collapse reads anyway instead of the filtration's
+  // position array), passed by the sweep; the low bits count the alive
+  // up-neighbours on the same side.
   static constexpr State alive_bit = State(State(1) << (bits - 1)), protected_bit = State(State(1) << (bits - 2)),
-                         swept_bit = State(State(1) << (bits - 5)), count_mask = State(swept_bit - 1);
+                         on_side_bit = State(State(1) << (bits - 3)), swept_bit = State(State(1) << (bits - 4)),
+                         count_mask = State(swept_bit - 1);
   static constexpr Index no_partner = std::numeric_limits<Index>::max();
 
-  bool is_alive(std::size_t c) const { return (state_[c] & alive_bit) != 0; }
-  bool is_protected(std::size_t c) const { return (state_[c] & protected_bit) != 0; }
+  bool is_alive(std::size_t c) const { return (word(c) & alive_bit) != 0; }
+  bool is_protected(std::size_t c) const { return (word(c) & protected_bit) != 0; }
   // Alive with no alive up-neighbour on its side.
-  bool is_isolated(std::size_t c) const { return is_alive(c) && (state_[c] & count_mask) == 0; }
+  bool is_isolated(std::size_t c) const { return is_alive(c) && (word(c) & count_mask) == 0; }
   // The other cell of the removed pair of `c`, or no_partner.
   Index partner(std::size_t c) const { return partner_[c]; }
   // Over both sides collapsed so far.
-  std::size_t number_of_removed_pairs() const { return removed_pairs_; }
-  std::size_t number_of_alive_cells() const { return alive_; }
-  std::size_t memory_bytes() const { return state_.capacity() * sizeof(State) + partner_.capacity() * sizeof(Index); }
+  std::size_t number_of_removed_pairs() const { return removed_pairs_[0] + removed_pairs_[1]; }
+  std::size_t number_of_alive_cells() const { return alive_[0] + alive_[1]; }
+  std::size_t memory_bytes() const
+  {
+    return (state_[0].capacity() + state_[1].capacity()) * sizeof(State) + partner_.capacity() * sizeof(Index);
+  }
 
-  // Both sides share the arrays: they hold disjoint cells.
   explicit Skeleton(const Filtration<Index>& F) : partner_(F.size(), no_partner)
   {
-    state_.reserve(F.size()); // written once, not zeroed first
-    for(std::size_t c = 0; c < F.size(); ++c)
-      state_.push_back(F.is_negative(c) ? side_bit<Shape_side>() : side_bit<Background_side>());
+    for(std::vector<State>& s : state_)
+      s.reserve(F.size()); // written once, not zeroed first
+    for(std::size_t c = 0; c < F.size(); ++c) {
+      const bool negative = F.is_negative(c);
+      state_[Shape_side::side].push_back(negative ? on_side_bit : State(0));
+      state_[Background_side::side].push_back(negative ? State(0) : on_side_bit);
+    }
+  }
+
+  // Collapses both sides, each never removing a cell of its protected range;
+  // on two threads when `two_threads` (falls back to one thread if the
+  // second cannot be created). The result does not depend on it.
+  template <class Complex, class ShapeProtected, class BackgroundProtected>
+  void collapse_both(const Complex& K, const Filtration<Index>& F, const ShapeProtected& protect_shape,
+                     const BackgroundProtected& protect_background, bool two_threads)
+  {
+    std::exception_ptr background_error;
+    auto background = [&]() {
+      try {
+        collapse<Background_side>(K, F, protect_background);
+      } catch(...) {
+        background_error = std::current_exception();
+      }
+    };
+    std::thread helper;
+    if(two_threads) {
+      try {
+        helper = std::thread(background);
+      } catch(const std::system_error&) { // no second thread: in turn below
+      }
+    }
+    try {
+      collapse<Shape_side>(K, F, protect_shape);
+    } catch(...) {
+      if(helper.joinable())
+        helper.join();
+      throw;
+    }
+    if(helper.joinable())
+      helper.join();
+    else
+      background();
+    if(background_error)
+      std::rethrow_exception(background_error);
   }
 
   // Collapses the side `Side` of `F`, never removing a cell of `protect`
-  // (cell ids, any order, duplicates allowed). Cells of the other side keep
-  // their state.
+  // (cell ids of that side, any order, duplicates allowed). It reads and
+  // writes the words of this side only.
   template <class Side, class Complex, class ProtectedRange>
   void collapse(const Complex& K, const Filtration<Index>& F, const ProtectedRange& protect)
   {
     using Cell = typename Complex::Cell;
+    std::vector<State>& state = state_[Side::side];
     const std::size_t m = Side::number_of_cells(F);
-    alive_ += m;
+    alive_[Side::side] += m;
     // In cell id order, not in priority order: the same words, written
     // with local instead of random accesses (the side bits it reads stay).
-    const std::size_t n = state_.size();
+    const std::size_t n = state.size();
     for(std::size_t c = 0; c < n; ++c) {
-      if(!on<Side>(c))
+      if(!(state[c] & on_side_bit))
         continue;
       std::uint32_t count = 0;
-      Side::up(K, Cell(c), [&](Cell u) { count += on<Side>(std::size_t(u)) ? 1u : 0u; });
+      Side::up(K, Cell(c), [&](Cell u) { count += (state[std::size_t(u)] & on_side_bit) ? 1u : 0u; });
       if(count > count_mask)
         throw std::logic_error("Topological_simplification: too many co-faces for the skeleton's state word");
-      state_[c] = State(side_bit<Side>() | alive_bit | count);
+      state[c] = State(on_side_bit | alive_bit | count);
       partner_[c] = no_partner;
     }
     for(const auto& c : protect)
-      state_[std::size_t(c)] |= protected_bit;
+      state[std::size_t(c)] |= protected_bit;
 
     // Sweep the priorities from m - 1 down to 0; a cell that becomes
     // collapsible above the sweep goes to a max-heap of priorities.
@@ -155,7 +206,7 @@ public:
     // (priority >= next, exactly the swept ones) goes to the heap. The
     // swept bit says which without reading the cell's position.
     auto revive = [&](std::size_t c) {
-      if(state_[c] & swept_bit)
+      if(state[c] & swept_bit)
         revived.push(Side::priority(F, c));
     };
     while(next > 0 || !revived.empty()) {
@@ -165,13 +216,13 @@ public:
         revived.pop();
       } else {
         p = --next;
-        state_[Side::cell(F, p)] |= swept_bit;
+        state[Side::cell(F, p)] |= swept_bit;
         // The sweep reads cells in priority order, scattered in memory:
         // fetch the word of a cell a few steps ahead.
         if(next >= prefetch_distance)
-          prefetch(&state_[Side::cell(F, next - prefetch_distance)]);
+          prefetch(&state[Side::cell(F, next - prefetch_distance)]);
       }
-      try_collapse<Side>(K, F, Side::cell(F, p), revive);
+      try_collapse<Side>(K, F, state, Side::cell(F, p), revive);
     }
   }
 
@@ -186,31 +237,34 @@ private:
 #endif
   }
 
-  template <class Side>
-  static constexpr State side_bit() { return State(State(1) << (bits - 3 - Side::side)); }
-  template <class Side>
-  bool on(std::size_t c) const { return (state_[c] & side_bit<Side>()) != 0; }
+  // The word of `c` on its own side.
+  State word(std::size_t c) const
+  {
+    const State s = state_[Shape_side::side][c];
+    return (s & on_side_bit) ? s : state_[Background_side::side][c];
+  }
 
   // Removes {phi, sigma} if sigma is isolated and unprotected and has an
   // alive unprotected down-neighbour phi whose only alive up-neighbour is
   // sigma (the one of highest priority among several). `revive` is called for
   // each cell that may have become collapsible.
   template <class Side, class Complex, class Revive>
-  void try_collapse(const Complex& K, const Filtration<Index>& F, std::size_t sigma, Revive&& revive)
+  void try_collapse(const Complex& K, const Filtration<Index>& F, std::vector<State>& state, std::size_t sigma,
+                    Revive&& revive)
   {
     using Cell = typename Complex::Cell;
-    if((state_[sigma] & (alive_bit | protected_bit | count_mask)) != alive_bit)
+    if((state[sigma] & (alive_bit | protected_bit | count_mask)) != alive_bit)
       return;
     // Among the candidates (on this side, alive, unprotected, one alive
     // up-neighbour), the one of highest priority; positions are read only
     // when there are several.
-    constexpr State candidate_mask = State(side_bit<Side>() | alive_bit | protected_bit | count_mask);
-    constexpr State candidate = State(side_bit<Side>() | alive_bit | 1u);
+    constexpr State candidate_mask = State(on_side_bit | alive_bit | protected_bit | count_mask);
+    constexpr State candidate = State(on_side_bit | alive_bit | 1u);
     std::size_t phi = std::size_t(-1), best = 0;
     bool ranked = false;
     Side::down(K, Cell(sigma), [&](Cell d) {
       const std::size_t c = std::size_t(d);
-      if((state_[c] & candidate_mask) != candidate)
+      if((state[c] & candidate_mask) != candidate)
         return;
       if(phi == std::size_t(-1)) {
         phi = c;
@@ -228,25 +282,25 @@ private:
     });
     if(phi == std::size_t(-1))
       return;
-    state_[sigma] &= State(~alive_bit);
-    state_[phi] &= State(~alive_bit);
+    state[sigma] &= State(~alive_bit);
+    state[phi] &= State(~alive_bit);
     partner_[sigma] = Index(phi);
     partner_[phi] = Index(sigma);
-    ++removed_pairs_;
-    alive_ -= 2;
-    constexpr State alive_here = State(side_bit<Side>() | alive_bit);
+    ++removed_pairs_[Side::side];
+    alive_[Side::side] -= 2;
+    constexpr State alive_here = State(on_side_bit | alive_bit);
     auto lose_up_neighbour = [&](Cell d) {
       const std::size_t c = std::size_t(d);
-      if((state_[c] & alive_here) != alive_here)
+      if((state[c] & alive_here) != alive_here)
         return;
-      const State count = State((state_[c] & count_mask) - 1);
-      state_[c] = State((state_[c] & ~count_mask) | count);
+      const State count = State((state[c] & count_mask) - 1);
+      state[c] = State((state[c] & ~count_mask) | count);
       if(count == 0) {
         revive(c); // c itself may now be collapsed
       } else if(count == 1) {
         // its only alive up-neighbour may now collapse onto it
         Side::up(K, d, [&](Cell u) {
-          if((state_[std::size_t(u)] & alive_here) == alive_here)
+          if((state[std::size_t(u)] & alive_here) == alive_here)
             revive(std::size_t(u));
         });
       }
@@ -255,9 +309,9 @@ private:
     Side::down(K, Cell(phi), lose_up_neighbour);
   }
 
-  std::vector<State> state_;
+  std::vector<State> state_[2]; // indexed by Side::side
   std::vector<Index> partner_;
-  std::size_t removed_pairs_ = 0, alive_ = 0;
+  std::size_t removed_pairs_[2] = {0, 0}, alive_[2] = {0, 0};
 };
 
 } // namespace internal

@@ -1,0 +1,130 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The threaded paths on one input large enough to take them: persistence
+// (dimension 0 beside the middle reduction), the two skeleton collapses,
+// and the self-intersection test. Each must give the same result on one
+// thread and on several. A small program of its own, without Catch2, so
+// that CI can also build it with ThreadSanitizer in a minute.
+// Usage: toposimp_thread_check [N]  (an N^3 volume, default 60); exit 0 when all agree.
+
+#include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
+#include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
+#include <CGAL/Topological_simplification/persistence/Persistence.h>
+#include <CGAL/Topological_simplification/shapes/internal/self_intersections.h>
+#include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+#include <CGAL/Topological_simplification/simplification/simplify.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+namespace TS = CGAL::Topological_simplification;
+
+namespace {
+
+int failures = 0;
+
+void expect(bool ok, const char* what)
+{
+  std::printf("%s: %s\n", ok ? "ok" : "FAILED", what);
+  failures += ok ? 0 : 1;
+}
+
+// Sum of signed Gaussian bumps below a slightly negative level: handles and voids.
+TS::Scalar_volume bumpy_volume(std::uint64_t N)
+{
+  TS::Scalar_volume v;
+  v.size = {N, N, N};
+  v.values.assign(N * N * N, 0.0);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, double(N));
+  std::vector<std::array<double, 4>> bumps;
+  for(int i = 0; i < int(N * N * N / 700); ++i)
+    bumps.push_back({u(rng), u(rng), u(rng), i % 2 ? -1.0 : 0.5});
+  for(std::uint64_t k = 0; k < N; ++k)
+    for(std::uint64_t j = 0; j < N; ++j)
+      for(std::uint64_t i = 0; i < N; ++i) {
+        double s = 0;
+        for(const auto& b : bumps) {
+          const double d2 = (double(i) - b[0]) * (double(i) - b[0]) + (double(j) - b[1]) * (double(j) - b[1]) +
+                            (double(k) - b[2]) * (double(k) - b[2]);
+          if(d2 < 150)
+            s += b[3] * std::exp(-d2 / 18.0);
+        }
+        v.values[v.index(i, j, k)] = s - 0.1;
+      }
+  return v;
+}
+
+template <class P>
+bool same_persistence(const P& a, const P& b, int n)
+{
+  if(!(a.pairs() == b.pairs()))
+    return false;
+  for(int k = 0; k < n; ++k) {
+    if(a.active_pairs(k) != b.active_pairs(k))
+      return false;
+    for(std::size_t i : a.active_pairs(k)) {
+      const auto ga = a.generator(i), gb = b.generator(i);
+      if(!std::equal(ga.begin(), ga.end(), gb.begin(), gb.end()))
+        return false;
+      if(!a.pairs()[i].is_essential()) {
+        const auto ca = a.cogenerator(i), cb = b.cogenerator(i);
+        if(!std::equal(ca.begin(), ca.end(), cb.begin(), cb.end()))
+          return false;
+      }
+    }
+  }
+  return true;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const std::uint64_t N = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 60;
+  if(N < 8 || N > 400) {
+    std::fprintf(stderr, "toposimp_thread_check: N must be in [8, 400], got '%s'\n", argv[1]);
+    return 2;
+  }
+  const TS::Scalar_volume volume = bumpy_volume(N);
+
+  // Persistence and Algorithm 1 on the grid of the volume.
+  const TS::Cubical_complex<3> K({N, N, N});
+  const auto F = TS::make_lower_star_filtration(K, volume.values, 0.0);
+  std::printf("%llu cells\n", (unsigned long long)F.size());
+  using P = TS::Persistence<TS::Cubical_complex<3>, std::uint32_t>;
+  const P one(K, F, TS::Persistence_options{true, true, true, 1});
+  const P two(K, F, TS::Persistence_options{true, true, true, 2});
+  const auto b = one.betti_numbers();
+  std::printf("shape Betti numbers %zu %zu %zu\n", b[0], b[1], b[2]);
+  expect(b[1] > 1 && b[2] > 1, "the input has several handles and voids");
+  expect(same_persistence(one, two, 3), "persistence: one and two threads give the same pairs and (co-)generators");
+
+  const auto target = TS::Target::betti_numbers({1, 0, 0});
+  const auto s1 = TS::simplify(K, F, target, CGAL::parameters::number_of_threads(1));
+  const auto s2 = TS::simplify(K, F, target, CGAL::parameters::number_of_threads(2));
+  bool same = s1.maximal && s2.maximal && s1.iterations.size() == s2.iterations.size() &&
+              s1.cut_cells.size() == s2.cut_cells.size() && s1.filled_cells.size() == s2.filled_cells.size();
+  for(std::size_t c = 0; same && c < F.size(); ++c)
+    same = s1.filtration.position(c) == s2.filtration.position(c);
+  expect(same, "simplify: one and two threads give the same filtration");
+
+  // The whole pipeline (default threads) and its mesh's self-intersection test.
+  TS::Volume_simplification_options options;
+  options.target = target;
+  const auto r = TS::simplify_volume(volume, options);
+  expect(r.success(), "simplify_volume reaches (1, 0, 0) with a checked mesh");
+  std::size_t counts[2];
+  int i = 0;
+  for(std::size_t threads : {1, 3}) {
+    TS::internal::Self_intersection_statistics st;
+    counts[i++] = TS::internal::count_self_intersections(r.mesh, false, &st, threads);
+  }
+  expect(counts[0] == 0 && counts[1] == 0, "self-intersections: none, on one thread and on three");
+  return failures == 0 ? 0 : 1;
+}
