@@ -3,7 +3,8 @@
 //
 // The threaded paths on one input large enough to take them: persistence
 // (dimension 0 beside the middle reduction), the two skeleton collapses,
-// and the self-intersection test. Each must give the same result on one
+// the mesh checks (self-intersections beside the others) and the
+// self-intersection test's ranges of grid cells. Each must give the same result on one
 // thread and on several. A small program of its own, without Catch2, so
 // that CI can also build it with ThreadSanitizer in a minute.
 // Usage: toposimp_thread_check [N]  (an N^3 volume, default 60); exit 0 when all agree.
@@ -118,7 +119,9 @@ int main(int argc, char** argv)
   TS::Volume_simplification_options options;
   options.target = target;
   const auto r = TS::simplify_volume(volume, options);
+  std::printf("mesh of %zu faces\n", std::size_t(r.mesh.number_of_faces()));
   expect(r.success(), "simplify_volume reaches (1, 0, 0) with a checked mesh");
+  expect(r.mesh.number_of_faces() >= 100000, "the mesh is large enough for the checks' second thread");
   std::size_t counts[2];
   int i = 0;
   for(std::size_t threads : {1, 3}) {

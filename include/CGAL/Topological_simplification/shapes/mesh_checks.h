@@ -36,9 +36,12 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -225,6 +228,40 @@ Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_c
       ++r.border_edges;
   r.closed = r.border_edges == 0 && CGAL::is_closed(mesh);
 
+  // The self-intersection test (the longest check) runs on a second thread
+  // beside the checks below, which only read the mesh too. Same results.
+  std::size_t degenerate_faces = 0;
+  std::exception_ptr self_intersection_error;
+  auto self_intersection_test = [&]() {
+    try {
+      internal::Self_intersection_statistics st;
+      r.self_intersecting_pairs = internal::count_self_intersections(mesh, !options.count_self_intersections, &st);
+      r.self_intersection_free = r.self_intersecting_pairs == 0;
+      degenerate_faces = st.degenerate_faces;
+    } catch(...) {
+      self_intersection_error = std::current_exception();
+    }
+  };
+  const bool test_self_intersections = r.triangle_mesh && r.faces > 0;
+  if(!r.triangle_mesh)
+    r.self_intersection_checked = false;
+  std::thread self_intersection_thread;
+  if(test_self_intersections && r.faces >= 100000 && std::thread::hardware_concurrency() >= 2) {
+    try {
+      self_intersection_thread = std::thread(self_intersection_test);
+    } catch(const std::system_error&) { // no second thread: in turn below
+    }
+  }
+  struct Join // also when a check below throws
+  {
+    std::thread& t;
+    ~Join()
+    {
+      if(t.joinable())
+        t.join();
+    }
+  } join{self_intersection_thread};
+
   // Edge-manifold: in a halfedge structure an edge has at most two faces, so
   // a non-manifold edge shows as several edges between the same vertices.
   {
@@ -253,17 +290,6 @@ Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_c
     r.non_manifold_vertices = std::size_t(std::unique(pinched.begin(), pinched.end()) - pinched.begin());
   }
   r.vertex_manifold = r.non_manifold_vertices == 0;
-
-  std::size_t degenerate_faces = 0;
-  if(r.triangle_mesh && r.faces > 0) {
-    // Same count as PMP::self_intersections() (degenerate faces included).
-    internal::Self_intersection_statistics st;
-    r.self_intersecting_pairs = internal::count_self_intersections(mesh, !options.count_self_intersections, &st);
-    r.self_intersection_free = r.self_intersecting_pairs == 0;
-    degenerate_faces = st.degenerate_faces;
-  } else if(!r.triangle_mesh) {
-    r.self_intersection_checked = false;
-  }
 
   // Components (through edges) and their counts.
   std::vector<std::size_t> component_ids(std::size_t(mesh.num_faces()) + 1, 0);
@@ -307,6 +333,14 @@ Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_c
     s.euler_characteristic = (long long)s.vertices - (long long)s.edges + (long long)s.faces;
     s.genus = (2 - s.euler_characteristic) / 2;
   }
+
+  // Same count as PMP::self_intersections() (degenerate faces included).
+  if(self_intersection_thread.joinable())
+    self_intersection_thread.join();
+  else if(test_self_intersections)
+    self_intersection_test();
+  if(self_intersection_error)
+    std::rethrow_exception(self_intersection_error);
 
   // Nesting parity of each shell (a segment query cannot meet a degenerate face).
   if(r.components > 1 && degenerate_faces > 0)

@@ -132,6 +132,11 @@ inline bool certainly_disjoint(const std::array<Vec3, 3>& p, const std::array<Ve
 // (then the opposite edges miss the other triangle).
 inline bool certainly_only_vertex(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e)
 {
+  // First without normalizing: enough when the four edges have similar
+  // lengths (contoured meshes), and free of square roots.
+  const Vec3 w0{{b[0] + c[0] - d[0] - e[0], b[1] + c[1] - d[1] - e[1], b[2] + c[2] - d[2] - e[2]}};
+  if(certainly_separates(w0, a, std::array<const Vec3*, 2>{{&b, &c}}, std::array<const Vec3*, 2>{{&d, &e}}, true))
+    return true;
   const Vec3 ub = unit_or_zero(sub3(b, a)), uc = unit_or_zero(sub3(c, a)), ud = unit_or_zero(sub3(d, a)),
              ue = unit_or_zero(sub3(e, a));
   const Vec3 w{{ub[0] + uc[0] - ud[0] - ue[0], ub[1] + uc[1] - ud[1] - ue[1], ub[2] + uc[2] - ud[2] - ue[2]}};
@@ -199,6 +204,7 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
     std::uint32_t face;
     std::array<std::uint32_t, 3> v;
     std::array<float, 6> box; // min x, y, z, max x, y, z, rounded outwards
+    std::array<std::uint32_t, 3> first_cell; // grid cell of the box's minimum corner, per axis
   };
   auto down = [](double x) {
     float f = float(x);
@@ -225,7 +231,10 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
       continue;
     }
     const CGAL::Bbox_3 bb = a.bbox() + b.bbox() + c.bbox();
-    faces.push_back({std::uint32_t(f), v, {{down(bb.xmin()), down(bb.ymin()), down(bb.zmin()), up(bb.xmax()), up(bb.ymax()), up(bb.zmax())}}});
+    faces.push_back({std::uint32_t(f),
+                     v,
+                     {{down(bb.xmin()), down(bb.ymin()), down(bb.zmin()), up(bb.xmax()), up(bb.ymax()), up(bb.zmax())}},
+                     {{0, 0, 0}}});
   }
   const std::size_t n = faces.size();
   if(n < 2)
@@ -291,7 +300,9 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
         for(std::uint64_t i = i0; i <= i1; ++i)
           visit(std::size_t(i + g[0] * (j + g[1] * k)));
   };
-  for(const Face& f : faces) {
+  for(Face& f : faces) {
+    for(std::size_t k = 0; k < 3; ++k)
+      f.first_cell[k] = std::uint32_t(cell(f.box[k], k));
     const std::uint64_t span = (cell(f.box[3], 0) - cell(f.box[0], 0) + 1) * (cell(f.box[4], 1) - cell(f.box[1], 1) + 1) *
                                (cell(f.box[5], 2) - cell(f.box[2], 2) + 1);
     entries += span;
@@ -382,21 +393,25 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
   std::atomic<bool> stop{false};
   auto run_cells = [&](std::size_t c_begin, std::size_t c_end, Counts& out) {
     try {
-      for(std::size_t c = c_begin; c < c_end && !stop.load(std::memory_order_relaxed); ++c)
+      for(std::size_t c = c_begin; c < c_end && !stop.load(std::memory_order_relaxed); ++c) {
+        const std::array<std::uint32_t, 3> here{
+          {std::uint32_t(c % g[0]), std::uint32_t((c / g[0]) % g[1]), std::uint32_t(c / (g[0] * g[1]))}};
         for(std::uint32_t a = start[c]; a < start[c + 1]; ++a) {
           const Face& x = faces[members[a]];
           for(std::uint32_t b = a + 1; b < start[c + 1]; ++b) {
             const Face& y = faces[members[b]];
+            // Count the pair in the cell of the minimum corner of the common
+            // box only: cell() is monotone, so that cell's index on an axis
+            // is the larger of the two faces' first cells.
+            bool home = true;
+            for(std::size_t k = 0; k < 3 && home; ++k)
+              home = std::max(x.first_cell[k], y.first_cell[k]) == here[k];
+            if(!home)
+              continue;
             bool overlap = true;
             for(std::size_t k = 0; k < 3 && overlap; ++k)
               overlap = x.box[k] <= y.box[k + 3] && y.box[k] <= x.box[k + 3];
             if(!overlap)
-              continue;
-            // Count the pair in the cell of the minimum corner of the common box only.
-            const std::size_t home = std::size_t(cell(double(std::max(x.box[0], y.box[0])), 0) +
-                                                 g[0] * (cell(double(std::max(x.box[1], y.box[1])), 1) +
-                                                         g[1] * cell(double(std::max(x.box[2], y.box[2])), 2)));
-            if(home != c)
               continue;
             ++out.candidates;
             if(intersect(x, y, out.exact)) {
@@ -408,6 +423,7 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
             }
           }
         }
+      }
     } catch(...) {
       out.error = std::current_exception();
       stop = true;
