@@ -68,18 +68,42 @@ inline std::string lower_extension(const std::string& path)
   return e;
 }
 
-template <class T>
-void put_le(std::ostream& out, T value)
+// Little-endian binary values gathered into blocks: one stream write per
+// block rather than one per value (a mesh of 10^7 faces has 10^8 values).
+class Little_endian_writer
 {
-  unsigned char bytes[sizeof(T)];
-  std::memcpy(bytes, &value, sizeof(T));
-  const std::uint16_t probe = 1;
-  unsigned char first;
-  std::memcpy(&first, &probe, 1);
-  if(first != 1) // big-endian host
-    std::reverse(bytes, bytes + sizeof(T));
-  out.write(reinterpret_cast<const char*>(bytes), sizeof(T));
-}
+public:
+  explicit Little_endian_writer(std::ostream& out) : out_(out) { buffer_.reserve(block_size); }
+  Little_endian_writer(const Little_endian_writer&) = delete;
+  Little_endian_writer& operator=(const Little_endian_writer&) = delete;
+  ~Little_endian_writer() { flush(); }
+
+  template <class T>
+  void put(T value)
+  {
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    const std::uint16_t probe = 1;
+    unsigned char first;
+    std::memcpy(&first, &probe, 1);
+    if(first != 1) // big-endian host
+      std::reverse(bytes, bytes + sizeof(T));
+    buffer_.insert(buffer_.end(), bytes, bytes + sizeof(T));
+    if(buffer_.size() >= block_size)
+      flush();
+  }
+  void flush()
+  {
+    if(!buffer_.empty())
+      out_.write(reinterpret_cast<const char*>(buffer_.data()), std::streamsize(buffer_.size()));
+    buffer_.clear();
+  }
+
+private:
+  static constexpr std::size_t block_size = std::size_t(1) << 20;
+  std::ostream& out_;
+  std::vector<unsigned char> buffer_;
+};
 
 } // namespace internal
 
@@ -160,16 +184,17 @@ void write_mesh(const std::string& path, const CGAL::Surface_mesh<Point>& mesh,
         << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar label\n"
         << "end_header\n";
     if(options.ply_binary) {
+      internal::Little_endian_writer le(out);
       for(V v : mesh.vertices())
         for(double x : xyz(v))
-          internal::put_le(out, x);
+          le.put(x);
       for(std::size_t i = 0; i < tris.size(); ++i) {
-        internal::put_le(out, std::uint8_t(3));
+        le.put(std::uint8_t(3));
         for(std::uint32_t x : tris[i])
-          internal::put_le(out, std::int32_t(x));
+          le.put(std::int32_t(x));
         for(std::uint8_t c : label_colour(labels[i]))
-          internal::put_le(out, c);
-        internal::put_le(out, labels[i]);
+          le.put(c);
+        le.put(labels[i]);
       }
     } else {
       for(V v : mesh.vertices()) {
@@ -189,7 +214,8 @@ void write_mesh(const std::string& path, const CGAL::Surface_mesh<Point>& mesh,
     char header[80] = {};
     std::strncpy(header, "Topological_simplification binary STL; attribute = label", sizeof(header) - 1);
     out.write(header, 80);
-    internal::put_le(out, std::uint32_t(tris.size()));
+    internal::Little_endian_writer le(out);
+    le.put(std::uint32_t(tris.size()));
     for(std::size_t i = 0; i < tris.size(); ++i) {
       const auto& a = pts[tris[i][0]];
       const auto& b = pts[tris[i][1]];
@@ -200,11 +226,11 @@ void write_mesh(const std::string& path, const CGAL::Surface_mesh<Point>& mesh,
       for(double& x : n)
         x = len > 0 ? x / len : 0;
       for(double x : n)
-        internal::put_le(out, float(x));
+        le.put(float(x));
       for(const auto* p : {&a, &b, &c})
         for(double x : *p)
-          internal::put_le(out, float(x));
-      internal::put_le(out, std::uint16_t(labels[i]));
+          le.put(float(x));
+      le.put(std::uint16_t(labels[i]));
     }
   }
   out.flush();
