@@ -1,8 +1,9 @@
 // Copyright (c) 2026 The Topological_simplification authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The threaded paths on one input large enough to take them: persistence
-// (dimension 0 beside the middle reduction), the two skeleton collapses,
+// The threaded paths on one input large enough to take them: the counting
+// sort of the lower-star filtration, persistence (dimension 0 beside the
+// middle reduction), the two skeleton collapses,
 // the mesh checks (self-intersections beside the others) and the
 // self-intersection test's ranges of grid cells. Each must give the same result on one
 // thread and on several. A small program of its own, without Catch2, so
@@ -98,6 +99,13 @@ int main(int argc, char** argv)
   const TS::Cubical_complex<3> K({N, N, N});
   const auto F = TS::make_lower_star_filtration(K, volume.values, 0.0);
   std::printf("%llu cells\n", (unsigned long long)F.size());
+  {
+    const auto R = TS::internal::make_lower_star_filtration_by_comparison_sort(K, volume.values, 0.0);
+    bool same = R.size() == F.size();
+    for(std::size_t p = 0; same && p < F.size(); ++p)
+      same = R.cell(p) == F.cell(p) && R.time(R.cell(p)) == F.time(F.cell(p));
+    expect(same, "lower-star filtration: the two-thread counting sort equals a comparison sort");
+  }
   using P = TS::Persistence<TS::Cubical_complex<3>, std::uint32_t>;
   const P one(K, F, TS::Persistence_options{true, true, true, 1});
   const P two(K, F, TS::Persistence_options{true, true, true, 2});

@@ -10,7 +10,10 @@
 // equal value, and every cell goes to the bucket (group of its highest
 // vertex, its dimension). Scattering cells in id order makes each bucket
 // sorted by id, which gives exactly the (time, dimension, id) order. The
-// benchmark compares it with a comparison sort of all cells.
+// benchmark compares it with a comparison sort of all cells. On large
+// complexes two threads count and scatter the two halves of the cell ids,
+// each with its own counts: the second half goes after the first in every
+// bucket, so the order is the same as on one thread.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_LOWER_STAR_FILTRATION_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_LOWER_STAR_FILTRATION_H
@@ -25,6 +28,8 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -63,6 +68,24 @@ std::vector<double> lower_star_vertex_times(const Complex& complex, const Values
     f[v] = t;
   }
   return f;
+}
+
+// Runs a() and b(), at the same time when `two` and a thread can be had.
+template <class A, class B>
+void run_both(bool two, A&& a, B&& b)
+{
+  std::thread t;
+  if(two) {
+    try {
+      t = std::thread(b);
+    } catch(const std::system_error&) { // in turn below
+    }
+  }
+  a();
+  if(t.joinable())
+    t.join();
+  else
+    b();
 }
 
 template <class Index>
@@ -131,21 +154,40 @@ Filtration<Index> make_lower_star_filtration(const Complex& complex, const Value
     return std::uint64_t(g) * dims + std::uint64_t(complex.cell_dimension(c));
   };
   std::vector<Index> order(n_cells), position(n_cells);
-  std::vector<Index> start(std::size_t(n_keys) + 1, Index(0));
-  for(std::uint64_t c = 0; c < n_cells; ++c) {
-    const std::uint64_t k = key_of(Cell(c));
-    ++start[std::size_t(k) + 1];
-    if(keep_keys)
-      position[c] = Index(k);
+  // Cells [0, half) counted in `start`, [half, n_cells) in `start2`.
+  const bool two = n_cells >= (std::uint64_t(1) << 20) && std::thread::hardware_concurrency() >= 2;
+  const std::uint64_t half = two ? n_cells / 2 : n_cells;
+  std::vector<Index> start(std::size_t(n_keys) + 1, Index(0)), start2(two ? std::size_t(n_keys) + 1 : 0, Index(0));
+  auto count = [&](std::uint64_t from, std::uint64_t to, std::vector<Index>& counts) {
+    for(std::uint64_t c = from; c < to; ++c) {
+      const std::uint64_t k = key_of(Cell(c));
+      ++counts[std::size_t(k) + 1];
+      if(keep_keys)
+        position[c] = Index(k);
+    }
+  };
+  internal::run_both(two, [&]() { count(0, half, start); }, [&]() { count(half, n_cells, start2); });
+  // Bucket k begins after all cells of lower buckets; in it, the first
+  // half's cells come first.
+  Index running = 0;
+  for(std::size_t k = 0; k < n_keys; ++k) {
+    const Index first = start[k + 1], second = two ? start2[k + 1] : Index(0);
+    start[k] = running;
+    if(two)
+      start2[k] = Index(running + first);
+    running = Index(running + first + second);
   }
-  for(std::size_t k = 1; k <= n_keys; ++k)
-    start[k] += start[k - 1];
-  for(std::uint64_t c = 0; c < n_cells; ++c) {
-    const std::uint64_t k = keep_keys ? std::uint64_t(position[c]) : key_of(Cell(c));
-    const Index p = start[std::size_t(k)]++;
-    order[p] = Index(c);
-    position[c] = p;
-  }
+  auto scatter = [&](std::uint64_t from, std::uint64_t to, std::vector<Index>& next) {
+    for(std::uint64_t c = from; c < to; ++c) {
+      const std::uint64_t k = keep_keys ? std::uint64_t(position[c]) : key_of(Cell(c));
+      const Index p = next[std::size_t(k)]++;
+      order[p] = Index(c);
+      position[c] = p;
+    }
+  };
+  internal::run_both(two, [&]() { scatter(0, half, start); }, [&]() { scatter(half, n_cells, start2); });
+  if(two)
+    start.swap(start2);
   // Now start[k] is the end of bucket k; the last bucket of a group ends it.
   const bool single = std::all_of(group_time.begin(), group_time.end(),
                                   [](double t) { return double(float(t)) == t; });
