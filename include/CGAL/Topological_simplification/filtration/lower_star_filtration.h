@@ -22,13 +22,13 @@
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/filtration/internal/radix_sort.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 
 #include <cmath>
 #include <cstdint>
 #include <iterator>
 #include <limits>
 #include <string>
-#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -68,24 +68,6 @@ std::vector<double> lower_star_vertex_times(const Complex& complex, const Values
     f[v] = t;
   }
   return f;
-}
-
-// Runs a() and b(), at the same time when `two` and a thread can be had.
-template <class A, class B>
-void run_both(bool two, A&& a, B&& b)
-{
-  std::thread t;
-  if(two) {
-    try {
-      t = std::thread(b);
-    } catch(const std::system_error&) { // in turn below
-    }
-  }
-  a();
-  if(t.joinable())
-    t.join();
-  else
-    b();
 }
 
 template <class Index>
@@ -166,7 +148,7 @@ Filtration<Index> make_lower_star_filtration(const Complex& complex, const Value
         position[c] = Index(k);
     }
   };
-  internal::run_both(two, [&]() { count(0, half, start); }, [&]() { count(half, n_cells, start2); });
+  internal::run_side_by_side(two, [&]() { count(0, half, start); }, [&]() { count(half, n_cells, start2); });
   // Bucket k begins after all cells of lower buckets; in it, the first
   // half's cells come first.
   Index running = 0;
@@ -185,7 +167,7 @@ Filtration<Index> make_lower_star_filtration(const Complex& complex, const Value
       position[c] = p;
     }
   };
-  internal::run_both(two, [&]() { scatter(0, half, start); }, [&]() { scatter(half, n_cells, start2); });
+  internal::run_side_by_side(two, [&]() { scatter(0, half, start); }, [&]() { scatter(half, n_cells, start2); });
   if(two)
     start.swap(start2);
   // Now start[k] is the end of bucket k; the last bucket of a group ends it.

@@ -49,6 +49,7 @@
 #include <CGAL/Topological_simplification/complexes/cell_complex_traits.h>
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/persistence/Persistence_pair.h>
 #include <CGAL/Topological_simplification/persistence/internal/column_reduction.h>
 #include <CGAL/Topological_simplification/persistence/internal/huge_pages.h>
@@ -57,11 +58,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
-#include <exception>
 #include <limits>
 #include <memory>
 #include <string>
-#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -269,44 +268,26 @@ private:
     std::vector<std::pair<Index, Index>> uf0_roots;
     std::size_t uf0_bytes = 0;
     double uf0_seconds = 0;
-    std::exception_ptr uf0_error;
-    auto run_uf0 = [&]() {
-      try {
+    internal::run_side_by_side(
+      with_uf0 && reduce_from >= reduce_to && use_two_threads(),
+      [&]() {
+        const auto t0 = Clock::now();
+        for(int k = reduce_from; k >= reduce_to; --k) {
+          reducers_.emplace_back(new Reducer(K_, order_, position_, partner_));
+          reducer_dim_.push_back(k);
+          reducers_.back()->reduce_dimension(k + 1, [&](Index p) { return int(dim_at_position_[p]); },
+                                             stats_.apparent_pairs);
+          note_memory(reducers_memory());
+        }
+        stats_.reduction_seconds = since(t0);
+      },
+      [&]() {
+        if(!with_uf0)
+          return;
         const auto t0 = Clock::now();
         uf0_bytes = dimension_0_union_find(uf0_roots);
         uf0_seconds = since(t0);
-      } catch(...) {
-        uf0_error = std::current_exception();
-      }
-    };
-    std::thread uf0_thread;
-    if(with_uf0 && reduce_from >= reduce_to && use_two_threads()) {
-      try {
-        uf0_thread = std::thread(run_uf0);
-      } catch(const std::system_error&) { // no second thread: in turn below
-      }
-    }
-    t = Clock::now();
-    try {
-      for(int k = reduce_from; k >= reduce_to; --k) {
-        reducers_.emplace_back(new Reducer(K_, order_, position_, partner_));
-        reducer_dim_.push_back(k);
-        reducers_.back()->reduce_dimension(k + 1, [&](Index p) { return int(dim_at_position_[p]); },
-                                           stats_.apparent_pairs);
-        note_memory(reducers_memory());
-      }
-    } catch(...) {
-      if(uf0_thread.joinable())
-        uf0_thread.join();
-      throw;
-    }
-    stats_.reduction_seconds = since(t);
-    if(uf0_thread.joinable())
-      uf0_thread.join();
-    else if(with_uf0)
-      run_uf0();
-    if(uf0_error)
-      std::rethrow_exception(uf0_error);
+      });
     if(with_uf0) {
       note_memory(uf0_bytes + reducers_memory());
       root_at_merge_.insert(root_at_merge_.end(), uf0_roots.begin(), uf0_roots.end());

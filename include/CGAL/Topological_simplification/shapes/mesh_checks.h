@@ -20,6 +20,7 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_MESH_CHECKS_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_MESH_CHECKS_H
 
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/shapes/internal/self_intersections.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -36,11 +37,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <exception>
 #include <limits>
 #include <sstream>
 #include <string>
-#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -228,119 +227,97 @@ Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_c
       ++r.border_edges;
   r.closed = r.border_edges == 0 && CGAL::is_closed(mesh);
 
-  // The self-intersection test (the longest check) runs on a second thread
-  // beside the checks below, which only read the mesh too. Same results.
+  // The self-intersection test (the longest check; same count as
+  // PMP::self_intersections(), degenerate faces included) runs on a second
+  // thread beside the other checks, which only read the mesh too.
   std::size_t degenerate_faces = 0;
-  std::exception_ptr self_intersection_error;
-  auto self_intersection_test = [&]() {
-    try {
-      internal::Self_intersection_statistics st;
-      r.self_intersecting_pairs = internal::count_self_intersections(mesh, !options.count_self_intersections, &st);
-      r.self_intersection_free = r.self_intersecting_pairs == 0;
-      degenerate_faces = st.degenerate_faces;
-    } catch(...) {
-      self_intersection_error = std::current_exception();
-    }
-  };
   const bool test_self_intersections = r.triangle_mesh && r.faces > 0;
   if(!r.triangle_mesh)
     r.self_intersection_checked = false;
-  std::thread self_intersection_thread;
-  if(test_self_intersections && r.faces >= 100000 && std::thread::hardware_concurrency() >= 2) {
-    try {
-      self_intersection_thread = std::thread(self_intersection_test);
-    } catch(const std::system_error&) { // no second thread: in turn below
-    }
-  }
-  struct Join // also when a check below throws
-  {
-    std::thread& t;
-    ~Join()
-    {
-      if(t.joinable())
-        t.join();
-    }
-  } join{self_intersection_thread};
-
-  // Edge-manifold: in a halfedge structure an edge has at most two faces, so
-  // a non-manifold edge shows as several edges between the same vertices.
-  {
-    std::vector<std::uint32_t> targets;
-    for(V v : mesh.vertices()) {
-      targets.clear();
-      if(mesh.halfedge(v) == Mesh::null_halfedge())
-        continue;
-      for(auto h : CGAL::halfedges_around_source(v, mesh)) // every edge at v once
-        targets.push_back(std::uint32_t(mesh.target(h)));
-      std::sort(targets.begin(), targets.end());
-      for(std::size_t i = 1; i < targets.size(); ++i)
-        if(targets[i] == targets[i - 1] && std::uint32_t(v) < targets[i])
-          ++r.non_manifold_edges;
-    }
-    r.edge_manifold = r.non_manifold_edges == 0;
-  }
-  {
-    // PMP::non_manifold_vertices is linear (is_non_manifold_vertex is linear per call).
-    std::vector<typename Mesh::Halfedge_index> umbrellas;
-    PMP::non_manifold_vertices(mesh, std::back_inserter(umbrellas));
-    std::vector<std::uint32_t> pinched;
-    for(auto h : umbrellas)
-      pinched.push_back(std::uint32_t(mesh.target(h)));
-    std::sort(pinched.begin(), pinched.end());
-    r.non_manifold_vertices = std::size_t(std::unique(pinched.begin(), pinched.end()) - pinched.begin());
-  }
-  r.vertex_manifold = r.non_manifold_vertices == 0;
-
-  // Components (through edges) and their counts.
+  auto self_intersection_test = [&]() {
+    if(!test_self_intersections)
+      return;
+    internal::Self_intersection_statistics st;
+    r.self_intersecting_pairs = internal::count_self_intersections(mesh, !options.count_self_intersections, &st);
+    r.self_intersection_free = r.self_intersecting_pairs == 0;
+    degenerate_faces = st.degenerate_faces;
+  };
   std::vector<std::size_t> component_ids(std::size_t(mesh.num_faces()) + 1, 0);
   auto component = CGAL::make_property_map(component_ids);
-  r.components = r.faces ? std::size_t(PMP::connected_components(mesh, component)) : 0;
-  r.shells.assign(r.components, Mesh_shell());
-  std::vector<std::size_t> vertex_component(std::size_t(mesh.num_vertices()) + 1, r.components);
-  std::vector<V> lowest(r.components, V());
-  for(F f : mesh.faces()) {
-    const std::size_t c = get(component, f);
-    ++r.shells[c].faces;
-    for(V v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-      if(vertex_component[std::size_t(v)] == r.components) {
-        vertex_component[std::size_t(v)] = c;
-        ++r.shells[c].vertices;
+  std::vector<V> lowest; // per shell, its lowest vertex
+  auto other_checks = [&]() {
+    // Edge-manifold: in a halfedge structure an edge has at most two faces, so
+    // a non-manifold edge shows as several edges between the same vertices.
+    {
+      std::vector<std::uint32_t> targets;
+      for(V v : mesh.vertices()) {
+        targets.clear();
+        if(mesh.halfedge(v) == Mesh::null_halfedge())
+          continue;
+        for(auto h : CGAL::halfedges_around_source(v, mesh)) // every edge at v once
+          targets.push_back(std::uint32_t(mesh.target(h)));
+        std::sort(targets.begin(), targets.end());
+        for(std::size_t i = 1; i < targets.size(); ++i)
+          if(targets[i] == targets[i - 1] && std::uint32_t(v) < targets[i])
+            ++r.non_manifold_edges;
       }
-      // Outside the test above: shells that touch at a vertex each get one.
-      if(lowest[c] == V() || mesh.point(v) < mesh.point(lowest[c]))
-        lowest[c] = v;
+      r.edge_manifold = r.non_manifold_edges == 0;
     }
-  }
-  for(auto e : mesh.edges()) {
-    auto h = mesh.halfedge(e);
-    F f = mesh.face(h);
-    if(f == Mesh::null_face())
-      f = mesh.face(mesh.opposite(h));
-    if(f != Mesh::null_face())
-      ++r.shells[get(component, f)].edges;
-  }
-  for(F f : mesh.faces()) {
-    auto h = mesh.halfedge(f);
-    const std::size_t c = get(component, f);
-    const Point& o = mesh.point(lowest[c]);
-    const Point& a = mesh.point(mesh.source(h));
-    const Point& b = mesh.point(mesh.target(h));
-    const Point& p = mesh.point(mesh.target(mesh.next(h)));
-    const auto u = a - o, v = b - o, w = p - o;
-    r.shells[c].signed_volume += CGAL::to_double(CGAL::scalar_product(u, CGAL::cross_product(v, w))) / 6.0;
-  }
-  for(auto& s : r.shells) {
-    s.euler_characteristic = (long long)s.vertices - (long long)s.edges + (long long)s.faces;
-    s.genus = (2 - s.euler_characteristic) / 2;
-  }
+    {
+      // PMP::non_manifold_vertices is linear (is_non_manifold_vertex is linear per call).
+      std::vector<typename Mesh::Halfedge_index> umbrellas;
+      PMP::non_manifold_vertices(mesh, std::back_inserter(umbrellas));
+      std::vector<std::uint32_t> pinched;
+      for(auto h : umbrellas)
+        pinched.push_back(std::uint32_t(mesh.target(h)));
+      std::sort(pinched.begin(), pinched.end());
+      r.non_manifold_vertices = std::size_t(std::unique(pinched.begin(), pinched.end()) - pinched.begin());
+    }
+    r.vertex_manifold = r.non_manifold_vertices == 0;
 
-  // Same count as PMP::self_intersections() (degenerate faces included).
-  if(self_intersection_thread.joinable())
-    self_intersection_thread.join();
-  else if(test_self_intersections)
-    self_intersection_test();
-  if(self_intersection_error)
-    std::rethrow_exception(self_intersection_error);
+    // Components (through edges) and their counts.
+    r.components = r.faces ? std::size_t(PMP::connected_components(mesh, component)) : 0;
+    r.shells.assign(r.components, Mesh_shell());
+    std::vector<std::size_t> vertex_component(std::size_t(mesh.num_vertices()) + 1, r.components);
+    lowest.assign(r.components, V());
+    for(F f : mesh.faces()) {
+      const std::size_t c = get(component, f);
+      ++r.shells[c].faces;
+      for(V v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+        if(vertex_component[std::size_t(v)] == r.components) {
+          vertex_component[std::size_t(v)] = c;
+          ++r.shells[c].vertices;
+        }
+        // Outside the test above: shells that touch at a vertex each get one.
+        if(lowest[c] == V() || mesh.point(v) < mesh.point(lowest[c]))
+          lowest[c] = v;
+      }
+    }
+    for(auto e : mesh.edges()) {
+      auto h = mesh.halfedge(e);
+      F f = mesh.face(h);
+      if(f == Mesh::null_face())
+        f = mesh.face(mesh.opposite(h));
+      if(f != Mesh::null_face())
+        ++r.shells[get(component, f)].edges;
+    }
+    for(F f : mesh.faces()) {
+      auto h = mesh.halfedge(f);
+      const std::size_t c = get(component, f);
+      const Point& o = mesh.point(lowest[c]);
+      const Point& a = mesh.point(mesh.source(h));
+      const Point& b = mesh.point(mesh.target(h));
+      const Point& p = mesh.point(mesh.target(mesh.next(h)));
+      const auto u = a - o, v = b - o, w = p - o;
+      r.shells[c].signed_volume += CGAL::to_double(CGAL::scalar_product(u, CGAL::cross_product(v, w))) / 6.0;
+    }
+    for(auto& s : r.shells) {
+      s.euler_characteristic = (long long)s.vertices - (long long)s.edges + (long long)s.faces;
+      s.genus = (2 - s.euler_characteristic) / 2;
+    }
+  };
+  internal::run_side_by_side(test_self_intersections && r.faces >= 100000 && std::thread::hardware_concurrency() >= 2,
+                             other_checks, self_intersection_test);
 
   // Nesting parity of each shell (a segment query cannot meet a degenerate face).
   if(r.components > 1 && degenerate_faces > 0)

@@ -25,14 +25,12 @@
 
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 
 #include <cstdint>
-#include <exception>
 #include <limits>
 #include <queue>
 #include <stdexcept>
-#include <system_error>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -142,34 +140,9 @@ public:
   void collapse_both(const Complex& K, const Filtration<Index>& F, const ShapeProtected& protect_shape,
                      const BackgroundProtected& protect_background, bool two_threads)
   {
-    std::exception_ptr background_error;
-    auto background = [&]() {
-      try {
-        collapse<Background_side>(K, F, protect_background);
-      } catch(...) {
-        background_error = std::current_exception();
-      }
-    };
-    std::thread helper;
-    if(two_threads) {
-      try {
-        helper = std::thread(background);
-      } catch(const std::system_error&) { // no second thread: in turn below
-      }
-    }
-    try {
-      collapse<Shape_side>(K, F, protect_shape);
-    } catch(...) {
-      if(helper.joinable())
-        helper.join();
-      throw;
-    }
-    if(helper.joinable())
-      helper.join();
-    else
-      background();
-    if(background_error)
-      std::rethrow_exception(background_error);
+    run_side_by_side(
+      two_threads, [&]() { collapse<Shape_side>(K, F, protect_shape); },
+      [&]() { collapse<Background_side>(K, F, protect_background); });
   }
 
   // Collapses the side `Side` of `F`, never removing a cell of `protect`

@@ -1,0 +1,61 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Two independent pieces of work on two threads, or one after the other:
+// the phases that use a second thread (lower-star counting sort,
+// persistence, skeletons, mesh checks) share this, so that the fallback to
+// one thread and the passing of exceptions are written once.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIDE_BY_SIDE_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIDE_BY_SIDE_H
+
+#include <exception>
+#include <system_error>
+#include <thread>
+
+namespace CGAL {
+namespace Topological_simplification {
+namespace internal {
+
+// Runs side() on a second thread while main() runs on this one when `two`
+// holds and a thread can be created; otherwise main() and then side(). The
+// two must not write data that the other reads. An exception of main() is
+// rethrown once side() has ended; one of side() after main() has ended.
+template <class Main, class Side>
+void run_side_by_side(bool two, Main&& main, Side&& side)
+{
+  std::exception_ptr side_error;
+  auto guarded_side = [&]() {
+    try {
+      side();
+    } catch(...) {
+      side_error = std::current_exception();
+    }
+  };
+  std::thread helper;
+  if(two) {
+    try {
+      helper = std::thread(guarded_side);
+    } catch(const std::system_error&) { // no second thread: in turn below
+    }
+  }
+  try {
+    main();
+  } catch(...) {
+    if(helper.joinable())
+      helper.join();
+    throw;
+  }
+  if(helper.joinable())
+    helper.join();
+  else
+    guarded_side();
+  if(side_error)
+    std::rethrow_exception(side_error);
+}
+
+} // namespace internal
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIDE_BY_SIDE_H
