@@ -120,7 +120,8 @@ void check_persistence(const Complex& K, const TS::Filtration<std::uint32_t>& F,
   REQUIRE(!ref.used_union_find_dimension_0());
   if(K.dimension() >= 1)
     REQUIRE(per.used_union_find_dimension_0());
-  // One thread, and two (dimension 0 beside the middle reduction): the same
+  // One thread, and two (apparent pairs and dimension 0 beside dimension
+  // n-1, generators beside co-generators): the same
   // pairs, generators and co-generators, bit for bit.
   for(std::size_t threads : {1, 2}) {
     TS::Persistence_options o;

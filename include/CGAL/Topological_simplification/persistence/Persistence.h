@@ -15,12 +15,14 @@
 //    matrix restricted to these two dimensions is a graph incidence
 //    matrix). Falls back to reduction when an (n-1)-cell has more than two
 //    co-facets;
-//  - dimensions 1..n-2: twist reduction (clearing by the pairs of the
-//    dimension above), apparent pairs detected without building columns,
-//    non-apparent reduced columns stored in one pool.
-//  - dimension 0 runs on a second thread, beside the middle reduction,
-//    when the machine has one and the complex is large (they share no
-//    data that one writes and the other reads); the result is the same;
+//  - dimensions 1..n-2: apparent pairs first, found in cell id order
+//    without building columns; then twist reduction (clearing by the pairs
+//    of the dimension above) of the other columns, the non-apparent
+//    reduced columns stored in one pool;
+//  - the apparent pairs and dimension 0 run on a second thread, beside
+//    dimension n-1, when the machine has one and the complex is large
+//    (each writes the partners of its own cells only and none reads a
+//    partner); the result is the same, bit for bit;
 //  - the union-find nodes are compact on cubical grids (vertex ids, cube
 //    indices: one entry per node, not per cell), each with the elder key
 //    next to its parent; large cell-indexed arrays are advised for huge
@@ -78,9 +80,10 @@ struct Persistence_options
   /// dimension goes through column reduction (a reference path for tests).
   bool use_union_find = true;
   /// Threads: 0 (default) for two on a machine that has them when the
-  /// complex has 2^20 cells or more, else one. With two, the union-find of
-  /// dimension 0 runs while the middle dimensions are reduced (they share no
-  /// data it writes); the result is the same, bit for bit.
+  /// complex has 2^20 cells or more, else one. With two, the apparent pairs
+  /// and the union-find of dimension 0 are found while the union-find of
+  /// dimension n-1 runs (they share no data that one writes and another
+  /// reads); the result is the same, bit for bit.
   std::size_t threads = 0;
 };
 
@@ -90,6 +93,7 @@ struct Persistence_statistics
 {
   double setup_seconds = 0;       ///< dimensions per position, partner array
   double union_find_seconds = 0;  ///< dimensions 0 and n-1
+  double apparent_seconds = 0;    ///< apparent pairs of the middle dimensions (beside dimension n-1)
   double reduction_seconds = 0;   ///< middle dimensions (or all, without union-find)
   double pairs_seconds = 0;       ///< pair list, activity, ranking
   double generators_seconds = 0;  ///< generators and co-generators
@@ -211,11 +215,16 @@ private:
     return Cell_span(cells.data() + offsets[slot], offsets[slot + 1] - offsets[slot]);
   }
 
-  // Dimension per position; bit 7 flags an (n-1)-cell paired by the top
-  // dimension union-find, so that the twist pass skips it without reading
-  // its partner (a random access).
-  static constexpr std::uint8_t cleared_flag = 0x80;
-  int dim_at(std::size_t p) const { return int(dim_at_position_[p] & 0x7f); }
+  // Dimension per position (read only once set, by every phase).
+  int dim_at(std::size_t p) const { return int(dim_at_position_[p]); }
+  // Whether the column at position p was paired in phase 1 (the death of an
+  // apparent pair, or an (n-1)-cell paired by the top dimension): the twist
+  // pass skips it without reading its partner (a random access).
+  bool paired_in_phase_1(const std::vector<std::uint64_t>& apparent_at, Index p) const
+  {
+    const std::uint64_t w = apparent_at[p >> 6] | (cleared_at_.empty() ? 0 : cleared_at_[p >> 6]);
+    return (w >> (p & 63)) & 1u;
+  }
   Index pos(Index c) const { return position_[c]; }
 
   void note_memory(std::size_t extra)
@@ -248,52 +257,73 @@ private:
     stats_.setup_seconds = since(t);
     note_memory(0);
 
-    // Top dimension first (its births clear columns below), then middle
-    // dimensions from high to low, then dimension 0.
-    int reduce_from = n_ - 1;
-    if(n_ >= 2 && options_.use_union_find) {
-      t = Clock::now();
-      uf_top_ = top_dimension_union_find();
-      if(uf_top_)
-        reduce_from = n_ - 2;
-      stats_.union_find_seconds += since(t);
-    }
+    // Phase 1, on two threads: the top dimension by union-find on one; on
+    // the other the apparent pairs of the middle dimensions (found in cell
+    // id order, local reads) and then dimension 0. Each writes the partners
+    // of its own cells only (positive (n-1)-cells and top cells; negative
+    // middle cells of apparent pairs and their facets; vertices and the
+    // edges that join two components) and its own marks, and none reads a
+    // partner. Phase 2: the twist reduction of the middle dimensions, from
+    // high to low (the births of each pass clear columns of the next),
+    // skipping the columns paired in phase 1.
     const int reduce_to = options_.use_union_find ? 1 : 0;
-    // Dimension 0 writes the partners of vertices and of the edges that
-    // join two components, and its own union-find; the middle reduction
-    // reads and writes the partners of higher cells and of the youngest
-    // edges of cycles, which never join two components, and only reads the
-    // rest. So the two may run at the same time.
+    const bool with_top = n_ >= 2 && options_.use_union_find;
     const bool with_uf0 = options_.use_union_find && n_ >= 1;
+    std::vector<std::uint64_t> apparent_at; // positions of the deaths of apparent pairs
     std::vector<std::pair<Index, Index>> uf0_roots;
     std::size_t uf0_bytes = 0;
-    double uf0_seconds = 0;
-    internal::run_side_by_side(
-      with_uf0 && reduce_from >= reduce_to && use_two_threads(),
-      [&]() {
-        const auto t0 = Clock::now();
-        for(int k = reduce_from; k >= reduce_to; --k) {
-          reducers_.emplace_back(new Reducer(K_, order_, position_, partner_));
-          reducer_dim_.push_back(k);
-          reducers_.back()->reduce_dimension(k + 1, [&](Index p) { return int(dim_at_position_[p]); },
-                                             stats_.apparent_pairs);
-          note_memory(reducers_memory());
-        }
-        stats_.reduction_seconds = since(t0);
-      },
-      [&]() {
-        if(!with_uf0)
-          return;
-        const auto t0 = Clock::now();
+    double top_seconds = 0, uf0_seconds = 0;
+    auto below_top = [&](int highest_column_dimension) {
+      auto t0 = Clock::now();
+      stats_.apparent_pairs = mark_apparent_pairs(reduce_to + 1, highest_column_dimension, apparent_at);
+      stats_.apparent_seconds = since(t0);
+      if(with_uf0) {
+        t0 = Clock::now();
+        uf0_roots.clear();
         uf0_bytes = dimension_0_union_find(uf0_roots);
         uf0_seconds = since(t0);
-      });
+      }
+    };
+    internal::run_side_by_side(
+      with_top && use_two_threads(),
+      [&]() {
+        if(!with_top)
+          return;
+        const auto t0 = Clock::now();
+        uf_top_ = top_dimension_union_find();
+        top_seconds = since(t0);
+      },
+      [&]() { below_top(with_top ? n_ - 1 : n_); });
+    if(with_top && !uf_top_) { // not a pseudo-manifold: the top dimension is reduced too, from a clean start
+      std::fill(partner_.begin(), partner_.end(), none());
+      std::vector<std::uint64_t>().swap(cleared_at_);
+      root_at_merge_.clear();
+      below_top(n_);
+    }
+    stats_.union_find_seconds = top_seconds + uf0_seconds;
+    note_memory(uf0_bytes + (apparent_at.capacity() + cleared_at_.capacity()) * sizeof(std::uint64_t));
     if(with_uf0) {
-      note_memory(uf0_bytes + reducers_memory());
       root_at_merge_.insert(root_at_merge_.end(), uf0_roots.begin(), uf0_roots.end());
       uf0_ = true;
-      stats_.union_find_seconds += uf0_seconds;
     }
+
+    const int reduce_from = uf_top_ ? n_ - 2 : n_ - 1;
+    t = Clock::now();
+    for(int k = reduce_from; k >= reduce_to; --k) {
+      reducers_.emplace_back(new Reducer(K_, order_, position_, partner_));
+      reducer_dim_.push_back(k);
+      // Columns paired in phase 1 read as another dimension.
+      reducers_.back()->reduce_dimension(
+        k + 1,
+        [&](Index p) {
+          return paired_in_phase_1(apparent_at, p) ? -1 : int(dim_at_position_[p]);
+        },
+        stats_.apparent_pairs);
+      note_memory(reducers_memory() + (apparent_at.capacity() + cleared_at_.capacity()) * sizeof(std::uint64_t));
+    }
+    stats_.reduction_seconds = since(t);
+    std::vector<std::uint64_t>().swap(apparent_at);
+    std::vector<std::uint64_t>().swap(cleared_at_);
     for(const auto& r : reducers_) {
       stats_.stored_columns += r->stored_columns();
       stats_.stored_entries += r->stored_entries();
@@ -308,6 +338,8 @@ private:
     if(options_.generators || options_.cogenerators)
       compute_generators();
     stats_.generators_seconds = since(t);
+    stats_.stored_columns += cogenerator_columns_;
+    stats_.stored_entries += cogenerator_entries_;
     note_memory(reducers_memory() + pairs_.capacity() * sizeof(Pair) + result_arrays_bytes());
 
     for(auto& r : reducers_)
@@ -375,6 +407,45 @@ private:
     return uf.memory_bytes();
   }
 
+  // The apparent pairs (r, c) with c of dimension lo..hi: r the youngest
+  // facet of c and c the oldest co-facet of r. They are pairs of the
+  // reduction (no earlier column can reach r), so their partners are set
+  // here and the twist passes skip the positions of c, marked in `at`.
+  // Reads positions only; writes the partners of these cells only. Returns
+  // their number.
+  std::size_t mark_apparent_pairs(int lo, int hi, std::vector<std::uint64_t>& at)
+  {
+    at.assign((std::size_t(N_) + 64) / 64, 0);
+    std::size_t count = 0;
+    if(lo > hi)
+      return 0;
+    for(Index c = 0; c < N_; ++c) {
+      const int d = K_.cell_dimension(Cell(c));
+      if(d < lo || d > hi)
+        continue;
+      Index r = none(), pr = 0;
+      K_.for_each_facet(Cell(c), [&](Cell f) {
+        const Index p = pos(Index(f));
+        if(r == none() || p > pr) {
+          r = Index(f);
+          pr = p;
+        }
+      });
+      if(r == none())
+        continue;
+      const Index pc = pos(c);
+      bool oldest = true;
+      K_.for_each_cofacet(Cell(r), [&](Cell g) { oldest = oldest && pos(Index(g)) >= pc; });
+      if(!oldest)
+        continue;
+      partner_[r] = c;
+      partner_[c] = r;
+      at[pc >> 6] |= std::uint64_t(1) << (pc & 63);
+      ++count;
+    }
+    return count;
+  }
+
   bool use_two_threads() const
   {
     if(options_.threads != 0)
@@ -382,8 +453,8 @@ private:
     return std::size_t(N_) >= (std::size_t(1) << 20) && std::thread::hardware_concurrency() >= 2;
   }
 
-  // Dimension n-1 by duality. Runs first; returns false, with the partner
-  // array reset, when some (n-1)-cell has more than two co-facets. Roots
+  // Dimension n-1 by duality. Runs first; returns false when some
+  // (n-1)-cell has more than two co-facets (partners then need a reset). Roots
   // keep the position of their youngest top cell (the oldest in the
   // reversed order); the outside node is older than all.
   bool top_dimension_union_find()
@@ -400,6 +471,7 @@ private:
       uf.init(Index(t), std::size_t(c) < std::size_t(N_) && K_.cell_dimension(Cell(c)) == n_ ? pos(c) : Index(0));
     }
     uf.init(outside, outside_key);
+    cleared_at_.assign((std::size_t(N_) + 64) / 64, 0);
     const Index split = Index(F_.number_of_negative_cells());
     for(Index p = N_; p-- > 0;) {
       if(dim_at(p) != n_ - 1)
@@ -407,13 +479,8 @@ private:
       const Index s = order_[p];
       Index ends[2];
       const int m = internal::dual_edge_end_nodes(K_, nodes, Cell(s), outside, ends);
-      if(m > 2) { // not a pseudo-manifold: reduction instead
-        std::fill(partner_.begin(), partner_.end(), none());
-        for(auto& d : dim_at_position_)
-          d &= std::uint8_t(~cleared_flag);
-        root_at_merge_.clear();
+      if(m > 2) // not a pseudo-manifold: reduction instead (compute() resets what was written)
         return false;
-      }
       if(m == 0)
         continue; // zero column in the anti-transposed matrix
       Index a = uf.find(ends[0]), b = uf.find(ends[1]);
@@ -425,7 +492,7 @@ private:
       const Index bc = Index(nodes.top_cell(b));
       partner_[s] = bc;
       partner_[bc] = s;
-      dim_at_position_[p] |= cleared_flag;
+      cleared_at_[p >> 6] |= std::uint64_t(1) << (p & 63);
       if(p < split && pos(bc) >= split)
         root_at_merge_.emplace_back(s, a == outside ? none() : Index(nodes.top_cell(a)));
     }
@@ -484,24 +551,32 @@ private:
     return it != root_at_merge_.end() && it->first == key_cell ? it->second : none();
   }
 
-  void mark(Index c) { visited_[c >> 6] |= std::uint64_t(1) << (c & 63); }
-  bool marked(Index c) const { return (visited_[c >> 6] >> (c & 63)) & 1u; }
-  void unmark_all(const std::vector<Index>& cells)
+  // The marks and the list of a breadth-first search over components; one
+  // per thread.
+  struct Component_scratch
   {
-    for(Index c : cells)
-      visited_[c >> 6] &= ~(std::uint64_t(1) << (c & 63));
-  }
+    std::vector<std::uint64_t> visited;
+    std::vector<Index> component;
+    explicit Component_scratch(std::size_t n) : visited((n + 64) / 64, 0) {}
+    void mark(Index c) { visited[c >> 6] |= std::uint64_t(1) << (c & 63); }
+    bool marked(Index c) const { return (visited[c >> 6] >> (c & 63)) & 1u; }
+    void unmark_all()
+    {
+      for(Index c : component)
+        visited[c >> 6] &= ~(std::uint64_t(1) << (c & 63));
+    }
+  };
 
   // S = component of `start` over the links accepted by `crosses(link)`;
   // then the links with exactly one end in S (the boundary of S, with
   // `Links` = co-facets for dimension 0, facets for the dual).
   template <bool Dual, class Crosses>
-  void boundary_of_component(Index start, Crosses crosses, std::vector<Index>& out)
+  void boundary_of_component(Index start, Crosses crosses, Component_scratch& scratch, std::vector<Index>& out) const
   {
-    std::vector<Index>& S = scratch_;
+    std::vector<Index>& S = scratch.component;
     S.clear();
     S.push_back(start);
-    mark(start);
+    scratch.mark(start);
     auto for_each_link = [&](Index x, auto&& f) {
       if(Dual)
         K_.for_each_facet(Cell(x), [&](Cell l) { f(Index(l)); });
@@ -526,8 +601,8 @@ private:
         if(!crosses(l))
           return;
         const Index y = other_end(l, x);
-        if(y != none() && !marked(y)) {
-          mark(y);
+        if(y != none() && !scratch.marked(y)) {
+          scratch.mark(y);
           S.push_back(y);
         }
       });
@@ -536,10 +611,10 @@ private:
     for(const Index x : S)
       for_each_link(x, [&](Index l) {
         const Index y = other_end(l, x);
-        if(y == none() || !marked(y))
+        if(y == none() || !scratch.marked(y))
           out.push_back(l);
       });
-    unmark_all(S);
+    scratch.unmark_all();
   }
 
   void sort_by_position(std::vector<Index>& cells) const
@@ -547,104 +622,134 @@ private:
     std::sort(cells.begin(), cells.end(), [&](Index a, Index b) { return pos(a) < pos(b); });
   }
 
+  // Kind of an active pair for the timings: dimension 0 by union-find, top
+  // dimension by union-find, middle.
+  int generator_kind(const Pair& pr) const
+  {
+    return (pr.dimension == 0 && uf0_) ? 0 : (uf_top_ && pr.dimension == n_ - 1) ? 1 : 2;
+  }
+
+  // Generators and co-generators are independent computations that only
+  // read the pairs and the twist passes' stored columns (the homology
+  // reducers need no new column: every column they lack is apparent), so
+  // they run on two threads when there are two, each with its own scratch.
   void compute_generators()
   {
     std::sort(root_at_merge_.begin(), root_at_merge_.end());
-    visited_.assign((std::size_t(N_) + 64) / 64, 0);
-    std::vector<Index> cells;
-    std::unique_ptr<Coreducer> coreducer;
-    const std::size_t na = active_sorted_.size();
-    gen_offsets_.assign(1, 0);
-    cogen_offsets_.assign(1, 0);
-    for(std::size_t slot = 0; slot < na; ++slot) {
-      const Pair& pr = pairs_[active_sorted_[slot]];
-      const int k = pr.dimension;
-      const Index b = pr.birth, d = pr.death;
-      const bool top = uf_top_ && k == n_ - 1;
-      const auto tk = Clock::now();
-      const int kind = (k == 0 && uf0_) ? 0 : top ? 1 : 2;
-      if(options_.generators) {
-        bool ok = true;
-        cells.clear();
-        if(pr.is_essential()) {
-          if(k == 0)
-            cells.push_back(b);
-          else
-            ok = false;
-        } else if(k == 0 && uf0_) {
-          cells.push_back(merge_root(d));
-          cells.push_back(b);
-        } else if(top) {
-          const Index pd = pos(d);
-          boundary_of_component<true>(
-            d,
-            [&](Index s) {
-              const Index q = partner_[s];
-              return q != none() && pos(q) > pos(s) && pos(q) < pd;
-            },
-            cells);
-        } else
-          reducer_for(k)->exhaustive(d, cells);
-        if(!ok)
-          unsupported_gen_.push_back(slot);
-        sort_by_position(cells);
-        generators_.insert(generators_.end(), cells.begin(), cells.end());
-        gen_offsets_.push_back(generators_.size());
-      }
-      stats_.generator_seconds_by_kind[kind] += since(tk);
-      const auto tc = Clock::now();
-      if(options_.cogenerators) {
-        cells.clear();
-        if(pr.is_essential()) {
-          // no death, no positive cells: empty
-        } else if(k == 0 && uf0_) {
-          const Index pb = pos(b);
-          boundary_of_component<false>(
-            b,
-            [&](Index e) {
-              const Index q = partner_[e];
-              return q != none() && pos(q) < pos(e) && pos(q) > pb;
-            },
-            cells);
-        } else if(top) {
-          cells.push_back(d);
-          const Index r = merge_root(b);
-          if(r != none())
-            cells.push_back(r);
-        } else {
-          if(!coreducer) {
-            coreducer.reset(new Coreducer(K_, order_, position_, partner_));
-            coreducer->set_lazy();
-            // The columns it needs are those of middle-dimension pairs, all
-            // found by the twist passes.
-            std::vector<const std::vector<std::uint64_t>*> stored;
-            for(const auto& r : reducers_)
-              stored.push_back(&r->stored_bitmap());
-            coreducer->set_apparent_oracle(std::move(stored));
-          }
-          coreducer->exhaustive(b, cells);
-        }
-        sort_by_position(cells);
-        cogenerators_.insert(cogenerators_.end(), cells.begin(), cells.end());
-        cogen_offsets_.push_back(cogenerators_.size());
-      }
-      stats_.generator_seconds_by_kind[kind == 2 ? 3 : kind] += since(tc);
-      if(coreducer)
-        note_memory(reducers_memory() + coreducer->memory_bytes() + pairs_.capacity() * sizeof(Pair) +
-                    result_arrays_bytes() + visited_.capacity() * 8);
+    double gen_seconds[3] = {0, 0, 0}, cogen_seconds[3] = {0, 0, 0};
+    std::size_t cogen_bytes = 0;
+    internal::run_side_by_side(
+      options_.generators && options_.cogenerators && use_two_threads(),
+      [&]() {
+        if(options_.generators)
+          generator_lists(gen_seconds);
+      },
+      [&]() {
+        if(options_.cogenerators)
+          cogenerator_lists(cogen_seconds, cogen_bytes);
+      });
+    for(int kind = 0; kind < 3; ++kind) {
+      stats_.generator_seconds_by_kind[kind] += gen_seconds[kind];
+      stats_.generator_seconds_by_kind[kind == 2 ? 3 : kind] += cogen_seconds[kind];
     }
+    note_memory(reducers_memory() + cogen_bytes + pairs_.capacity() * sizeof(Pair) + result_arrays_bytes() +
+                2 * ((std::size_t(N_) + 64) / 64) * sizeof(std::uint64_t));
     if(!options_.generators)
       gen_offsets_.clear();
     if(!options_.cogenerators)
       cogen_offsets_.clear();
-    if(coreducer) {
-      stats_.stored_columns += coreducer->stored_columns();
-      stats_.stored_entries += coreducer->stored_entries();
-    }
-    std::vector<std::uint64_t>().swap(visited_);
-    std::vector<Index>().swap(scratch_);
     generators_.shrink_to_fit();
     cogenerators_.shrink_to_fit();
+  }
+
+  void generator_lists(double* seconds)
+  {
+    Component_scratch scratch(N_);
+    std::vector<Index> cells;
+    gen_offsets_.assign(1, 0);
+    for(std::size_t slot = 0; slot < active_sorted_.size(); ++slot) {
+      const Pair& pr = pairs_[active_sorted_[slot]];
+      const Index b = pr.birth, d = pr.death;
+      const int kind = generator_kind(pr);
+      const auto t0 = Clock::now();
+      cells.clear();
+      if(pr.is_essential()) {
+        if(pr.dimension == 0)
+          cells.push_back(b);
+        else
+          unsupported_gen_.push_back(slot);
+      } else if(kind == 0) {
+        cells.push_back(merge_root(d));
+        cells.push_back(b);
+      } else if(kind == 1) {
+        const Index pd = pos(d);
+        boundary_of_component<true>(
+          d,
+          [&](Index s) {
+            const Index q = partner_[s];
+            return q != none() && pos(q) > pos(s) && pos(q) < pd;
+          },
+          scratch, cells);
+      } else
+        reducer_for(pr.dimension)->exhaustive(d, cells);
+      sort_by_position(cells);
+      generators_.insert(generators_.end(), cells.begin(), cells.end());
+      gen_offsets_.push_back(generators_.size());
+      seconds[kind] += since(t0);
+    }
+  }
+
+  void cogenerator_lists(double* seconds, std::size_t& coreducer_bytes)
+  {
+    Component_scratch scratch(N_);
+    std::vector<Index> cells;
+    std::unique_ptr<Coreducer> coreducer;
+    cogen_offsets_.assign(1, 0);
+    for(std::size_t slot = 0; slot < active_sorted_.size(); ++slot) {
+      const Pair& pr = pairs_[active_sorted_[slot]];
+      const Index b = pr.birth, d = pr.death;
+      const int kind = generator_kind(pr);
+      const auto t0 = Clock::now();
+      cells.clear();
+      if(pr.is_essential()) {
+        // no death, no positive cells: empty
+      } else if(kind == 0) {
+        const Index pb = pos(b);
+        boundary_of_component<false>(
+          b,
+          [&](Index e) {
+            const Index q = partner_[e];
+            return q != none() && pos(q) < pos(e) && pos(q) > pb;
+          },
+          scratch, cells);
+      } else if(kind == 1) {
+        cells.push_back(d);
+        const Index r = merge_root(b);
+        if(r != none())
+          cells.push_back(r);
+      } else {
+        if(!coreducer) {
+          coreducer.reset(new Coreducer(K_, order_, position_, partner_));
+          coreducer->set_lazy();
+          // The columns it needs are those of middle-dimension pairs, all
+          // found by the twist passes.
+          std::vector<const std::vector<std::uint64_t>*> stored;
+          for(const auto& r : reducers_)
+            stored.push_back(&r->stored_bitmap());
+          coreducer->set_apparent_oracle(std::move(stored));
+        }
+        coreducer->exhaustive(b, cells);
+        coreducer_bytes = std::max(coreducer_bytes, coreducer->memory_bytes());
+      }
+      sort_by_position(cells);
+      cogenerators_.insert(cogenerators_.end(), cells.begin(), cells.end());
+      cogen_offsets_.push_back(cogenerators_.size());
+      seconds[kind] += since(t0);
+    }
+    if(coreducer) {
+      cogenerator_columns_ = coreducer->stored_columns();
+      cogenerator_entries_ = coreducer->stored_entries();
+    }
   }
 
   const Complex& K_;
@@ -657,12 +762,12 @@ private:
   bool uf0_ = false, uf_top_ = false;
 
   std::vector<std::uint8_t> dim_at_position_;
+  std::vector<std::uint64_t> cleared_at_; // positions of the (n-1)-cells paired by the top dimension
   std::vector<Index> partner_;
   std::vector<std::unique_ptr<Reducer>> reducers_;
   std::vector<int> reducer_dim_;
   std::vector<std::pair<Index, Index>> root_at_merge_; // (death edge or birth (n-1)-cell, older root)
-  std::vector<std::uint64_t> visited_;
-  std::vector<Index> scratch_;
+  std::size_t cogenerator_columns_ = 0, cogenerator_entries_ = 0; // of the lazy co-generator reduction
 
   std::vector<Pair> pairs_;
   std::vector<std::vector<std::size_t>> active_;

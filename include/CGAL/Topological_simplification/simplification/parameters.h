@@ -104,7 +104,8 @@ struct Simplification_parameters
     return p;
   }
   /// How many threads the phases that have a second one use (persistence:
-  /// dimension 0 beside the middle reduction; skeletons: the background
+  /// apparent pairs and dimension 0 beside dimension n-1, co-generators
+  /// beside generators; skeletons: the background
   /// side beside the shape side): 0 (default) for two on a machine that has
   /// them when the complex has 2^20 cells or more, 1 for one. The result is
   /// the same, bit for bit, whatever the number.
