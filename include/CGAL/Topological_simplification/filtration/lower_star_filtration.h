@@ -29,7 +29,6 @@
 #include <iterator>
 #include <limits>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -137,7 +136,7 @@ Filtration<Index> make_lower_star_filtration(const Complex& complex, const Value
   };
   std::vector<Index> order(n_cells), position(n_cells);
   // Cells [0, half) counted in `start`, [half, n_cells) in `start2`.
-  const bool two = n_cells >= (std::uint64_t(1) << 20) && std::thread::hardware_concurrency() >= 2;
+  const bool two = internal::use_second_thread(n_cells);
   const std::uint64_t half = two ? n_cells / 2 : n_cells;
   std::vector<Index> start(std::size_t(n_keys) + 1, Index(0)), start2(two ? std::size_t(n_keys) + 1 : 0, Index(0));
   auto count = [&](std::uint64_t from, std::uint64_t to, std::vector<Index>& counts) {

@@ -9,6 +9,8 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIDE_BY_SIDE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIDE_BY_SIDE_H
 
+#include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <system_error>
 #include <thread>
@@ -16,6 +18,18 @@
 namespace CGAL {
 namespace Topological_simplification {
 namespace internal {
+
+// The default choice of the phases that have a second thread: two when the
+// work is large enough to pay for a thread (2^20 cells or more, by
+// default) and the machine has two cores; `requested` (1, 2, ...) decides
+// instead when it is not 0.
+inline bool use_second_thread(std::uint64_t cells, std::size_t requested = 0,
+                              std::uint64_t threshold = std::uint64_t(1) << 20)
+{
+  if(requested != 0)
+    return requested >= 2;
+  return cells >= threshold && std::thread::hardware_concurrency() >= 2;
+}
 
 // Runs side() on a second thread while main() runs on this one when `two`
 // holds and a thread can be created; otherwise main() and then side(). The

@@ -63,7 +63,6 @@
 #include <limits>
 #include <memory>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -448,9 +447,7 @@ private:
 
   bool use_two_threads() const
   {
-    if(options_.threads != 0)
-      return options_.threads >= 2;
-    return std::size_t(N_) >= (std::size_t(1) << 20) && std::thread::hardware_concurrency() >= 2;
+    return internal::use_second_thread(std::uint64_t(N_), options_.threads);
   }
 
   // Dimension n-1 by duality. Runs first; returns false when some

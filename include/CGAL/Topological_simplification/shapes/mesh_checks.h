@@ -40,7 +40,6 @@
 #include <limits>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -316,7 +315,7 @@ Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_c
       s.genus = (2 - s.euler_characteristic) / 2;
     }
   };
-  internal::run_side_by_side(test_self_intersections && r.faces >= 100000 && std::thread::hardware_concurrency() >= 2,
+  internal::run_side_by_side(test_self_intersections && internal::use_second_thread(r.faces, 0, 100000),
                              other_checks, self_intersection_test);
 
   // Nesting parity of each shell (a segment query cannot meet a degenerate face).

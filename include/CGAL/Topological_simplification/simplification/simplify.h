@@ -15,6 +15,7 @@
 #include <CGAL/Topological_simplification/complexes/cell_complex_traits.h>
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/persistence/internal/shape_betti_numbers.h>
 #include <CGAL/Topological_simplification/simplification/Simplification_result.h>
@@ -30,7 +31,6 @@
 #include <chrono>
 #include <cmath>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -130,8 +130,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
   Filtration<Index>& F = result.filtration;
   std::vector<std::pair<Index, Index>> major_cells;
   std::size_t expected_minor = std::size_t(-1); // after a migration, by Proposition 5.1
-  const bool two_threads = np.threads != 0 ? np.threads >= 2
-                                           : F.size() >= (std::size_t(1) << 20) && std::thread::hardware_concurrency() >= 2;
+  const bool two_threads = internal::use_second_thread(F.size(), np.threads);
 
   for(std::size_t iteration = 1;; ++iteration) {
     Iteration_report<Index> report;
