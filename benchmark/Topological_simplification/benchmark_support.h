@@ -12,9 +12,11 @@
 #include <CGAL/Topological_simplification/huge_page_allocation.h>
 
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <random>
 #include <string>
@@ -51,6 +53,33 @@ inline std::vector<float> smooth_random_field(std::uint64_t n, double scale, std
         field[x + n * (y + n * z)] = float(v);
       }
   return field;
+}
+
+// A number on the command line: the whole argument, within [low, high].
+// Anything else (a word, an option this benchmark does not know, a value
+// out of range) ends the program with a one-line message and the usage,
+// exit code 2, rather than a run on a garbage size.
+inline double number_argument(const char* program, const char* arg, double low, double high, const char* usage)
+{
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(arg, &end);
+  if(end == arg || *end != '\0' || errno != 0 || !(v >= low && v <= high)) {
+    std::fprintf(stderr, "%s: '%s' is not a number in [%g, %g]; usage: %s\n", program, arg, low, high, usage);
+    std::exit(2);
+  }
+  return v;
+}
+
+// A grid size N (N^3 vertices): an integer in [2, 2048].
+inline std::uint64_t size_argument(const char* program, const char* arg, const char* usage)
+{
+  const double v = number_argument(program, arg, 2, 2048, usage);
+  if(v != std::floor(v)) {
+    std::fprintf(stderr, "%s: '%s' is not an integer grid size; usage: %s\n", program, arg, usage);
+    std::exit(2);
+  }
+  return std::uint64_t(v);
 }
 
 inline double seconds_since(std::chrono::steady_clock::time_point t0)

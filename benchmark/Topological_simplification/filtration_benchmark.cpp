@@ -29,7 +29,7 @@ int main(int argc, char** argv)
     if(std::strcmp(argv[i], "--no-compare") == 0)
       compare = false;
     else
-      sizes.push_back(std::strtoull(argv[i], nullptr, 10));
+      sizes.push_back(size_argument("filtration_benchmark", argv[i], "filtration_benchmark [--no-compare] [N ...]"));
   }
   if(sizes.empty())
     sizes = {128, 192, 256};

@@ -128,7 +128,8 @@ int main(int argc, char** argv)
     else if(a == "--no-gaps")
       topt.refine_gaps = false;
     else
-      topt.resolution = std::strtod(argv[i], nullptr);
+      topt.resolution = number_argument("mesh_benchmark", argv[i], 2, 4096,
+                                        "mesh_benchmark [--refine|--uniform] [--no-gaps] [resolution]");
   }
   std::printf("closed mesh -> tetrahedra -> (1,0,0) -> checked mesh; resolution %g, %s, gap refinement %s; times in "
               "seconds\n",

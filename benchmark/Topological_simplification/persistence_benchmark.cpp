@@ -81,17 +81,26 @@ int main(int argc, char** argv)
   // fits in this machine's 24 GB, 256^3 (133 M) would not for PHAT.
   double phat_max = 60e6, gudhi_max = 60e6;
   bool only_ours = false;
+  const char* usage = "persistence_benchmark [--sizes 128,192] [--phat-max CELLS] [--gudhi-max CELLS] [--only-ours]";
   for(int i = 1; i < argc; ++i) {
     if(!std::strcmp(argv[i], "--sizes") && i + 1 < argc) {
       sizes.clear();
       for(char* s = std::strtok(argv[++i], ","); s; s = std::strtok(nullptr, ","))
-        sizes.push_back(std::strtoull(s, nullptr, 10));
+        sizes.push_back(size_argument("persistence_benchmark", s, usage));
     } else if(!std::strcmp(argv[i], "--phat-max") && i + 1 < argc)
-      phat_max = std::atof(argv[++i]);
+      phat_max = number_argument("persistence_benchmark", argv[++i], 0, 1e12, usage);
     else if(!std::strcmp(argv[i], "--gudhi-max") && i + 1 < argc)
-      gudhi_max = std::atof(argv[++i]);
+      gudhi_max = number_argument("persistence_benchmark", argv[++i], 0, 1e12, usage);
     else if(!std::strcmp(argv[i], "--only-ours"))
       only_ours = true;
+    else {
+      std::fprintf(stderr, "persistence_benchmark: unknown or incomplete option '%s'; usage: %s\n", argv[i], usage);
+      return 2;
+    }
+  }
+  if(sizes.empty()) {
+    std::fprintf(stderr, "persistence_benchmark: --sizes needs at least one size; usage: %s\n", usage);
+    return 2;
   }
 
   std::vector<Case> cases;

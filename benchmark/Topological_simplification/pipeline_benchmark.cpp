@@ -90,7 +90,7 @@ int main(int argc, char** argv)
 {
   std::vector<std::uint64_t> sizes;
   for(int i = 1; i < argc; ++i)
-    sizes.push_back(std::strtoull(argv[i], nullptr, 10));
+    sizes.push_back(size_argument("pipeline_benchmark", argv[i], "pipeline_benchmark [N ...]"));
   if(sizes.empty())
     sizes = {128, 192, 256};
   std::printf("volume -> (1,0,0) -> checked mesh; times in seconds\n");

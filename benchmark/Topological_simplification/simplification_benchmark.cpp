@@ -24,7 +24,7 @@ int main(int argc, char** argv)
 {
   std::vector<std::uint64_t> sizes;
   for(int i = 1; i < argc; ++i)
-    sizes.push_back(std::strtoull(argv[i], nullptr, 10));
+    sizes.push_back(size_argument("simplification_benchmark", argv[i], "simplification_benchmark [N ...]"));
   if(sizes.empty())
     sizes = {128, 192};
   std::printf("Step 2 on a smooth random float field (scale 6 voxels, iso 0), target (1, 0, 0)\n");
