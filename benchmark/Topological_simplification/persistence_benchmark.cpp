@@ -130,8 +130,8 @@ int main(int argc, char** argv)
   }
 
   std::printf("persistence of lower-star filtrations (Release; \"ours\" with its default threads: two where the machine\n"
-              "has them, dimension 0 beside the reduction; \"ours-1t\" on one thread; PHAT and GUDHI on one);\n"
-              "peak RSS per case, own process; ratios against \"ours\"\n");
+              "has them: apparent pairs and dimension 0 beside dimension 2, co-generators beside generators;\n"
+              "\"ours-1t\" on one thread; PHAT and GUDHI on one); peak RSS per case, own process; ratios against \"ours\"\n");
   std::printf("%-22s %10s %-8s %9s %8s %9s %7s  %s\n", "case", "cells", "method", "time s", "us/cell", "peak MB", "B/cell",
               "notes");
   for(const Case& c : cases) {
