@@ -659,69 +659,71 @@ private:
     cogenerators_.shrink_to_fit();
   }
 
-  void generator_lists(double* seconds)
+  // One list of cells per active pair, in slot order, each sorted by
+  // position: `compute(slot, pair, kind, cells)` fills `cells`.
+  template <class Compute>
+  void active_pair_lists(std::vector<Index>& out, std::vector<std::size_t>& offsets, double* seconds, Compute&& compute)
   {
-    Component_scratch scratch(N_);
     std::vector<Index> cells;
-    gen_offsets_.assign(1, 0);
+    offsets.assign(1, 0);
     for(std::size_t slot = 0; slot < active_sorted_.size(); ++slot) {
       const Pair& pr = pairs_[active_sorted_[slot]];
-      const Index b = pr.birth, d = pr.death;
       const int kind = generator_kind(pr);
       const auto t0 = Clock::now();
       cells.clear();
+      compute(slot, pr, kind, cells);
+      sort_by_position(cells);
+      out.insert(out.end(), cells.begin(), cells.end());
+      offsets.push_back(out.size());
+      seconds[kind] += since(t0);
+    }
+  }
+
+  void generator_lists(double* seconds)
+  {
+    Component_scratch scratch(N_);
+    active_pair_lists(generators_, gen_offsets_, seconds, [&](std::size_t slot, const Pair& pr, int kind, std::vector<Index>& cells) {
       if(pr.is_essential()) {
         if(pr.dimension == 0)
-          cells.push_back(b);
+          cells.push_back(pr.birth);
         else
           unsupported_gen_.push_back(slot);
       } else if(kind == 0) {
-        cells.push_back(merge_root(d));
-        cells.push_back(b);
+        cells.push_back(merge_root(pr.death));
+        cells.push_back(pr.birth);
       } else if(kind == 1) {
-        const Index pd = pos(d);
+        const Index pd = pos(pr.death);
         boundary_of_component<true>(
-          d,
+          pr.death,
           [&](Index s) {
             const Index q = partner_[s];
             return q != none() && pos(q) > pos(s) && pos(q) < pd;
           },
           scratch, cells);
       } else
-        reducer_for(pr.dimension)->exhaustive(d, cells);
-      sort_by_position(cells);
-      generators_.insert(generators_.end(), cells.begin(), cells.end());
-      gen_offsets_.push_back(generators_.size());
-      seconds[kind] += since(t0);
-    }
+        reducer_for(pr.dimension)->exhaustive(pr.death, cells);
+    });
   }
 
   void cogenerator_lists(double* seconds, std::size_t& coreducer_bytes)
   {
     Component_scratch scratch(N_);
-    std::vector<Index> cells;
     std::unique_ptr<Coreducer> coreducer;
-    cogen_offsets_.assign(1, 0);
-    for(std::size_t slot = 0; slot < active_sorted_.size(); ++slot) {
-      const Pair& pr = pairs_[active_sorted_[slot]];
-      const Index b = pr.birth, d = pr.death;
-      const int kind = generator_kind(pr);
-      const auto t0 = Clock::now();
-      cells.clear();
+    active_pair_lists(cogenerators_, cogen_offsets_, seconds, [&](std::size_t, const Pair& pr, int kind, std::vector<Index>& cells) {
       if(pr.is_essential()) {
         // no death, no positive cells: empty
       } else if(kind == 0) {
-        const Index pb = pos(b);
+        const Index pb = pos(pr.birth);
         boundary_of_component<false>(
-          b,
+          pr.birth,
           [&](Index e) {
             const Index q = partner_[e];
             return q != none() && pos(q) < pos(e) && pos(q) > pb;
           },
           scratch, cells);
       } else if(kind == 1) {
-        cells.push_back(d);
-        const Index r = merge_root(b);
+        cells.push_back(pr.death);
+        const Index r = merge_root(pr.birth);
         if(r != none())
           cells.push_back(r);
       } else {
@@ -735,14 +737,10 @@ private:
             stored.push_back(&r->stored_bitmap());
           coreducer->set_apparent_oracle(std::move(stored));
         }
-        coreducer->exhaustive(b, cells);
+        coreducer->exhaustive(pr.birth, cells);
         coreducer_bytes = std::max(coreducer_bytes, coreducer->memory_bytes());
       }
-      sort_by_position(cells);
-      cogenerators_.insert(cogenerators_.end(), cells.begin(), cells.end());
-      cogen_offsets_.push_back(cogenerators_.size());
-      seconds[kind] += since(t0);
-    }
+    });
     if(coreducer) {
       cogenerator_columns_ = coreducer->stored_columns();
       cogenerator_entries_ = coreducer->stored_entries();
