@@ -346,6 +346,50 @@ TEST_CASE("Tetrahedral: a sphere with a cavity, tetrahedralized and simplified t
   check_shape(voxel_soup(cavity_voxels()), {1, 0, 1}, 20);
 }
 
+TEST_CASE("Tetrahedral: every value is the signed distance of its own vertex, also when TetGen merges points",
+          "[tetrahedral]")
+{
+  // A unit cube and, before its points so that every index of the cube
+  // comes after them, three isolated points: one a hair from a corner
+  // (TetGen takes it for a duplicate and, left to itself, drops it and
+  // renumbers all later points), one inside and one outside.
+  const TS::Triangle_soup cube = voxel_soup({{0, 0, 0}});
+  TS::Triangle_soup soup;
+  soup.points = {Point(1e-13, 0, 0), Point(0.5, 0.4, 0.6), Point(-0.3, 0.5, 0.5)};
+  const std::uint32_t shift = std::uint32_t(soup.points.size());
+  soup.points.insert(soup.points.end(), cube.points.begin(), cube.points.end());
+  for(const auto& t : cube.triangles)
+    soup.triangles.push_back({t[0] + shift, t[1] + shift, t[2] + shift});
+  const Side_test side(cube);
+  for(bool regions : {true, false}) {
+    TS::Tetrahedralization_options o;
+    o.resolution = 8;
+    o.gap_sides_from_regions = regions;
+    const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(soup, side, o);
+    const auto& K = shape.complex;
+    const double delta = shape.statistics.delta;
+    REQUIRE(delta > 0);
+    std::vector<Point> points;
+    for(std::uint32_t v = 0; v < K.number_of_vertices(); ++v)
+      points.push_back(K.point(v));
+    const std::vector<char> in = side(points);
+    std::size_t wrong_distance = 0, wrong_side = 0;
+    for(std::size_t v = 0; v < points.size(); ++v) {
+      double d2 = std::numeric_limits<double>::infinity(); // brute force over the triangles
+      for(const auto& t : cube.triangles)
+        d2 = std::min(d2, CGAL::to_double(CGAL::squared_distance(
+                            points[v], Kernel::Triangle_3(cube.points[t[0]], cube.points[t[1]], cube.points[t[2]]))));
+      const double d = std::sqrt(d2), signed_value = shape.values[v] + delta;
+      wrong_distance += std::abs(std::abs(signed_value) - d) > 1e-9;
+      wrong_side += d > 2 * delta && (signed_value < 0) != bool(in[v]);
+    }
+    INFO("regions " << regions << ", " << points.size() << " vertices");
+    CHECK(wrong_distance == 0);
+    CHECK(wrong_side == 0);
+    CHECK(shape.statistics.path == TS::Tetrahedralization_path::constrained);
+  }
+}
+
 TEST_CASE("Tetrahedral: a self-intersecting soup without dropping falls back to the Delaunay path", "[tetrahedral]")
 {
   // Two tori crossing each other: the soup intersects itself.

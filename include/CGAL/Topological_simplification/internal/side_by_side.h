@@ -3,8 +3,9 @@
 //
 // Two independent pieces of work on two threads, or one after the other:
 // the phases that use a second thread (lower-star counting sort,
-// persistence, skeletons, mesh checks) share this, so that the fallback to
-// one thread and the passing of exceptions are written once.
+// persistence, skeletons, mesh checks, the queries of the tetrahedral path)
+// share this, so that the fallback to one thread and the passing of
+// exceptions are written once.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIDE_BY_SIDE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIDE_BY_SIDE_H
@@ -66,6 +67,21 @@ void run_side_by_side(bool two, Main&& main, Side&& side)
     guarded_side();
   if(side_error)
     std::rethrow_exception(side_error);
+}
+
+// Calls f(begin, end) for [0, n/2) on this thread and [n/2, n) on a
+// second one when `two` holds (see run_side_by_side()), otherwise f(0, n):
+// for loops whose iterations are independent and write only their own
+// results, so that the result does not depend on the split.
+template <class F>
+void for_two_halves(bool two, std::size_t n, F&& f)
+{
+  const std::size_t half = n / 2;
+  if(!two || half == 0) {
+    f(std::size_t(0), n);
+    return;
+  }
+  run_side_by_side(true, [&]() { f(std::size_t(0), half); }, [&]() { f(half, n); });
 }
 
 } // namespace internal

@@ -21,6 +21,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_MESH_TO_VOLUME_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/Triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/winding_number.h>
@@ -32,6 +33,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -160,14 +162,22 @@ inline Scalar_volume signed_distance_volume(const Triangle_soup& soup, const Fas
   auto t0 = Clock::now();
   std::vector<char> inside(std::size_t(np), 0);
   {
+    // Slices of k on two threads on large grids (each point independent).
     const Fast_winding_number& W = winding;
-    std::size_t v = 0;
-    for(std::uint64_t k = 0; k < n2; ++k)
-      for(std::uint64_t j = 0; j < n1; ++j)
-        for(std::uint64_t i = 0; i < n0; ++i, ++v) {
-          inside[v] = W(point(i, j, k)) >= 0.5;
-          rep.inside_points += std::uint64_t(inside[v]);
-        }
+    std::atomic<std::uint64_t> counted(0);
+    internal::for_two_halves(internal::use_second_thread(np, 0, 1u << 14), std::size_t(n2),
+                             [&](std::size_t k0, std::size_t k1) {
+                               std::uint64_t count = 0;
+                               std::size_t v = std::size_t(k0 * n0 * n1);
+                               for(std::uint64_t k = k0; k < k1; ++k)
+                                 for(std::uint64_t j = 0; j < n1; ++j)
+                                   for(std::uint64_t i = 0; i < n0; ++i, ++v) {
+                                     inside[v] = W(point(i, j, k)) >= 0.5;
+                                     count += std::uint64_t(inside[v]);
+                                   }
+                               counted += count;
+                             });
+    rep.inside_points += counted;
   }
   rep.seconds_winding = std::chrono::duration<double>(Clock::now() - t0).count();
   t0 = Clock::now();

@@ -172,9 +172,10 @@ inline Mesh_simplification_result simplify_mesh(const Triangle_soup& soup, const
     Tetrahedralization_options topt = options.tetrahedralization;
     topt.resolution = r.resolution;
     auto inside = [&winding](const std::vector<Triangle_soup::Point>& points) {
+      const std::vector<double> w = winding(points); // the batch: two threads on many points
       std::vector<char> in(points.size());
       for(std::size_t i = 0; i < points.size(); ++i)
-        in[i] = winding(points[i]) >= 0.5 ? 1 : 0;
+        in[i] = w[i] >= 0.5 ? 1 : 0;
       return in;
     };
     const Tetrahedral_shape shape = tetrahedralize_mesh(repaired, inside, topt);

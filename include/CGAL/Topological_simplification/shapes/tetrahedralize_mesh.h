@@ -59,6 +59,7 @@
 
 #include <CGAL/Topological_simplification/complexes/Simplicial_complex.h>
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/shapes/internal/gap_refinement.h>
 #include <CGAL/Topological_simplification/shapes/io/Triangle_soup.h>
 
@@ -214,7 +215,7 @@ struct Tetrahedralization_statistics
   double seconds_tetgen = 0;               ///< inside TetGen (all runs, measured in the child process)
   double seconds_transfer = 0;             ///< fork, sending the mesh back and waiting (all runs)
   double seconds_distances = 0;            ///< distance queries for the vertices TetGen added, and the values
-  double seconds_inside = 0;               ///< the caller's inside test (on the vertices off the surface)
+  double seconds_inside = 0;               ///< the caller's inside test (on the vertices off the surface; for the input points while TetGen runs in its child process)
   double seconds_gaps = 0;                 ///< the gap refinement (see `Tetrahedralization_options::refine_gaps`)
   double seconds_complex = 0;              ///< building the Simplicial_complex and its Euler check
   /// Gap refinement: `gap_splits[d - 1][r]` simplices of dimension d (1, 2, 3) split in round r.
@@ -262,12 +263,15 @@ struct Tetrahedral_shape
 
 namespace internal {
 
+// The origin of a point that TetGen added (not an input point).
+constexpr std::uint32_t added_point = std::numeric_limits<std::uint32_t>::max();
+
 // Raw output of one TetGen run.
 struct Tetgen_mesh
 {
   std::vector<double> xyz;               // 3 per point
   std::vector<std::uint32_t> tetrahedra; // 4 per tetrahedron
-  std::vector<std::uint32_t> origin;     // per point: its index in TetGen's output (input points first)
+  std::vector<std::uint32_t> origin;     // per point: its index among the input points, or added_point
   double tetgen_seconds = 0;             // inside tetrahedralize()
 };
 
@@ -326,7 +330,11 @@ inline std::string run_tetgen_here(const Tetgen_input& input, const std::string&
       in.facetmarkerlist[f] = box ? 1 : 2;
     }
   }
+  // -J: no jettison. TetGen would otherwise drop the points it finds
+  // duplicate or unused and renumber the others, and the input points must
+  // keep their indices (their distances and inside verdicts are known).
   std::vector<char> sw(switches.begin(), switches.end());
+  sw.push_back('J');
   sw.push_back('\0');
   tetgenio delaunay;
   const auto t0 = std::chrono::steady_clock::now();
@@ -334,7 +342,7 @@ inline std::string run_tetgen_here(const Tetgen_input& input, const std::string&
     if(plc) {
       tetrahedralize(sw.data(), &in, &out);
     } else { // Delaunay, then its quality refinement (-r) if asked
-      char plain[] = "Q";
+      char plain[] = "QJ";
       if(switches.find('r') == std::string::npos) {
         tetrahedralize(plain, &in, &out);
       } else {
@@ -368,7 +376,12 @@ inline std::string run_tetgen_here(const Tetgen_input& input, const std::string&
         return "TetGen returned a tetrahedron with an invalid vertex";
       if(id[std::size_t(v)] == unused) {
         id[std::size_t(v)] = std::uint32_t(result.xyz.size() / 3);
-        result.origin.push_back(std::uint32_t(v));
+        // An input point keeps its index (-J) and its coordinates; anything
+        // else counts as a point TetGen added.
+        const bool input_point = v < in.numberofpoints && std::equal(out.pointlist + 3 * std::size_t(v),
+                                                                     out.pointlist + 3 * std::size_t(v) + 3,
+                                                                     in.pointlist + 3 * std::size_t(v));
+        result.origin.push_back(input_point ? std::uint32_t(v) : added_point);
         result.xyz.insert(result.xyz.end(), out.pointlist + 3 * std::size_t(v), out.pointlist + 3 * std::size_t(v) + 3);
       }
       result.tetrahedra[4 * std::size_t(t) + std::size_t(q)] = id[std::size_t(v)];
@@ -429,20 +442,26 @@ inline bool read_all(int fd, void* data, std::size_t n, std::chrono::steady_cloc
 // frees it, then the destructor does), which crashes the process, so a
 // failure must not happen in ours. The child sends the mesh through a pipe.
 // TetGen can also loop for ever on some inputs (seen with its quality
-// refinement): the child is killed after `time_limit` seconds.
-inline std::string run_tetgen(const Tetgen_input& input, const std::string& switches, Tetgen_mesh& result,
-                              double time_limit)
+// refinement): the child is killed after `time_limit` seconds, not counting
+// `while_waiting()`, which this process runs (on this thread, after the
+// fork) while the child computes; where there is no child it runs first.
+template <class WhileWaiting>
+std::string run_tetgen(const Tetgen_input& input, const std::string& switches, Tetgen_mesh& result,
+                       double time_limit, WhileWaiting&& while_waiting)
 {
 #if defined(__unix__) || defined(__APPLE__)
   int fd[2];
-  if(::pipe(fd) != 0)
+  if(::pipe(fd) != 0) {
+    while_waiting();
     return run_tetgen_here(input, switches, result);
+  }
   std::fflush(stdout);
   std::fflush(stderr);
   const pid_t pid = ::fork();
   if(pid < 0) {
     ::close(fd[0]);
     ::close(fd[1]);
+    while_waiting();
     return run_tetgen_here(input, switches, result);
   }
   if(pid == 0) { // the child: default signal handling, run, send, exit
@@ -472,7 +491,19 @@ inline std::string run_tetgen(const Tetgen_input& input, const std::string& swit
     ::_exit(ok ? 0 : 1);
   }
   ::close(fd[1]);
-  const auto deadline = std::chrono::steady_clock::now() +
+  const auto started = std::chrono::steady_clock::now();
+  try {
+    while_waiting();
+  } catch(...) {
+    ::close(fd[0]);
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    while(::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    throw;
+  }
+  const auto waited = std::chrono::steady_clock::now() - started;
+  const auto deadline = started + waited +
                         std::chrono::milliseconds(static_cast<long long>(std::min(time_limit, 1e9) * 1000));
   bool timed_out = false;
   std::uint64_t head[3] = {0, 0, 0};
@@ -515,6 +546,7 @@ inline std::string run_tetgen(const Tetgen_input& input, const std::string& swit
   return error;
 #else
   (void)time_limit;
+  while_waiting();
   return run_tetgen_here(input, switches, result);
 #endif
 }
@@ -600,38 +632,73 @@ std::size_t mark_intersecting_triangles(const std::vector<typename K::Point_3>& 
 // larger than h (and always while larger than `far_edge`); the centers of
 // the leaves (slightly perturbed, inside the box, at least 0.3 h from the
 // surface) are the points, with their distance to the surface.
+//
+// The octree is built level by level so that the distance queries of a
+// level (and those of the points) run on two threads when there are many;
+// the leaves are then visited in a fixed depth-first order (last root and
+// last child first), which fixes the order of the points and of the
+// perturbations whatever the threads. `distance` is called concurrently.
 template <class Distance>
 void graded_points(const double lo[3], const double hi[3], double h, double far_edge, const Distance& distance,
                    std::vector<double>& xyz, std::vector<double>& dist)
 {
-  struct Cell { double c[3]; double s; };
-  std::vector<Cell> stack;
+  struct Cell
+  {
+    double c[3];
+    double s;
+    double d;                  // distance of the center to the surface
+    std::uint32_t children;    // index of the first of 8 children, 0 for a leaf
+  };
+  std::vector<Cell> cells;
   std::size_t n[3];
   for(int a = 0; a < 3; ++a)
     n[a] = std::max<std::size_t>(1, std::size_t(std::ceil((hi[a] - lo[a]) / far_edge - 1e-9)));
   for(std::size_t i = 0; i < n[0]; ++i)
     for(std::size_t j = 0; j < n[1]; ++j)
       for(std::size_t k = 0; k < n[2]; ++k)
-        stack.push_back(Cell{{lo[0] + (double(i) + 0.5) * far_edge, lo[1] + (double(j) + 0.5) * far_edge,
-                              lo[2] + (double(k) + 0.5) * far_edge}, far_edge});
+        cells.push_back(Cell{{lo[0] + (double(i) + 0.5) * far_edge, lo[1] + (double(j) + 0.5) * far_edge,
+                              lo[2] + (double(k) + 0.5) * far_edge},
+                             far_edge, 0, 0});
+  const std::size_t roots = cells.size();
+  const double root3 = std::sqrt(3.0);
+  auto split = [&](const Cell& cell) { return cell.s > 1.5 * h && cell.d < root3 * cell.s; };
+  for(std::size_t begin = 0, end = cells.size(); begin < end; begin = end, end = cells.size()) {
+    for_two_halves(use_second_thread(end - begin, 0, 4096), end - begin, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = begin + b; i < begin + e; ++i)
+        cells[i].d = distance(cells[i].c[0], cells[i].c[1], cells[i].c[2]);
+    });
+    for(std::size_t i = begin; i < end; ++i) {
+      if(!split(cells[i]))
+        continue;
+      if(cells.size() + 8 >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+        throw Invalid_input("tetrahedralize_mesh: too many octree cells for the Steiner points; lower the resolution");
+      cells[i].children = std::uint32_t(cells.size());
+      const Cell parent = cells[i];
+      const double q = parent.s / 4;
+      for(int o = 0; o < 8; ++o)
+        cells.push_back(Cell{{parent.c[0] + ((o & 1) ? q : -q), parent.c[1] + ((o & 2) ? q : -q),
+                              parent.c[2] + ((o & 4) ? q : -q)},
+                             parent.s / 2, 0, 0});
+    }
+  }
   std::uint64_t state = 0x9E3779B97F4A7C15ull;
   auto jitter = [&state]() { // in [-0.5, 0.5), deterministic
     state = state * 6364136223846793005ull + 1442695040888963407ull;
     return double(state >> 11) / double(std::uint64_t(1) << 53) - 0.5;
   };
-  const double root3 = std::sqrt(3.0);
+  const std::size_t first = xyz.size() / 3;
+  std::vector<std::uint32_t> stack;
+  for(std::size_t r = 0; r < roots; ++r)
+    stack.push_back(std::uint32_t(r));
   while(!stack.empty()) {
-    const Cell cell = stack.back();
+    const Cell& cell = cells[stack.back()];
     stack.pop_back();
-    const double d = distance(cell.c[0], cell.c[1], cell.c[2]);
-    if(cell.s > 1.5 * h && d < root3 * cell.s) {
-      const double q = cell.s / 4;
-      for(int o = 0; o < 8; ++o)
-        stack.push_back(Cell{{cell.c[0] + ((o & 1) ? q : -q), cell.c[1] + ((o & 2) ? q : -q),
-                              cell.c[2] + ((o & 4) ? q : -q)}, cell.s / 2});
+    if(cell.children != 0) {
+      for(std::uint32_t o = 0; o < 8; ++o)
+        stack.push_back(cell.children + o);
       continue;
     }
-    if(d < 0.3 * h)
+    if(cell.d < 0.3 * h)
       continue;
     double p[3];
     bool in = true;
@@ -639,11 +706,17 @@ void graded_points(const double lo[3], const double hi[3], double h, double far_
       p[a] = cell.c[a] + 0.1 * cell.s * jitter();
       in = in && p[a] > lo[a] + 0.05 * h && p[a] < hi[a] - 0.05 * h;
     }
-    if(!in)
-      continue;
-    xyz.insert(xyz.end(), p, p + 3);
-    dist.push_back(distance(p[0], p[1], p[2]));
+    if(in)
+      xyz.insert(xyz.end(), p, p + 3);
   }
+  const std::size_t added = xyz.size() / 3 - first;
+  dist.resize(dist.size() + added);
+  double* out = dist.data() + dist.size() - added;
+  const double* at = xyz.data() + 3 * first;
+  for_two_halves(use_second_thread(added, 0, 4096), added, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      out[i] = distance(at[3 * i], at[3 * i + 1], at[3 * i + 2]);
+  });
 }
 
 inline std::string format_number(double x)
@@ -863,13 +936,38 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
   }
   stats.seconds_self_intersections = lap();
 
+  // While the first TetGen run computes (in its child process), the inside
+  // test of the input points off the surface: they stay vertices, so only
+  // the points TetGen adds are left for afterwards.
+  const char not_asked = 2;
+  std::vector<char> input_inside; // per TetGen input point: 0, 1 or not_asked
+  auto inside_of_input_points = [&]() {
+    if(!input_inside.empty())
+      return;
+    const auto t0 = Clock::now();
+    std::vector<Point> asked;
+    input_inside.assign(known.size(), not_asked);
+    for(std::size_t i = 0; i < known.size(); ++i)
+      if(known[i] > 0)
+        asked.emplace_back(input.xyz[3 * i], input.xyz[3 * i + 1], input.xyz[3 * i + 2]);
+    const std::vector<char> answers = inside(static_cast<const std::vector<Point>&>(asked));
+    if(answers.size() != asked.size())
+      throw Invalid_input(who + "the inside test returned " + std::to_string(answers.size()) + " answers for " +
+                          std::to_string(asked.size()) + " points");
+    for(std::size_t i = 0, j = 0; i < known.size(); ++i)
+      if(known[i] > 0)
+        input_inside[i] = answers[j++] ? 1 : 0;
+    stats.seconds_inside += std::chrono::duration<double>(Clock::now() - t0).count();
+  };
   internal::Tetgen_mesh mesh;
   auto run = [&](const std::string& switches) {
     const auto t0 = Clock::now();
+    const double inside_before = stats.seconds_inside;
     mesh.tetgen_seconds = 0;
-    const std::string e = internal::run_tetgen(input, switches, mesh, options.tetgen_time_limit);
+    const std::string e =
+      internal::run_tetgen(input, switches, mesh, options.tetgen_time_limit, inside_of_input_points);
     ++stats.tetgen_runs;
-    const double all = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double all = std::chrono::duration<double>(Clock::now() - t0).count() - (stats.seconds_inside - inside_before);
     stats.seconds_tetgen += mesh.tetgen_seconds;
     stats.seconds_transfer += std::max(0.0, all - mesh.tetgen_seconds);
     return e;
@@ -912,24 +1010,37 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
   stats.seconds_transfer += lap();
 
   // Values: distances (known for the input points), then the inside test on
-  // the vertices off the surface.
+  // the vertices off the surface (done already for the input points).
   std::vector<double> values(nv);
   std::vector<Point> off;
   std::vector<std::uint32_t> off_id;
+  std::vector<char> in;              // per vertex of `off`
+  std::vector<Point> added;          // off the surface, added by TetGen
+  std::vector<std::uint32_t> added_at; // their positions in `off`
   for(std::size_t v = 0; v < nv; ++v) {
     const std::size_t o = mesh.origin[v];
     values[v] = o < known.size() ? known[o] : std::sqrt(CGAL::to_double(tree.squared_distance(vertices[v])));
     if(values[v] > 0) {
+      const bool verdict = o < input_inside.size() && input_inside[o] != not_asked;
+      if(!verdict) {
+        added.push_back(vertices[v]);
+        added_at.push_back(std::uint32_t(off.size()));
+      }
+      in.push_back(verdict ? input_inside[o] : 0);
       off.push_back(vertices[v]);
       off_id.push_back(std::uint32_t(v));
     }
   }
   stats.seconds_distances = lap();
-  const std::vector<char> in = inside(static_cast<const std::vector<Point>&>(off));
-  if(in.size() != off.size())
-    throw Invalid_input(who + "the inside test returned " + std::to_string(in.size()) + " answers for " +
-                        std::to_string(off.size()) + " points");
-  stats.seconds_inside = lap();
+  if(!added.empty()) {
+    const std::vector<char> answers = inside(static_cast<const std::vector<Point>&>(added));
+    if(answers.size() != added.size())
+      throw Invalid_input(who + "the inside test returned " + std::to_string(answers.size()) + " answers for " +
+                          std::to_string(added.size()) + " points");
+    for(std::size_t i = 0; i < added.size(); ++i)
+      in[added_at[i]] = answers[i] ? 1 : 0;
+  }
+  stats.seconds_inside += lap();
   double edge_sum = 0;
   static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   for(std::size_t t = 0; t < mesh.tetrahedra.size(); t += 4)

@@ -26,6 +26,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_WINDING_NUMBER_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/shapes/io/Triangle_soup.h>
 
 #include <algorithm>
@@ -160,12 +161,16 @@ public:
     return sum / (4 * 3.14159265358979323846);
   }
 
-  /// The winding numbers at `points`, in order.
+  /// The winding numbers at `points`, in order; on two threads when there are many points
+  /// and two cores (each point is independent, so the values do not depend on it).
   std::vector<double> operator()(const std::vector<Point>& points) const
   {
     std::vector<double> w(points.size());
-    for(std::size_t i = 0; i < points.size(); ++i)
-      w[i] = (*this)(points[i]);
+    internal::for_two_halves(internal::use_second_thread(points.size(), 0, 2048), points.size(),
+                             [&](std::size_t begin, std::size_t end) {
+                               for(std::size_t i = begin; i < end; ++i)
+                                 w[i] = (*this)(points[i]);
+                             });
     return w;
   }
 

@@ -25,6 +25,7 @@
 
 #include <CGAL/Topological_simplification/complexes/internal/simplicial_structure.h>
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Kernel_traits.h>
@@ -328,6 +329,7 @@ std::vector<signed char> tetrahedron_sides(const std::vector<Point>& vertices, c
 // round only retries the simplices whose split was skipped (it would have
 // made a flat or inverted tetrahedron). `tets` is the flat array, 4 per
 // tetrahedron; `tet_side` (empty or one per tetrahedron) is kept in step.
+// `distance` is called from two threads at once on many samples.
 template <class Point, class InsideTest, class Distance, class Statistics>
 void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std::vector<std::uint32_t>& tets,
                  std::vector<signed char>& tet_side, const std::vector<Vertex_triple>& surface, InsideTest& inside,
@@ -361,6 +363,7 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
       return std::binary_search(surface.begin(), surface.end(), Vertex_triple{{s[0], s[1], s[2]}});
     return false;
   };
+  Sort_workspace sort_workspace;
   for(int d = 1; d <= 3; ++d) {
     const std::size_t n = std::size_t(d) + 1;
     std::vector<Key> done; // sorted: simplices found inside, ambiguous or split
@@ -368,7 +371,9 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
       // The all-negative simplices of dimension d not examined yet, each
       // with a tetrahedron containing it. A tetrahedron known to be inside
       // has none to offer: its simplices are inside or on the surface.
-      std::vector<std::pair<Key, std::uint32_t>> cells;
+      // Candidates in tetrahedron order, then a stable radix sort: of equal
+      // simplices the first, which has the smallest tetrahedron, is kept.
+      std::vector<std::uint32_t> flat, flat_tet; // n vertex ids per candidate; its tetrahedron
       for(std::size_t t = 0; t < tets.size(); t += 4) {
         if(sides && tet_side[t / 4] == side_inside)
           continue;
@@ -386,18 +391,25 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
             bits += mask >> q & 1u;
           if(bits != n)
             continue;
-          Key key{{none, none, none, none}};
-          std::size_t m = 0;
           for(std::size_t q = 0; q < k; ++q)
             if(mask >> q & 1u)
-              key[m++] = neg[q];
-          cells.emplace_back(key, std::uint32_t(t / 4));
+              flat.push_back(neg[q]);
+          flat_tet.push_back(std::uint32_t(t / 4));
         }
       }
-      std::sort(cells.begin(), cells.end());
-      cells.erase(std::unique(cells.begin(), cells.end(),
-                              [](const auto& a, const auto& b) { return a.first == b.first; }),
-                  cells.end());
+      std::vector<std::pair<Key, std::uint32_t>> cells;
+      {
+        std::vector<std::uint32_t> perm;
+        sort_tuples(flat, flat_tet.size(), n, vertices.size(), perm, sort_workspace);
+        for(std::size_t j = 0; j < perm.size(); ++j) {
+          if(!sort_workspace.first[j])
+            continue;
+          Key key{{none, none, none, none}};
+          std::copy(flat.begin() + std::ptrdiff_t(std::size_t(perm[j]) * n),
+                    flat.begin() + std::ptrdiff_t(std::size_t(perm[j] + 1) * n), key.begin());
+          cells.emplace_back(key, flat_tet[perm[j]]);
+        }
+      }
       if(!done.empty())
         cells.erase(std::remove_if(cells.begin(), cells.end(),
                                    [&](const auto& c) { return std::binary_search(done.begin(), done.end(), c.first); }),
@@ -413,58 +425,78 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
       // inside a ball around a vertex of radius its distance to the soup are
       // inside, those on the surface are ambiguous, without asking, and the
       // rest go to the inside test.
-      std::vector<Point> samples;
-      std::vector<double> sample_distance;
-      std::vector<std::uint32_t> owner;
-      std::vector<char> known_outside; // per sample
-      for(std::size_t c = 0; c < cells.size(); ++c) {
-        const Key& s = cells[c].first;
-        const signed char side = sides ? tet_side[cells[c].second] : side_unknown;
-        if(side == side_inside || (side == side_outside && on_surface(s, d)))
-          continue;
-        double x[4][3];
-        for(std::size_t q = 0; q < n; ++q)
-          for(int a = 0; a < 3; ++a)
-            x[q][a] = CGAL::to_double(vertices[s[q]][a]);
-        std::array<std::array<double, 4>, 3> weights;
-        std::size_t nw = 1;
-        if(d == 1) {
-          weights = {{{{0.5, 0.5, 0, 0}}, {{0.75, 0.25, 0, 0}}, {{0.25, 0.75, 0, 0}}}};
-          nw = 3;
-        } else {
-          for(std::size_t q = 0; q < 4; ++q)
-            weights[0][q] = q < n ? 1.0 / double(n) : 0.0;
-        }
-        for(std::size_t w = 0; w < nw; ++w) {
-          double p[3] = {0, 0, 0};
+      // The cells in two halves on two threads when there are many (the
+      // distance queries dominate); each half lists its samples in cell
+      // order and the second is appended to the first, so the order is
+      // that of one thread.
+      struct Sample_list
+      {
+        std::vector<Point> points;
+        std::vector<double> distance;
+        std::vector<std::uint32_t> owner;
+        std::vector<char> known_outside;
+      };
+      Sample_list halves[2];
+      for_two_halves(use_second_thread(cells.size(), 0, 4096), cells.size(), [&](std::size_t c0, std::size_t c1) {
+        Sample_list& list = halves[c0 == 0 ? 0 : 1];
+        for(std::size_t c = c0; c < c1; ++c) {
+          const Key& s = cells[c].first;
+          const signed char side = sides ? tet_side[cells[c].second] : side_unknown;
+          if(side == side_inside || (side == side_outside && on_surface(s, d)))
+            continue;
+          double x[4][3];
           for(std::size_t q = 0; q < n; ++q)
             for(int a = 0; a < 3; ++a)
-              p[a] += weights[w][q] * x[q][a];
-          if(side == side_unknown) {
-            bool certain = false;
-            for(std::size_t q = 0; q < n && !certain; ++q) {
-              const double r = radius(s[q]);
-              const double dx = p[0] - x[q][0], dy = p[1] - x[q][1], dz = p[2] - x[q][2];
-              certain = r > 0 && dx * dx + dy * dy + dz * dz < 0.98 * r * r;
-            }
-            if(certain)
-              continue;
+              x[q][a] = CGAL::to_double(vertices[s[q]][a]);
+          std::array<std::array<double, 4>, 3> weights;
+          std::size_t nw = 1;
+          if(d == 1) {
+            weights = {{{{0.5, 0.5, 0, 0}}, {{0.75, 0.25, 0, 0}}, {{0.25, 0.75, 0, 0}}}};
+            nw = 3;
+          } else {
+            for(std::size_t q = 0; q < 4; ++q)
+              weights[0][q] = q < n ? 1.0 / double(n) : 0.0;
           }
-          // A sample on the surface (within epsilon) is never split at:
-          // the distance query, cheaper than the inside test, settles it.
-          // On a known side the only condition is a positive value for the
-          // new vertex (epsilon_known, delta): a slot narrower than 2 delta
-          // is closed by the offset anyway.
-          const Point sp(p[0], p[1], p[2]);
-          const double dist = distance(sp);
-          if(dist > (side == side_outside ? epsilon_known : epsilon)) {
-            samples.push_back(sp);
-            sample_distance.push_back(dist);
-            owner.push_back(std::uint32_t(c));
-            known_outside.push_back(side == side_outside ? 1 : 0);
+          for(std::size_t w = 0; w < nw; ++w) {
+            double p[3] = {0, 0, 0};
+            for(std::size_t q = 0; q < n; ++q)
+              for(int a = 0; a < 3; ++a)
+                p[a] += weights[w][q] * x[q][a];
+            if(side == side_unknown) {
+              bool certain = false;
+              for(std::size_t q = 0; q < n && !certain; ++q) {
+                const double r = radius(s[q]);
+                const double dx = p[0] - x[q][0], dy = p[1] - x[q][1], dz = p[2] - x[q][2];
+                certain = r > 0 && dx * dx + dy * dy + dz * dz < 0.98 * r * r;
+              }
+              if(certain)
+                continue;
+            }
+            // A sample on the surface (within epsilon) is never split at:
+            // the distance query, cheaper than the inside test, settles it.
+            // On a known side the only condition is a positive value for the
+            // new vertex (epsilon_known, delta): a slot narrower than 2 delta
+            // is closed by the offset anyway.
+            const Point sp(p[0], p[1], p[2]);
+            const double dist = distance(sp);
+            if(dist > (side == side_outside ? epsilon_known : epsilon)) {
+              list.points.push_back(sp);
+              list.distance.push_back(dist);
+              list.owner.push_back(std::uint32_t(c));
+              list.known_outside.push_back(side == side_outside ? 1 : 0);
+            }
           }
         }
-      }
+      });
+      auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+      append(halves[0].points, halves[1].points);
+      append(halves[0].distance, halves[1].distance);
+      append(halves[0].owner, halves[1].owner);
+      append(halves[0].known_outside, halves[1].known_outside);
+      const std::vector<Point>& samples = halves[0].points;
+      const std::vector<double>& sample_distance = halves[0].distance;
+      const std::vector<std::uint32_t>& owner = halves[0].owner;
+      const std::vector<char>& known_outside = halves[0].known_outside; // per sample
       std::vector<Point> asked;
       std::vector<std::uint32_t> asked_sample;
       for(std::size_t i = 0; i < samples.size(); ++i)
