@@ -4,12 +4,14 @@
 // The combinatorial core of the simplicial models: from simplices given per
 // dimension (flat arrays of sorted vertex tuples), every face is derived,
 // top dimension first. The k-simplices are the input k-simplices plus the
-// facets of the (k+1)-simplices; they are sorted lexicographically by an
-// LSD radix sort over the k+1 vertex columns (one counting sort per column,
-// O(m + number of vertices) each) of an index permutation, and duplicates
-// are merged in one pass. Because every candidate facet remembers the slot
-// (simplex, omitted vertex) it came from, the facet array of the dimension
-// above is filled at the same time: facets need no search at all.
+// facets of the (k+1)-simplices; they are sorted lexicographically, stably
+// (as one packed integer key when a tuple fits in 128 bits: a counting sort
+// by the first vertex and small sorts per bucket when there are few tuples
+// per vertex, as for the faces of a mesh, an LSD radix sort otherwise; else
+// an LSD radix sort over the k+1 vertex columns of an index permutation),
+// and duplicates are merged in one pass. Because every candidate facet
+// remembers the slot (simplex, omitted vertex) it came from, the facet array
+// of the dimension above is filled at the same time: facets need no search.
 // Co-facets are the transpose, in compressed-row form.
 //
 // Storage per k-simplex: k+1 vertex ids and k+1 facet ids (32-bit), one
@@ -72,10 +74,11 @@ struct Sort_workspace
   std::vector<unsigned char> first; // first[j]: sorted tuple j differs from tuple j-1
 };
 
-// Fast path when a tuple fits in one integer key of type Key (the vertex ids
-// packed, first vertex most significant, so that numeric order is
-// lexicographic order): LSD radix sort of (key, index) pairs with 11-bit
-// digits, streaming memory access only. `bits` per vertex id.
+// When a tuple fits in one integer key of type Key (the vertex ids packed,
+// first vertex most significant, so that numeric order is lexicographic
+// order), two sorts of (key, index) pairs, both stable. This one, for many
+// tuples per vertex: LSD radix sort with 11-bit digits, streaming memory
+// access only. `bits` per vertex id.
 template <class Key>
 void radix_sort_packed(const std::vector<std::uint32_t>& t, std::size_t m, std::size_t w, unsigned bits,
                        std::vector<Key>& key, std::vector<Key>& key_tmp, std::vector<std::uint32_t>& perm,
@@ -114,6 +117,70 @@ void radix_sort_packed(const std::vector<std::uint32_t>& t, std::size_t m, std::
     ws.first[j] = j == 0 || key[j] != key[j - 1];
 }
 
+// This one, for a few tuples per vertex (the faces of a mesh): a counting
+// sort by the first vertex (one pass to count, one to scatter the keys),
+// then each bucket, small and in cache, sorted by key; a bucket's entries
+// are scattered in input order and its sort is stable. Half the memory
+// traffic of the radix sort.
+template <class Key>
+void bucket_sort_packed(const std::vector<std::uint32_t>& t, std::size_t m, std::size_t w, unsigned bits,
+                        std::vector<Key>& key, std::vector<std::uint32_t>& perm, Sort_workspace& ws)
+{
+  key.resize(m);
+  perm.resize(m);
+  // Buckets: the first vertex, or its high bits when there are fewer tuples
+  // than ids (about one tuple per bucket at least).
+  unsigned bucket_bits = 1;
+  while(bucket_bits < bits && (std::size_t(1) << bucket_bits) < m)
+    ++bucket_bits;
+  const unsigned shift = bits - bucket_bits;
+  const std::size_t buckets = std::size_t(1) << bucket_bits;
+  ws.count.assign(buckets + 1, 0u);
+  for(std::size_t j = 0; j < m; ++j)
+    ++ws.count[std::size_t(t[j * w] >> shift) + 1];
+  for(std::size_t b = 1; b <= buckets; ++b)
+    ws.count[b] += ws.count[b - 1];
+  for(std::size_t j = 0; j < m; ++j) {
+    Key k = 0;
+    const std::uint32_t* x = t.data() + j * w;
+    for(std::size_t c = 0; c < w; ++c)
+      k = (k << bits) | Key(x[c]);
+    const std::uint32_t p = ws.count[x[0] >> shift]++;
+    key[p] = k;
+    perm[p] = std::uint32_t(j);
+  }
+  // Bucket b is now [count[b-1], count[b]).
+  std::vector<std::pair<Key, std::uint32_t>> large;
+  for(std::size_t b = 0, begin = 0; b < buckets; begin = ws.count[b], ++b) {
+    const std::size_t end = ws.count[b];
+    if(end - begin > 48) { // a vertex in many simplices: by (key, input order)
+      large.clear();
+      for(std::size_t i = begin; i < end; ++i)
+        large.emplace_back(key[i], perm[i]);
+      std::sort(large.begin(), large.end());
+      for(std::size_t i = begin; i < end; ++i) {
+        key[i] = large[i - begin].first;
+        perm[i] = large[i - begin].second;
+      }
+      continue;
+    }
+    for(std::size_t i = begin + 1; i < end; ++i) { // insertion sort, stable: buckets are small
+      const Key k = key[i];
+      const std::uint32_t p = perm[i];
+      std::size_t j = i;
+      for(; j > begin && key[j - 1] > k; --j) {
+        key[j] = key[j - 1];
+        perm[j] = perm[j - 1];
+      }
+      key[j] = k;
+      perm[j] = p;
+    }
+  }
+  ws.first.resize(m);
+  for(std::size_t j = 0; j < m; ++j)
+    ws.first[j] = j == 0 || key[j] != key[j - 1];
+}
+
 // Lexicographic order `perm` of the m tuples of width w, by the fastest
 // path, and ws.first marking the first tuple of each group of equal ones.
 inline void sort_tuples(const std::vector<std::uint32_t>& t, std::size_t m, std::size_t w, std::size_t nv,
@@ -122,11 +189,14 @@ inline void sort_tuples(const std::vector<std::uint32_t>& t, std::size_t m, std:
   unsigned bits = 1;
   while(bits < 32 && (std::size_t(1) << bits) < nv)
     ++bits;
+  const bool few_per_vertex = m < 16 * nv;
   if(w * bits <= 64)
-    return radix_sort_packed<std::uint64_t>(t, m, w, bits, ws.key64, ws.key64_tmp, perm, ws);
+    return few_per_vertex ? bucket_sort_packed<std::uint64_t>(t, m, w, bits, ws.key64, perm, ws)
+                          : radix_sort_packed<std::uint64_t>(t, m, w, bits, ws.key64, ws.key64_tmp, perm, ws);
 #ifdef __SIZEOF_INT128__
   if(w * bits <= 128)
-    return radix_sort_packed<unsigned __int128>(t, m, w, bits, ws.key128, ws.key128_tmp, perm, ws);
+    return few_per_vertex ? bucket_sort_packed<unsigned __int128>(t, m, w, bits, ws.key128, perm, ws)
+                          : radix_sort_packed<unsigned __int128>(t, m, w, bits, ws.key128, ws.key128_tmp, perm, ws);
 #endif
   perm = radix_sort_tuples(t, m, w, nv);
   ws.first.resize(m);
