@@ -272,6 +272,7 @@ private:
     std::vector<std::pair<Index, Index>> uf0_roots;
     std::size_t uf0_bytes = 0;
     double top_seconds = 0, uf0_seconds = 0;
+    auto bitmap_bytes = [&]() { return (apparent_at.capacity() + cleared_at_.capacity()) * sizeof(std::uint64_t); };
     auto below_top = [&](int highest_column_dimension) {
       auto t0 = Clock::now();
       stats_.apparent_pairs = mark_apparent_pairs(reduce_to + 1, highest_column_dimension, apparent_at);
@@ -300,7 +301,7 @@ private:
       below_top(n_);
     }
     stats_.union_find_seconds = top_seconds + uf0_seconds;
-    note_memory(uf0_bytes + (apparent_at.capacity() + cleared_at_.capacity()) * sizeof(std::uint64_t));
+    note_memory(uf0_bytes + bitmap_bytes());
     if(with_uf0) {
       root_at_merge_.insert(root_at_merge_.end(), uf0_roots.begin(), uf0_roots.end());
       uf0_ = true;
@@ -312,13 +313,10 @@ private:
       reducers_.emplace_back(new Reducer(K_, order_, position_, partner_));
       reducer_dim_.push_back(k);
       // Columns paired in phase 1 read as another dimension.
-      reducers_.back()->reduce_dimension(
-        k + 1,
-        [&](Index p) {
-          return paired_in_phase_1(apparent_at, p) ? -1 : int(dim_at_position_[p]);
-        },
-        stats_.apparent_pairs);
-      note_memory(reducers_memory() + (apparent_at.capacity() + cleared_at_.capacity()) * sizeof(std::uint64_t));
+      reducers_.back()->reduce_dimension(k + 1, [&](Index p) {
+        return paired_in_phase_1(apparent_at, p) ? -1 : int(dim_at_position_[p]);
+      });
+      note_memory(reducers_memory() + bitmap_bytes());
     }
     stats_.reduction_seconds = since(t);
     std::vector<std::uint64_t>().swap(apparent_at);

@@ -315,9 +315,11 @@ public:
   // --- twist pass: reduce the columns of all cells of dimension `column_dim`
   // in matrix order, skipping cleared ones (already paired). Stores every
   // reduced column that is not apparent. `dim_at_position` gives the
-  // dimension per filtration position.
+  // dimension per filtration position. The apparent pairs must be paired
+  // already (Persistence finds them first, in cell id order), so every
+  // column met here needs its reduction.
   template <class DimAt>
-  void reduce_dimension(int column_dim, const DimAt& dim_at_position, std::size_t& apparent_count)
+  void reduce_dimension(int column_dim, const DimAt& dim_at_position)
   {
     assume_apparent_on_miss_ = true;
     for(Index k = 0; k < n_; ++k) {
@@ -330,14 +332,7 @@ public:
       const Entry pe = extreme_entry(c);
       if(pe == no_entry())
         continue;
-      const Index pr = entry_cell(pe);
-      if(first_opposite(pr) == k) { // apparent pair: no column built
-        assert(partner_[pr] == none());
-        partner_[pr] = c;
-        partner_[c] = pr;
-        ++apparent_count;
-        continue;
-      }
+      assert(first_opposite(entry_cell(pe)) != k); // not apparent
       heap_.reset(pe);
       push_entries(c, heap_, no_entry());
       const Entry pivot = reduce_to_pivot(heap_, k);
