@@ -22,6 +22,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIMPLICIAL_STRUCTURE_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -312,13 +313,13 @@ public:
         }
       }
     }
-    // Co-facets: transpose of the facets of the dimension above.
-    for(std::size_t k = 0; k < D; ++k) {
+    // Co-facets: transpose of the facets of the dimension above, one
+    // dimension at a time; on large complexes the dimensions are shared out
+    // between two threads (each writes its own arrays only).
+    auto transpose = [&](std::size_t k) {
       std::vector<std::uint32_t>& start = cofacet_start_[k];
       start.assign(std::size_t(counts_[k]) + 1, 0);
       const std::vector<std::uint32_t>& f = facets_[k + 1];
-      if(f.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
-        throw Invalid_input(who + ": too many co-facets of " + std::to_string(k) + "-simplices");
       for(std::uint32_t x : f)
         ++start[std::size_t(x) + 1];
       for(std::size_t i = 1; i < start.size(); ++i)
@@ -329,7 +330,26 @@ public:
       const std::size_t w = k + 2;
       for(std::size_t j = 0; j < f.size(); ++j)
         co[fill[f[j]]++] = std::uint32_t(j / w);
+    };
+    std::size_t entries = 0;
+    for(std::size_t k = 0; k < D; ++k) {
+      if(facets_[k + 1].size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+        throw Invalid_input(who + ": too many co-facets of " + std::to_string(k) + "-simplices");
+      entries += facets_[k + 1].size();
     }
+    // The largest dimension on one side, the others on the other.
+    std::size_t largest = 0;
+    for(std::size_t k = 1; k < D; ++k)
+      if(facets_[k + 1].size() > facets_[largest + 1].size())
+        largest = k;
+    if(D >= 1)
+      run_side_by_side(
+        D >= 2 && use_second_thread(entries), [&]() { transpose(largest); },
+        [&]() {
+          for(std::size_t k = 0; k < D; ++k)
+            if(k != largest)
+              transpose(k);
+        });
     cofacet_start_[D].assign(std::size_t(counts_[D]) + 1, 0);
     offsets_.assign(D + 2, 0);
     for(std::size_t k = 0; k <= D; ++k)
