@@ -508,6 +508,11 @@ TEST_CASE("Tetrahedral: bad inputs", "[tetrahedral]")
   o = TS::Tetrahedralization_options();
   o.tetgen_time_limit = 0;
   CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none, o), TS::Invalid_input);
+  o = TS::Tetrahedralization_options();
+  for(int level : {-1, 11}) {
+    o.tetgen_optimization = level;
+    CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none, o), TS::Invalid_input);
+  }
   auto wrong = [](const std::vector<Point>&) { return std::vector<char>(3, 0); };
   CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, wrong), TS::Invalid_input);
   s.triangles.assign(1, {0, 0, 1});

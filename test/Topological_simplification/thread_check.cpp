@@ -4,9 +4,13 @@
 // The threaded paths on one input large enough to take them: the counting
 // sort of the lower-star filtration, persistence (dimension 0 beside the
 // middle reduction), the two skeleton collapses,
-// the mesh checks (self-intersections beside the others) and the
-// self-intersection test's ranges of grid cells. Each must give the same result on one
-// thread and on several. A small program of its own, without Catch2, so
+// the mesh checks (self-intersections beside the others), the
+// self-intersection test's ranges of grid cells, and on the tetrahedral path
+// the halves of the winding-number batches, of the octree's and the gap
+// samples' distance queries and the co-facet transposes of the complex.
+// Each must give the same result on one thread and on several (the
+// tetrahedral path, which has no switch, against a serial evaluation of
+// its winding numbers and twice the same complex). A small program of its own, without Catch2, so
 // that CI can also build it with ThreadSanitizer in a minute.
 // Usage: toposimp_thread_check [N]  (an N^3 volume, default 60); exit 0 when all agree.
 
@@ -15,6 +19,8 @@
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/shapes/internal/self_intersections.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+#include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
+#include <CGAL/Topological_simplification/shapes/winding_number.h>
 #include <CGAL/Topological_simplification/simplification/simplify.h>
 
 #include <array>
@@ -137,5 +143,55 @@ int main(int argc, char** argv)
     counts[i++] = TS::internal::count_self_intersections(r.mesh, false, &st, threads);
   }
   expect(counts[0] == 0 && counts[1] == 0, "self-intersections: none, on one thread and on three");
+
+  // The tetrahedral path on a torus soup.
+  {
+    TS::Triangle_soup soup;
+    const int nu = 96, nv = 48;
+    const double pi = std::acos(-1.0);
+    for(int u = 0; u < nu; ++u)
+      for(int w = 0; w < nv; ++w) {
+        const double a = 2 * pi * u / nu, c = 2 * pi * w / nv;
+        soup.points.emplace_back((2 + 0.6 * std::cos(c)) * std::cos(a), (2 + 0.6 * std::cos(c)) * std::sin(a),
+                                 0.6 * std::sin(c));
+      }
+    auto id = [&](int u, int w) { return std::uint32_t(((u + nu) % nu) * nv + (w + nv) % nv); };
+    for(int u = 0; u < nu; ++u)
+      for(int w = 0; w < nv; ++w) {
+        soup.triangles.push_back({id(u, w), id(u + 1, w), id(u + 1, w + 1)});
+        soup.triangles.push_back({id(u, w), id(u + 1, w + 1), id(u, w + 1)});
+      }
+    const TS::Fast_winding_number winding(soup);
+    std::vector<TS::Triangle_soup::Point> probes;
+    for(int q = 0; q < 5000; ++q)
+      probes.emplace_back(-3 + 6e-4 * q, 0.5 * std::sin(q), 0.3 * std::cos(0.7 * q));
+    const std::vector<double> batch = winding(probes); // two halves on two threads
+    bool same_winding = batch.size() == probes.size();
+    for(std::size_t q = 0; same_winding && q < probes.size(); ++q)
+      same_winding = batch[q] == winding(probes[q]);
+    expect(same_winding, "winding numbers: the two-thread batch equals the point by point evaluation");
+    auto inside = [&winding](const std::vector<TS::Triangle_soup::Point>& q) {
+      const std::vector<double> w = winding(q);
+      std::vector<char> in(q.size());
+      for(std::size_t i = 0; i < q.size(); ++i)
+        in[i] = w[i] >= 0.5;
+      return in;
+    };
+    TS::Tetrahedralization_options o;
+    o.resolution = 40;
+    const TS::Tetrahedral_shape a = TS::tetrahedralize_mesh(soup, inside, o);
+    const TS::Tetrahedral_shape b = TS::tetrahedralize_mesh(soup, inside, o);
+    std::printf("tetrahedral path: %zu tetrahedra, %zu Steiner points, %zu gap vertices\n", a.statistics.tetrahedra,
+                a.statistics.steiner_points, a.statistics.gap_vertices);
+    bool same_shape = a.values == b.values && a.complex.number_of_cells() == b.complex.number_of_cells() &&
+                      a.complex.euler_characteristic() == 1;
+    for(std::uint64_t c = 0; same_shape && c < a.complex.number_of_cells(); ++c) {
+      std::vector<std::uint64_t> fa, fb;
+      a.complex.for_each_cofacet(c, [&](std::uint64_t f) { fa.push_back(f); });
+      b.complex.for_each_cofacet(c, [&](std::uint64_t f) { fb.push_back(f); });
+      same_shape = fa == fb;
+    }
+    expect(same_shape, "tetrahedralize_mesh: the same complex and values twice, a ball");
+  }
   return failures == 0 ? 0 : 1;
 }

@@ -38,8 +38,9 @@
 // inside.
 //
 // Cost: the self-intersection search, the octree (one distance query per
-// cell), TetGen's, one distance query per vertex TetGen adds and one call of
-// the inside test, then the gap refinement (on a closed soup one sort of the
+// cell, on two threads), TetGen's, one distance query per vertex TetGen adds, the inside test of the input
+// points off the surface (while TetGen's child process computes) and of
+// the points TetGen adds, then the gap refinement (on a closed soup one sort of the
 // faces for the regions and distance queries at the samples of simplices
 // outside; otherwise one inside query per sample not certified by a
 // vertex's distance, one call per dimension and round, see
@@ -133,6 +134,13 @@ struct Tetrahedralization_options
   /// the next path is tried); TetGen can loop for ever on some inputs. Only
   /// where TetGen runs in a child process (POSIX); > 0.
   double tetgen_time_limit = 600;
+  /// TetGen's mesh optimization level (-O, 0 to 10: flips and vertex
+  /// smoothing that improve the dihedral angles); 2, TetGen's own default,
+  /// by default. The shape's topology does not need it, and 0 saves 15 to
+  /// 25 % of TetGen's time on the benchmark meshes, but the Marching
+  /// Tetrahedra surface of the worse-shaped tetrahedra can then intersect
+  /// itself (seen on a torus), so 0 suits an analysis only.
+  int tetgen_optimization = 2;
   /// The offset subtracted from every value so that vertices on the surface
   /// are inside; negative (default) for `delta_fraction` times the mean edge
   /// length of the tetrahedralization.
@@ -213,7 +221,7 @@ struct Tetrahedralization_statistics
   double seconds_steiner = 0;              ///< the graded Steiner points (octree and their distances)
   double seconds_self_intersections = 0;   ///< the search for intersecting triangle pairs
   double seconds_tetgen = 0;               ///< inside TetGen (all runs, measured in the child process)
-  double seconds_transfer = 0;             ///< fork, sending the mesh back and waiting (all runs)
+  double seconds_transfer = 0;             ///< fork, sending the mesh back and waiting (all runs), less the inside test run meanwhile
   double seconds_distances = 0;            ///< distance queries for the vertices TetGen added, and the values
   double seconds_inside = 0;               ///< the caller's inside test (on the vertices off the surface; for the input points while TetGen runs in its child process)
   double seconds_gaps = 0;                 ///< the gap refinement (see `Tetrahedralization_options::refine_gaps`)
@@ -776,6 +784,9 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
     throw Invalid_input(who + "radius_edge_ratio must be a finite number >= 1.1");
   if(!(options.tetgen_time_limit > 0))
     throw Invalid_input(who + "tetgen_time_limit must be > 0 (seconds)");
+  if(options.tetgen_optimization < 0 || options.tetgen_optimization > 10)
+    throw Invalid_input(who + "tetgen_optimization must be a level from 0 to 10, not " +
+                        std::to_string(options.tetgen_optimization));
   if(!(options.delta_fraction > 0) || !std::isfinite(options.delta_fraction))
     throw Invalid_input(who + "delta_fraction must be a finite number > 0");
   if(!std::isfinite(options.delta))
@@ -918,6 +929,7 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
     internal::graded_points(lo, hi, h, far_edge, distance, input.xyz, known);
     stats.steiner_points = input.xyz.size() / 3 - points.size() - 8;
   }
+  quality += "O" + std::to_string(options.tetgen_optimization);
   if(input.xyz.size() / 3 >= std::size_t(1) << 31)
     throw Invalid_input(who + "too many points for TetGen; lower the resolution");
   stats.seconds_steiner = lap();

@@ -384,7 +384,9 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
             neg[k++] = tets[t + q];
         if(k < n)
           continue;
-        std::sort(neg, neg + k);
+        for(std::size_t i = 1; i < k; ++i) // at most 4: insertion sort
+          for(std::size_t j = i; j > 0 && neg[j - 1] > neg[j]; --j)
+            std::swap(neg[j - 1], neg[j]);
         for(unsigned mask = 0; mask < (1u << k); ++mask) {
           std::size_t bits = 0;
           for(std::size_t q = 0; q < k; ++q)
