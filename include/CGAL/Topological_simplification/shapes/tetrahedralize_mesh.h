@@ -962,10 +962,7 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
     for(std::size_t i = 0; i < known.size(); ++i)
       if(known[i] > 0)
         asked.emplace_back(input.xyz[3 * i], input.xyz[3 * i + 1], input.xyz[3 * i + 2]);
-    const std::vector<char> answers = inside(static_cast<const std::vector<Point>&>(asked));
-    if(answers.size() != asked.size())
-      throw Invalid_input(who + "the inside test returned " + std::to_string(answers.size()) + " answers for " +
-                          std::to_string(asked.size()) + " points");
+    const std::vector<char> answers = internal::ask_inside(inside, asked, who);
     for(std::size_t i = 0, j = 0; i < known.size(); ++i)
       if(known[i] > 0)
         input_inside[i] = answers[j++] ? 1 : 0;
@@ -1045,10 +1042,7 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
   }
   stats.seconds_distances = lap();
   if(!added.empty()) {
-    const std::vector<char> answers = inside(static_cast<const std::vector<Point>&>(added));
-    if(answers.size() != added.size())
-      throw Invalid_input(who + "the inside test returned " + std::to_string(answers.size()) + " answers for " +
-                          std::to_string(added.size()) + " points");
+    const std::vector<char> answers = internal::ask_inside(inside, added, who);
     for(std::size_t i = 0; i < added.size(); ++i)
       in[added_at[i]] = answers[i] ? 1 : 0;
   }

@@ -45,6 +45,17 @@ namespace CGAL {
 namespace Topological_simplification {
 namespace internal {
 
+// The caller's inside test on `points`, checked to give one answer per point.
+template <class InsideTest, class Point>
+std::vector<char> ask_inside(InsideTest& inside, const std::vector<Point>& points, const std::string& who)
+{
+  std::vector<char> answers = inside(points);
+  if(answers.size() != points.size())
+    throw Invalid_input(who + "the inside test returned " + std::to_string(answers.size()) + " answers for " +
+                        std::to_string(points.size()) + " points");
+  return answers;
+}
+
 // Side of a tetrahedron or region: inside, outside, or not known.
 constexpr signed char side_unknown = -1, side_outside = 0, side_inside = 1;
 
@@ -287,10 +298,7 @@ std::vector<signed char> tetrahedron_sides(const std::vector<Point>& vertices, c
   }
   std::vector<signed char> region_side(regions, side_unknown);
   if(!centroids.empty()) {
-    const std::vector<char> in = inside(static_cast<const std::vector<Point>&>(centroids));
-    if(in.size() != centroids.size())
-      throw Invalid_input(who + "the inside test returned " + std::to_string(in.size()) + " answers for " +
-                          std::to_string(centroids.size()) + " points");
+    const std::vector<char> in = ask_inside(inside, centroids, who);
     summary.inside_queries = centroids.size();
     std::vector<int> balance(regions, 0);
     for(std::size_t i = 0; i < centroids.size(); ++i)
@@ -509,10 +517,7 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
       stats.gap_inside_queries += asked.size();
       std::vector<char> in(samples.size(), 0);
       if(!asked.empty()) {
-        const std::vector<char> answers = inside(static_cast<const std::vector<Point>&>(asked));
-        if(answers.size() != asked.size())
-          throw Invalid_input(who + "the inside test returned " + std::to_string(answers.size()) + " answers for " +
-                              std::to_string(asked.size()) + " points");
+        const std::vector<char> answers = ask_inside(inside, asked, who);
         for(std::size_t i = 0; i < asked.size(); ++i)
           in[asked_sample[i]] = answers[i];
       }
