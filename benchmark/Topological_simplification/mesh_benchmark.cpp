@@ -92,7 +92,9 @@ std::string run_case(const std::string& path, const TS::Tetrahedralization_optio
                                             std::to_string(st.gap_unknown_regions) + " unknown, " +
                                             std::to_string(st.gap_blocked_tetrahedra) + " tets blocked), "
                                         : std::string("sides from samples, ")) +
-             std::to_string(st.gap_inside_queries) + " inside queries, " + std::to_string(st.gap_vertices) +
+             std::to_string(st.gap_inside_queries) + " inside queries, " +
+             (st.gap_sides_from_segments ? std::to_string(st.gap_inside_by_segments) + " settled by segments, " : "") +
+             std::to_string(st.gap_vertices) +
              " vertices added; splits per round";
       const char* dim[3] = {"edges", "triangles", "tetrahedra"};
       for(std::size_t d = 0; d < 3; ++d) {

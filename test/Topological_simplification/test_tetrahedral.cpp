@@ -723,12 +723,24 @@ TEST_CASE("Tetrahedral: a hole narrower than the spacing is kept by the gap refi
   CHECK(before == std::vector<std::size_t>{1, 0, 0, 0});
 
   o.refine_gaps = true;
-  // Sides from samples only (every sample asked), then from the regions
-  // (none asked): the same splits.
+  // Sides from samples only (every sample asked), from samples and
+  // segments, then from the regions (none asked): the same splits.
   o.gap_sides_from_regions = false;
+  o.gap_sides_from_segments = false;
   const TS::Tetrahedral_shape sampled = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
   CHECK(!sampled.statistics.gap_sides_from_regions);
+  CHECK(!sampled.statistics.gap_sides_from_segments);
   CHECK(sampled.statistics.gap_inside_queries > 0);
+  CHECK(sampled.statistics.gap_inside_by_segments == 0);
+  o.gap_sides_from_segments = true;
+  const TS::Tetrahedral_shape segments = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
+  CHECK(segments.statistics.gap_sides_from_segments);
+  CHECK(segments.statistics.gap_inside_by_segments > 0);
+  // Each sample is asked or settled by a segment.
+  CHECK(segments.statistics.gap_inside_queries + segments.statistics.gap_inside_by_segments ==
+        sampled.statistics.gap_inside_queries);
+  CHECK(segments.values == sampled.values);
+  CHECK(segments.statistics.tetrahedra == sampled.statistics.tetrahedra);
   o.gap_sides_from_regions = true;
   const TS::Tetrahedral_shape refined = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
   REQUIRE(refined.statistics.path == TS::Tetrahedralization_path::constrained);
@@ -779,6 +791,47 @@ TEST_CASE("Tetrahedral: a hole narrower than the spacing is kept by the gap refi
   CHECK(std::count(in.begin(), in.end(), 0) > 0);
 }
 
+TEST_CASE("Tetrahedral: closed oriented surfaces, the condition of the segment shortcut", "[tetrahedral]")
+{
+  using TS::internal::Vertex_triple;
+  // The boundary of a tetrahedron, outward: every edge once each way.
+  std::vector<Vertex_triple> tet{{{0, 2, 1}}, {{0, 1, 3}}, {{1, 2, 3}}, {{0, 3, 2}}};
+  auto mod_2_closed = [](std::vector<Vertex_triple> t) { // its input: sorted triples
+    for(Vertex_triple& v : t)
+      v = TS::internal::sorted_triple(v[0], v[1], v[2]);
+    return TS::internal::is_closed_surface(t);
+  };
+  CHECK(TS::internal::is_oriented_closed_surface(tet));
+  CHECK(mod_2_closed(tet));
+  // Two tetrahedra sharing an edge (non-manifold): still a cycle.
+  std::vector<Vertex_triple> two = tet;
+  for(const Vertex_triple& t : tet)
+    two.push_back({{t[0] == 0 ? 0u : t[0] + 3, t[1] == 0 ? 0u : t[1] + 3, t[2] == 0 ? 0u : t[2] + 3}});
+  CHECK(TS::internal::is_oriented_closed_surface(two));
+  // One face flipped: closed mod 2, but not oriented.
+  std::vector<Vertex_triple> flipped = tet;
+  std::swap(flipped[2][1], flipped[2][2]);
+  CHECK(mod_2_closed(flipped));
+  CHECK(!TS::internal::is_oriented_closed_surface(flipped));
+  // One face missing: open.
+  std::vector<Vertex_triple> open(tet.begin(), tet.end() - 1);
+  CHECK(!TS::internal::is_oriented_closed_surface(open));
+  // The same triangle twice with opposite orientations cancels out.
+  CHECK(TS::internal::is_oriented_closed_surface({{{4, 5, 6}}, {{4, 6, 5}}}));
+
+  // Through tetrahedralize_mesh: a flipped triangle turns the shortcut off.
+  TS::Triangle_soup ring = narrow_ring_soup(0.1);
+  TS::Tetrahedralization_options o;
+  o.resolution = 6;
+  o.gap_sides_from_regions = false;
+  CHECK(TS::tetrahedralize_mesh(ring, Side_test(ring), o).statistics.gap_sides_from_segments);
+  const Side_test side(ring);
+  std::swap(ring.triangles[0][1], ring.triangles[0][2]);
+  const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(ring, side, o);
+  CHECK(!shape.statistics.gap_sides_from_segments);
+  CHECK(shape.statistics.gap_inside_by_segments == 0);
+}
+
 TEST_CASE("Tetrahedral: after the gap refinement, simplices with all vertices inside are inside", "[tetrahedral]")
 {
   std::mt19937 rng(20260);
@@ -791,15 +844,30 @@ TEST_CASE("Tetrahedral: after the gap refinement, simplices with all vertices in
     TS::Tetrahedralization_options o;
     o.resolution = 4 + 2 * (trial % 3);
     INFO("trial " << trial << ", w " << w << ", resolution " << o.resolution);
-    for(const bool regions : {true, false}) {
-      INFO("sides from regions: " << regions);
+    // Sides from the regions; from the samples, with and without segments
+    // (which must give the same vertices and values, asking less).
+    std::vector<double> asked_values;
+    std::size_t asked = 0;
+    for(const int mode : {0, 1, 2}) {
+      const bool regions = mode == 0, segments = mode == 2;
+      INFO("sides from regions: " << regions << ", from segments: " << segments);
       o.gap_sides_from_regions = regions;
+      o.gap_sides_from_segments = segments;
       const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(soup, Side_test(soup), o);
-      CHECK(shape.statistics.path == TS::Tetrahedralization_path::constrained);
-      CHECK(shape.statistics.gap_sides_from_regions == regions);
+      const auto& st = shape.statistics;
+      CHECK(st.path == TS::Tetrahedralization_path::constrained);
+      CHECK(st.gap_sides_from_regions == regions);
+      CHECK(st.gap_sides_from_segments == segments); // every soup here is closed and oriented
       CHECK(check_refined(soup, shape) > 0);
       if(trial < 4)
         CHECK(brute_force_betti(shape) == std::vector<std::size_t>{1, 1, 0, 0});
+      if(mode == 1) {
+        asked_values = shape.values;
+        asked = st.gap_inside_queries;
+      } else if(mode == 2) {
+        CHECK(shape.values == asked_values);
+        CHECK(st.gap_inside_queries + st.gap_inside_by_segments == asked);
+      }
     }
   }
 }

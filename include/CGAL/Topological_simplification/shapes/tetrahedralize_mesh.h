@@ -188,6 +188,19 @@ struct Tetrahedralization_options
   /// unknown. Samples of simplices on a known side need no inside query.
   /// When false, or where a side is unknown, every sample is asked.
   bool gap_sides_from_regions = true;
+  /// With the gap refinement, where a simplex's side is not known from the
+  /// regions and the soup is a closed oriented surface (every edge used as
+  /// often in one direction as in the other, as after
+  /// `repair_triangle_soup()` on a closed soup, self-intersecting or not):
+  /// a sample joined by a segment that meets no triangle of the soup to a
+  /// vertex of the tetrahedron examined whose side is clear (inside and off
+  /// the surface, or outside) is on that vertex's side without asking the
+  /// inside test (an AABB tree query instead of, near the surface, a costly
+  /// winding number). This assumes what every solid
+  /// bounded by such a surface satisfies: the inside test is constant on
+  /// each component of space minus the soup (generalized winding numbers
+  /// and ray parity are). When false, those samples are asked.
+  bool gap_sides_from_segments = true;
   /// Rounds of the gap refinement per dimension (at least 1): a round after
   /// the first only retries the simplices whose split was skipped, since
   /// every simplex a split creates has the new (outside) vertex.
@@ -233,6 +246,10 @@ struct Tetrahedralization_statistics
   /// Gap refinement: simplices of dimension d with an outside sample left unsplit at the end (index d - 1).
   std::array<std::size_t, 3> gap_skipped{{0, 0, 0}};
   std::size_t gap_inside_queries = 0;      ///< gap refinement: sample points given to the inside test
+  /// Gap refinement: whether samples could be settled by segments (see
+  /// `Tetrahedralization_options::gap_sides_from_segments`: asked for, and the soup is closed and oriented).
+  bool gap_sides_from_segments = false;
+  std::size_t gap_inside_by_segments = 0;  ///< gap refinement: samples whose side a segment to a vertex gave, not asked
   std::size_t gap_vertices = 0;            ///< gap refinement: vertices added (one per split)
   /// Gap refinement: whether the sides of the tetrahedra came from the regions of the constrained
   /// tetrahedralization (closed soup, all its triangles faces), so that samples needed no inside query.
@@ -1114,7 +1131,13 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
     }
     stats.gap_sides_from_regions = !tet_side.empty();
     auto point_distance = [&tree](const Point& p) { return std::sqrt(CGAL::to_double(tree.squared_distance(p))); };
+    // The balance of edge directions is taken over the tree's triangles: a
+    // soup with a degenerate triangle (left out) may fail it, and then
+    // every such sample is asked, as without the option.
+    stats.gap_sides_from_segments = options.gap_sides_from_segments && internal::is_oriented_closed_surface(triangles);
+    auto misses_soup = [&tree](const Point& a, const Point& b) { return !tree.do_intersect(K::Segment_3(a, b)); };
     internal::refine_gaps(vertices, values, mesh.tetrahedra, tet_side, surface, inside, point_distance,
+                          stats.gap_sides_from_segments, misses_soup,
                           stats.delta, 2 * stats.delta, stats.delta, options.gap_rounds, stats, who);
     stats.gap_vertices = vertices.size() - before;
   }

@@ -95,6 +95,33 @@ inline bool is_closed_surface(const std::vector<Vertex_triple>& triangles)
   return true;
 }
 
+// Whether the oriented triangles form an integer cycle: every edge used as
+// often in one direction as in the other. Off such a surface the winding
+// number is an integer, constant on each component of its complement, and so
+// is ray parity (every edge is then in an even number of triangles).
+inline bool is_oriented_closed_surface(const std::vector<Vertex_triple>& triangles)
+{
+  // An edge as (smaller, larger vertex) and +1 or -1 for its direction.
+  std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, int>> edges;
+  edges.reserve(3 * triangles.size());
+  for(const auto& t : triangles)
+    for(int i = 0; i < 3; ++i) {
+      const std::uint32_t a = t[std::size_t(i)], b = t[std::size_t((i + 1) % 3)];
+      edges.push_back(a < b ? std::make_pair(std::make_pair(a, b), 1) : std::make_pair(std::make_pair(b, a), -1));
+    }
+  std::sort(edges.begin(), edges.end());
+  for(std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    int sum = 0;
+    for(; j < edges.size() && edges[j].first == edges[i].first; ++j)
+      sum += edges[j].second;
+    if(sum != 0)
+      return false;
+    i = j;
+  }
+  return true;
+}
+
 // What `tetrahedron_sides()` found.
 struct Region_summary
 {
@@ -332,16 +359,23 @@ std::vector<signed char> tetrahedron_sides(const std::vector<Point>& vertices, c
 // side). Outside means: the side of a tetrahedron
 // containing the simplex, when `tet_side` knows it (the simplex is then not
 // on `surface`, sorted vertex triples, or one of their edges); otherwise
-// the inside test at the sample points. Every simplex so
+// the inside test at the sample points, except that, when
+// `segments_decide`, a sample joined by a segment that misses the soup
+// (`misses_soup(a, b)`) to a vertex of the tetrahedron whose side is clear
+// (inside off the surface, or outside) is on that side without asking: the
+// caller says the soup is a closed oriented surface, on whose complement the
+// inside test is constant on components.
+// Every simplex so
 // created contains the new vertex, so no new all-negative simplex appears: a
 // round only retries the simplices whose split was skipped (it would have
 // made a flat or inverted tetrahedron). `tets` is the flat array, 4 per
 // tetrahedron; `tet_side` (empty or one per tetrahedron) is kept in step.
-// `distance` is called from two threads at once on many samples.
-template <class Point, class InsideTest, class Distance, class Statistics>
+// `distance` and `misses_soup` are called from two threads at once on many
+// samples.
+template <class Point, class InsideTest, class Distance, class SegmentTest, class Statistics>
 void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std::vector<std::uint32_t>& tets,
                  std::vector<signed char>& tet_side, const std::vector<Vertex_triple>& surface, InsideTest& inside,
-                 const Distance& distance,
+                 const Distance& distance, bool segments_decide, const SegmentTest& misses_soup,
                  double delta, double epsilon, double epsilon_known, int max_rounds, Statistics& stats,
                  const std::string& who)
 {
@@ -445,6 +479,7 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
         std::vector<double> distance;
         std::vector<std::uint32_t> owner;
         std::vector<char> known_outside;
+        std::size_t by_segments = 0; // samples whose side a segment gave
       };
       Sample_list halves[2];
       for_two_halves(use_second_thread(cells.size(), 0, 4096), cells.size(), [&](std::size_t c0, std::size_t c1) {
@@ -490,10 +525,31 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
             const Point sp(p[0], p[1], p[2]);
             const double dist = distance(sp);
             if(dist > (side == side_outside ? epsilon_known : epsilon)) {
+              // A segment query costs a fraction of an inside test near the
+              // surface. The vertices of the tetrahedron containing the
+              // simplex: an inside one off the surface (negative value,
+              // positive radius) or an outside one (positive value) joined
+              // to the sample by a segment missing the soup gives its side.
+              signed char joined = side_unknown;
+              if(side == side_unknown && segments_decide) {
+                const std::uint32_t* tv = &tets[4 * std::size_t(cells[c].second)];
+                for(std::size_t q = 0; q < 4 && joined == side_unknown; ++q) {
+                  const std::uint32_t v = tv[q];
+                  const signed char vs = values[v] > 0 ? side_outside : radius(v) > 0 ? side_inside : side_unknown;
+                  if(vs != side_unknown && misses_soup(vertices[v], sp))
+                    joined = vs;
+                }
+              }
+              if(joined == side_inside) {
+                ++list.by_segments;
+                continue;
+              }
+              if(joined == side_outside)
+                ++list.by_segments;
               list.points.push_back(sp);
               list.distance.push_back(dist);
               list.owner.push_back(std::uint32_t(c));
-              list.known_outside.push_back(side == side_outside ? 1 : 0);
+              list.known_outside.push_back(side == side_outside || joined == side_outside ? 1 : 0);
             }
           }
         }
@@ -503,6 +559,7 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
       append(halves[0].distance, halves[1].distance);
       append(halves[0].owner, halves[1].owner);
       append(halves[0].known_outside, halves[1].known_outside);
+      stats.gap_inside_by_segments += halves[0].by_segments + halves[1].by_segments;
       const std::vector<Point>& samples = halves[0].points;
       const std::vector<double>& sample_distance = halves[0].distance;
       const std::vector<std::uint32_t>& owner = halves[0].owner;
