@@ -710,6 +710,71 @@ TEST_CASE("Fast_winding_number agrees with a brute-force solid-angle sum", "[mes
   CHECK_THROWS_AS(TS::Fast_winding_number(closed, 0.0), TS::Invalid_input);
 }
 
+TEST_CASE("Fast_winding_number bisects long slivers and keeps the winding number", "[mesh]")
+{
+  // The unit cube, each face a fan from one corner to 31 points on each
+  // edge: slivers up to 1.4 long, the median edge about 1/32.
+  Soup fans;
+  const int m = 32;
+  for(int axis = 0; axis < 3; ++axis)
+    for(int side = 0; side < 2; ++side) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      std::vector<std::array<double, 2>> ring; // counterclockwise in (u, v)
+      for(int i = 0; i < m; ++i)
+        ring.push_back({{double(i) / m, 0}});
+      for(int i = 0; i < m; ++i)
+        ring.push_back({{1, double(i) / m}});
+      for(int i = 0; i < m; ++i)
+        ring.push_back({{1 - double(i) / m, 1}});
+      for(int i = 0; i < m; ++i)
+        ring.push_back({{0, 1 - double(i) / m}});
+      const std::uint32_t b = std::uint32_t(fans.points.size());
+      for(const auto& r : ring) {
+        double x[3];
+        x[axis] = side;
+        x[u] = r[0];
+        x[v] = r[1];
+        fans.points.emplace_back(x[0], x[1], x[2]);
+      }
+      for(std::uint32_t i = 1; i + 1 < ring.size(); ++i) // outward: (u, v, axis) is right-handed
+        fans.triangles.push_back(side ? std::array<std::uint32_t, 3>{{b, b + i, b + i + 1}}
+                                      : std::array<std::uint32_t, 3>{{b, b + i + 1, b + i}});
+    }
+  CHECK(TS::Fast_winding_number(fans).number_of_triangles() > fans.triangles.size());
+  // With a finely meshed torus beside it, the median edge is about 0.2.
+  const Soup torus = make_torus(2, 0.75, 80, 48);
+  const std::uint32_t shift = std::uint32_t(fans.points.size());
+  for(const P& p : torus.points)
+    fans.points.emplace_back(p.x() + 6, p.y(), p.z());
+  for(const auto& t : torus.triangles)
+    fans.triangles.push_back({{t[0] + shift, t[1] + shift, t[2] + shift}});
+  const TS::Fast_winding_number w(fans);
+  CHECK(w.number_of_triangles() > torus.triangles.size() + 4 * (fans.triangles.size() - torus.triangles.size()));
+  std::mt19937 g(7);
+  std::uniform_real_distribution<double> u(-0.5, 1.5);
+  double worst = 0;
+  int in = 0;
+  for(int i = 0; i < 300; ++i) {
+    const P p(u(g), u(g), u(g));
+    const double exact = brute_winding(fans, p);
+    worst = std::max(worst, std::abs(w(p) - exact));
+    in += exact > 0.5;
+  }
+  CHECK(worst < 1e-2);
+  CHECK(in > 20);
+  // A huge beta: every piece exact, so the sum of the pieces equals the
+  // sum over the original triangles to rounding.
+  const TS::Fast_winding_number wx(fans, 1e9);
+  worst = 0;
+  for(int i = 0; i < 100; ++i) {
+    const P p(u(g), u(g), u(g));
+    worst = std::max(worst, std::abs(wx(p) - brute_winding(fans, p)));
+  }
+  CHECK(worst < 1e-8);
+  // Triangles of one size: nothing to bisect.
+  CHECK(TS::Fast_winding_number(torus).number_of_triangles() == torus.triangles.size());
+}
+
 TEST_CASE("Fast_winding_number is 1 inside and 0 outside closed surfaces", "[mesh]")
 {
   Soup cube;
