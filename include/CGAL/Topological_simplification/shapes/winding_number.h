@@ -223,8 +223,10 @@ private:
 
   // The soup's triangles, 9 coordinates each, those with an edge longer than
   // twice the median edge bisected across their longest edge until none is.
-  // At most 16 times the triangles (plus 4096): past that, the length
-  // allowed doubles and the subdivision starts over.
+  // At most 4 times the triangles (plus 4096), so that the hierarchy stays
+  // cheap to build: the length allowed doubles until an estimate of the
+  // pieces (twice the area ratio of each long triangle) fits, and again if
+  // the subdivision overruns.
   static std::vector<double> subdivided_triangles(const Triangle_soup& soup)
   {
     using Corners = std::array<double, 9>;
@@ -259,7 +261,15 @@ private:
       std::nth_element(edges.begin(), edges.begin() + std::ptrdiff_t(edges.size() / 2), edges.end());
       out.reserve(9 * nt);
       double allowed2 = 4 * edges[edges.size() / 2]; // (2 median)^2
-      const std::size_t cap = 16 * nt + 4096;
+      const std::size_t cap = 4 * nt + 4096;
+      auto estimate = [&](double a2) {
+        double pieces = 0;
+        for(double l2 : longest)
+          pieces += l2 > a2 && std::isfinite(l2) ? 2 * l2 / a2 : 1.0;
+        return pieces;
+      };
+      while(allowed2 > 0 && estimate(allowed2) > double(cap))
+        allowed2 *= 4;
       std::vector<Corners> stack;
       for(;;) {
         out.clear();
