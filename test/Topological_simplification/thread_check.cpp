@@ -170,6 +170,28 @@ int main(int argc, char** argv)
     for(std::size_t q = 0; same_winding && q < probes.size(); ++q)
       same_winding = batch[q] == winding(probes[q]);
     expect(same_winding, "winding numbers: the two-thread batch equals the point by point evaluation");
+    {
+      // A finer torus (73 728 triangles): its expansions are computed on two threads.
+      TS::Triangle_soup fine;
+      const int fu = 256, fv = 144;
+      for(int u = 0; u < fu; ++u)
+        for(int w = 0; w < fv; ++w) {
+          const double a = 2 * pi * u / fu, c = 2 * pi * w / fv;
+          fine.points.emplace_back((2 + 0.6 * std::cos(c)) * std::cos(a), (2 + 0.6 * std::cos(c)) * std::sin(a),
+                                   0.6 * std::sin(c));
+        }
+      auto fid = [&](int u, int w) { return std::uint32_t(((u + fu) % fu) * fv + (w + fv) % fv); };
+      for(int u = 0; u < fu; ++u)
+        for(int w = 0; w < fv; ++w) {
+          fine.triangles.push_back({fid(u, w), fid(u + 1, w), fid(u + 1, w + 1)});
+          fine.triangles.push_back({fid(u, w), fid(u + 1, w + 1), fid(u, w + 1)});
+        }
+      const TS::Fast_winding_number w1(fine), w2(fine);
+      bool same = true;
+      for(std::size_t q = 0; same && q < probes.size(); q += 7)
+        same = w1(probes[q]) == w2(probes[q]);
+      expect(same, "winding numbers: two hierarchies built on two threads are identical");
+    }
     auto inside = [&winding](const std::vector<TS::Triangle_soup::Point>& q) {
       const std::vector<double> w = winding(q);
       std::vector<char> in(q.size());
