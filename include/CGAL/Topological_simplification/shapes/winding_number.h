@@ -26,8 +26,9 @@
 // triangulate flat faces into long slivers) would give its leaf a radius
 // that opens the leaf for every query near the sliver: such triangles are
 // bisected for the hierarchy (solid angles are additive, so w is the same
-// up to rounding). On noisy/cycloidal.ply this makes queries near the
-// surface 2.7 times faster.
+// up to rounding), into at most 4 times the triangles so that the build
+// stays cheap. On noisy/cycloidal.ply queries near the surface are 2.4
+// times faster.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_WINDING_NUMBER_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_WINDING_NUMBER_H
