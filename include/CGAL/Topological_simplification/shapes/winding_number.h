@@ -41,6 +41,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <vector>
 
@@ -251,6 +252,7 @@ private:
     if(nt == 0)
       return out;
     std::vector<double> longest(nt); // squared longest edge per triangle
+    double allowed2;                 // squared length allowed: (2 median)^2
     {
       std::vector<double> edges(3 * nt);
       for(std::size_t t = 0; t < nt; ++t) {
@@ -260,53 +262,61 @@ private:
         longest[t] = std::max({edges[3 * t], edges[3 * t + 1], edges[3 * t + 2]});
       }
       std::nth_element(edges.begin(), edges.begin() + std::ptrdiff_t(edges.size() / 2), edges.end());
-      out.reserve(9 * nt);
-      double allowed2 = 4 * edges[edges.size() / 2]; // (2 median)^2
-      const std::size_t cap = 4 * nt + 4096;
-      auto estimate = [&](double a2) {
-        double pieces = 0;
-        for(double l2 : longest)
-          pieces += l2 > a2 && std::isfinite(l2) ? 2 * l2 / a2 : 1.0;
-        return pieces;
-      };
-      while(allowed2 > 0 && estimate(allowed2) > double(cap))
-        allowed2 *= 4;
-      std::vector<Corners> stack;
-      for(;;) {
-        out.clear();
-        bool over = false;
-        for(std::size_t t = 0; t < nt && !over; ++t) {
-          const Corners x0 = corners(t);
-          if(!(longest[t] > allowed2 && std::isfinite(longest[t]))) {
-            out.insert(out.end(), x0.begin(), x0.end());
-            continue;
-          }
-          stack.assign(1, x0);
-          while(!stack.empty() && !over) {
-            const Corners x = stack.back();
-            stack.pop_back();
-            int e = 0;
-            for(int k = 1; k < 3; ++k)
-              if(squared_edge(x, k) > squared_edge(x, e))
-                e = k;
-            if(squared_edge(x, e) > allowed2) {
-              // Halves sharing the midpoint of edge (e, e + 1), same orientation.
-              const std::size_t i = std::size_t(3 * e), j = std::size_t(3 * ((e + 1) % 3));
-              Corners y = x, z = x;
-              for(std::size_t a = 0; a < 3; ++a)
-                y[j + a] = z[i + a] = 0.5 * (x[i + a] + x[j + a]);
-              stack.push_back(y);
-              stack.push_back(z);
-            } else {
-              out.insert(out.end(), x.begin(), x.end());
-              over = out.size() / 9 > cap;
+      allowed2 = 4 * edges[edges.size() / 2];
+    }
+    // A median of 0 (mostly degenerate triangles) or NaN: nothing to compare
+    // with, and doubling 0 would never end the search below.
+    if(!(allowed2 > 0))
+      allowed2 = std::numeric_limits<double>::infinity();
+    const std::size_t cap = 4 * nt + 4096;
+    auto splits = [&](double l2) { return l2 > allowed2 && std::isfinite(l2); };
+    auto estimate = [&]() {
+      double pieces = 0;
+      for(double l2 : longest)
+        pieces += splits(l2) ? 2 * l2 / allowed2 : 1.0;
+      return pieces;
+    };
+    while(estimate() > double(cap))
+      allowed2 *= 4;
+    out.reserve(9 * nt);
+    std::vector<Corners> stack;
+    for(;;) {
+      out.clear();
+      bool over = false;
+      for(std::size_t t = 0; t < nt && !over; ++t) {
+        const Corners x0 = corners(t);
+        if(!splits(longest[t])) {
+          out.insert(out.end(), x0.begin(), x0.end());
+          continue;
+        }
+        stack.assign(1, x0);
+        while(!stack.empty() && !over) {
+          const Corners x = stack.back();
+          stack.pop_back();
+          int e = 0;
+          double e2 = squared_edge(x, 0);
+          for(int k = 1; k < 3; ++k)
+            if(squared_edge(x, k) > e2) {
+              e = k;
+              e2 = squared_edge(x, k);
             }
+          if(e2 > allowed2) {
+            // Halves sharing the midpoint of edge (e, e + 1), same orientation.
+            const std::size_t i = std::size_t(3 * e), j = std::size_t(3 * ((e + 1) % 3));
+            Corners y = x, z = x;
+            for(std::size_t a = 0; a < 3; ++a)
+              y[j + a] = z[i + a] = 0.5 * (x[i + a] + x[j + a]);
+            stack.push_back(y);
+            stack.push_back(z);
+          } else {
+            out.insert(out.end(), x.begin(), x.end());
+            over = out.size() / 9 > cap;
           }
         }
-        if(!over)
-          return out;
-        allowed2 *= 4;
       }
+      if(!over)
+        return out;
+      allowed2 *= 4;
     }
   }
 
