@@ -72,27 +72,38 @@ inline Vertex_triple sorted_triple(std::uint32_t a, std::uint32_t b, std::uint32
   return Vertex_triple{{a, b, c}};
 }
 
-// Whether the triangles (sorted vertex triples, duplicates removed) form a
-// mod-2 cycle: every edge in an even number of them.
-inline bool is_closed_surface(const std::vector<Vertex_triple>& triangles)
+// Whether every edge of the triangles has a vanishing sum: each triangle
+// adds +1 to its edges when `oriented` is false (the sum must be even, a
+// mod-2 cycle), and +1 or -1 by the direction it runs along the edge when
+// true (the sum must be 0, an integer cycle).
+inline bool edge_sums_vanish(const std::vector<Vertex_triple>& triangles, bool oriented)
 {
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  // An edge as (smaller, larger vertex) and what the triangle adds to it.
+  std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, int>> edges;
   edges.reserve(3 * triangles.size());
-  for(const auto& t : triangles) {
-    edges.emplace_back(t[0], t[1]);
-    edges.emplace_back(t[0], t[2]);
-    edges.emplace_back(t[1], t[2]);
-  }
+  for(const auto& t : triangles)
+    for(std::size_t i = 0; i < 3; ++i) {
+      const std::uint32_t a = t[i], b = t[(i + 1) % 3];
+      edges.push_back({{std::min(a, b), std::max(a, b)}, !oriented || a < b ? 1 : -1});
+    }
   std::sort(edges.begin(), edges.end());
   for(std::size_t i = 0; i < edges.size();) {
+    int sum = 0;
     std::size_t j = i;
-    while(j < edges.size() && edges[j] == edges[i])
-      ++j;
-    if((j - i) % 2 != 0)
+    for(; j < edges.size() && edges[j].first == edges[i].first; ++j)
+      sum += edges[j].second;
+    if(oriented ? sum != 0 : sum % 2 != 0)
       return false;
     i = j;
   }
   return true;
+}
+
+// Whether the triangles (sorted vertex triples, duplicates removed) form a
+// mod-2 cycle: every edge in an even number of them.
+inline bool is_closed_surface(const std::vector<Vertex_triple>& triangles)
+{
+  return edge_sums_vanish(triangles, false);
 }
 
 // Whether the oriented triangles form an integer cycle: every edge used as
@@ -101,25 +112,7 @@ inline bool is_closed_surface(const std::vector<Vertex_triple>& triangles)
 // is ray parity (every edge is then in an even number of triangles).
 inline bool is_oriented_closed_surface(const std::vector<Vertex_triple>& triangles)
 {
-  // An edge as (smaller, larger vertex) and +1 or -1 for its direction.
-  std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, int>> edges;
-  edges.reserve(3 * triangles.size());
-  for(const auto& t : triangles)
-    for(int i = 0; i < 3; ++i) {
-      const std::uint32_t a = t[std::size_t(i)], b = t[std::size_t((i + 1) % 3)];
-      edges.push_back(a < b ? std::make_pair(std::make_pair(a, b), 1) : std::make_pair(std::make_pair(b, a), -1));
-    }
-  std::sort(edges.begin(), edges.end());
-  for(std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    int sum = 0;
-    for(; j < edges.size() && edges[j].first == edges[i].first; ++j)
-      sum += edges[j].second;
-    if(sum != 0)
-      return false;
-    i = j;
-  }
-  return true;
+  return edge_sums_vanish(triangles, true);
 }
 
 // What `tetrahedron_sides()` found.
