@@ -16,6 +16,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/soup_fixtures.h"
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -305,26 +307,6 @@ void damage(const std::string& name, const std::string& bytes)
     }
   }
   CHECK(errors > 0);
-}
-
-// Analytic torus: major radius R, minor r, n x m quads, outward.
-Soup make_torus(double R, double r, int n, int m, double cx = 0)
-{
-  Soup s;
-  const double pi = 3.14159265358979323846;
-  for(int i = 0; i < n; ++i)
-    for(int j = 0; j < m; ++j) {
-      const double u = 2 * pi * i / n, v = 2 * pi * j / m;
-      s.points.emplace_back(cx + (R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
-                            r * std::sin(v));
-    }
-  auto id = [&](int i, int j) { return std::uint32_t(((i + n) % n) * m + (j + m) % m); };
-  for(int i = 0; i < n; ++i)
-    for(int j = 0; j < m; ++j) {
-      s.triangles.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
-      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
-    }
-  return s;
 }
 
 // The boundary of a union of unit voxels, outward, on a shared vertex grid.
@@ -670,7 +652,7 @@ TEST_CASE("repair_triangle_soup orients a void's shell inward and welds within a
 
 TEST_CASE("Fast_winding_number agrees with a brute-force solid-angle sum", "[mesh]")
 {
-  const Soup closed = make_torus(2, 0.75, 40, 24);
+  const Soup closed = fixtures::torus_soup(2, 0.75, 40, 24);
   Soup open = closed; // the torus with a band of faces removed
   open.triangles.erase(open.triangles.begin() + 100, open.triangles.begin() + 300);
   CHECK(std::abs(signed_volume(closed) - 2 * 3.14159265358979 * 3.14159265358979 * 2 * 0.75 * 0.75) < 0.5);
@@ -742,7 +724,7 @@ TEST_CASE("Fast_winding_number bisects long slivers and keeps the winding number
     }
   CHECK(TS::Fast_winding_number(fans).number_of_triangles() > fans.triangles.size());
   // With a finely meshed torus beside it, the median edge is about 0.2.
-  const Soup torus = make_torus(2, 0.75, 80, 48);
+  const Soup torus = fixtures::torus_soup(2, 0.75, 80, 48);
   const std::uint32_t shift = std::uint32_t(fans.points.size());
   for(const P& p : torus.points)
     fans.points.emplace_back(p.x() + 6, p.y(), p.z());
@@ -773,6 +755,17 @@ TEST_CASE("Fast_winding_number bisects long slivers and keeps the winding number
   CHECK(worst < 1e-8);
   // Triangles of one size: nothing to bisect.
   CHECK(TS::Fast_winding_number(torus).number_of_triangles() == torus.triangles.size());
+  // Mostly degenerate triangles (a median edge of 0) and one real one:
+  // nothing is bisected, and the winding number is that of the real one.
+  Soup points_only;
+  points_only.points = {P(0, 0, 0), P(1, 0, 0), P(0, 1, 0)};
+  for(int i = 0; i < 10; ++i)
+    points_only.triangles.push_back({{0, 0, 0}});
+  points_only.triangles.push_back({{0, 1, 2}});
+  const TS::Fast_winding_number wd(points_only);
+  CHECK(wd.number_of_triangles() == points_only.triangles.size());
+  const P above(0.2, 0.2, 0.3);
+  CHECK(std::abs(wd(above) - brute_winding(points_only, above)) < 1e-9);
 }
 
 TEST_CASE("Fast_winding_number is 1 inside and 0 outside closed surfaces", "[mesh]")
@@ -784,7 +777,7 @@ TEST_CASE("Fast_winding_number is 1 inside and 0 outside closed surfaces", "[mes
     cube.triangles.push_back({{std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])}});
     cube.triangles.push_back({{std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3])}});
   }
-  const Soup torus = make_torus(2, 0.75, 64, 32);
+  const Soup torus = fixtures::torus_soup(2, 0.75, 64, 32);
   const TS::Fast_winding_number wc(cube), wt(torus);
   std::mt19937 g(3);
   std::uniform_real_distribution<double> u(-1, 2);
@@ -826,14 +819,14 @@ TEST_CASE("Fast_winding_number is 1 inside and 0 outside closed surfaces", "[mes
 
 TEST_CASE("signed_distance_volume of generated solids has their Betti numbers", "[mesh]")
 {
-  const Soup torus = make_torus(2, 0.75, 48, 24);
+  const Soup torus = fixtures::torus_soup(2, 0.75, 48, 24);
   CHECK(cubical_betti(torus, 32) == std::array<std::size_t, 3>{{1, 1, 0}});
   const Soup plate = genus2_plate();
   CHECK(std::abs(signed_volume(plate) - 13) < 1e-12); // 15 voxels minus 2 holes: outward
   CHECK(cubical_betti(plate, 40) == std::array<std::size_t, 3>{{1, 2, 0}});
   // Two disjoint tori.
   Soup two = torus;
-  const Soup other = make_torus(2, 0.75, 48, 24, 7);
+  const Soup other = fixtures::torus_soup(2, 0.75, 48, 24, 7);
   for(const auto& t : other.triangles)
     two.triangles.push_back({{t[0] + std::uint32_t(torus.points.size()), t[1] + std::uint32_t(torus.points.size()),
                               t[2] + std::uint32_t(torus.points.size())}});
@@ -853,7 +846,7 @@ TEST_CASE("signed_distance_volume of generated solids has their Betti numbers", 
 
 TEST_CASE("signed_distance_volume: grid in the mesh's coordinates, exact distances in the band", "[mesh]")
 {
-  const Soup torus = make_torus(2, 0.75, 48, 24);
+  const Soup torus = fixtures::torus_soup(2, 0.75, 48, 24);
   TS::Signed_distance_options o;
   o.resolution = 40;
   TS::Signed_distance_report rep;

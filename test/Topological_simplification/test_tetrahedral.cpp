@@ -22,6 +22,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/soup_fixtures.h"
 #include "support/z2_homology.h"
 
 #include <algorithm>
@@ -40,24 +41,7 @@ using Mesh = CGAL::Surface_mesh<Point>;
 
 namespace {
 
-// A torus around the z axis, outward oriented.
-TS::Triangle_soup torus_soup(double R, double r, int nu, int nv)
-{
-  TS::Triangle_soup s;
-  const double pi = std::acos(-1.0);
-  for(int i = 0; i < nu; ++i)
-    for(int j = 0; j < nv; ++j) {
-      const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
-      s.points.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
-    }
-  auto id = [&](int i, int j) { return std::uint32_t(((i + nu) % nu) * nv + (j + nv) % nv); };
-  for(int i = 0; i < nu; ++i)
-    for(int j = 0; j < nv; ++j) {
-      s.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      s.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return s;
-}
+using fixtures::torus_soup; // around the z axis, outward
 
 // The boundary of a union of unit voxels (in[i][j][k] for i < n), outward
 // oriented, each square as two triangles. The voxel set must not touch

@@ -23,6 +23,8 @@
 #include <CGAL/Topological_simplification/shapes/winding_number.h>
 #include <CGAL/Topological_simplification/simplification/simplify.h>
 
+#include "support/soup_fixtures.h"
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -146,25 +148,7 @@ int main(int argc, char** argv)
 
   // The tetrahedral path on a torus soup.
   {
-    // A torus soup, nu x nv quads, two triangles each.
-    auto torus = [](int nu, int nv) {
-      TS::Triangle_soup t;
-      const double pi = std::acos(-1.0);
-      for(int u = 0; u < nu; ++u)
-        for(int w = 0; w < nv; ++w) {
-          const double a = 2 * pi * u / nu, c = 2 * pi * w / nv;
-          t.points.emplace_back((2 + 0.6 * std::cos(c)) * std::cos(a), (2 + 0.6 * std::cos(c)) * std::sin(a),
-                                0.6 * std::sin(c));
-        }
-      auto id = [&](int u, int w) { return std::uint32_t(((u + nu) % nu) * nv + (w + nv) % nv); };
-      for(int u = 0; u < nu; ++u)
-        for(int w = 0; w < nv; ++w) {
-          t.triangles.push_back({id(u, w), id(u + 1, w), id(u + 1, w + 1)});
-          t.triangles.push_back({id(u, w), id(u + 1, w + 1), id(u, w + 1)});
-        }
-      return t;
-    };
-    const TS::Triangle_soup soup = torus(96, 48);
+    const TS::Triangle_soup soup = fixtures::torus_soup(2, 0.6, 96, 48);
     const TS::Fast_winding_number winding(soup);
     std::vector<TS::Triangle_soup::Point> probes;
     for(int q = 0; q < 5000; ++q)
@@ -176,7 +160,7 @@ int main(int argc, char** argv)
     expect(same_winding, "winding numbers: the two-thread batch equals the point by point evaluation");
     {
       // A finer torus (73 728 triangles): its expansions are computed on two threads.
-      const TS::Triangle_soup fine = torus(256, 144);
+      const TS::Triangle_soup fine = fixtures::torus_soup(2, 0.6, 256, 144);
       const TS::Fast_winding_number w1(fine), w2(fine);
       bool same = true;
       for(std::size_t q = 0; same && q < probes.size(); q += 7)
