@@ -178,7 +178,9 @@ void check_timers(const TS::Tetrahedralization_statistics& st)
   }
   CHECK(st.seconds_tetgen > 0);
   CHECK(st.tetgen_runs >= 1);
-  CHECK(sum <= st.seconds * 1.001 + 1e-3);
+  // The inside test of the input points runs while TetGen runs in its
+  // child process, so those two parts may overlap.
+  CHECK(sum <= st.seconds * 1.001 + 1e-3 + st.seconds_inside);
   CHECK(sum >= 0.5 * st.seconds);
 }
 
