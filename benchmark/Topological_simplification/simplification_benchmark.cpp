@@ -74,7 +74,9 @@ int main(int argc, char** argv)
         std::snprintf(buf, sizeof buf, "  %-4zu %-16s %-14s %-11s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f%s\n", it.iteration,
                       minor, cand, sel, it.seconds_persistence, it.seconds_skeletons, it.seconds_candidates,
                       it.seconds_selection, it.seconds_migration, it.seconds_betti_check,
-                      it.from_betti_numbers ? "  (from the Betti check)" : "");
+                      it.from_betti_numbers ? "  (from the Betti check)"
+                      : it.partial_skeletons ? "  (partial skeletons)"
+                                             : "");
         out += buf;
       }
       return out;

@@ -492,6 +492,7 @@ int main(int argc, char** argv)
                                {"cells_cut", it.cells_cut},
                                {"cells_filled", it.cells_filled},
                                {"from_betti_numbers", it.from_betti_numbers},
+                               {"partial_skeletons", it.partial_skeletons},
                                {"seconds",
                                 {{"persistence", it.seconds_persistence},
                                  {"skeletons", it.seconds_skeletons},

@@ -74,11 +74,13 @@ struct Proposition_5_1_check
 
 template <class Complex>
 TS::Simplification_result<std::uint32_t> simplify_checked(const Complex& K, const Filtration32& F,
-                                                          const TS::Target& target)
+                                                          const TS::Target& target,
+                                                          TS::Partial_skeletons partial = TS::Partial_skeletons::automatic)
 {
   std::size_t checked = 0;
   auto result = TS::simplify(K, F, target,
-                             CGAL::parameters::iteration_visitor(Proposition_5_1_check<Complex>{&K, &checked}));
+                             CGAL::parameters::iteration_visitor(Proposition_5_1_check<Complex>{&K, &checked})
+                               .partial_skeletons(partial));
   CHECK(checked + 1 == result.iterations.size()); // every iteration but the last migrates
   return result;
 }
@@ -353,8 +355,13 @@ template <int D>
 void random_batch(int cases, std::uint64_t seed)
 {
   std::mt19937_64 rng(seed);
-  int reached = 0, with_work = 0;
+  int reached = 0, with_work = 0, partial = 0;
   for(int t = 0; t < cases; ++t) {
+    // Later iterations with partial skeletons (regions grown as needed),
+    // with full ones, and by default (full on complexes this small).
+    const TS::Partial_skeletons mode = t % 3 == 0 ? TS::Partial_skeletons::always
+                                       : t % 3 == 1 ? TS::Partial_skeletons::never
+                                                    : TS::Partial_skeletons::automatic;
     std::uniform_int_distribution<std::uint64_t> size(D == 2 ? 12 : 6, D == 2 ? 40 : 14);
     typename TS::Cubical_complex<D>::Coordinates n;
     for(auto& x : n)
@@ -373,8 +380,12 @@ void random_batch(int cases, std::uint64_t seed)
       target[0] = 1;
     if(target[0] == 0)
       std::fill(target.begin(), target.end(), 0);
-    const auto r = simplify_checked(K, F, TS::Target::betti_numbers(target));
+    const auto r = simplify_checked(K, F, TS::Target::betti_numbers(target), mode);
     const auto after = shape_betti(K, r.filtration);
+    for(const auto& it : r.iterations) {
+      CHECK((!it.partial_skeletons || mode == TS::Partial_skeletons::always));
+      partial += it.partial_skeletons;
+    }
     INFO("case " << t << " D=" << D << " before " << Catch::Detail::stringify(before) << " target "
                  << Catch::Detail::stringify(target) << " reason: " << r.reason);
     CHECK(r.maximal);
@@ -383,7 +394,8 @@ void random_batch(int cases, std::uint64_t seed)
     reached += (r.maximal && after == target);
     with_work += (before != target);
     if(t % 4 == 0) { // two threads (persistence, skeletons): the same filtration, cell for cell
-      const auto r2 = TS::simplify(K, F, TS::Target::betti_numbers(target), CGAL::parameters::number_of_threads(2));
+      const auto r2 = TS::simplify(K, F, TS::Target::betti_numbers(target),
+                                   CGAL::parameters::number_of_threads(2).partial_skeletons(mode));
       bool same = r2.iterations.size() == r.iterations.size() && r2.cut_cells.size() == r.cut_cells.size() &&
                   r2.filled_cells.size() == r.filled_cells.size();
       for(std::size_t c = 0; same && c < F.size(); ++c)
@@ -393,6 +405,8 @@ void random_batch(int cases, std::uint64_t seed)
   }
   CHECK(reached == cases);
   CHECK(with_work > cases / 2);
+  INFO("iterations with partial skeletons: " << partial);
+  CHECK(partial > 0); // the partial path is exercised
 }
 
 int batch_size(int sample)
@@ -424,6 +438,7 @@ TEST_CASE("iteration reports convert to another index type member for member", "
     CHECK(c.cells_filled == it.cells_filled);
     CHECK(c.flow == it.flow);
     CHECK(c.from_betti_numbers == it.from_betti_numbers);
+    CHECK(c.partial_skeletons == it.partial_skeletons);
     CHECK(c.seconds_persistence == it.seconds_persistence);
     CHECK(c.seconds_skeletons == it.seconds_skeletons);
     CHECK(c.seconds_candidates == it.seconds_candidates);

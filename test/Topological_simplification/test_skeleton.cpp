@@ -23,27 +23,90 @@ using TS::internal::Shape_side;
 
 namespace {
 
-template <class Complex>
-void check_skeletons(const Complex& K, std::mt19937_64& rng)
+// What every collapse (full or partial) of both sides must satisfy: the
+// shape skeleton is a subcomplex with the shape's topology that keeps the
+// protected cells, every removed cell has a partner of the same side and an
+// adjacent dimension, `is_isolated()` means no co-face left, and adding the
+// collapsed positive cells to the shape (elementary expansions) keeps the
+// topology. With `maximal`, no simple pair is left in the shape skeleton.
+template <class Complex, class Filtration, class Skeleton, class Protected>
+void check_collapse(const Complex& K, const Filtration& F, const Skeleton& S, const Protected& protect_shape,
+                    const Protected& protect_background, const std::vector<std::size_t>& shape_betti, bool maximal)
 {
   using Cell = typename Complex::Cell;
+  auto shape = [&](Cell c) { return F.is_negative(std::size_t(c)); };
+  auto in_skeleton = [&](Cell c) { return shape(c) && S.is_alive(std::size_t(c)); };
+  bool closed = true, no_simple_pair = true, pairs_ok = true, isolated_ok = true;
+  for(Cell c = 0; c < K.number_of_cells(); ++c) {
+    if(in_skeleton(c)) {
+      K.for_each_facet(c, [&](Cell f) { closed = closed && in_skeleton(f); });
+      std::size_t up = 0;
+      K.for_each_cofacet(c, [&](Cell g) { up += in_skeleton(g); });
+      isolated_ok = isolated_ok && S.is_isolated(std::size_t(c)) == (up == 0);
+      if(up == 0 && !S.is_protected(std::size_t(c)))
+        K.for_each_facet(c, [&](Cell f) {
+          std::size_t f_up = 0;
+          K.for_each_cofacet(f, [&](Cell g) { f_up += in_skeleton(g); });
+          if(f_up == 1 && !S.is_protected(std::size_t(f)))
+            no_simple_pair = false;
+        });
+    } else if(shape(c) || S.partner(std::size_t(c)) != S.no_partner) {
+      const std::size_t p = S.partner(std::size_t(c));
+      pairs_ok = pairs_ok && p != S.no_partner && S.partner(p) == c && shape(Cell(p)) == shape(c);
+      pairs_ok = pairs_ok && std::abs(K.cell_dimension(c) - K.cell_dimension(Cell(p))) == 1;
+    }
+  }
+  for(auto c : protect_shape)
+    CHECK(S.is_alive(c));
+  for(auto c : protect_background)
+    CHECK(S.is_alive(c));
+  CHECK(closed);
+  CHECK(isolated_ok);
+  if(maximal)
+    CHECK(no_simple_pair);
+  CHECK(pairs_ok);
+  CHECK(toposimp_test::z2_betti_numbers(K, in_skeleton) == shape_betti);
+  auto expanded = [&](Cell c) { return shape(c) || !S.is_alive(std::size_t(c)); };
+  bool expanded_closed = true;
+  for(Cell c = 0; c < K.number_of_cells(); ++c)
+    if(expanded(c))
+      K.for_each_facet(c, [&](Cell f) { expanded_closed = expanded_closed && expanded(f); });
+  CHECK(expanded_closed);
+  CHECK(toposimp_test::z2_betti_numbers(K, expanded) == shape_betti);
+}
+
+// A random lower-star filtration of K (small integer values, some halves)
+// and `count` random protected cells on each side.
+template <class Complex>
+TS::Filtration<std::uint32_t> random_filtration(const Complex& K, std::mt19937_64& rng, int count,
+                                               std::set<std::uint32_t>& protect_shape,
+                                               std::set<std::uint32_t>& protect_background)
+{
   std::uniform_int_distribution<int> q(-3, 3);
   std::vector<double> values(std::size_t(K.number_of_vertices()));
   for(double& v : values)
     v = q(rng) + 0.5 * (q(rng) > 2);
-  const auto F = TS::make_lower_star_filtration(K, values, 0.25);
+  auto F = TS::make_lower_star_filtration(K, values, 0.25);
   const std::size_t n = F.size(), split = F.number_of_negative_cells();
-  auto shape = [&](Cell c) { return F.is_negative(std::size_t(c)); };
-  const auto shape_betti = toposimp_test::z2_betti_numbers(K, shape);
-
-  // Protect a few random shape cells and a few random positive cells.
-  std::set<std::uint32_t> protect_shape, protect_background;
   if(split > 0)
-    for(int i = 0; i < 3; ++i)
+    for(int i = 0; i < count; ++i)
       protect_shape.insert(F.cell(std::uniform_int_distribution<std::size_t>(0, split - 1)(rng)));
   if(split < n)
-    for(int i = 0; i < 3; ++i)
+    for(int i = 0; i < count; ++i)
       protect_background.insert(F.cell(std::uniform_int_distribution<std::size_t>(split, n - 1)(rng)));
+  return F;
+}
+
+template <class Complex>
+void check_skeletons(const Complex& K, std::mt19937_64& rng)
+{
+  using Cell = typename Complex::Cell;
+  // Protect a few random shape cells and a few random positive cells.
+  std::set<std::uint32_t> protect_shape, protect_background;
+  const auto F = random_filtration(K, rng, 3, protect_shape, protect_background);
+  const std::size_t n = F.size();
+  auto shape = [&](Cell c) { return F.is_negative(std::size_t(c)); };
+  const auto shape_betti = toposimp_test::z2_betti_numbers(K, shape);
 
   // The state word of the complex (a byte on small cubical grids), and the
   // 32-bit one as a reference: the same collapse.
@@ -69,47 +132,8 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
     CHECK(same_both);
   }
 
-  // Shape side: the skeleton is a subcomplex with the topology of the shape,
-  // keeps the protected cells, and has no simple pair left.
+  check_collapse(K, F, S, protect_shape, protect_background, shape_betti, true);
   auto in_skeleton = [&](Cell c) { return shape(c) && S.is_alive(std::size_t(c)); };
-  bool closed = true, maximal = true, pairs_ok = true;
-  for(Cell c = 0; c < K.number_of_cells(); ++c) {
-    if(in_skeleton(c)) {
-      K.for_each_facet(c, [&](Cell f) { closed = closed && in_skeleton(f); });
-      std::size_t up = 0;
-      K.for_each_cofacet(c, [&](Cell g) { up += in_skeleton(g); });
-      CHECK(S.is_isolated(std::size_t(c)) == (up == 0));
-      if(up == 0 && !S.is_protected(std::size_t(c)))
-        K.for_each_facet(c, [&](Cell f) {
-          std::size_t f_up = 0;
-          K.for_each_cofacet(f, [&](Cell g) { f_up += in_skeleton(g); });
-          if(f_up == 1 && !S.is_protected(std::size_t(f)))
-            maximal = false;
-        });
-    } else if(shape(c) || S.partner(std::size_t(c)) != S.no_partner) {
-      const std::size_t p = S.partner(std::size_t(c));
-      pairs_ok = pairs_ok && p != S.no_partner && S.partner(p) == c && shape(Cell(p)) == shape(c);
-      pairs_ok = pairs_ok && std::abs(K.cell_dimension(c) - K.cell_dimension(Cell(p))) == 1;
-    }
-  }
-  for(auto c : protect_shape)
-    CHECK(S.is_alive(c));
-  for(auto c : protect_background)
-    CHECK(S.is_alive(c));
-  CHECK(closed);
-  CHECK(maximal);
-  CHECK(pairs_ok);
-  CHECK(toposimp_test::z2_betti_numbers(K, in_skeleton) == shape_betti);
-
-  // Background side: adding the collapsed positive cells to the shape is a
-  // sequence of elementary expansions, so the topology is unchanged.
-  auto expanded = [&](Cell c) { return shape(c) || !S.is_alive(std::size_t(c)); };
-  bool expanded_closed = true;
-  for(Cell c = 0; c < K.number_of_cells(); ++c)
-    if(expanded(c))
-      K.for_each_facet(c, [&](Cell f) { expanded_closed = expanded_closed && expanded(f); });
-  CHECK(expanded_closed);
-  CHECK(toposimp_test::z2_betti_numbers(K, expanded) == shape_betti);
 
   // Generating sets of isolated protected cells: closed under co-faces in the
   // shape, and removing one from the shape has the effect of removing the
@@ -149,7 +173,83 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
   }
 }
 
+// Partial collapses (the sweep restricted to regions, in rounds): still
+// collapses that keep the protected cells and the topology, with generating
+// sets that act as in the full collapse; a region of every cell is the full
+// collapse, word for word.
+template <class Complex>
+void check_partial_skeletons(const Complex& K, std::mt19937_64& rng)
+{
+  using Cell = typename Complex::Cell;
+  using Skeleton = TS::internal::Skeleton<std::uint32_t, typename TS::internal::Skeleton_state<Complex>::type>;
+  std::set<std::uint32_t> protect_shape, protect_background;
+  const auto F = random_filtration(K, rng, 2, protect_shape, protect_background);
+  const std::size_t n = F.size();
+  auto shape = [&](Cell c) { return F.is_negative(std::size_t(c)); };
+  const auto shape_betti = toposimp_test::z2_betti_numbers(K, shape);
+
+  // Every cell of its side: the full collapse.
+  {
+    std::vector<std::uint32_t> all_shape, all_background;
+    for(std::size_t c = 0; c < n; ++c)
+      (shape(Cell(c)) ? all_shape : all_background).push_back(std::uint32_t(c));
+    Skeleton full(F), regions(F);
+    full.collapse_both(K, F, protect_shape, protect_background, false);
+    regions.collapse_both_in_regions(K, F, protect_shape, protect_background, all_shape, all_background, false);
+    bool same = full.number_of_removed_pairs() == regions.number_of_removed_pairs();
+    for(std::size_t c = 0; c < n; ++c)
+      same = same && full.is_alive(c) == regions.is_alive(c) && full.partner(c) == regions.partner(c) &&
+             full.is_isolated(c) == regions.is_isolated(c);
+    CHECK(same);
+  }
+
+  // Two rounds of random regions on each side (the second round goes on
+  // from the first), then the checks of a collapse.
+  Skeleton S(F);
+  std::bernoulli_distribution pick(0.35);
+  for(int round = 0; round < 2; ++round) {
+    std::vector<std::uint32_t> region_shape, region_background;
+    for(std::size_t c = 0; c < n; ++c)
+      if(pick(rng))
+        (shape(Cell(c)) ? region_shape : region_background).push_back(std::uint32_t(c));
+    S.collapse_both_in_regions(K, F, protect_shape, protect_background, region_shape, region_background, round == 1);
+  }
+  check_collapse(K, F, S, protect_shape, protect_background, shape_betti, false);
+  auto in_skeleton = [&](Cell c) { return shape(c) && S.is_alive(std::size_t(c)); };
+  // Generating sets of the isolated skeleton cells: closed under co-faces,
+  // and removing one acts as removing the cell from the skeleton.
+  TS::internal::Cell_marker marker(n);
+  for(Cell b = 0; b < K.number_of_cells(); ++b) {
+    if(!in_skeleton(b) || !S.is_isolated(std::size_t(b)) || S.is_protected(std::size_t(b)))
+      continue;
+    TS::internal::Cell_sets<std::uint32_t> sets;
+    TS::internal::append_generating_set<Shape_side>(K, F, S, std::size_t(b), marker, sets);
+    const std::set<Cell> G(sets.begin(0), sets.end(0));
+    bool closed_up = true;
+    for(Cell c : G)
+      K.for_each_cofacet(c, [&](Cell g) { closed_up = closed_up && (!shape(g) || G.count(g)); });
+    CHECK(closed_up);
+    CHECK(toposimp_test::z2_betti_numbers(K, [&](Cell c) { return shape(c) && !G.count(c); }) ==
+          toposimp_test::z2_betti_numbers(K, [&](Cell c) { return in_skeleton(c) && c != b; }));
+    break; // one per trial: brute-force ranks are slow
+  }
+}
+
 } // namespace
+
+TEST_CASE("partial skeletons: collapses in regions, continued in rounds", "[simplification][skeleton]")
+{
+  std::mt19937_64 rng(23);
+  for(int t = 0; t < 20; ++t) {
+    INFO("trial " << t);
+    check_partial_skeletons(TS::Cubical_complex<2>({7, 6}), rng);
+    check_partial_skeletons(TS::Cubical_complex<3>({4, 4, 3}), rng);
+  }
+  for(int t = 0; t < 8; ++t) {
+    INFO("simplicial trial " << t);
+    check_partial_skeletons(toposimp_test::kuhn_triangulation<3>({4, 3, 3}), rng);
+  }
+}
 
 TEST_CASE("skeletons keep the topology and the protected cells; generating sets", "[simplification][skeleton]")
 {

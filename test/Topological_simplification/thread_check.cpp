@@ -21,6 +21,7 @@
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
 #include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
 #include <CGAL/Topological_simplification/shapes/winding_number.h>
+#include <CGAL/Topological_simplification/simplification/internal/regions.h>
 #include <CGAL/Topological_simplification/simplification/simplify.h>
 
 #include "support/soup_fixtures.h"
@@ -130,6 +131,32 @@ int main(int argc, char** argv)
   for(std::size_t c = 0; same && c < F.size(); ++c)
     same = s1.filtration.position(c) == s2.filtration.position(c);
   expect(same, "simplify: one and two threads give the same filtration");
+  {
+    // Partial skeletons (the later iterations): both sides collapsed in
+    // regions, side by side, twice over, equal one side after the other.
+    using Skeleton = TS::internal::Skeleton<std::uint32_t, TS::internal::Skeleton_state<TS::Cubical_complex<3>>::type>;
+    std::vector<std::size_t> seeds;
+    for(std::size_t i = 1; i <= 16; ++i)
+      seeds.push_back(F.cell(i * (F.size() - 1) / 17));
+    TS::internal::Cell_marker marker(F.size());
+    std::vector<std::uint32_t> shape_region, background_region, none;
+    TS::internal::cells_near<TS::internal::Shape_side>(K, F, seeds, 24, F.size(), marker, shape_region);
+    TS::internal::cells_near<TS::internal::Background_side>(K, F, seeds, 24, F.size(), marker, background_region);
+    Skeleton serial(F), parallel(F);
+    for(int round = 0; round < 2; ++round) {
+      serial.collapse_both_in_regions(K, F, none, none, shape_region, background_region, false);
+      parallel.collapse_both_in_regions(K, F, none, none, shape_region, background_region, true);
+      TS::internal::cells_near<TS::internal::Shape_side>(K, F, seeds, 48, F.size(), marker, shape_region);
+      TS::internal::cells_near<TS::internal::Background_side>(K, F, seeds, 48, F.size(), marker, background_region);
+    }
+    bool same_partial = serial.number_of_removed_pairs() == parallel.number_of_removed_pairs() &&
+                        serial.number_of_removed_pairs() > 0;
+    for(std::size_t c = 0; same_partial && c < F.size(); ++c)
+      same_partial = serial.is_alive(c) == parallel.is_alive(c) && serial.partner(c) == parallel.partner(c);
+    std::printf("partial skeletons: %zu + %zu region cells, %zu pairs removed\n", shape_region.size(),
+                background_region.size(), parallel.number_of_removed_pairs());
+    expect(same_partial, "partial skeletons: both sides on two threads equal one thread");
+  }
 
   // The whole pipeline (default threads) and its mesh's self-intersection test.
   TS::Volume_simplification_options options;

@@ -59,6 +59,10 @@ struct Iteration_report
   /// `major_pairs` are the major pairs of the previous iteration, which
   /// Proposition 5.1 keeps.
   bool from_betti_numbers = false;
+  /// The skeletons were collapsed only near the birth and death cells of
+  /// the minor pairs (few are left after the first iteration), which gave
+  /// every minor pair a cut or a fill; otherwise they are the full collapses.
+  bool partial_skeletons = false;
   double seconds_persistence = 0;                ///< time of persistence and (co-)generators
   double seconds_skeletons = 0;                  ///< time of the two skeletons
   double seconds_candidates = 0;                 ///< time of the cuts and fills
@@ -75,7 +79,7 @@ struct Iteration_report
     : iteration(o.iteration), active(o.active), major(o.major), minor(o.minor), candidate_cuts(o.candidate_cuts),
       candidate_fills(o.candidate_fills), conflicts(o.conflicts), selected_cuts(o.selected_cuts),
       selected_fills(o.selected_fills), cells_cut(o.cells_cut), cells_filled(o.cells_filled), flow(o.flow),
-      from_betti_numbers(o.from_betti_numbers), seconds_persistence(o.seconds_persistence),
+      from_betti_numbers(o.from_betti_numbers), partial_skeletons(o.partial_skeletons), seconds_persistence(o.seconds_persistence),
       seconds_skeletons(o.seconds_skeletons), seconds_candidates(o.seconds_candidates),
       seconds_selection(o.seconds_selection), seconds_migration(o.seconds_migration),
       seconds_betti_check(o.seconds_betti_check)

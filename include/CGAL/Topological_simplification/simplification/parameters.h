@@ -29,6 +29,16 @@ struct Ignore
 } // namespace internal
 
 /// \ingroup PkgTopologicalSimplificationSimplification
+/// Where the skeletons of the iterations after the first are collapsed
+/// (see `Simplification_parameters::partial_skeletons()`).
+enum class Partial_skeletons
+{
+  automatic, ///< near the minor pairs when few are left and the complex is large enough for it to pay (default)
+  always,    ///< near the minor pairs in every iteration after the first, regions as large as needed
+  never      ///< the full collapses in every iteration, as in the paper
+};
+
+/// \ingroup PkgTopologicalSimplificationSimplification
 /// The parameters of `simplify()`. Build them with the functions of
 /// `CGAL::parameters` and chain further ones with the members.
 ///
@@ -48,12 +58,13 @@ struct Simplification_parameters
   Input input{};                          ///< sees the input's persistence (first iteration)
   bool final_persistence = false;         ///< end with a persistence of the result instead of the Betti check
   std::size_t threads = 0;                ///< 0: two on large complexes when the machine has them; else this many
+  Partial_skeletons partial = Partial_skeletons::automatic; ///< skeletons of the later iterations
 
   /// Replaces the geometric measure.
   template <class M>
   Simplification_parameters<M, Visitor, Progress, Input> geometric_measure(const M& m) const
   {
-    return {m, visitor, progress, max_iterations, validate_input, input, final_persistence, threads};
+    return {m, visitor, progress, max_iterations, validate_input, input, final_persistence, threads, partial};
   }
   /// Sets the maximum number of iterations of Algorithm 1 (at least 1).
   Simplification_parameters maximum_number_of_iterations(std::size_t k) const
@@ -66,13 +77,13 @@ struct Simplification_parameters
   template <class V>
   Simplification_parameters<Measure, V, Progress, Input> iteration_visitor(const V& v) const
   {
-    return {measure, v, progress, max_iterations, validate_input, input, final_persistence, threads};
+    return {measure, v, progress, max_iterations, validate_input, input, final_persistence, threads, partial};
   }
   /// Sets the progress callback.
   template <class P>
   Simplification_parameters<Measure, Visitor, P, Input> progress_callback(const P& p) const
   {
-    return {measure, visitor, p, max_iterations, validate_input, input, final_persistence, threads};
+    return {measure, visitor, p, max_iterations, validate_input, input, final_persistence, threads, partial};
   }
   /// Sets a callback called once as `c(persistence)` with the
   /// `Persistence` (pairs, generators, co-generators) of the input
@@ -82,7 +93,7 @@ struct Simplification_parameters
   template <class C>
   Simplification_parameters<Measure, Visitor, Progress, C> input_persistence_callback(const C& c) const
   {
-    return {measure, visitor, progress, max_iterations, validate_input, c, final_persistence, threads};
+    return {measure, visitor, progress, max_iterations, validate_input, c, final_persistence, threads, partial};
   }
   /// Whether to validate the input filtration against the complex first.
   Simplification_parameters validate_input_filtration(bool b) const
@@ -113,6 +124,22 @@ struct Simplification_parameters
   {
     Simplification_parameters p = *this;
     p.threads = k;
+    return p;
+  }
+  /// Where the skeletons of the iterations after the first are collapsed.
+  /// After a migration only the few minor pairs that the selection could
+  /// not take are left; a collapse restricted to regions around their
+  /// birth and death cells, grown until each has a cut or a fill, gives
+  /// cuts and fills for which Proposition 5.1 holds as for the full
+  /// collapse, at a fraction of its cost. When a region would grow past an
+  /// eighth of the cells (`automatic`) or stops growing (`always`) with a
+  /// pair still without both, the full collapses decide, so that a result
+  /// reported not maximal always comes from the full skeletons. The cuts
+  /// and fills, and so the result, may differ from those of `never`.
+  Simplification_parameters partial_skeletons(Partial_skeletons mode) const
+  {
+    Simplification_parameters p = *this;
+    p.partial = mode;
     return p;
   }
 };
@@ -182,6 +209,14 @@ inline Topological_simplification::Simplification_parameters<> final_persistence
 inline Topological_simplification::Simplification_parameters<> number_of_threads(std::size_t k)
 {
   return Topological_simplification::Simplification_parameters<>().number_of_threads(k);
+}
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// Starts a parameter chain saying where later iterations collapse their skeletons.
+inline Topological_simplification::Simplification_parameters<>
+partial_skeletons(Topological_simplification::Partial_skeletons mode)
+{
+  return Topological_simplification::Simplification_parameters<>().partial_skeletons(mode);
 }
 
 } // namespace parameters

@@ -5,6 +5,8 @@
 // active pairs -> skeletons that protect the (co-)generators of the active
 // pairs -> cuts and fills of the minor pairs -> conflict graph -> minimum
 // cut -> migration, until no minor pair is left or none has a cut or a fill.
+// Later iterations, with few minor pairs left, collapse the skeletons near
+// those pairs only (partial collapses, see the parameter partial_skeletons()).
 // After a migration, an exact count of the new shape's Betti numbers tells
 // whether the target is reached, which spares the paper's last persistence
 // computation (it would only confirm that no minor pair is left).
@@ -24,6 +26,7 @@
 #include <CGAL/Topological_simplification/simplification/internal/bipartite_independent_set.h>
 #include <CGAL/Topological_simplification/simplification/internal/conflict_graph.h>
 #include <CGAL/Topological_simplification/simplification/internal/generating_sets.h>
+#include <CGAL/Topological_simplification/simplification/internal/regions.h>
 #include <CGAL/Topological_simplification/simplification/internal/skeleton.h>
 #include <CGAL/Topological_simplification/simplification/parameters.h>
 
@@ -38,6 +41,12 @@ namespace CGAL {
 namespace Topological_simplification {
 
 namespace internal {
+
+// Partial skeletons (see simplify()): at most this many minor pairs, and
+// the cells within this many steps (facet or co-facet) of their birth and
+// death cells.
+constexpr std::size_t partial_skeleton_pairs = 256;
+constexpr int partial_skeleton_radius = 32;
 
 inline double seconds_since(std::chrono::steady_clock::time_point t0)
 {
@@ -98,7 +107,7 @@ std::vector<bool> choose_major_pairs(const Persistence& P, int n, const Target& 
 /// \param target what to keep in each dimension
 /// \param np parameters built with `CGAL::parameters::geometric_measure()`,
 ///        `maximum_number_of_iterations()`, `iteration_visitor()`, `progress_callback()`,
-///        `input_persistence_callback()`, `number_of_threads()`.
+///        `input_persistence_callback()`, `number_of_threads()`, `partial_skeletons()`.
 /// \throws Invalid_input when the filtration is not one of the complex, or
 ///         the measure returns a negative or non-finite cost.
 template <class Complex, class Index, class NP = Simplification_parameters<>>
@@ -193,7 +202,8 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     // Skeletons that keep every cell of the (co-)generators of active pairs.
     np.progress("iteration " + std::to_string(iteration) + ": skeletons");
     t0 = std::chrono::steady_clock::now();
-    internal::Skeleton<Index, typename internal::Skeleton_state<Complex>::type> S(F);
+    using Skeleton = internal::Skeleton<Index, typename internal::Skeleton_state<Complex>::type>;
+    Skeleton S(F);
     {
       std::vector<Index> generator_cells, cogenerator_cells;
       for(int k = 0; k < n; ++k)
@@ -204,7 +214,56 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
             for(auto c : P.cogenerator(i))
               cogenerator_cells.push_back(Index(c));
         }
-      S.collapse_both(complex, F, generator_cells, cogenerator_cells, two_threads);
+      // After a migration only the few minor pairs that the selection could
+      // not take are left (Section 5.5): a partial collapse near their birth
+      // and death cells gives cuts and fills as valid as the full one
+      // (Proposition 5.1 needs simple pairs that avoid the generators, not
+      // a maximal collapse) for a fraction of the sweep. The region around
+      // a pair left with neither grows; when the regions grow too large, the
+      // full collapse decides, so that "no cut and no fill" always means
+      // the full skeletons.
+      const bool always = np.partial == Partial_skeletons::always;
+      if(iteration > 1 && np.partial != Partial_skeletons::never &&
+         (always || minor_pairs.size() <= internal::partial_skeleton_pairs)) {
+        internal::Cell_marker marker(F.size());
+        std::vector<Index> shape_region, background_region;
+        // Cells swept on each side over all rounds (automatic); `always`
+        // stops when the regions no longer grow.
+        std::size_t budget = always ? F.size() : F.size() / 8;
+        std::size_t last_size = 0;
+        std::vector<std::size_t> open = minor_pairs;
+        for(int radius = internal::partial_skeleton_radius; !open.empty(); radius *= 2) {
+          std::vector<std::size_t> births, deaths;
+          for(std::size_t i : open) {
+            births.push_back(std::size_t(pairs[i].birth));
+            if(!pairs[i].is_essential())
+              deaths.push_back(std::size_t(pairs[i].death));
+          }
+          if(!internal::cells_near<internal::Shape_side>(complex, F, births, radius, budget, marker, shape_region) ||
+             !internal::cells_near<internal::Background_side>(complex, F, deaths, radius, budget, marker,
+                                                              background_region))
+            break;
+          const std::size_t size = shape_region.size() + background_region.size();
+          if(size == last_size)
+            break; // the regions cover the components of their seeds
+          last_size = size;
+          if(!always)
+            budget -= std::max(shape_region.size(), background_region.size());
+          S.collapse_both_in_regions(complex, F, generator_cells, cogenerator_cells, shape_region, background_region,
+                                     two_threads);
+          std::vector<std::size_t> still_open;
+          for(std::size_t i : open)
+            if(!S.is_isolated(std::size_t(pairs[i].birth)) &&
+               (pairs[i].is_essential() || !S.is_isolated(std::size_t(pairs[i].death))))
+              still_open.push_back(i);
+          open.swap(still_open);
+        }
+        report.partial_skeletons = open.empty();
+        if(!report.partial_skeletons)
+          S.reset(F);
+      }
+      if(!report.partial_skeletons)
+        S.collapse_both(complex, F, generator_cells, cogenerator_cells, two_threads);
     }
     report.seconds_skeletons = internal::seconds_since(t0);
 

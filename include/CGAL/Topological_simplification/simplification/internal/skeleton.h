@@ -27,6 +27,7 @@
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <queue>
@@ -122,14 +123,24 @@ public:
     return (state_[0].capacity() + state_[1].capacity()) * sizeof(State) + partner_.capacity() * sizeof(Index);
   }
 
-  explicit Skeleton(const Filtration<Index>& F) : partner_(F.size(), no_partner)
+  explicit Skeleton(const Filtration<Index>& F) { reset(F); }
+
+  // Back to nothing collapsed, reusing the arrays.
+  void reset(const Filtration<Index>& F)
   {
-    for(std::vector<State>& s : state_)
+    partner_.assign(F.size(), no_partner);
+    for(std::vector<State>& s : state_) {
+      s.clear();
       s.reserve(F.size()); // written once, not zeroed first
+    }
     for(std::size_t c = 0; c < F.size(); ++c) {
       const bool negative = F.is_negative(c);
       state_[Shape_side::side].push_back(negative ? on_side_bit : State(0));
       state_[Background_side::side].push_back(negative ? State(0) : on_side_bit);
+    }
+    for(int side = 0; side < 2; ++side) {
+      removed_pairs_[side] = alive_[side] = 0;
+      initialized_[side] = false;
     }
   }
 
@@ -145,13 +156,63 @@ public:
       [&]() { collapse<Background_side>(K, F, protect_background); });
   }
 
+  // The same, sweeping only the cells of `shape_region` and
+  // `background_region` (see collapse_region()).
+  template <class Complex, class ShapeProtected, class BackgroundProtected>
+  void collapse_both_in_regions(const Complex& K, const Filtration<Index>& F, const ShapeProtected& protect_shape,
+                                const BackgroundProtected& protect_background, const std::vector<Index>& shape_region,
+                                const std::vector<Index>& background_region, bool two_threads)
+  {
+    run_side_by_side(
+      two_threads, [&]() { collapse_region<Shape_side>(K, F, protect_shape, shape_region); },
+      [&]() { collapse_region<Background_side>(K, F, protect_background, background_region); });
+  }
+
   // Collapses the side `Side` of `F`, never removing a cell of `protect`
   // (cell ids of that side, any order, duplicates allowed). It reads and
-  // writes the words of this side only.
+  // writes the words of this side only. Once per side (after construction
+  // or reset()).
   template <class Side, class Complex, class ProtectedRange>
   void collapse(const Complex& K, const Filtration<Index>& F, const ProtectedRange& protect)
   {
+    initialize<Side>(K, F, protect);
+    sweep<Side>(K, F, nullptr);
+  }
+
+  // A partial collapse: the sweep visits only the cells of `region` (of
+  // this side, any order, duplicates allowed), so only they and the cells
+  // that their removals make collapsible (none outside the region: only
+  // swept cells are revived) are removed as the upper cell of a pair. Every
+  // removal is still a simple pair of what is left that avoids the
+  // protected cells, so generating sets and Proposition 5.1 hold as for the
+  // full collapse; the skeleton is only larger away from the region. It
+  // may be called again with other regions (the collapse goes on from where
+  // it is); `protect` is read on the first call only.
+  template <class Side, class Complex, class ProtectedRange>
+  void collapse_region(const Complex& K, const Filtration<Index>& F, const ProtectedRange& protect,
+                       const std::vector<Index>& region)
+  {
+    if(!initialized_[Side::side])
+      initialize<Side>(K, F, protect);
+    std::vector<std::size_t> priorities;
+    priorities.reserve(region.size());
+    for(const Index c : region)
+      priorities.push_back(Side::priority(F, std::size_t(c)));
+    std::sort(priorities.begin(), priorities.end());
+    priorities.erase(std::unique(priorities.begin(), priorities.end()), priorities.end());
+    sweep<Side>(K, F, &priorities);
+  }
+
+private:
+  // Every cell of the side alive, with its count of alive up-neighbours;
+  // the protected ones marked.
+  template <class Side, class Complex, class ProtectedRange>
+  void initialize(const Complex& K, const Filtration<Index>& F, const ProtectedRange& protect)
+  {
     using Cell = typename Complex::Cell;
+    if(initialized_[Side::side])
+      throw std::logic_error("Topological_simplification: a skeleton side collapsed twice without reset()");
+    initialized_[Side::side] = true;
     std::vector<State>& state = state_[Side::side];
     const std::size_t m = Side::number_of_cells(F);
     alive_[Side::side] += m;
@@ -170,36 +231,44 @@ public:
     }
     for(const auto& c : protect)
       state[std::size_t(c)] |= protected_bit;
+  }
 
-    // Sweep the priorities from m - 1 down to 0; a cell that becomes
-    // collapsible above the sweep goes to a max-heap of priorities.
+  // The collapse from the initialized state: a sweep of the priorities
+  // (all of them, or those of `order`, increasing) from the highest down; a
+  // cell that becomes collapsible above the sweep goes to a max-heap of
+  // priorities.
+  template <class Side, class Complex>
+  void sweep(const Complex& K, const Filtration<Index>& F, const std::vector<std::size_t>* order)
+  {
+    std::vector<State>& state = state_[Side::side];
+    const std::size_t m = Side::number_of_cells(F);
     std::priority_queue<std::size_t> revived;
-    std::size_t next = m; // priorities below `next` are still to be swept
-    // A cell below the sweep is reached by the sweep anyway; one above it
-    // (priority >= next, exactly the swept ones) goes to the heap. The
-    // swept bit says which without reading the cell's position.
+    std::size_t next = order ? order->size() : m; // entries below `next` are still to be swept
+    auto sweep_priority = [&](std::size_t i) { return order ? (*order)[i] : i; };
+    // A cell below the sweep is reached by the sweep anyway (or, outside
+    // the region, never); one above it (exactly the swept ones) goes to the
+    // heap. The swept bit says which without reading the cell's position.
     auto revive = [&](std::size_t c) {
       if(state[c] & swept_bit)
         revived.push(Side::priority(F, c));
     };
     while(next > 0 || !revived.empty()) {
       std::size_t p;
-      if(!revived.empty() && (next == 0 || revived.top() >= next)) {
+      if(!revived.empty() && (next == 0 || revived.top() > sweep_priority(next - 1))) {
         p = revived.top();
         revived.pop();
       } else {
-        p = --next;
+        p = sweep_priority(--next);
         state[Side::cell(F, p)] |= swept_bit;
         // The sweep reads cells in priority order, scattered in memory:
         // fetch the word of a cell a few steps ahead.
         if(next >= prefetch_distance)
-          prefetch(&state[Side::cell(F, next - prefetch_distance)]);
+          prefetch(&state[Side::cell(F, sweep_priority(next - prefetch_distance))]);
       }
       try_collapse<Side>(K, F, state, Side::cell(F, p), revive);
     }
   }
 
-private:
   static constexpr std::size_t prefetch_distance = 16;
   static void prefetch(const void* p)
   {
@@ -285,6 +354,7 @@ private:
   std::vector<State> state_[2]; // indexed by Side::side
   std::vector<Index> partner_;
   std::size_t removed_pairs_[2] = {0, 0}, alive_[2] = {0, 0};
+  bool initialized_[2] = {false, false};
 };
 
 } // namespace internal
