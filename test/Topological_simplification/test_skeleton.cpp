@@ -75,6 +75,30 @@ void check_collapse(const Complex& K, const Filtration& F, const Skeleton& S, co
   CHECK(toposimp_test::z2_betti_numbers(K, expanded) == shape_betti);
 }
 
+// The generating set of a shape cell `b` isolated in `S`: it holds `b`, is
+// closed under co-faces in the shape, and removing it from the shape has
+// the effect of removing `b` from the skeleton.
+template <class Complex, class Filtration, class Skeleton>
+void check_shape_generating_set(const Complex& K, const Filtration& F, const Skeleton& S, std::size_t b,
+                                TS::internal::Cell_marker& marker)
+{
+  using Cell = typename Complex::Cell;
+  auto shape = [&](Cell c) { return F.is_negative(std::size_t(c)); };
+  auto in_skeleton = [&](Cell c) { return shape(c) && S.is_alive(std::size_t(c)); };
+  TS::internal::Cell_sets<std::uint32_t> sets;
+  TS::internal::append_generating_set<Shape_side>(K, F, S, b, marker, sets);
+  const std::set<Cell> G(sets.begin(0), sets.end(0));
+  bool closed_up = true;
+  for(Cell c : G)
+    K.for_each_cofacet(c, [&](Cell g) { closed_up = closed_up && (!shape(g) || G.count(g)); });
+  CHECK(closed_up);
+  CHECK(G.count(Cell(b)) == 1);
+  const auto without_G = toposimp_test::z2_betti_numbers(K, [&](Cell c) { return shape(c) && !G.count(c); });
+  const auto skeleton_without_b =
+    toposimp_test::z2_betti_numbers(K, [&](Cell c) { return in_skeleton(c) && c != Cell(b); });
+  CHECK(without_G == skeleton_without_b);
+}
+
 // A random lower-star filtration of K (small integer values, some halves)
 // and `count` random protected cells on each side.
 template <class Complex>
@@ -133,28 +157,12 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
   }
 
   check_collapse(K, F, S, protect_shape, protect_background, shape_betti, true);
-  auto in_skeleton = [&](Cell c) { return shape(c) && S.is_alive(std::size_t(c)); };
 
-  // Generating sets of isolated protected cells: closed under co-faces in the
-  // shape, and removing one from the shape has the effect of removing the
-  // cell from the skeleton.
+  // Generating sets of isolated protected cells, on both sides.
   TS::internal::Cell_marker marker(n);
-  for(auto b : protect_shape) {
-    if(!S.is_isolated(b))
-      continue;
-    TS::internal::Cell_sets<std::uint32_t> sets;
-    TS::internal::append_generating_set<Shape_side>(K, F, S, b, marker, sets);
-    const std::set<Cell> G(sets.begin(0), sets.end(0));
-    bool closed_up = true;
-    for(Cell c : G)
-      K.for_each_cofacet(c, [&](Cell g) { closed_up = closed_up && (!shape(g) || G.count(g)); });
-    CHECK(closed_up);
-    CHECK(G.count(b) == 1);
-    const auto without_G = toposimp_test::z2_betti_numbers(K, [&](Cell c) { return shape(c) && !G.count(c); });
-    const auto skeleton_without_b =
-      toposimp_test::z2_betti_numbers(K, [&](Cell c) { return in_skeleton(c) && c != b; });
-    CHECK(without_G == skeleton_without_b);
-  }
+  for(auto b : protect_shape)
+    if(S.is_isolated(b))
+      check_shape_generating_set(K, F, S, b, marker);
   for(auto d : protect_background) {
     if(!S.is_isolated(d))
       continue;
@@ -222,15 +230,7 @@ void check_partial_skeletons(const Complex& K, std::mt19937_64& rng)
   for(Cell b = 0; b < K.number_of_cells(); ++b) {
     if(!in_skeleton(b) || !S.is_isolated(std::size_t(b)) || S.is_protected(std::size_t(b)))
       continue;
-    TS::internal::Cell_sets<std::uint32_t> sets;
-    TS::internal::append_generating_set<Shape_side>(K, F, S, std::size_t(b), marker, sets);
-    const std::set<Cell> G(sets.begin(0), sets.end(0));
-    bool closed_up = true;
-    for(Cell c : G)
-      K.for_each_cofacet(c, [&](Cell g) { closed_up = closed_up && (!shape(g) || G.count(g)); });
-    CHECK(closed_up);
-    CHECK(toposimp_test::z2_betti_numbers(K, [&](Cell c) { return shape(c) && !G.count(c); }) ==
-          toposimp_test::z2_betti_numbers(K, [&](Cell c) { return in_skeleton(c) && c != b; }));
+    check_shape_generating_set(K, F, S, std::size_t(b), marker);
     break; // one per trial: brute-force ranks are slow
   }
 }

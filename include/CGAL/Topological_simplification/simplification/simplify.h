@@ -230,7 +230,6 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
         // Cells swept on each side over all rounds (automatic); `always`
         // stops when the regions no longer grow.
         std::size_t budget = always ? F.size() : F.size() / 8;
-        std::size_t last_size = 0;
         std::vector<std::size_t> open = minor_pairs;
         for(int radius = internal::partial_skeleton_radius; !open.empty(); radius *= 2) {
           std::vector<std::size_t> births, deaths;
@@ -239,14 +238,12 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
             if(!pairs[i].is_essential())
               deaths.push_back(std::size_t(pairs[i].death));
           }
-          if(!internal::cells_near<internal::Shape_side>(complex, F, births, radius, budget, marker, shape_region) ||
+          bool whole_shape = false, whole_background = false;
+          if(!internal::cells_near<internal::Shape_side>(complex, F, births, radius, budget, marker, shape_region,
+                                                         &whole_shape) ||
              !internal::cells_near<internal::Background_side>(complex, F, deaths, radius, budget, marker,
-                                                              background_region))
+                                                              background_region, &whole_background))
             break;
-          const std::size_t size = shape_region.size() + background_region.size();
-          if(size == last_size)
-            break; // the regions cover the components of their seeds
-          last_size = size;
           if(!always)
             budget -= std::max(shape_region.size(), background_region.size());
           S.collapse_both_in_regions(complex, F, generator_cells, cogenerator_cells, shape_region, background_region,
@@ -257,6 +254,8 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
                (pairs[i].is_essential() || !S.is_isolated(std::size_t(pairs[i].death))))
               still_open.push_back(i);
           open.swap(still_open);
+          if(whole_shape && whole_background)
+            break; // the regions hold every cell their seeds reach: a larger radius adds nothing
         }
         report.partial_skeletons = open.empty();
         if(!report.partial_skeletons)

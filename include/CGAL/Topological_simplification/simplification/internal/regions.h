@@ -22,10 +22,12 @@ namespace internal {
 // The cells of side `Side` at most `radius` steps from `seeds` (cells of
 // that side; others are ignored), seeds first. Returns false, with `out`
 // cleared, as soon as more than `limit` cells are found: the region is then
-// too large to be worth it. `marker` is clear on entry and on return.
+// too large to be worth it. `*whole`, when given, says whether the region
+// holds every cell that the seeds reach (a larger radius adds nothing).
+// `marker` is clear on entry and on return.
 template <class Side, class Complex, class Index>
 bool cells_near(const Complex& K, const Filtration<Index>& F, const std::vector<std::size_t>& seeds, int radius,
-                std::size_t limit, Cell_marker& marker, std::vector<Index>& out)
+                std::size_t limit, Cell_marker& marker, std::vector<Index>& out, bool* whole = nullptr)
 {
   using Cell = typename Complex::Cell;
   out.clear();
@@ -33,7 +35,8 @@ bool cells_near(const Complex& K, const Filtration<Index>& F, const std::vector<
     if(Side::contains(F, c) && !marker.test_and_set(c))
       out.push_back(Index(c));
   bool small = out.size() <= limit;
-  for(std::size_t begin = 0, level = 0; small && level < std::size_t(radius) && begin < out.size(); ++level) {
+  std::size_t begin = 0; // the last level found is [begin, out.size())
+  for(std::size_t level = 0; small && level < std::size_t(radius) && begin < out.size(); ++level) {
     const std::size_t end = out.size();
     auto step = [&](Cell d) {
       const std::size_t c = std::size_t(d);
@@ -48,6 +51,8 @@ bool cells_near(const Complex& K, const Filtration<Index>& F, const std::vector<
     }
     begin = end;
   }
+  if(whole)
+    *whole = small && begin == out.size();
   for(const Index c : out)
     marker.reset(std::size_t(c));
   if(!small)
