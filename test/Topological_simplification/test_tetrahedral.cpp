@@ -9,6 +9,7 @@
 
 #include <CGAL/Topological_simplification/shapes/contour_simplicial_shape.h>
 #include <CGAL/Topological_simplification/shapes/simplify_simplicial_shape.h>
+#include <CGAL/Topological_simplification/shapes/internal/surface_distance.h>
 #include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
 
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -374,6 +375,84 @@ TEST_CASE("Tetrahedral: every value is the signed distance of its own vertex, al
     CHECK(wrong_side == 0);
     CHECK(shape.statistics.path == TS::Tetrahedralization_path::constrained);
   }
+}
+
+TEST_CASE("Tetrahedral: the distance to the soup is the kernel's, per triangle and through the tree", "[tetrahedral]")
+{
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> U(-1, 1);
+  auto random_point = [&](double s) { return Point(s * U(rng), s * U(rng), s * U(rng)); };
+  auto coords = [](const Point& p, double x[3]) {
+    for(int i = 0; i < 3; ++i)
+      x[i] = p[i];
+  };
+  // Per triangle, against CGAL::squared_distance: ordinary, needle-shaped
+  // and flat triangles, with points all around them (every Voronoi region),
+  // and collinear ones against the nearest of their three edges.
+  std::size_t wrong = 0, cases = 0;
+  for(int t = 0; t < 3000; ++t) {
+    Point a = random_point(1), b = random_point(1), c = random_point(1);
+    const int shape = t % 5;
+    if(shape == 1) // a needle: c a hair off the line ab
+      c = CGAL::midpoint(a, b) + 1e-7 * (c - CGAL::ORIGIN);
+    else if(shape == 4) // flat to rounding: taken as its edges
+      c = CGAL::midpoint(a, b) + 1e-14 * (c - CGAL::ORIGIN);
+    else if(shape == 2) // flat and long: c near a
+      c = a + 1e-3 * (c - a);
+    else if(shape == 3) // collinear (degenerate)
+      c = a + 0.37 * (b - a);
+    double x[3][3];
+    coords(a, x[0]);
+    coords(b, x[1]);
+    coords(c, x[2]);
+    for(int q = 0; q < 20; ++q) {
+      const Point p = random_point(q < 10 ? 1.5 : 0.01) + (q < 10 ? CGAL::NULL_VECTOR : CGAL::midpoint(a, c) - CGAL::ORIGIN);
+      double y[3];
+      coords(p, y);
+      const double ours = TS::internal::point_triangle_squared_distance(y, x[0], x[1], x[2]);
+      const double theirs =
+        shape == 3 ? std::min({CGAL::squared_distance(p, Kernel::Segment_3(a, b)),
+                               CGAL::squared_distance(p, Kernel::Segment_3(a, c)),
+                               CGAL::squared_distance(p, Kernel::Segment_3(b, c))})
+                   : CGAL::squared_distance(p, Kernel::Triangle_3(a, b, c));
+      ++cases;
+      // Rounding of the closest point (coordinates of size at most 2.5), and
+      // the height of the triangles flat to rounding.
+      if(!(std::abs(std::sqrt(ours) - std::sqrt(theirs)) <= 1e-12)) {
+        ++wrong;
+        UNSCOPED_INFO("shape " << shape << ": " << ours << " against " << theirs);
+      }
+    }
+  }
+  CHECK(cases == 60000);
+  CHECK(wrong == 0);
+
+  // Through the tree, against brute force over every triangle, for points
+  // near the surface, inside, outside and far away, on two threads at once.
+  const TS::Triangle_soup soup = torus_soup(1.0, 0.35, 40, 24);
+  std::vector<Kernel::Triangle_3> triangles;
+  for(const auto& t : soup.triangles)
+    triangles.emplace_back(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]]);
+  const TS::internal::Surface_distance<Kernel> distance(triangles);
+  std::vector<Point> queries;
+  for(int q = 0; q < 2000; ++q)
+    queries.push_back(random_point(q % 2 ? 1.5 : 6.0));
+  for(std::size_t v = 0; v < soup.points.size(); v += 7) // on the surface and a hair off it
+    queries.push_back(soup.points[v] + Kernel::Vector_3(1e-9 * U(rng), 1e-9 * U(rng), 1e-9 * U(rng)));
+  std::vector<double> answers(queries.size());
+  TS::internal::for_two_halves(true, queries.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      answers[i] = distance(queries[i]);
+  });
+  std::size_t tree_wrong = 0;
+  for(std::size_t i = 0; i < queries.size(); ++i) {
+    double d2 = std::numeric_limits<double>::infinity();
+    for(const auto& t : triangles)
+      d2 = std::min(d2, CGAL::squared_distance(queries[i], t));
+    if(!(std::abs(answers[i] - std::sqrt(d2)) <= 1e-12))
+      ++tree_wrong;
+  }
+  CHECK(tree_wrong == 0);
 }
 
 TEST_CASE("Tetrahedral: a self-intersecting soup without dropping falls back to the Delaunay path", "[tetrahedral]")

@@ -62,11 +62,9 @@
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/shapes/internal/gap_refinement.h>
+#include <CGAL/Topological_simplification/shapes/internal/surface_distance.h>
 #include <CGAL/Topological_simplification/shapes/io/Triangle_soup.h>
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
@@ -894,13 +892,8 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
   stats.input_triangles = triangles.size();
 
   // The distances to the soup: an AABB tree of its triangles.
-  using Primitive = CGAL::AABB_triangle_primitive<K, typename std::vector<K::Triangle_3>::const_iterator>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-  Tree tree(primitives.cbegin(), primitives.cend());
-  tree.accelerate_distance_queries();
-  auto distance = [&tree](double x, double y, double z) {
-    return std::sqrt(CGAL::to_double(tree.squared_distance(Point(x, y, z))));
-  };
+  const internal::Surface_distance<K> soup_distance(primitives);
+  auto distance = [&soup_distance](double x, double y, double z) { return soup_distance(Point(x, y, z)); };
   stats.seconds_prepare = lap();
 
   // TetGen input: the welded points, the 8 box corners, then the graded
@@ -917,7 +910,7 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
       on[T[0]] = on[T[1]] = on[T[2]] = 1;
     known.resize(points.size());
     for(std::size_t i = 0; i < points.size(); ++i)
-      known[i] = on[i] ? 0.0 : std::sqrt(CGAL::to_double(tree.squared_distance(points[i])));
+      known[i] = on[i] ? 0.0 : soup_distance(points[i]);
   }
   for(std::uint32_t c = 0; c < 8; ++c) {
     input.corner[c] = std::uint32_t(input.xyz.size() / 3);
@@ -1045,7 +1038,7 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
   std::vector<std::uint32_t> added_at; // their positions in `off`
   for(std::size_t v = 0; v < nv; ++v) {
     const std::size_t o = mesh.origin[v];
-    values[v] = o < known.size() ? known[o] : std::sqrt(CGAL::to_double(tree.squared_distance(vertices[v])));
+    values[v] = o < known.size() ? known[o] : soup_distance(vertices[v]);
     if(values[v] > 0) {
       const bool verdict = o < input_inside.size() && input_inside[o] != not_asked;
       if(!verdict) {
@@ -1130,12 +1123,14 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
       }
     }
     stats.gap_sides_from_regions = !tet_side.empty();
-    auto point_distance = [&tree](const Point& p) { return std::sqrt(CGAL::to_double(tree.squared_distance(p))); };
+    auto point_distance = [&soup_distance](const Point& p) { return soup_distance(p); };
     // The balance of edge directions is taken over the tree's triangles: a
     // soup with a degenerate triangle (left out) may fail it, and then
     // every such sample is asked, as without the option.
     stats.gap_sides_from_segments = options.gap_sides_from_segments && internal::is_oriented_closed_surface(triangles);
-    auto misses_soup = [&tree](const Point& a, const Point& b) { return !tree.do_intersect(K::Segment_3(a, b)); };
+    auto misses_soup = [&soup_distance](const Point& a, const Point& b) {
+      return !soup_distance.tree().do_intersect(K::Segment_3(a, b));
+    };
     internal::refine_gaps(vertices, values, mesh.tetrahedra, tet_side, surface, inside, point_distance,
                           stats.gap_sides_from_segments, misses_soup,
                           stats.delta, 2 * stats.delta, stats.delta, options.gap_rounds, stats, who);
