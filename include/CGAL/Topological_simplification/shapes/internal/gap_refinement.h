@@ -26,6 +26,7 @@
 #include <CGAL/Topological_simplification/complexes/internal/simplicial_structure.h>
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
+#include <CGAL/Topological_simplification/shapes/internal/surface_distance.h>
 
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Kernel_traits.h>
@@ -391,6 +392,38 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
     std::sort(surface_edges.begin(), surface_edges.end());
     surface_edges.erase(std::unique(surface_edges.begin(), surface_edges.end()), surface_edges.end());
   }
+  // The soup triangles at each vertex (those of `surface`): a sample that
+  // one of them brings within the threshold of the soup is not split, which
+  // settles most samples near the surface without a distance query (the
+  // query's answer is at most that triangle's distance).
+  const std::size_t nv0 = vertices.size();
+  std::vector<std::uint32_t> triangles_at(nv0 + 1, 0), triangle_list(3 * surface.size());
+  for(const auto& t : surface)
+    for(std::uint32_t v : t)
+      ++triangles_at[v + 1];
+  std::partial_sum(triangles_at.begin(), triangles_at.end(), triangles_at.begin());
+  {
+    std::vector<std::uint32_t> next(triangles_at.begin(), triangles_at.end() - 1);
+    for(std::size_t i = 0; i < surface.size(); ++i)
+      for(std::uint32_t v : surface[i])
+        triangle_list[next[v]++] = std::uint32_t(i);
+  }
+  auto near_soup_triangle = [&](const Key& s, std::size_t n, const double p[3], double threshold) {
+    const double t2 = threshold * threshold;
+    for(std::size_t q = 0; q < n; ++q) {
+      if(s[q] >= nv0)
+        continue;
+      for(std::uint32_t i = triangles_at[s[q]]; i < triangles_at[s[q] + 1]; ++i) {
+        double x[3][3];
+        for(int k = 0; k < 3; ++k)
+          for(int a = 0; a < 3; ++a)
+            x[k][a] = CGAL::to_double(vertices[surface[triangle_list[i]][std::size_t(k)]][a]);
+        if(point_triangle_squared_distance(p, x[0], x[1], x[2]) <= t2)
+          return true;
+      }
+    }
+    return false;
+  };
   auto on_surface = [&](const Key& s, int d) {
     if(d == 1)
       return std::binary_search(surface_edges.begin(), surface_edges.end(), std::make_pair(s[0], s[1]));
@@ -515,9 +548,12 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
             // On a known side the only condition is a positive value for the
             // new vertex (epsilon_known, delta): a slot narrower than 2 delta
             // is closed by the offset anyway.
+            const double threshold = side == side_outside ? epsilon_known : epsilon;
+            if(near_soup_triangle(s, n, p, threshold))
+              continue;
             const Point sp(p[0], p[1], p[2]);
             const double dist = distance(sp);
-            if(dist > (side == side_outside ? epsilon_known : epsilon)) {
+            if(dist > threshold) {
               // A segment query costs a fraction of an inside test near the
               // surface. The vertices of the tetrahedron containing the
               // simplex: an inside one off the surface (negative value,
