@@ -444,15 +444,21 @@ TEST_CASE("Tetrahedral: the distance to the soup is the kernel's, per triangle a
     for(std::size_t i = b; i < e; ++i)
       answers[i] = distance(queries[i]);
   });
-  std::size_t tree_wrong = 0;
+  std::size_t tree_wrong = 0, bounded_wrong = 0;
+  std::uniform_int_distribution<std::size_t> pick(0, triangles.size() - 1);
   for(std::size_t i = 0; i < queries.size(); ++i) {
     double d2 = std::numeric_limits<double>::infinity();
     for(const auto& t : triangles)
       d2 = std::min(d2, CGAL::squared_distance(queries[i], t));
     if(!(std::abs(answers[i] - std::sqrt(d2)) <= 1e-12))
       ++tree_wrong;
+    // Given the distance to one of the triangles as a bound: the same answer.
+    const double bound = CGAL::squared_distance(queries[i], triangles[pick(rng)]);
+    if(!(std::abs(distance(queries[i], bound) - std::sqrt(d2)) <= 1e-12))
+      ++bounded_wrong;
   }
   CHECK(tree_wrong == 0);
+  CHECK(bounded_wrong == 0);
 }
 
 TEST_CASE("Tetrahedral: a self-intersecting soup without dropping falls back to the Delaunay path", "[tetrahedral]")

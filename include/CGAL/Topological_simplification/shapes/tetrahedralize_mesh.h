@@ -1123,7 +1123,7 @@ Tetrahedral_shape tetrahedralize_mesh(const Triangle_soup& soup, InsideTest insi
       }
     }
     stats.gap_sides_from_regions = !tet_side.empty();
-    auto point_distance = [&soup_distance](const Point& p) { return soup_distance(p); };
+    auto point_distance = [&soup_distance](const Point& p, double bound) { return soup_distance(p, bound); };
     // The balance of edge directions is taken over the tree's triangles: a
     // soup with a degenerate triangle (left out) may fail it, and then
     // every such sample is asked, as without the option.

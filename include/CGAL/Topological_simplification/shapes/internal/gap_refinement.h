@@ -364,8 +364,9 @@ std::vector<signed char> tetrahedron_sides(const std::vector<Point>& vertices, c
 // round only retries the simplices whose split was skipped (it would have
 // made a flat or inverted tetrahedron). `tets` is the flat array, 4 per
 // tetrahedron; `tet_side` (empty or one per tetrahedron) is kept in step.
-// `distance` and `misses_soup` are called from two threads at once on many
-// samples.
+// `distance(p, bound)` (the distance from p to the soup, given the squared
+// distance `bound` to a point of it) and `misses_soup` are called from two
+// threads at once on many samples.
 template <class Point, class InsideTest, class Distance, class SegmentTest, class Statistics>
 void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std::vector<std::uint32_t>& tets,
                  std::vector<signed char>& tet_side, const std::vector<Vertex_triple>& surface, InsideTest& inside,
@@ -395,7 +396,8 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
   // The soup triangles at each vertex (those of `surface`): a sample that
   // one of them brings within the threshold of the soup is not split, which
   // settles most samples near the surface without a distance query (the
-  // query's answer is at most that triangle's distance).
+  // query's answer is at most that triangle's distance); otherwise the
+  // nearest of them bounds the query.
   const std::size_t nv0 = vertices.size();
   std::vector<std::uint32_t> triangles_at(nv0 + 1, 0), triangle_list(3 * surface.size());
   for(const auto& t : surface)
@@ -408,8 +410,10 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
       for(std::uint32_t v : surface[i])
         triangle_list[next[v]++] = std::uint32_t(i);
   }
-  auto near_soup_triangle = [&](const Key& s, std::size_t n, const double p[3], double threshold) {
-    const double t2 = threshold * threshold;
+  // The squared distance from p to the nearest soup triangle at a vertex of
+  // s (infinity if none), or a smaller one as soon as it is found below t2.
+  auto soup_triangles_near = [&](const Key& s, std::size_t n, const double p[3], double t2) {
+    double nearest = std::numeric_limits<double>::infinity();
     for(std::size_t q = 0; q < n; ++q) {
       if(s[q] >= nv0)
         continue;
@@ -418,11 +422,12 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
         for(int k = 0; k < 3; ++k)
           for(int a = 0; a < 3; ++a)
             x[k][a] = CGAL::to_double(vertices[surface[triangle_list[i]][std::size_t(k)]][a]);
-        if(point_triangle_squared_distance(p, x[0], x[1], x[2]) <= t2)
-          return true;
+        nearest = std::min(nearest, point_triangle_squared_distance(p, x[0], x[1], x[2]));
+        if(nearest <= t2)
+          return nearest;
       }
     }
-    return false;
+    return nearest;
   };
   auto on_surface = [&](const Key& s, int d) {
     if(d == 1)
@@ -549,10 +554,11 @@ void refine_gaps(std::vector<Point>& vertices, std::vector<double>& values, std:
             // new vertex (epsilon_known, delta): a slot narrower than 2 delta
             // is closed by the offset anyway.
             const double threshold = side == side_outside ? epsilon_known : epsilon;
-            if(near_soup_triangle(s, n, p, threshold))
+            const double bound = soup_triangles_near(s, n, p, threshold * threshold);
+            if(bound <= threshold * threshold)
               continue;
             const Point sp(p[0], p[1], p[2]);
-            const double dist = distance(sp);
+            const double dist = distance(sp, bound);
             if(dist > threshold) {
               // A segment query costs a fraction of an inside test near the
               // surface. The vertices of the tetrahedron containing the

@@ -115,15 +115,19 @@ public:
     tree_.build();
   }
 
-  double squared(const Point& p) const
+  // `bound`: a squared distance from p to a point of the triangles, known
+  // beforehand (boxes farther away are not entered), or infinity.
+  double squared(const Point& p, double bound = std::numeric_limits<double>::infinity()) const
   {
-    Nearest nearest{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())},
-                    std::numeric_limits<double>::infinity()};
+    Nearest nearest{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, bound};
     tree_.traversal_with_priority(p, nearest);
     return nearest.best;
   }
 
-  double operator()(const Point& p) const { return std::sqrt(squared(p)); }
+  double operator()(const Point& p, double bound = std::numeric_limits<double>::infinity()) const
+  {
+    return std::sqrt(squared(p, bound));
+  }
 
   // For the other queries (segments against the triangles).
   const Tree& tree() const { return tree_; }
