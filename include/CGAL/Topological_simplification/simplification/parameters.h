@@ -133,8 +133,9 @@ struct Simplification_parameters
   /// cuts and fills for which Proposition 5.1 holds as for the full
   /// collapse, at a fraction of its cost. When a region would grow past an
   /// eighth of the cells (`automatic` only) or already holds every cell its
-  /// seeds reach, with a pair still without both, the full collapses decide, so that a result
-  /// reported not maximal always comes from the full skeletons. The cuts
+  /// seeds reach, with a pair still without both, the full collapses
+  /// decide, so that a result reported not maximal always comes from the
+  /// full skeletons. The cuts
   /// and fills, and so the result, may differ from those of `never`.
   Simplification_parameters partial_skeletons(Partial_skeletons mode) const
   {

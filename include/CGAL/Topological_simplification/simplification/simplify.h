@@ -228,7 +228,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
         internal::Cell_marker marker(F.size());
         std::vector<Index> shape_region, background_region;
         // Cells swept on each side over all rounds (automatic); `always`
-        // stops when the regions no longer grow.
+        // stops when the regions hold every cell their seeds reach.
         std::size_t budget = always ? F.size() : F.size() / 8;
         std::vector<std::size_t> open = minor_pairs;
         for(int radius = internal::partial_skeleton_radius; !open.empty(); radius *= 2) {

@@ -77,8 +77,8 @@ inline double point_triangle_squared_distance(const double p[3], const double a[
   const double d5 = dot(ab, cp), d6 = dot(ac, cp);
   if(d6 >= 0 && d5 <= d6)
     return dot(cp, cp); // vertex c
-  // Twice the signed areas of the sub-triangles opposite c, b and a
-  // (times the squared area of the triangle): barycentric numerators.
+  // The barycentric coordinates of p's projection on the plane, of c, b and
+  // a, times their common denominator |ab x ac|^2 (= va + vb + vc).
   const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
   if(vc <= 0 && d1 >= 0 && d3 <= 0 && d1 - d3 > 0)
     return to_point_on(a, ab, d1 / (d1 - d3)); // edge ab
