@@ -278,7 +278,13 @@ TEST_CASE("migration moves cuts after and fills before time 0 (Section 5.2)", "[
         fill.insert(g.begin(), g.end());
     }
     const std::vector<std::uint64_t> fills(fill.begin(), fill.end()), cuts(cut.rbegin(), cut.rend());
-    F.migrate(fills, cuts);
+    auto F2 = F;
+    F.migrate(fills, cuts, 1);
+    F2.migrate(fills, cuts, 2); // the two compactions side by side: the same arrays
+    REQUIRE(F2.order() == F.order());
+    REQUIRE(F2.positions() == F.positions());
+    for(std::size_t p = 0; p < n; ++p)
+      REQUIRE(F2.time_at(p) == F.time_at(p));
     ++migrated;
     INFO("trial " << t << ": " << cuts.size() << " cuts, " << fills.size() << " fills");
     // Lemma A.1: still a filtration.

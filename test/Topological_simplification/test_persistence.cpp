@@ -141,6 +141,34 @@ void check_persistence(const Complex& K, const TS::Filtration<std::uint32_t>& F,
     }
   }
 
+  // Active pairs only (what Algorithm 1 asks for): the active pairs of the
+  // full list, in the same order, ranked alike, with the same generators.
+  {
+    TS::Persistence_options o;
+    o.all_pairs = false;
+    const auto act = TS::compute_persistence(K, F, o);
+    std::vector<TS::Persistence_pair<std::uint32_t>> expect;
+    std::vector<std::size_t> slot(per.pairs().size(), std::size_t(-1));
+    for(std::size_t i = 0; i < per.pairs().size(); ++i)
+      if(per.is_active(per.pairs()[i])) {
+        slot[i] = expect.size();
+        expect.push_back(per.pairs()[i]);
+      }
+    REQUIRE(act.pairs() == expect);
+    REQUIRE(act.betti_numbers() == per.betti_numbers());
+    for(int k = 0; k <= K.dimension(); ++k) {
+      REQUIRE(act.active_pairs(k).size() == per.active_pairs(k).size());
+      for(std::size_t j = 0; j < per.active_pairs(k).size(); ++j) {
+        const std::size_t i = per.active_pairs(k)[j], a = act.active_pairs(k)[j];
+        REQUIRE(a == slot[i]);
+        const auto g = per.generator(i), h = act.generator(a);
+        REQUIRE(std::vector<std::uint32_t>(g.begin(), g.end()) == std::vector<std::uint32_t>(h.begin(), h.end()));
+        const auto cg = per.cogenerator(i), ch = act.cogenerator(a);
+        REQUIRE(std::vector<std::uint32_t>(cg.begin(), cg.end()) == std::vector<std::uint32_t>(ch.begin(), ch.end()));
+      }
+    }
+  }
+
   // Active counts: brute-force Betti numbers of the shape.
   const auto shape = [&](Cell c) { return F.is_negative(std::size_t(c)); };
   const auto betti = toposimp_test::z2_betti_numbers(K, shape);

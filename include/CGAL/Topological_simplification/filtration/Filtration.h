@@ -13,6 +13,7 @@
 
 #include <CGAL/Topological_simplification/complexes/cell_complex_traits.h>
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 
 #include <algorithm>
 #include <cmath>
@@ -152,10 +153,12 @@ public:
   /// [0, t(s+)], where s- and s+ are the cells that end up around them.
   /// O(|fills| log |fills| + |cuts| log |cuts| + the positions between the
   /// first moved cut and the last moved fill); no per-cell allocation.
+  /// `threads`: 0 (default) for two on a machine that has them when many
+  /// positions move, else as many as given (1 or 2); the result is the same.
   /// \throws Invalid_input when a fill is not positive, a cut not negative, a
   ///         cell is out of range or given twice.
   template <class FillRange, class CutRange>
-  void migrate(const FillRange& fills, const CutRange& cuts)
+  void migrate(const FillRange& fills, const CutRange& cuts, std::size_t threads = 0)
   {
     std::vector<Index> cut_pos = sorted_positions(cuts, true);
     std::vector<Index> fill_pos = sorted_positions(fills, false);
@@ -169,25 +172,34 @@ public:
       fill_cells[j] = order_[fill_pos[j]];
 
     // Compact the kept negative cells towards the front, the kept positive
-    // cells towards the back, then write fills and cuts in between.
+    // cells towards the back, then write fills and cuts in between. The two
+    // compactions write disjoint slots and the positions of disjoint cells
+    // (the update of a moved cell's position is a random write): on two
+    // threads for large filtrations.
     const std::size_t lo = nc ? std::size_t(cut_pos.front()) : split;
     const std::size_t hi = nf ? std::size_t(fill_pos.back()) + 1 : split;
-    std::size_t w = lo;
-    for(std::size_t p = lo, j = 0; p < split; ++p) {
-      if(j < nc && std::size_t(cut_pos[j]) == p) {
-        ++j;
-        continue;
-      }
-      move_slot(p, w++);
-    }
-    std::size_t wb = hi;
-    for(std::size_t p = hi, j = nf; p-- > split;) {
-      if(j > 0 && std::size_t(fill_pos[j - 1]) == p) {
-        --j;
-        continue;
-      }
-      move_slot(p, --wb);
-    }
+    internal::run_side_by_side(
+      internal::use_second_thread(hi - lo, threads),
+      [&]() {
+        std::size_t w = lo;
+        for(std::size_t p = lo, j = 0; p < split; ++p) {
+          if(j < nc && std::size_t(cut_pos[j]) == p) {
+            ++j;
+            continue;
+          }
+          move_slot(p, w++);
+        }
+      },
+      [&]() {
+        std::size_t wb = hi;
+        for(std::size_t p = hi, j = nf; p-- > split;) {
+          if(j > 0 && std::size_t(fill_pos[j - 1]) == p) {
+            --j;
+            continue;
+          }
+          move_slot(p, --wb);
+        }
+      });
     const std::size_t first_fill = split - nc, first_cut = first_fill + nf;
     const double fill_time = time_before_zero(first_fill);
     const double cut_time = time_after_zero(first_cut + nc);

@@ -84,6 +84,11 @@ struct Persistence_options
   /// dimension n-1 runs (they share no data that one writes and another
   /// reads); the result is the same, bit for bit.
   std::size_t threads = 0;
+  /// When false, `pairs()` holds the active pairs only (what Algorithm 1
+  /// reads): one pass over the partners instead of two, and no list of the
+  /// zero- and low-persistence pairs of the whole complex (12 bytes per pair
+  /// with 32-bit indices, about 6 per cell).
+  bool all_pairs = true;
 };
 
 /// \ingroup PkgTopologicalSimplificationPersistence
@@ -137,7 +142,8 @@ public:
   }
 
   /// All pairs (zero-persistence ones too) and essential classes, sorted by
-  /// birth cell id.
+  /// birth cell id; only the active ones when `Persistence_options::all_pairs`
+  /// is false.
   const std::vector<Pair>& pairs() const { return pairs_; }
   /// The time of the birth cell.
   double birth_time(const Pair& p) const { return F_.time(p.birth); }
@@ -497,6 +503,23 @@ private:
   // In cell id order: partners are neighbours, so the accesses stay local.
   void build_pairs()
   {
+    const std::size_t split = F_.number_of_negative_cells();
+    if(!options_.all_pairs) {
+      // The birth of an active pair is negative; a positive partner comes
+      // after it, so no position comparison is needed.
+      for(Index c = 0; c < N_; ++c) {
+        if(std::size_t(pos(c)) >= split)
+          continue;
+        const Index d = partner_[c];
+        if(d == none())
+          pairs_.push_back(Pair{c, Pair::essential(), K_.cell_dimension(Cell(c))});
+        else if(std::size_t(pos(d)) >= split)
+          pairs_.push_back(Pair{c, d, K_.cell_dimension(Cell(c))});
+      }
+      pairs_.shrink_to_fit();
+      rank_active_pairs(split);
+      return;
+    }
     std::size_t count = 0;
     for(Index c = 0; c < N_; ++c) {
       const Index d = partner_[c];
@@ -512,7 +535,12 @@ private:
       else if(pos(d) > pos(c))
         pairs_.push_back(Pair{c, d, K_.cell_dimension(Cell(c))});
     }
-    const std::size_t split = F_.number_of_negative_cells();
+    rank_active_pairs(split);
+  }
+
+  // The active pairs of `pairs_` per dimension, most persistent first.
+  void rank_active_pairs(std::size_t split)
+  {
     for(std::size_t i = 0; i < pairs_.size(); ++i)
       if(std::size_t(pos(pairs_[i].birth)) < split && is_active(pairs_[i])) {
         active_[std::size_t(pairs_[i].dimension)].push_back(i);

@@ -34,6 +34,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -148,7 +149,11 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     const bool want_generators = expected_minor != 0;
     np.progress("iteration " + std::to_string(iteration) + ": persistence");
     auto t0 = std::chrono::steady_clock::now();
-    Persistence<Complex, Index> P(complex, F, Persistence_options{want_generators, want_generators, true, np.threads});
+    // All pairs only for a caller who asked to see the input's persistence;
+    // the algorithm reads the active ones.
+    Persistence_options options{want_generators, want_generators, true, np.threads};
+    options.all_pairs = iteration == 1 && !std::is_same<std::decay_t<decltype(np.input)>, internal::Ignore>::value;
+    Persistence<Complex, Index> P(complex, F, options);
     report.seconds_persistence = internal::seconds_since(t0);
     if(iteration == 1) // only once: iteration 1 is never repeated
       np.input(static_cast<const Persistence<Complex, Index>&>(P));
@@ -358,7 +363,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     }
     report.cells_cut = cut_cells.size();
     report.cells_filled = fill_cells.size();
-    F.migrate(fill_cells, cut_cells);
+    F.migrate(fill_cells, cut_cells, np.threads);
     report.seconds_migration = internal::seconds_since(t0);
     expected_minor = minor_pairs.size() - report.selected_cuts - report.selected_fills;
 
