@@ -3,7 +3,8 @@
 //
 // The threaded paths on one input large enough to take them: the counting
 // sort of the lower-star filtration, persistence (dimension 0 beside the
-// middle reduction), the two skeleton collapses,
+// middle reduction), the two skeleton collapses, the two compactions of a
+// migration (through simplify()),
 // the mesh checks (self-intersections beside the others), the
 // self-intersection test's ranges of grid cells, and on the tetrahedral path
 // the halves of the winding-number batches, of the octree's and the gap
