@@ -99,6 +99,53 @@ void check_shape_generating_set(const Complex& K, const Filtration& F, const Ske
   CHECK(without_G == skeleton_without_b);
 }
 
+// The collapse that the sweep must equal, by its definition: over and
+// over, the highest-priority cell of the side that is alive, unprotected
+// and without alive up-neighbours, and has a candidate (an alive,
+// unprotected down-neighbour whose only alive up-neighbour it is), is
+// removed with its highest-priority candidate. A quadratic scan, for small
+// complexes. Writes each cell's partner (or `none`).
+template <class Side, class Complex, class Filtration>
+void greedy_collapse(const Complex& K, const Filtration& F, const std::set<std::uint32_t>& protect,
+                     std::vector<std::size_t>& partner, std::size_t none)
+{
+  using Cell = typename Complex::Cell;
+  const std::size_t n = F.size();
+  std::vector<char> alive(n);
+  for(std::size_t c = 0; c < n; ++c)
+    alive[c] = Side::contains(F, c);
+  auto alive_up = [&](std::size_t c) {
+    std::size_t count = 0;
+    Side::up(K, Cell(c), [&](Cell u) { count += alive[std::size_t(u)] ? 1 : 0; });
+    return count;
+  };
+  for(;;) {
+    std::size_t best_sigma = none, best_phi = none;
+    for(std::size_t c = 0; c < n; ++c) {
+      if(!alive[c] || protect.count(std::uint32_t(c)) || alive_up(c) != 0)
+        continue;
+      if(best_sigma != none && Side::priority(F, c) < Side::priority(F, best_sigma))
+        continue;
+      std::size_t phi = none;
+      Side::down(K, Cell(c), [&](Cell d) {
+        const std::size_t x = std::size_t(d);
+        if(alive[x] && !protect.count(std::uint32_t(x)) && alive_up(x) == 1 &&
+           (phi == none || Side::priority(F, x) > Side::priority(F, phi)))
+          phi = x;
+      });
+      if(phi != none) {
+        best_sigma = c;
+        best_phi = phi;
+      }
+    }
+    if(best_sigma == none)
+      return;
+    alive[best_sigma] = alive[best_phi] = 0;
+    partner[best_sigma] = best_phi;
+    partner[best_phi] = best_sigma;
+  }
+}
+
 // A random lower-star filtration of K (small integer values, some halves)
 // and `count` random protected cells on each side.
 template <class Complex>
@@ -144,6 +191,19 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
   for(std::size_t c = 0; c < n; ++c)
     same = same && R.is_alive(c) == S.is_alive(c) && R.is_isolated(c) == S.is_isolated(c) && R.partner(c) == S.partner(c);
   CHECK(same);
+  // Both equal the greedy collapse by definition (the sweep, the heap of
+  // revived cells and the marks that spare most searches are shortcuts).
+  {
+    const std::size_t none = std::size_t(-1);
+    std::vector<std::size_t> partner(n, none);
+    greedy_collapse<Shape_side>(K, F, protect_shape, partner, none);
+    greedy_collapse<Background_side>(K, F, protect_background, partner, none);
+    bool same_greedy = true;
+    for(std::size_t c = 0; c < n; ++c)
+      same_greedy = same_greedy && S.is_alive(c) == (partner[c] == none) &&
+                    (partner[c] == none ? S.partner(c) == S.no_partner : std::size_t(S.partner(c)) == partner[c]);
+    CHECK(same_greedy);
+  }
   // Both sides at once, on one thread and on two: the same collapse, word for word.
   for(bool two : {false, true}) {
     TS::internal::Skeleton<std::uint32_t, typename TS::internal::Skeleton_state<Complex>::type> B(F);

@@ -9,10 +9,10 @@
 // position down (peeling the shape from its surface inward); on the
 // background side "up" is facets and it goes from the lowest position up.
 //
-// Data: per side, one state word per cell (alive, protected, on-this-side
-// and swept flags, and the number of alive up-neighbours on the same side; a
-// byte on cubical grids up to 3D, 32 bits otherwise), and one partner id per
-// cell. Each side reads and writes only its own words and the partners of
+// Data: per side, one state word per cell (alive, protected, on-this-side,
+// swept and waited-on flags, and the number of alive up-neighbours on the
+// same side; a byte on cubical grids up to 3D, 32 bits otherwise), and one
+// partner id per cell. Each side reads and writes only its own words and the partners of
 // its own cells, so the two collapses can run at the same time on two
 // threads with the same result as one after the other;
 // candidates come from a sweep in priority order plus a heap of the cells
@@ -102,11 +102,12 @@ class Skeleton
 public:
   // From the top: alive, protected, on this side (so that side tests read
   // the word that the collapse reads anyway instead of the filtration's
-  // position array), passed by the sweep; the low bits count the alive
-  // up-neighbours on the same side.
+  // position array), passed by the sweep, waited on (an up-neighbour was
+  // swept and found no facet to collapse with, see try_collapse()); the low
+  // bits count the alive up-neighbours on the same side.
   static constexpr State alive_bit = State(State(1) << (bits - 1)), protected_bit = State(State(1) << (bits - 2)),
                          on_side_bit = State(State(1) << (bits - 3)), swept_bit = State(State(1) << (bits - 4)),
-                         count_mask = State(swept_bit - 1);
+                         waited_on_bit = State(State(1) << (bits - 5)), count_mask = State(waited_on_bit - 1);
   static constexpr Index no_partner = std::numeric_limits<Index>::max();
 
   bool is_alive(std::size_t c) const { return (word(c) & alive_bit) != 0; }
@@ -322,8 +323,18 @@ private:
         best = p;
       }
     });
-    if(phi == std::size_t(-1))
+    if(phi == std::size_t(-1)) {
+      // sigma waits for one of its facets to become a candidate: mark those
+      // that still can (alive, unprotected, two or more alive
+      // up-neighbours), so that only they look for sigma when it happens.
+      constexpr State can_become = State(on_side_bit | alive_bit);
+      Side::down(K, Cell(sigma), [&](Cell d) {
+        const std::size_t c = std::size_t(d);
+        if((state[c] & (can_become | protected_bit)) == can_become)
+          state[c] |= waited_on_bit;
+      });
       return;
+    }
     state[sigma] &= State(~alive_bit);
     state[phi] &= State(~alive_bit);
     partner_[sigma] = Index(phi);
@@ -339,8 +350,12 @@ private:
       state[c] = State((state[c] & ~count_mask) | count);
       if(count == 0) {
         revive(c); // c itself may now be collapsed
-      } else if(count == 1) {
-        // its only alive up-neighbour may now collapse onto it
+      } else if(count == 1 && (state[c] & waited_on_bit)) {
+        // Its only alive up-neighbour may now collapse onto it. That matters
+        // only for a swept one that found no candidate (an unswept one is
+        // reached by the sweep, one with alive up-neighbours is revived when
+        // it has none left), which marked c then: unmarked cells, nearly
+        // all, skip the search, with the same result.
         Side::up(K, d, [&](Cell u) {
           if((state[std::size_t(u)] & alive_here) == alive_here)
             revive(std::size_t(u));
