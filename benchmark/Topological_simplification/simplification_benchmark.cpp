@@ -71,12 +71,12 @@ int main(int argc, char** argv)
         std::snprintf(minor, sizeof minor, "%zu/%zu/%zu", it.minor[0], it.minor[1], it.minor[2]);
         std::snprintf(cand, sizeof cand, "%zu/%zu", it.candidate_cuts, it.candidate_fills);
         std::snprintf(sel, sizeof sel, "%zu/%zu", it.selected_cuts, it.selected_fills);
+        const std::string notes = std::string(it.from_betti_numbers ? "  (from the Betti check)" : "") +
+                                  (it.skipped_dimension_0 ? "  (persistence without dimension 0)" : "") +
+                                  (it.partial_skeletons ? "  (partial skeletons)" : "");
         std::snprintf(buf, sizeof buf, "  %-4zu %-16s %-14s %-11s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f%s\n", it.iteration,
                       minor, cand, sel, it.seconds_persistence, it.seconds_skeletons, it.seconds_candidates,
-                      it.seconds_selection, it.seconds_migration, it.seconds_betti_check,
-                      it.from_betti_numbers ? "  (from the Betti check)"
-                      : it.partial_skeletons ? "  (partial skeletons)"
-                                             : "");
+                      it.seconds_selection, it.seconds_migration, it.seconds_betti_check, notes.c_str());
         out += buf;
       }
       return out;

@@ -40,6 +40,41 @@ std::vector<double> quantized(std::size_t n, std::mt19937_64& rng, int levels)
   return v;
 }
 
+// The same vertex values with the shape {v < 0} cut down to the component
+// of its lowest vertex (the others raised to 1): a connected shape, which
+// may keep handles and voids.
+template <class Complex>
+std::vector<double> one_component(const Complex& K, std::vector<double> v)
+{
+  using Cell = typename Complex::Cell;
+  std::size_t lowest = 0;
+  for(std::size_t i = 1; i < v.size(); ++i)
+    if(v[i] < v[lowest])
+      lowest = i;
+  if(v.empty() || !(v[lowest] < 0))
+    return v;
+  std::vector<char> reached(v.size(), 0);
+  std::vector<std::size_t> stack{lowest};
+  reached[lowest] = 1;
+  while(!stack.empty()) {
+    const std::size_t x = stack.back();
+    stack.pop_back();
+    K.for_each_cofacet(K.vertex_cell(Cell(x)), [&](Cell e) {
+      K.for_each_vertex(e, [&](Cell w) {
+        const std::size_t y = std::size_t(w);
+        if(!reached[y] && v[y] < 0) {
+          reached[y] = 1;
+          stack.push_back(y);
+        }
+      });
+    });
+  }
+  for(std::size_t i = 0; i < v.size(); ++i)
+    if(!reached[i] && v[i] < 0)
+      v[i] = 1;
+  return v;
+}
+
 // A random filtration that is not lower-star: a quantized value per cell,
 // raised to the largest time of its facets, ordered by (time, dimension, id).
 template <class Complex>
@@ -81,7 +116,7 @@ std::set<std::pair<std::size_t, std::size_t>> our_pairs(const P& per, const TS::
 
 struct Stats
 {
-  std::size_t active = 0, generator_cells = 0, cases = 0;
+  std::size_t active = 0, generator_cells = 0, cases = 0, without_dimension_0 = 0;
 };
 
 // Every check on one filtration of one complex.
@@ -142,11 +177,16 @@ void check_persistence(const Complex& K, const TS::Filtration<std::uint32_t>& F,
   }
 
   // Active pairs only (what Algorithm 1 asks for): the active pairs of the
-  // full list, in the same order, ranked alike, with the same generators.
-  {
+  // full list, in the same order, ranked alike, with the same generators;
+  // the same without dimension 0 when the shape has at most one component.
+  for(bool dimension_0 : {true, false}) {
+    if(!dimension_0 && (K.dimension() < 2 || per.betti_numbers()[0] > 1))
+      continue;
     TS::Persistence_options o;
     o.all_pairs = false;
+    o.dimension_0 = dimension_0;
     const auto act = TS::compute_persistence(K, F, o);
+    stats.without_dimension_0 += dimension_0 ? 0 : 1;
     std::vector<TS::Persistence_pair<std::uint32_t>> expect;
     std::vector<std::size_t> slot(per.pairs().size(), std::size_t(-1));
     for(std::size_t i = 0; i < per.pairs().size(); ++i)
@@ -302,8 +342,9 @@ void run_random_cases(const Complex& K, int seeds, Stats& stats)
   std::mt19937_64 rng(1234 + K.number_of_cells());
   for(int s = 0; s < seeds; ++s) {
     const int levels = 2 + s % 6;
-    check_persistence(K, TS::make_lower_star_filtration(K, quantized(std::size_t(K.number_of_vertices()), rng, levels)),
-                      stats);
+    const auto values = quantized(std::size_t(K.number_of_vertices()), rng, levels);
+    check_persistence(K, TS::make_lower_star_filtration(K, values), stats);
+    check_persistence(K, TS::make_lower_star_filtration(K, one_component(K, values)), stats);
     check_persistence(K, random_cell_filtration(K, rng, levels), stats);
   }
 }
@@ -322,6 +363,7 @@ TEST_CASE("persistence: pairs equal PHAT, generators equal a dense exhaustive re
   run_random_cases(TS::Cubical_complex<3>({2, 6, 1}), 5, stats);
   run_random_cases(TS::Cubical_complex<4>({3, 3, 4, 3}), 8, stats);
   CHECK(stats.active > 500);
+  CHECK(stats.without_dimension_0 > 20);
   WARN("cubical: " << stats.cases << " filtrations, " << stats.active << " active pairs, " << stats.generator_cells
                    << " generator cells checked");
 }
@@ -440,6 +482,10 @@ TEST_CASE("persistence: options and errors", "[persistence]")
   REQUIRE_THROWS_AS(full.generator(per.pairs().size()), TS::Invalid_input);
   const TS::Cubical_complex<2> other({5, 5});
   REQUIRE_THROWS_AS(TS::compute_persistence(other, F), TS::Invalid_input);
+  // Skipping dimension 0 needs the list of active pairs only.
+  TS::Persistence_options skip;
+  skip.dimension_0 = false;
+  REQUIRE_THROWS_WITH(TS::compute_persistence(K, F, skip), Catch::Contains("all_pairs = false"));
 }
 
 namespace {

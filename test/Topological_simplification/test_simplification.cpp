@@ -563,7 +563,10 @@ TEST_CASE("the Betti check ends Algorithm 1 as a last persistence would", "[simp
   CHECK(ended_by_check > 20);
   // Fields where the first migration leaves minor pairs (their cuts and
   // fills conflicted with chosen ones): the first check fails, the second
-  // ends.
+  // ends. The second persistence skips dimension 0 when the first iteration
+  // took every minor 0-pair; the comparison with the final persistence
+  // (which never skips) covers it.
+  std::size_t skipped = 0;
   for(std::uint64_t seed : {5, 2}) {
     INFO("seed " << seed);
     std::mt19937_64 field_rng(seed);
@@ -574,7 +577,10 @@ TEST_CASE("the Betti check ends Algorithm 1 as a last persistence would", "[simp
     const auto r = TS::simplify(K, F, TS::Target::betti_numbers({1, 0, 0}));
     REQUIRE(r.iterations.size() == 3);
     CHECK(r.iterations[1].active != r.iterations[1].major);
+    CHECK_FALSE(r.iterations[0].skipped_dimension_0);
+    skipped += r.iterations[1].skipped_dimension_0 ? 1 : 0;
   }
+  CHECK(skipped > 0);
   // An unreachable target (no component but a handle): every check fails.
   {
     const TS::Cubical_complex<3> K({12, 12, 14});

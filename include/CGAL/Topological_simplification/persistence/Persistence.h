@@ -89,6 +89,13 @@ struct Persistence_options
   /// zero- and low-persistence pairs of the whole complex (12 bytes per pair
   /// with 32-bit indices, about 6 per cell).
   bool all_pairs = true;
+  /// When false (with `all_pairs` false, on a contractible complex), the
+  /// union-find of dimension 0 is skipped and its only active pair is taken
+  /// to be the essential class of the cell at position 0 (when negative):
+  /// right exactly when the shape has at most one component. For callers
+  /// who know that, such as Algorithm 1 after an iteration that took every
+  /// minor 0-pair (Proposition 5.1), with an exact check at the end.
+  bool dimension_0 = true;
 };
 
 /// \ingroup PkgTopologicalSimplificationPersistence
@@ -273,7 +280,10 @@ private:
     // skipping the columns paired in phase 1.
     const int reduce_to = options_.use_union_find ? 1 : 0;
     const bool with_top = n_ >= 2 && options_.use_union_find;
-    const bool with_uf0 = options_.use_union_find && n_ >= 1;
+    if(!options_.dimension_0 && (options_.all_pairs || !options_.use_union_find || n_ < 2))
+      throw Invalid_input("persistence: dimension 0 can be skipped only with all_pairs = false, union-find, "
+                          "and a complex of dimension 2 or more");
+    const bool with_uf0 = options_.use_union_find && n_ >= 1 && options_.dimension_0;
     std::vector<std::uint64_t> apparent_at; // positions of the deaths of apparent pairs
     std::vector<std::pair<Index, Index>> uf0_roots;
     std::size_t uf0_bytes = 0;
@@ -506,11 +516,17 @@ private:
     const std::size_t split = F_.number_of_negative_cells();
     if(!options_.all_pairs) {
       // The birth of an active pair is negative; a positive partner comes
-      // after it, so no position comparison is needed.
+      // after it, so no position comparison is needed. Without dimension 0,
+      // vertices and the edges that would join components have no partner:
+      // of those only the first cell, the essential class, is kept.
+      const bool skip_0 = !options_.dimension_0;
+      const Index first = N_ > 0 ? order_[0] : none();
       for(Index c = 0; c < N_; ++c) {
         if(std::size_t(pos(c)) >= split)
           continue;
         const Index d = partner_[c];
+        if(skip_0 && d == none() && c != first && K_.cell_dimension(Cell(c)) <= 1)
+          continue;
         if(d == none())
           pairs_.push_back(Pair{c, Pair::essential(), K_.cell_dimension(Cell(c))});
         else if(std::size_t(pos(d)) >= split)

@@ -63,6 +63,11 @@ struct Iteration_report
   /// the minor pairs (few are left after the first iteration), which gave
   /// every minor pair a cut or a fill; otherwise they are the full collapses.
   bool partial_skeletons = false;
+  /// The persistence skipped dimension 0: the previous iteration took every
+  /// minor 0-pair and the target keeps at most one component, so
+  /// (Proposition 5.1) the shape is connected or empty and its one active
+  /// 0-pair is the essential class; the exact Betti numbers at the end check it.
+  bool skipped_dimension_0 = false;
   double seconds_persistence = 0;                ///< time of persistence and (co-)generators
   double seconds_skeletons = 0;                  ///< time of the two skeletons
   double seconds_candidates = 0;                 ///< time of the cuts and fills
@@ -79,7 +84,8 @@ struct Iteration_report
     : iteration(o.iteration), active(o.active), major(o.major), minor(o.minor), candidate_cuts(o.candidate_cuts),
       candidate_fills(o.candidate_fills), conflicts(o.conflicts), selected_cuts(o.selected_cuts),
       selected_fills(o.selected_fills), cells_cut(o.cells_cut), cells_filled(o.cells_filled), flow(o.flow),
-      from_betti_numbers(o.from_betti_numbers), partial_skeletons(o.partial_skeletons), seconds_persistence(o.seconds_persistence),
+      from_betti_numbers(o.from_betti_numbers), partial_skeletons(o.partial_skeletons),
+      skipped_dimension_0(o.skipped_dimension_0), seconds_persistence(o.seconds_persistence),
       seconds_skeletons(o.seconds_skeletons), seconds_candidates(o.seconds_candidates),
       seconds_selection(o.seconds_selection), seconds_migration(o.seconds_migration),
       seconds_betti_check(o.seconds_betti_check)

@@ -140,6 +140,10 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
   Filtration<Index>& F = result.filtration;
   std::vector<std::pair<Index, Index>> major_cells;
   std::size_t expected_minor = std::size_t(-1); // after a migration, by Proposition 5.1
+  // Whether the next persistence may skip dimension 0 (see
+  // Iteration_report::skipped_dimension_0); never again once a prediction
+  // of Proposition 5.1 failed.
+  bool skip_dimension_0 = false, prediction_failed = false;
   const bool two_threads = internal::use_second_thread(F.size(), np.threads);
 
   for(std::size_t iteration = 1;; ++iteration) {
@@ -153,6 +157,8 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     // the algorithm reads the active ones.
     Persistence_options options{want_generators, want_generators, true, np.threads};
     options.all_pairs = iteration == 1 && !std::is_same<std::decay_t<decltype(np.input)>, internal::Ignore>::value;
+    report.skipped_dimension_0 = skip_dimension_0 && want_generators && !prediction_failed && !options.all_pairs;
+    options.dimension_0 = !report.skipped_dimension_0;
     Persistence<Complex, Index> P(complex, F, options);
     report.seconds_persistence = internal::seconds_since(t0);
     if(iteration == 1) // only once: iteration 1 is never repeated
@@ -187,6 +193,22 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
         }
       }
     result.betti = betti;
+    // An iteration without dimension 0 ends the loop only once the shape's
+    // exact b_0 confirms the prediction; otherwise it is redone with it.
+    auto dimension_0_confirmed = [&]() {
+      if(!report.skipped_dimension_0)
+        return true;
+      std::vector<std::size_t> exact;
+      if(internal::shape_betti_numbers(complex, static_cast<const Filtration<Index>&>(F), exact) &&
+         exact[0] == betti[0])
+        return true;
+      prediction_failed = true;
+      return false;
+    };
+    if((minor_pairs.empty() || iteration > np.max_iterations) && !dimension_0_confirmed()) {
+      --iteration;
+      continue;
+    }
     if(minor_pairs.empty()) {
       result.maximal = true;
       result.iterations.push_back(std::move(report));
@@ -194,6 +216,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     }
     if(!want_generators) { // Proposition 5.1 failed to predict: compute them after all
       expected_minor = std::size_t(-1);
+      prediction_failed = true;
       --iteration;
       continue;
     }
@@ -295,6 +318,10 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     report.candidate_fills = fills.size();
     report.seconds_candidates = internal::seconds_since(t0);
     if(cuts.size() + fills.size() == 0) {
+      if(!dimension_0_confirmed()) {
+        --iteration;
+        continue;
+      }
       result.reason = std::to_string(minor_pairs.size()) + " minor pairs left, none of which has a cut or a fill";
       result.iterations.push_back(std::move(report));
       break;
@@ -350,16 +377,23 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
             log.push_back({*c, kind, pr.dimension, pr.birth, pr.death, iteration});
           }
       };
+      std::size_t selected_0 = 0; // of 0-pairs
       for(std::size_t j = 0; j < cuts.size(); ++j)
         if(chosen.left[j]) {
           ++report.selected_cuts;
+          selected_0 += pairs[cut_pair[j]].dimension == 0 ? 1 : 0;
           take(Candidate_kind::cut, cuts, j, cut_pair[j], cut_cells, result.cut_cells);
         }
       for(std::size_t j = 0; j < fills.size(); ++j)
         if(chosen.right[j]) {
           ++report.selected_fills;
+          selected_0 += pairs[fill_pair[j]].dimension == 0 ? 1 : 0;
           take(Candidate_kind::fill, fills, j, fill_pair[j], fill_cells, result.filled_cells);
         }
+      // No minor 0-pair left (Proposition 5.1, per dimension) and at most
+      // one major one, the essential class.
+      skip_dimension_0 = (n == 2 || n == 3) && !np.final_persistence && report.minor[0] == selected_0 &&
+                         result.target_betti[0] <= 1;
     }
     report.cells_cut = cut_cells.size();
     report.cells_filled = fill_cells.size();
@@ -380,8 +414,10 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
       t0 = std::chrono::steady_clock::now();
       if(internal::shape_betti_numbers(complex, static_cast<const Filtration<Index>&>(F), final_betti)) {
         reached = final_betti == result.target_betti;
-        if(!reached)
+        if(!reached) {
           expected_minor = std::size_t(-1); // minor pairs are left after all: compute their generators
+          prediction_failed = true;
+        }
       }
       report.seconds_betti_check = internal::seconds_since(t0);
     }
