@@ -9,7 +9,10 @@
 // those pairs only (partial collapses, see the parameter partial_skeletons()).
 // After a migration, an exact count of the new shape's Betti numbers tells
 // whether the target is reached, which spares the paper's last persistence
-// computation (it would only confirm that no minor pair is left).
+// computation (it would only confirm that no minor pair is left). The
+// persistence lists the active pairs only (all pairs in iteration 1 for an
+// input_persistence_callback()), and skips dimension 0 when Proposition 5.1
+// says the shape is connected (or empty).
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SIMPLIFY_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SIMPLIFY_H
