@@ -514,43 +514,35 @@ private:
   void build_pairs()
   {
     const std::size_t split = F_.number_of_negative_cells();
-    if(!options_.all_pairs) {
-      // The birth of an active pair is negative; a positive partner comes
-      // after it, so no position comparison is needed. Without dimension 0,
-      // vertices and the edges that would join components have no partner:
-      // of those only the first cell, the essential class, is kept.
-      const bool skip_0 = !options_.dimension_0;
-      const Index first = N_ > 0 ? order_[0] : none();
-      for(Index c = 0; c < N_; ++c) {
-        if(std::size_t(pos(c)) >= split)
-          continue;
-        const Index d = partner_[c];
-        if(skip_0 && d == none() && c != first && K_.cell_dimension(Cell(c)) <= 1)
-          continue;
-        if(d == none())
-          pairs_.push_back(Pair{c, Pair::essential(), K_.cell_dimension(Cell(c))});
-        else if(std::size_t(pos(d)) >= split)
-          pairs_.push_back(Pair{c, d, K_.cell_dimension(Cell(c))});
-      }
+    const bool all = options_.all_pairs, skip_0 = !options_.dimension_0;
+    const Index first = N_ > 0 ? order_[0] : none();
+    // Whether cell c, of partner d, is the birth of a listed pair. An active
+    // birth is negative, and a positive partner comes after it. Without
+    // dimension 0, vertices and the edges that would join components have
+    // no partner: of those only the first cell, the essential class, is kept.
+    auto listed = [&](Index c, Index d) {
+      if(all)
+        return d == none() || pos(d) > pos(c);
+      if(std::size_t(pos(c)) >= split)
+        return false;
+      if(d != none())
+        return std::size_t(pos(d)) >= split;
+      return !skip_0 || c == first || K_.cell_dimension(Cell(c)) > 1;
+    };
+    if(all) {
+      std::size_t count = 0;
+      for(Index c = 0; c < N_; ++c)
+        count += listed(c, partner_[c]) ? 1 : 0;
+      pairs_.reserve(count);
+      internal::advise_huge_pages(pairs_.data(), count * sizeof(Pair), false); // fewer page faults
+    }
+    for(Index c = 0; c < N_; ++c) {
+      const Index d = partner_[c];
+      if(listed(c, d))
+        pairs_.push_back(Pair{c, d == none() ? Pair::essential() : d, K_.cell_dimension(Cell(c))});
+    }
+    if(!all)
       pairs_.shrink_to_fit();
-      rank_active_pairs(split);
-      return;
-    }
-    std::size_t count = 0;
-    for(Index c = 0; c < N_; ++c) {
-      const Index d = partner_[c];
-      if(d == none() || pos(d) > pos(c))
-        ++count;
-    }
-    pairs_.reserve(count);
-    internal::advise_huge_pages(pairs_.data(), count * sizeof(Pair), false); // fewer page faults
-    for(Index c = 0; c < N_; ++c) {
-      const Index d = partner_[c];
-      if(d == none())
-        pairs_.push_back(Pair{c, Pair::essential(), K_.cell_dimension(Cell(c))});
-      else if(pos(d) > pos(c))
-        pairs_.push_back(Pair{c, d, K_.cell_dimension(Cell(c))});
-    }
     rank_active_pairs(split);
   }
 
