@@ -156,12 +156,16 @@ void check_persistence(const Complex& K, const TS::Filtration<std::uint32_t>& F,
   if(K.dimension() >= 1)
     REQUIRE(per.used_union_find_dimension_0());
   // One thread, and two (apparent pairs and dimension 0 beside dimension
-  // n-1, generators beside co-generators): the same
-  // pairs, generators and co-generators, bit for bit.
+  // n-1, generators beside co-generators): the same pairs, generators and
+  // co-generators, bit for bit.
+  // With a caller's work beside phase 1 too: it runs once.
   for(std::size_t threads : {1, 2}) {
     TS::Persistence_options o;
     o.threads = threads;
+    int calls = 0;
+    o.beside_phase_1 = [&]() { ++calls; };
     const auto other = TS::compute_persistence(K, F, o);
+    REQUIRE(calls == 1);
     REQUIRE(other.pairs() == per.pairs());
     for(int k = 0; k <= K.dimension(); ++k) {
       REQUIRE(other.active_pairs(k) == per.active_pairs(k));

@@ -204,9 +204,14 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
                     (partner[c] == none ? S.partner(c) == S.no_partner : std::size_t(S.partner(c)) == partner[c]);
     CHECK(same_greedy);
   }
-  // Both sides at once, on one thread and on two: the same collapse, word for word.
-  for(bool two : {false, true}) {
+  // Both sides at once, on one thread and on two, with the counts set up
+  // first (as Algorithm 1 does beside the persistence) or by the collapse:
+  // the same collapse, word for word.
+  for(int variant = 0; variant < 4; ++variant) {
+    const bool two = variant & 1, counted_first = variant & 2;
     TS::internal::Skeleton<std::uint32_t, typename TS::internal::Skeleton_state<Complex>::type> B(F);
+    if(counted_first)
+      B.count_up_neighbours(K, F);
     B.collapse_both(K, F, protect_shape, protect_background, two);
     bool same_both = B.number_of_removed_pairs() == S.number_of_removed_pairs() &&
                      B.number_of_alive_cells() == S.number_of_alive_cells();
@@ -263,6 +268,7 @@ void check_partial_skeletons(const Complex& K, std::mt19937_64& rng)
       (shape(Cell(c)) ? all_shape : all_background).push_back(std::uint32_t(c));
     Skeleton full(F), regions(F);
     full.collapse_both(K, F, protect_shape, protect_background, false);
+    regions.count_up_neighbours(K, F);
     regions.collapse_both_in_regions(K, F, protect_shape, protect_background, all_shape, all_background, false);
     bool same = full.number_of_removed_pairs() == regions.number_of_removed_pairs();
     for(std::size_t c = 0; c < n; ++c)

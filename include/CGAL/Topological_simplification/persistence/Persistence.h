@@ -51,6 +51,7 @@
 #include <CGAL/Topological_simplification/complexes/cell_complex_traits.h>
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/internal/lookahead.h>
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/persistence/Persistence_pair.h>
 #include <CGAL/Topological_simplification/persistence/internal/column_reduction.h>
@@ -58,8 +59,10 @@
 #include <CGAL/Topological_simplification/persistence/internal/union_find.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -96,6 +99,12 @@ struct Persistence_options
   /// who know that, such as Algorithm 1 after an iteration that took every
   /// minor 0-pair (Proposition 5.1), with an exact check at the end.
   bool dimension_0 = true;
+  /// Work of the caller's that needs nothing of this computation (Algorithm
+  /// 1 sets up its skeletons there): run once during phase 1, on the one of
+  /// its two threads that finishes its share first, so that it fills the
+  /// wait for the other; with one thread, after the first share. It must
+  /// not write the complex or the filtration.
+  std::function<void()> beside_phase_1;
 };
 
 /// \ingroup PkgTopologicalSimplificationPersistence
@@ -275,7 +284,8 @@ private:
     // of its own cells only (positive (n-1)-cells and top cells; negative
     // middle cells of apparent pairs and their facets; vertices and the
     // edges that join two components) and its own marks, and none reads a
-    // partner. Phase 2: the twist reduction of the middle dimensions, from
+    // partner. The caller's work (Persistence_options::beside_phase_1) goes
+    // to the thread that finishes first. Phase 2: the twist reduction of the middle dimensions, from
     // high to low (the births of each pass clear columns of the next),
     // skipping the columns paired in phase 1.
     const int reduce_to = options_.use_union_find ? 1 : 0;
@@ -300,16 +310,25 @@ private:
         uf0_seconds = since(t0);
       }
     };
+    std::atomic<bool> caller_work_taken{false};
+    auto caller_work = [&]() {
+      if(options_.beside_phase_1 && !caller_work_taken.exchange(true))
+        options_.beside_phase_1();
+    };
     internal::run_side_by_side(
       with_top && use_two_threads(),
       [&]() {
-        if(!with_top)
-          return;
-        const auto t0 = Clock::now();
-        uf_top_ = top_dimension_union_find();
-        top_seconds = since(t0);
+        if(with_top) {
+          const auto t0 = Clock::now();
+          uf_top_ = top_dimension_union_find();
+          top_seconds = since(t0);
+        }
+        caller_work();
       },
-      [&]() { below_top(with_top ? n_ - 1 : n_); });
+      [&]() {
+        below_top(with_top ? n_ - 1 : n_);
+        caller_work();
+      });
     if(with_top && !uf_top_) { // not a pseudo-manifold: the top dimension is reduced too, from a clean start
       std::fill(partner_.begin(), partner_.end(), none());
       std::vector<std::uint64_t>().swap(cleared_at_);
@@ -395,28 +414,45 @@ private:
     for(std::size_t v = 0; v < nv; ++v) // vertex (or cell) order: local reads
       uf.init(Index(v), pos(Index(nodes.vertex_cell(Index(v)))));
     const Index split = Index(F_.number_of_negative_cells());
-    for(Index p = 0; p < N_; ++p) {
-      if(dim_at(p) != 1)
-        continue;
-      const Index e = order_[p];
-      Index ends[2] = {none(), none()};
-      const int m = internal::edge_end_nodes(K_, nodes, Cell(e), ends);
-      if(m != 2)
-        throw Invalid_input("persistence: edge " + std::to_string(e) + " has " + std::to_string(m) +
-                            " facets; union-find needs two");
-      Index a = uf.find(ends[0]), b = uf.find(ends[1]);
-      if(a == b)
-        continue;
-      if(uf.key(a) > uf.key(b))
-        std::swap(a, b); // a older
-      const Index pb = uf.key(b);
-      uf.link(b, a);
-      const Index bc = Index(nodes.vertex_cell(b));
-      partner_[bc] = e;
-      partner_[e] = bc;
-      if(pb < split && p >= split)
-        roots.emplace_back(e, Index(nodes.vertex_cell(a)));
-    }
+    // As in the top dimension: edges decoded a few steps ahead.
+    struct Edge
+    {
+      Index p, e, ends[2];
+    };
+    Index q = 0;
+    internal::with_lookahead<Edge>(
+      [&](Edge& x) {
+        for(; q < N_; ++q) {
+          if(dim_at(q) != 1)
+            continue;
+          x.p = q;
+          x.e = order_[q++];
+          x.ends[0] = x.ends[1] = none();
+          const int m = internal::edge_end_nodes(K_, nodes, Cell(x.e), x.ends);
+          if(m != 2)
+            throw Invalid_input("persistence: edge " + std::to_string(x.e) + " has " + std::to_string(m) +
+                                " facets; union-find needs two");
+          uf.prefetch(x.ends[0]);
+          uf.prefetch(x.ends[1]);
+          internal::prefetch_for_write(&partner_[x.e]);
+          return true;
+        }
+        return false;
+      },
+      [&](const Edge& x) {
+        Index a = uf.find(x.ends[0]), b = uf.find(x.ends[1]);
+        if(a == b)
+          return;
+        if(uf.key(a) > uf.key(b))
+          std::swap(a, b); // a older
+        const Index pb = uf.key(b);
+        uf.link(b, a);
+        const Index bc = Index(nodes.vertex_cell(b));
+        partner_[bc] = x.e;
+        partner_[x.e] = bc;
+        if(pb < split && x.p >= split)
+          roots.emplace_back(x.e, Index(nodes.vertex_cell(a)));
+      });
     return uf.memory_bytes();
   }
 
@@ -484,30 +520,51 @@ private:
     uf.init(outside, outside_key);
     cleared_at_.assign((std::size_t(N_) + 64) / 64, 0);
     const Index split = Index(F_.number_of_negative_cells());
-    for(Index p = N_; p-- > 0;) {
-      if(dim_at(p) != n_ - 1)
-        continue;
-      const Index s = order_[p];
-      Index ends[2];
-      const int m = internal::dual_edge_end_nodes(K_, nodes, Cell(s), outside, ends);
-      if(m > 2) // not a pseudo-manifold: reduction instead (compute() resets what was written)
+    // The first read of a node is a cache miss: the (n-1)-cells are decoded
+    // a few steps ahead and their nodes and partner slots fetched.
+    struct Face
+    {
+      Index p, s, ends[2];
+      int m;
+    };
+    Index q = N_;
+    bool manifold = true;
+    internal::with_lookahead<Face>(
+      [&](Face& e) {
+        while(manifold && q > 0) {
+          if(dim_at(--q) != n_ - 1)
+            continue;
+          e.p = q;
+          e.s = order_[q];
+          e.m = internal::dual_edge_end_nodes(K_, nodes, Cell(e.s), outside, e.ends);
+          if(e.m > 2) { // not a pseudo-manifold: reduction instead (compute() resets what was written)
+            manifold = false;
+            return false;
+          }
+          uf.prefetch(e.ends[0]);
+          uf.prefetch(e.ends[1]);
+          internal::prefetch_for_write(&partner_[e.s]);
+          return true;
+        }
         return false;
-      if(m == 0)
-        continue; // zero column in the anti-transposed matrix
-      Index a = uf.find(ends[0]), b = uf.find(ends[1]);
-      if(a == b)
-        continue;
-      if(uf.key(a) < uf.key(b))
-        std::swap(a, b); // a older in the reversed order; b (a top cell) dies
-      uf.link(b, a);
-      const Index bc = Index(nodes.top_cell(b));
-      partner_[s] = bc;
-      partner_[bc] = s;
-      cleared_at_[p >> 6] |= std::uint64_t(1) << (p & 63);
-      if(p < split && pos(bc) >= split)
-        root_at_merge_.emplace_back(s, a == outside ? none() : Index(nodes.top_cell(a)));
-    }
-    return true;
+      },
+      [&](const Face& e) {
+        if(!manifold || e.m == 0) // zero column in the anti-transposed matrix
+          return;
+        Index a = uf.find(e.ends[0]), b = uf.find(e.ends[1]);
+        if(a == b)
+          return;
+        if(uf.key(a) < uf.key(b))
+          std::swap(a, b); // a older in the reversed order; b (a top cell) dies
+        uf.link(b, a);
+        const Index bc = Index(nodes.top_cell(b));
+        partner_[e.s] = bc;
+        partner_[bc] = e.s;
+        cleared_at_[e.p >> 6] |= std::uint64_t(1) << (e.p & 63);
+        if(e.p < split && pos(bc) >= split)
+          root_at_merge_.emplace_back(e.s, a == outside ? none() : Index(nodes.top_cell(a)));
+      });
+    return manifold;
   }
 
   // In cell id order: partners are neighbours, so the accesses stay local.

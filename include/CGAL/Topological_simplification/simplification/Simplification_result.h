@@ -68,8 +68,10 @@ struct Iteration_report
   /// (Proposition 5.1) the shape is connected or empty and its one active
   /// 0-pair is the essential class; the exact Betti numbers at the end check it.
   bool skipped_dimension_0 = false;
-  double seconds_persistence = 0;                ///< time of persistence and (co-)generators
-  double seconds_skeletons = 0;                  ///< time of the two skeletons
+  /// time of persistence and (co-)generators, with the skeletons' set-up
+  /// when it ran on the persistence's idle thread (with two threads)
+  double seconds_persistence = 0;
+  double seconds_skeletons = 0;                  ///< time of the two skeletons (the collapses)
   double seconds_candidates = 0;                 ///< time of the cuts and fills
   double seconds_selection = 0;                  ///< time of the conflict graph and the minimum cut
   double seconds_migration = 0;                  ///< time of the migration

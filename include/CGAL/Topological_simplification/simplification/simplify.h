@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -148,6 +149,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
   // of Proposition 5.1 failed.
   bool skip_dimension_0 = false, prediction_failed = false;
   const bool two_threads = internal::use_second_thread(F.size(), np.threads);
+  using Skeleton = internal::Skeleton<Index, typename internal::Skeleton_state<Complex>::type>;
 
   for(std::size_t iteration = 1;; ++iteration) {
     Iteration_report<Index> report;
@@ -162,6 +164,14 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     options.all_pairs = iteration == 1 && !std::is_same<std::decay_t<decltype(np.input)>, internal::Ignore>::value;
     report.skipped_dimension_0 = skip_dimension_0 && want_generators && !prediction_failed && !options.all_pairs;
     options.dimension_0 = !report.skipped_dimension_0;
+    // The skeletons' set-up needs only the filtration: with two threads it
+    // fills the persistence's wait for its slower thread of phase 1.
+    std::optional<Skeleton> skeleton;
+    if(want_generators && two_threads)
+      options.beside_phase_1 = [&]() {
+        skeleton.emplace(F);
+        skeleton->count_up_neighbours(complex, F);
+      };
     Persistence<Complex, Index> P(complex, F, options);
     report.seconds_persistence = internal::seconds_since(t0);
     if(iteration == 1) // only once: iteration 1 is never repeated
@@ -233,8 +243,9 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     // Skeletons that keep every cell of the (co-)generators of active pairs.
     np.progress("iteration " + std::to_string(iteration) + ": skeletons");
     t0 = std::chrono::steady_clock::now();
-    using Skeleton = internal::Skeleton<Index, typename internal::Skeleton_state<Complex>::type>;
-    Skeleton S(F);
+    if(!skeleton)
+      skeleton.emplace(F);
+    Skeleton& S = *skeleton;
     {
       std::vector<Index> generator_cells, cogenerator_cells;
       for(int k = 0; k < n; ++k)

@@ -24,6 +24,8 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_INTERNAL_COLUMN_REDUCTION_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_INTERNAL_COLUMN_REDUCTION_H
 
+#include <CGAL/Topological_simplification/internal/lookahead.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cstdint>
@@ -427,7 +429,7 @@ private:
   };
 
   // The partner of a row is read when the row is popped: fetch it now.
-  void prefetch_partner(Index r) const { __builtin_prefetch(partner_.data() + r); }
+  void prefetch_partner(Index r) const { prefetch_for_read(partner_.data() + r); }
 
   void push_entries(Index c, Column& h, Entry skip) const
   {

@@ -10,6 +10,7 @@
 
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/complexes/internal/fast_division.h>
+#include <CGAL/Topological_simplification/internal/lookahead.h>
 #include <CGAL/Topological_simplification/persistence/internal/huge_pages.h>
 
 #include <array>
@@ -66,6 +67,7 @@ public:
     return x;
   }
   Index key(Index root) const { return nodes_[root].key; }
+  void prefetch(Index x) const { prefetch_for_write(&nodes_[x]); } // find() writes it
   void link(Index child, Index root) { nodes_[child].parent = root; }
   std::size_t memory_bytes() const { return nodes_.capacity() * sizeof(Node); }
 

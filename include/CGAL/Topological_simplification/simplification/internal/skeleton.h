@@ -25,6 +25,7 @@
 
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/internal/lookahead.h>
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 
 #include <algorithm>
@@ -141,8 +142,19 @@ public:
     }
     for(int side = 0; side < 2; ++side) {
       removed_pairs_[side] = alive_[side] = 0;
-      initialized_[side] = false;
+      counted_[side] = initialized_[side] = false;
     }
+  }
+
+  // The part of the set-up that needs only the filtration: every cell of
+  // both sides alive, with its count of alive up-neighbours. Algorithm 1
+  // runs it beside the persistence computation; collapse() does it
+  // otherwise. Once after construction or reset().
+  template <class Complex>
+  void count_up_neighbours(const Complex& K, const Filtration<Index>& F)
+  {
+    count<Shape_side>(K, F);
+    count<Background_side>(K, F);
   }
 
   // Collapses both sides, each never removing a cell of its protected range;
@@ -205,18 +217,30 @@ public:
   }
 
 private:
-  // Every cell of the side alive, with its count of alive up-neighbours;
-  // the protected ones marked.
+  // Every cell of the side alive, with its count of alive up-neighbours
+  // (unless count_up_neighbours() did it); the protected ones marked.
   template <class Side, class Complex, class ProtectedRange>
   void initialize(const Complex& K, const Filtration<Index>& F, const ProtectedRange& protect)
   {
-    using Cell = typename Complex::Cell;
     if(initialized_[Side::side])
       throw std::logic_error("Topological_simplification: a skeleton side collapsed twice without reset()");
     initialized_[Side::side] = true;
+    if(!counted_[Side::side])
+      count<Side>(K, F);
     std::vector<State>& state = state_[Side::side];
-    const std::size_t m = Side::number_of_cells(F);
-    alive_[Side::side] += m;
+    for(const auto& c : protect)
+      state[std::size_t(c)] |= protected_bit;
+  }
+
+  template <class Side, class Complex>
+  void count(const Complex& K, const Filtration<Index>& F)
+  {
+    using Cell = typename Complex::Cell;
+    if(counted_[Side::side])
+      throw std::logic_error("Topological_simplification: a skeleton side counted twice without reset()");
+    counted_[Side::side] = true;
+    std::vector<State>& state = state_[Side::side];
+    alive_[Side::side] += Side::number_of_cells(F);
     // In cell id order, not in priority order: the same words, written
     // with local instead of random accesses (the side bits it reads stay).
     const std::size_t n = state.size();
@@ -228,10 +252,7 @@ private:
       if(count > count_mask)
         throw std::logic_error("Topological_simplification: too many co-faces for the skeleton's state word");
       state[c] = State(on_side_bit | alive_bit | count);
-      partner_[c] = no_partner;
     }
-    for(const auto& c : protect)
-      state[std::size_t(c)] |= protected_bit;
   }
 
   // The collapse from the initialized state: a sweep of the priorities
@@ -264,21 +285,13 @@ private:
         // The sweep reads cells in priority order, scattered in memory:
         // fetch the word of a cell a few steps ahead.
         if(next >= prefetch_distance)
-          prefetch(&state[Side::cell(F, sweep_priority(next - prefetch_distance))]);
+          prefetch_for_write(&state[Side::cell(F, sweep_priority(next - prefetch_distance))]);
       }
       try_collapse<Side>(K, F, state, Side::cell(F, p), revive);
     }
   }
 
   static constexpr std::size_t prefetch_distance = 16;
-  static void prefetch(const void* p)
-  {
-#if defined(__GNUC__) || defined(__clang__)
-    __builtin_prefetch(p, 1);
-#else
-    (void)p;
-#endif
-  }
 
   // The word of `c` on its own side.
   State word(std::size_t c) const
@@ -369,7 +382,7 @@ private:
   std::vector<State> state_[2]; // indexed by Side::side
   std::vector<Index> partner_;
   std::size_t removed_pairs_[2] = {0, 0}, alive_[2] = {0, 0};
-  bool initialized_[2] = {false, false};
+  bool counted_[2] = {false, false}, initialized_[2] = {false, false};
 };
 
 } // namespace internal
