@@ -476,9 +476,12 @@ namespace {
 template <class Complex>
 void check_shape_betti_numbers(const Complex& K, const Filtration32& F)
 {
-  std::vector<std::size_t> b;
+  std::vector<std::size_t> b, halves;
   REQUIRE(TS::internal::shape_betti_numbers(K, F, b));
   CHECK(b == shape_betti(K, F));
+  // Each half of the cells on its own thread, the edges between them last.
+  REQUIRE(TS::internal::shape_betti_numbers(K, F, halves, true));
+  CHECK(halves == b);
   auto persistence = TS::Persistence<Complex, std::uint32_t>(K, F, TS::Persistence_options{false, false}).betti_numbers();
   persistence.resize(std::size_t(K.dimension()));
   CHECK(b == persistence);

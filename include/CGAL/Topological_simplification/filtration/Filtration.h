@@ -13,6 +13,7 @@
 
 #include <CGAL/Topological_simplification/complexes/cell_complex_traits.h>
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/internal/lookahead.h>
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 
 #include <algorithm>
@@ -174,8 +175,9 @@ public:
     // Compact the kept negative cells towards the front, the kept positive
     // cells towards the back, then write fills and cuts in between. The two
     // compactions write disjoint slots and the positions of disjoint cells
-    // (the update of a moved cell's position is a random write): on two
-    // threads for large filtrations.
+    // (the update of a moved cell's position is a random write, fetched a
+    // few slots ahead): on two threads for large filtrations.
+    constexpr std::size_t ahead = 16;
     const std::size_t lo = nc ? std::size_t(cut_pos.front()) : split;
     const std::size_t hi = nf ? std::size_t(fill_pos.back()) + 1 : split;
     internal::run_side_by_side(
@@ -183,6 +185,8 @@ public:
       [&]() {
         std::size_t w = lo;
         for(std::size_t p = lo, j = 0; p < split; ++p) {
+          if(p + ahead < split)
+            internal::prefetch_for_write(&position_[order_[p + ahead]]);
           if(j < nc && std::size_t(cut_pos[j]) == p) {
             ++j;
             continue;
@@ -193,6 +197,8 @@ public:
       [&]() {
         std::size_t wb = hi;
         for(std::size_t p = hi, j = nf; p-- > split;) {
+          if(p >= split + ahead)
+            internal::prefetch_for_write(&position_[order_[p - ahead]]);
           if(j > 0 && std::size_t(fill_pos[j - 1]) == p) {
             --j;
             continue;

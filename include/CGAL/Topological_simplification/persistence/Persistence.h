@@ -104,7 +104,7 @@ struct Persistence_options
   /// its two threads that finishes its share first, so that it fills the
   /// wait for the other; with one thread, after the first share. It must
   /// not write the complex or the filtration.
-  std::function<void()> beside_phase_1;
+  std::function<void()> beside_phase_1{};
 };
 
 /// \ingroup PkgTopologicalSimplificationPersistence

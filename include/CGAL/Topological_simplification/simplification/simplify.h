@@ -150,6 +150,15 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
   bool skip_dimension_0 = false, prediction_failed = false;
   const bool two_threads = internal::use_second_thread(F.size(), np.threads);
   using Skeleton = internal::Skeleton<Index, typename internal::Skeleton_state<Complex>::type>;
+  // Kept from one iteration to the next: its arrays are reset, not
+  // allocated (and faulted in) again.
+  std::optional<Skeleton> skeleton;
+  auto prepare_skeleton = [&]() {
+    if(skeleton)
+      skeleton->reset(F);
+    else
+      skeleton.emplace(F);
+  };
 
   for(std::size_t iteration = 1;; ++iteration) {
     Iteration_report<Index> report;
@@ -166,11 +175,12 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     options.dimension_0 = !report.skipped_dimension_0;
     // The skeletons' set-up needs only the filtration: with two threads it
     // fills the persistence's wait for its slower thread of phase 1.
-    std::optional<Skeleton> skeleton;
+    bool skeleton_ready = false;
     if(want_generators && two_threads)
       options.beside_phase_1 = [&]() {
-        skeleton.emplace(F);
+        prepare_skeleton();
         skeleton->count_up_neighbours(complex, F);
+        skeleton_ready = true;
       };
     Persistence<Complex, Index> P(complex, F, options);
     report.seconds_persistence = internal::seconds_since(t0);
@@ -212,7 +222,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
       if(!report.skipped_dimension_0)
         return true;
       std::vector<std::size_t> exact;
-      if(internal::shape_betti_numbers(complex, static_cast<const Filtration<Index>&>(F), exact) &&
+      if(internal::shape_betti_numbers(complex, static_cast<const Filtration<Index>&>(F), exact, two_threads) &&
          exact[0] == betti[0])
         return true;
       prediction_failed = true;
@@ -243,8 +253,8 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     // Skeletons that keep every cell of the (co-)generators of active pairs.
     np.progress("iteration " + std::to_string(iteration) + ": skeletons");
     t0 = std::chrono::steady_clock::now();
-    if(!skeleton)
-      skeleton.emplace(F);
+    if(!skeleton_ready)
+      prepare_skeleton();
     Skeleton& S = *skeleton;
     {
       std::vector<Index> generator_cells, cogenerator_cells;
@@ -426,7 +436,8 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     if(!np.final_persistence && expected_minor == 0) {
       np.progress("iteration " + std::to_string(iteration) + ": Betti numbers");
       t0 = std::chrono::steady_clock::now();
-      if(internal::shape_betti_numbers(complex, static_cast<const Filtration<Index>&>(F), final_betti)) {
+      if(internal::shape_betti_numbers(complex, static_cast<const Filtration<Index>&>(F), final_betti,
+                                       two_threads)) {
         reached = final_betti == result.target_betti;
         if(!reached) {
           expected_minor = std::size_t(-1); // minor pairs are left after all: compute their generators

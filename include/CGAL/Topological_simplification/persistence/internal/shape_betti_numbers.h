@@ -3,7 +3,8 @@
 //
 // Exact Betti numbers of the shape {f < 0} of a filtration of a contractible
 // complex of dimension 1 to 3, without persistence: one pass over the cells
-// in id order (local accesses), two union-finds and a cell count.
+// in id order (local accesses; on two threads, a half each), two
+// union-finds and a cell count.
 //  - b_0: components of the graph of negative vertices and edges;
 //  - b_{n-1}: by duality, the components of the positive top cells joined
 //    through positive (n-1)-cells, plus one outside node that every
@@ -23,9 +24,11 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_INTERNAL_SHAPE_BETTI_NUMBERS_H
 
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/persistence/internal/union_find.h>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -44,9 +47,14 @@ bool unite(Union_find<Index>& uf, Index a, Index b)
 }
 
 // Writes (b_0, ..., b_{n-1}) of {f < 0} to `betti` and returns true, or
-// returns false when it cannot tell (see above).
+// returns false when it cannot tell (see above). With `two_threads`, each
+// half of the cell ids is counted on its own thread, each with the nodes of
+// its own half (the vertices and top cells below or above the middle cell,
+// the outside node in the upper half): an edge between the halves waits
+// for the end, so that no node is written by both threads.
 template <class Complex, class Index>
-bool shape_betti_numbers(const Complex& K, const Filtration<Index>& F, std::vector<std::size_t>& betti)
+bool shape_betti_numbers(const Complex& K, const Filtration<Index>& F, std::vector<std::size_t>& betti,
+                         bool two_threads = false)
 {
   using Cell = typename Complex::Cell;
   const int n = K.dimension();
@@ -57,33 +65,87 @@ bool shape_betti_numbers(const Complex& K, const Filtration<Index>& F, std::vect
   Union_find<Index> vertices(nodes.vertex_count());
   Union_find<Index> tops(dual ? nodes.top_count() + 1 : 0);
   const Index outside = Index(nodes.top_count());
+  const std::size_t N = std::size_t(K.number_of_cells());
+  const std::size_t middle = two_threads ? N / 2 : N;
+  // The first node of the upper half: node order follows cell order on the
+  // models (for any other order the split is still safe, only slower).
+  auto first_node_above = [&](std::size_t count, auto cell_of) {
+    std::size_t lo = 0, hi = count;
+    while(lo < hi) {
+      const std::size_t m = lo + (hi - lo) / 2;
+      if(std::size_t(cell_of(Index(m))) < middle)
+        lo = m + 1;
+      else
+        hi = m;
+    }
+    return Index(lo);
+  };
+  const Index vertex_split = first_node_above(nodes.vertex_count(), [&](Index v) { return nodes.vertex_cell(v); });
+  const Index top_split = dual ? first_node_above(nodes.top_count(), [&](Index t) { return nodes.top_cell(t); }) : 0;
+  struct Counts
+  {
+    std::int64_t negative[4] = {0, 0, 0, 0};
+    std::int64_t vertex_merges = 0, positive_tops = 0, top_merges = 0;
+    std::vector<std::pair<Index, Index>> edges_between, faces_between; // across the halves
+    bool known = true;
+  } half[2];
+  auto count = [&](int h, std::size_t begin, std::size_t end) {
+    Counts& k = half[h];
+    auto own_vertex = [&](Index v) { return !two_threads || (v >= vertex_split) == (h == 1); };
+    auto own_top = [&](Index t) { return !two_threads || (t >= top_split) == (h == 1); };
+    for(std::size_t c = begin; c < end; ++c) {
+      const int d = K.cell_dimension(Cell(c));
+      if(F.is_negative(c)) {
+        ++k.negative[d];
+        if(d != 1)
+          continue;
+        Index ends[2] = {0, 0};
+        if(edge_end_nodes(K, nodes, Cell(c), ends) != 2) {
+          k.known = false;
+          return;
+        }
+        if(own_vertex(ends[0]) && own_vertex(ends[1]))
+          k.vertex_merges += unite(vertices, ends[0], ends[1]) ? 1 : 0;
+        else
+          k.edges_between.emplace_back(ends[0], ends[1]);
+      } else if(dual) {
+        if(d == n) {
+          ++k.positive_tops;
+          continue;
+        }
+        if(d != n - 1)
+          continue;
+        Index ends[2];
+        const int m = dual_edge_end_nodes(K, nodes, Cell(c), outside, ends);
+        if(m > 2) {
+          k.known = false;
+          return;
+        }
+        if(m == 0) // no co-facet: a zero column of the anti-transposed matrix, as in Persistence
+          continue;
+        if(own_top(ends[0]) && own_top(ends[1]))
+          k.top_merges += unite(tops, ends[0], ends[1]) ? 1 : 0;
+        else
+          k.faces_between.emplace_back(ends[0], ends[1]);
+      }
+    }
+  };
+  run_side_by_side(
+    two_threads, [&]() { count(0, 0, middle); }, [&]() { count(1, middle, N); });
+  if(!half[0].known || !half[1].known)
+    return false;
   std::int64_t negative[4] = {0, 0, 0, 0};
   std::int64_t vertex_merges = 0, positive_tops = 0, top_merges = 0;
-  const std::size_t N = std::size_t(K.number_of_cells());
-  for(std::size_t c = 0; c < N; ++c) {
-    const int k = K.cell_dimension(Cell(c));
-    if(F.is_negative(c)) {
-      ++negative[k];
-      if(k != 1)
-        continue;
-      Index ends[2] = {0, 0};
-      if(edge_end_nodes(K, nodes, Cell(c), ends) != 2)
-        return false;
-      vertex_merges += unite(vertices, ends[0], ends[1]) ? 1 : 0;
-    } else if(dual) {
-      if(k == n) {
-        ++positive_tops;
-        continue;
-      }
-      if(k != n - 1)
-        continue;
-      Index ends[2];
-      const int m = dual_edge_end_nodes(K, nodes, Cell(c), outside, ends);
-      if(m > 2)
-        return false;
-      if(m > 0) // no co-facet: a zero column of the anti-transposed matrix, as in Persistence
-        top_merges += unite(tops, ends[0], ends[1]) ? 1 : 0;
-    }
+  for(const Counts& k : half) {
+    for(int d = 0; d < 4; ++d)
+      negative[d] += k.negative[d];
+    vertex_merges += k.vertex_merges;
+    positive_tops += k.positive_tops;
+    top_merges += k.top_merges;
+    for(const auto& e : k.edges_between)
+      vertex_merges += unite(vertices, e.first, e.second) ? 1 : 0;
+    for(const auto& e : k.faces_between)
+      top_merges += unite(tops, e.first, e.second) ? 1 : 0;
   }
   const std::int64_t b0 = negative[0] - vertex_merges;
   const std::int64_t euler = negative[0] - negative[1] + negative[2] - negative[3];
