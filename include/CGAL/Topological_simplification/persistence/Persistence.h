@@ -401,6 +401,15 @@ private:
     return b;
   }
 
+  // What a union-find step of `cell`, between the nodes `ends`, reads first.
+  template <class Union_find>
+  void prefetch_merge(const Union_find& uf, const Index ends[2], Index cell) const
+  {
+    uf.prefetch(ends[0]);
+    uf.prefetch(ends[1]);
+    internal::prefetch_for_write(&partner_[cell]);
+  }
+
   // Dimension 0: vertices and edges in filtration order, elder rule. Roots
   // keep the position of their oldest vertex. The (death edge, older root)
   // of the active pairs go to `roots`; returns the bytes of its union-find.
@@ -432,9 +441,7 @@ private:
           if(m != 2)
             throw Invalid_input("persistence: edge " + std::to_string(x.e) + " has " + std::to_string(m) +
                                 " facets; union-find needs two");
-          uf.prefetch(x.ends[0]);
-          uf.prefetch(x.ends[1]);
-          internal::prefetch_for_write(&partner_[x.e]);
+          prefetch_merge(uf, x.ends, x.e);
           return true;
         }
         return false;
@@ -541,9 +548,7 @@ private:
             manifold = false;
             return false;
           }
-          uf.prefetch(e.ends[0]);
-          uf.prefetch(e.ends[1]);
-          internal::prefetch_for_write(&partner_[e.s]);
+          prefetch_merge(uf, e.ends, e.s);
           return true;
         }
         return false;
