@@ -285,9 +285,9 @@ private:
     // middle cells of apparent pairs and their facets; vertices and the
     // edges that join two components) and its own marks, and none reads a
     // partner. The caller's work (Persistence_options::beside_phase_1) goes
-    // to the thread that finishes first. Phase 2: the twist reduction of the middle dimensions, from
-    // high to low (the births of each pass clear columns of the next),
-    // skipping the columns paired in phase 1.
+    // to the thread that finishes first. Phase 2: the twist reduction of the
+    // middle dimensions, from high to low (the births of each pass clear
+    // columns of the next), skipping the columns paired in phase 1.
     const int reduce_to = options_.use_union_find ? 1 : 0;
     const bool with_top = n_ >= 2 && options_.use_union_find;
     if(!options_.dimension_0 && (options_.all_pairs || !options_.use_union_find || n_ < 2))
@@ -538,7 +538,7 @@ private:
     bool manifold = true;
     internal::with_lookahead<Face>(
       [&](Face& e) {
-        while(manifold && q > 0) {
+        while(q > 0) { // not called again once it returned false
           if(dim_at(--q) != n_ - 1)
             continue;
           e.p = q;
