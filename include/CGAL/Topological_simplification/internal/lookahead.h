@@ -14,20 +14,27 @@ namespace CGAL {
 namespace Topological_simplification {
 namespace internal {
 
-// A hint that *p will soon be read.
+// A hint that *p will soon be read (or written: the same instruction, as
+// GCC emits for both without -march). On x86 an asm statement, because GCC
+// deletes a loop whose only effect is __builtin_prefetch (to the optimizer
+// it has none), such as a walk over the facets of a cell that only fetches
+// their words; the asm is volatile, so it stays.
 inline void prefetch_for_read(const void* p)
 {
-#if defined(__GNUC__) || defined(__clang__)
+#if(defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
+  asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
+#elif defined(__GNUC__) || defined(__clang__)
   __builtin_prefetch(p, 0);
 #else
   (void)p;
 #endif
 }
 
-// A hint that *p will soon be written.
 inline void prefetch_for_write(const void* p)
 {
-#if defined(__GNUC__) || defined(__clang__)
+#if(defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
+  prefetch_for_read(p);
+#elif defined(__GNUC__) || defined(__clang__)
   __builtin_prefetch(p, 1);
 #else
   (void)p;
