@@ -19,6 +19,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -158,14 +159,16 @@ void check_persistence(const Complex& K, const TS::Filtration<std::uint32_t>& F,
   // One thread, and two (apparent pairs and dimension 0 beside dimension
   // n-1, generators beside co-generators): the same pairs, generators and
   // co-generators, bit for bit.
-  // With a caller's work beside phase 1 too: it runs once.
+  // With a caller's jobs beside phase 1 too: each runs once.
   for(std::size_t threads : {1, 2}) {
     TS::Persistence_options o;
     o.threads = threads;
-    int calls = 0;
-    o.beside_phase_1 = [&]() { ++calls; };
+    std::atomic<int> calls[3] = {{0}, {0}, {0}};
+    for(auto& c : calls)
+      o.beside_phase_1.push_back([&c]() { ++c; });
     const auto other = TS::compute_persistence(K, F, o);
-    REQUIRE(calls == 1);
+    for(const auto& c : calls)
+      REQUIRE(c == 1);
     REQUIRE(other.pairs() == per.pairs());
     for(int k = 0; k <= K.dimension(); ++k) {
       REQUIRE(other.active_pairs(k) == per.active_pairs(k));

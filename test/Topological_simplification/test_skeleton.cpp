@@ -204,14 +204,24 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
                     (partner[c] == none ? S.partner(c) == S.no_partner : std::size_t(S.partner(c)) == partner[c]);
     CHECK(same_greedy);
   }
-  // Both sides at once, on one thread and on two, with the counts set up
-  // first (as Algorithm 1 does beside the persistence) or by the collapse:
-  // the same collapse, word for word.
-  for(int variant = 0; variant < 4; ++variant) {
-    const bool two = variant & 1, counted_first = variant & 2;
-    TS::internal::Skeleton<std::uint32_t, typename TS::internal::Skeleton_state<Complex>::type> B(F);
-    if(counted_first)
+  // Both sides at once, on one thread and on two, with the counts set up by
+  // the collapse, or first, or one side at a time (as Algorithm 1 does
+  // beside the persistence) from nothing or after a collapse: the same
+  // collapse, word for word.
+  using Skeleton = TS::internal::Skeleton<std::uint32_t, typename TS::internal::Skeleton_state<Complex>::type>;
+  for(int variant = 0; variant < 8; ++variant) {
+    const bool two = variant & 1;
+    const int setup = variant >> 1;
+    Skeleton B = setup == 2 ? Skeleton() : Skeleton(F);
+    if(setup == 1)
       B.count_up_neighbours(K, F);
+    if(setup >= 2) {
+      if(setup == 3)
+        B.collapse_both(K, F, protect_shape, protect_background, two);
+      B.template prepare_side<Background_side>(K, F);
+      B.reset_partners(F);
+      B.template prepare_side<Shape_side>(K, F);
+    }
     B.collapse_both(K, F, protect_shape, protect_background, two);
     bool same_both = B.number_of_removed_pairs() == S.number_of_removed_pairs() &&
                      B.number_of_alive_cells() == S.number_of_alive_cells();

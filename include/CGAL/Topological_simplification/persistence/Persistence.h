@@ -99,12 +99,14 @@ struct Persistence_options
   /// who know that, such as Algorithm 1 after an iteration that took every
   /// minor 0-pair (Proposition 5.1), with an exact check at the end.
   bool dimension_0 = true;
-  /// Work of the caller's that needs nothing of this computation (Algorithm
-  /// 1 sets up its skeletons there): run once during phase 1, on the one of
-  /// its two threads that finishes its share first, so that it fills the
-  /// wait for the other; with one thread, after the first share. It must
-  /// not write the complex or the filtration.
-  std::function<void()> beside_phase_1{};
+  /// Jobs of the caller's that need nothing of this computation (Algorithm
+  /// 1 sets up the two sides of its skeletons there): each runs once during
+  /// phase 1, taken in order by whichever of its two threads has finished
+  /// its share and the jobs it took before, so that they fill the wait for
+  /// the slower thread; with one thread, all after the first share. Jobs
+  /// may run at the same time as each other: they must not write the
+  /// complex or the filtration, nor what another job reads or writes.
+  std::vector<std::function<void()>> beside_phase_1{};
 };
 
 /// \ingroup PkgTopologicalSimplificationPersistence
@@ -284,8 +286,8 @@ private:
     // of its own cells only (positive (n-1)-cells and top cells; negative
     // middle cells of apparent pairs and their facets; vertices and the
     // edges that join two components) and its own marks, and none reads a
-    // partner. The caller's work (Persistence_options::beside_phase_1) goes
-    // to the thread that finishes first. Phase 2: the twist reduction of the
+    // partner. The caller's jobs (Persistence_options::beside_phase_1) go
+    // to whichever thread is free. Phase 2: the twist reduction of the
     // middle dimensions, from high to low (the births of each pass clear
     // columns of the next), skipping the columns paired in phase 1.
     const int reduce_to = options_.use_union_find ? 1 : 0;
@@ -310,10 +312,12 @@ private:
         uf0_seconds = since(t0);
       }
     };
-    std::atomic<bool> caller_work_taken{false};
+    std::atomic<std::size_t> next_caller_job{0};
     auto caller_work = [&]() {
-      if(options_.beside_phase_1 && !caller_work_taken.exchange(true))
-        options_.beside_phase_1();
+      const auto& jobs = options_.beside_phase_1;
+      for(std::size_t j; (j = next_caller_job.fetch_add(1)) < jobs.size();)
+        if(jobs[j])
+          jobs[j]();
     };
     internal::run_side_by_side(
       with_top && use_two_threads(),

@@ -36,7 +36,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -152,13 +151,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
   using Skeleton = internal::Skeleton<Index, typename internal::Skeleton_state<Complex>::type>;
   // Kept from one iteration to the next: its arrays are reset, not
   // allocated (and faulted in) again.
-  std::optional<Skeleton> skeleton;
-  auto prepare_skeleton = [&]() {
-    if(skeleton)
-      skeleton->reset(F);
-    else
-      skeleton.emplace(F);
-  };
+  Skeleton S;
 
   for(std::size_t iteration = 1;; ++iteration) {
     Iteration_report<Index> report;
@@ -173,15 +166,16 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     options.all_pairs = iteration == 1 && !std::is_same<std::decay_t<decltype(np.input)>, internal::Ignore>::value;
     report.skipped_dimension_0 = skip_dimension_0 && want_generators && !prediction_failed && !options.all_pairs;
     options.dimension_0 = !report.skipped_dimension_0;
-    // The skeletons' set-up needs only the filtration: with two threads it
-    // fills the persistence's wait for its slower thread of phase 1.
-    bool skeleton_ready = false;
-    if(want_generators && two_threads)
-      options.beside_phase_1 = [&]() {
-        prepare_skeleton();
-        skeleton->count_up_neighbours(complex, F);
-        skeleton_ready = true;
-      };
+    // The skeletons' set-up needs only the filtration: with two threads its
+    // two sides fill the persistence's wait for its slower thread of phase
+    // 1 (each side on whichever thread is free; they write disjoint arrays).
+    const bool skeleton_ready = want_generators && two_threads;
+    if(skeleton_ready)
+      options.beside_phase_1 = {[&]() {
+                                  S.reset_partners(F);
+                                  S.template prepare_side<internal::Shape_side>(complex, F);
+                                },
+                                [&]() { S.template prepare_side<internal::Background_side>(complex, F); }};
     Persistence<Complex, Index> P(complex, F, options);
     report.seconds_persistence = internal::seconds_since(t0);
     if(iteration == 1) // only once: iteration 1 is never repeated
@@ -254,8 +248,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
     np.progress("iteration " + std::to_string(iteration) + ": skeletons");
     t0 = std::chrono::steady_clock::now();
     if(!skeleton_ready)
-      prepare_skeleton();
-    Skeleton& S = *skeleton;
+      S.reset(F);
     {
       std::vector<Index> generator_cells, cogenerator_cells;
       for(int k = 0; k < n; ++k)

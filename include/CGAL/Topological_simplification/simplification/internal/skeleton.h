@@ -125,25 +125,16 @@ public:
     return (state_[0].capacity() + state_[1].capacity()) * sizeof(State) + partner_.capacity() * sizeof(Index);
   }
 
+  // No arrays yet: for prepare_side() on both sides and reset_partners().
+  Skeleton() = default;
   explicit Skeleton(const Filtration<Index>& F) { reset(F); }
 
   // Back to nothing collapsed, reusing the arrays.
   void reset(const Filtration<Index>& F)
   {
-    partner_.assign(F.size(), no_partner);
-    for(std::vector<State>& s : state_) {
-      s.clear();
-      s.reserve(F.size()); // written once, not zeroed first
-    }
-    for(std::size_t c = 0; c < F.size(); ++c) {
-      const bool negative = F.is_negative(c);
-      state_[Shape_side::side].push_back(negative ? on_side_bit : State(0));
-      state_[Background_side::side].push_back(negative ? State(0) : on_side_bit);
-    }
-    for(int side = 0; side < 2; ++side) {
-      removed_pairs_[side] = alive_[side] = 0;
-      counted_[side] = initialized_[side] = false;
-    }
+    reset_partners(F);
+    reset_side<Shape_side>(F);
+    reset_side<Background_side>(F);
   }
 
   // The part of the set-up that needs only the filtration: every cell of
@@ -156,6 +147,18 @@ public:
     count<Shape_side>(K, F);
     count<Background_side>(K, F);
   }
+
+  // The same set-up one side at a time, from any state (reset and counted),
+  // so that the two sides can be prepared on two threads: each writes only
+  // the words of its side. With reset_partners() (once, on either thread),
+  // both sides prepared are the same as reset() then count_up_neighbours().
+  template <class Side, class Complex>
+  void prepare_side(const Complex& K, const Filtration<Index>& F)
+  {
+    reset_side<Side>(F);
+    count<Side>(K, F);
+  }
+  void reset_partners(const Filtration<Index>& F) { partner_.assign(F.size(), no_partner); }
 
   // Collapses both sides, each never removing a cell of its protected range;
   // on two threads when `two_threads` (falls back to one thread if the
@@ -217,6 +220,18 @@ public:
   }
 
 private:
+  template <class Side>
+  void reset_side(const Filtration<Index>& F)
+  {
+    std::vector<State>& s = state_[Side::side];
+    s.clear();
+    s.reserve(F.size()); // written once, not zeroed first
+    for(std::size_t c = 0; c < F.size(); ++c)
+      s.push_back(Side::contains(F, c) ? on_side_bit : State(0));
+    removed_pairs_[Side::side] = alive_[Side::side] = 0;
+    counted_[Side::side] = initialized_[Side::side] = false;
+  }
+
   // Every cell of the side alive, with its count of alive up-neighbours
   // (unless count_up_neighbours() did it); the protected ones marked.
   template <class Side, class Complex, class ProtectedRange>
