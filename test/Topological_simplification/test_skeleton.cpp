@@ -297,6 +297,25 @@ void check_partial_skeletons(const Complex& K, std::mt19937_64& rng)
       if(pick(rng))
         (shape(Cell(c)) ? region_shape : region_background).push_back(std::uint32_t(c));
     S.collapse_both_in_regions(K, F, protect_shape, protect_background, region_shape, region_background, round == 1);
+    // No swept cell is left collapsible (why a later round may skip the
+    // cells swept before), checked by brute force on the shape side: an
+    // alive unprotected cell with no alive co-facet in the shape has no
+    // alive unprotected facet whose only alive co-facet in the shape it is.
+    auto alive_cofacets = [&](Cell c) {
+      int k = 0;
+      K.for_each_cofacet(c, [&](Cell u) { k += shape(u) && S.is_alive(std::size_t(u)) ? 1 : 0; });
+      return k;
+    };
+    bool none_collapsible = true;
+    for(const std::uint32_t c : region_shape) {
+      if(!S.is_alive(c) || S.is_protected(c) || alive_cofacets(Cell(c)) != 0)
+        continue;
+      K.for_each_facet(Cell(c), [&](Cell d) {
+        if(shape(d) && S.is_alive(std::size_t(d)) && !S.is_protected(std::size_t(d)) && alive_cofacets(d) == 1)
+          none_collapsible = false;
+      });
+    }
+    CHECK(none_collapsible);
   }
   check_collapse(K, F, S, protect_shape, protect_background, shape_betti, false);
   auto in_skeleton = [&](Cell c) { return shape(c) && S.is_alive(std::size_t(c)); };

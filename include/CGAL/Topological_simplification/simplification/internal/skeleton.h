@@ -210,10 +210,15 @@ public:
   {
     if(!initialized_[Side::side])
       initialize<Side>(K, F, protect);
+    // A cell swept by an earlier call is skipped: a sweep ends with no swept
+    // alive cell collapsible (each change that could make one so revives
+    // it), so sweeping it again would change nothing.
+    const std::vector<State>& state = state_[Side::side];
     std::vector<std::size_t> priorities;
     priorities.reserve(region.size());
     for(const Index c : region)
-      priorities.push_back(Side::priority(F, std::size_t(c)));
+      if(!(state[std::size_t(c)] & swept_bit))
+        priorities.push_back(Side::priority(F, std::size_t(c)));
     std::sort(priorities.begin(), priorities.end());
     priorities.erase(std::unique(priorities.begin(), priorities.end()), priorities.end());
     sweep<Side>(K, F, &priorities);
