@@ -23,6 +23,28 @@ using TS::internal::Shape_side;
 
 namespace {
 
+// Whether the shape cell `c` is the upper cell of a simple pair of the shape
+// skeleton: alive, unprotected, with no alive co-facet there, and with an
+// alive unprotected facet whose only alive co-facet it is.
+template <class Complex, class Filtration, class Skeleton>
+bool upper_cell_of_simple_pair(const Complex& K, const Filtration& F, const Skeleton& S, typename Complex::Cell c)
+{
+  using Cell = typename Complex::Cell;
+  auto in_skeleton = [&](Cell x) { return F.is_negative(std::size_t(x)) && S.is_alive(std::size_t(x)); };
+  auto up = [&](Cell x) {
+    std::size_t k = 0;
+    K.for_each_cofacet(x, [&](Cell g) { k += in_skeleton(g) ? 1 : 0; });
+    return k;
+  };
+  if(!in_skeleton(c) || S.is_protected(std::size_t(c)) || up(c) != 0)
+    return false;
+  bool simple = false;
+  K.for_each_facet(c, [&](Cell f) {
+    simple = simple || (in_skeleton(f) && !S.is_protected(std::size_t(f)) && up(f) == 1);
+  });
+  return simple;
+}
+
 // What every collapse (full or partial) of both sides must satisfy: the
 // shape skeleton is a subcomplex with the shape's topology that keeps the
 // protected cells, every removed cell has a partner of the same side and an
@@ -43,13 +65,7 @@ void check_collapse(const Complex& K, const Filtration& F, const Skeleton& S, co
       std::size_t up = 0;
       K.for_each_cofacet(c, [&](Cell g) { up += in_skeleton(g); });
       isolated_ok = isolated_ok && S.is_isolated(std::size_t(c)) == (up == 0);
-      if(up == 0 && !S.is_protected(std::size_t(c)))
-        K.for_each_facet(c, [&](Cell f) {
-          std::size_t f_up = 0;
-          K.for_each_cofacet(f, [&](Cell g) { f_up += in_skeleton(g); });
-          if(f_up == 1 && !S.is_protected(std::size_t(f)))
-            no_simple_pair = false;
-        });
+      no_simple_pair = no_simple_pair && !upper_cell_of_simple_pair(K, F, S, c);
     } else if(shape(c) || S.partner(std::size_t(c)) != S.no_partner) {
       const std::size_t p = S.partner(std::size_t(c));
       pairs_ok = pairs_ok && p != S.no_partner && S.partner(p) == c && shape(Cell(p)) == shape(c);
@@ -298,23 +314,10 @@ void check_partial_skeletons(const Complex& K, std::mt19937_64& rng)
         (shape(Cell(c)) ? region_shape : region_background).push_back(std::uint32_t(c));
     S.collapse_both_in_regions(K, F, protect_shape, protect_background, region_shape, region_background, round == 1);
     // No swept cell is left collapsible (why a later round may skip the
-    // cells swept before), checked by brute force on the shape side: an
-    // alive unprotected cell with no alive co-facet in the shape has no
-    // alive unprotected facet whose only alive co-facet in the shape it is.
-    auto alive_cofacets = [&](Cell c) {
-      int k = 0;
-      K.for_each_cofacet(c, [&](Cell u) { k += shape(u) && S.is_alive(std::size_t(u)) ? 1 : 0; });
-      return k;
-    };
+    // cells swept before), checked by brute force on the shape side.
     bool none_collapsible = true;
-    for(const std::uint32_t c : region_shape) {
-      if(!S.is_alive(c) || S.is_protected(c) || alive_cofacets(Cell(c)) != 0)
-        continue;
-      K.for_each_facet(Cell(c), [&](Cell d) {
-        if(shape(d) && S.is_alive(std::size_t(d)) && !S.is_protected(std::size_t(d)) && alive_cofacets(d) == 1)
-          none_collapsible = false;
-      });
-    }
+    for(const std::uint32_t c : region_shape)
+      none_collapsible = none_collapsible && !upper_cell_of_simple_pair(K, F, S, Cell(c));
     CHECK(none_collapsible);
   }
   check_collapse(K, F, S, protect_shape, protect_background, shape_betti, false);
