@@ -556,7 +556,54 @@ void compare_cubical_with_generic(const typename TS::Cubical_complex<D>::Coordin
   }
 }
 
+// The apparent pairs of the cubical row scan and of the generic scan (over
+// the same complex behind Generic_cubical_view), for every range of upper
+// dimensions: the same pairs.
+template <int D>
+void compare_apparent_scans(const typename TS::Cubical_complex<D>::Coordinates& sizes, int seeds, std::size_t& found)
+{
+  const TS::Cubical_complex<D> K(sizes);
+  const Generic_cubical_view<D> G{K};
+  std::mt19937_64 rng(91 + K.number_of_cells());
+  using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+  for(int s = 0; s < seeds; ++s) {
+    const int levels = 2 + s % 5;
+    const auto F = s % 2 ? random_cell_filtration(K, rng, levels)
+                         : TS::make_lower_star_filtration(K, quantized(std::size_t(K.number_of_vertices()), rng, levels));
+    for(int lo = 0; lo <= D; ++lo)
+      for(int hi = lo; hi <= D; ++hi) {
+        Pairs rows, generic;
+        const std::size_t nr = TS::internal::for_each_apparent_pair(
+          K, F.positions().data(), lo, hi, [&](std::uint32_t r, std::uint32_t c) { rows.emplace_back(r, c); });
+        const std::size_t ng = TS::internal::for_each_apparent_pair(
+          G, F.positions().data(), lo, hi, [&](std::uint32_t r, std::uint32_t c) { generic.emplace_back(r, c); });
+        REQUIRE(nr == rows.size());
+        REQUIRE(ng == generic.size());
+        // The generic scan goes by increasing cell id, the row scan takes a
+        // row's even cells first: compare them as sets.
+        std::sort(rows.begin(), rows.end());
+        std::sort(generic.begin(), generic.end());
+        REQUIRE(rows == generic);
+        found += rows.size();
+      }
+  }
+}
+
 } // namespace
+
+TEST_CASE("persistence: apparent pairs of the cubical row scan equal the generic scan (D=1..4)", "[persistence]")
+{
+  std::size_t found = 0;
+  compare_apparent_scans<1>({17}, 6, found);
+  compare_apparent_scans<1>({1}, 2, found);
+  compare_apparent_scans<2>({9, 7}, 8, found);
+  compare_apparent_scans<2>({1, 6}, 3, found);
+  compare_apparent_scans<2>({6, 1}, 3, found);
+  compare_apparent_scans<3>({6, 5, 7}, 6, found);
+  compare_apparent_scans<3>({5, 1, 4}, 3, found);
+  compare_apparent_scans<4>({3, 4, 3, 2}, 4, found);
+  CHECK(found > 5000);
+}
 
 TEST_CASE("persistence: cubical fast paths equal the generic paths (D=2,3,4)", "[persistence]")
 {

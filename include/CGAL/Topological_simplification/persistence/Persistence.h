@@ -54,6 +54,7 @@
 #include <CGAL/Topological_simplification/internal/lookahead.h>
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/persistence/Persistence_pair.h>
+#include <CGAL/Topological_simplification/persistence/internal/apparent_pairs.h>
 #include <CGAL/Topological_simplification/persistence/internal/column_reduction.h>
 #include <CGAL/Topological_simplification/persistence/internal/huge_pages.h>
 #include <CGAL/Topological_simplification/persistence/internal/union_find.h>
@@ -476,34 +477,14 @@ private:
   std::size_t mark_apparent_pairs(int lo, int hi, std::vector<std::uint64_t>& at)
   {
     at.assign((std::size_t(N_) + 64) / 64, 0);
-    std::size_t count = 0;
     if(lo > hi)
       return 0;
-    for(Index c = 0; c < N_; ++c) {
-      const int d = K_.cell_dimension(Cell(c));
-      if(d < lo || d > hi)
-        continue;
-      Index r = none(), pr = 0;
-      K_.for_each_facet(Cell(c), [&](Cell f) {
-        const Index p = pos(Index(f));
-        if(r == none() || p > pr) {
-          r = Index(f);
-          pr = p;
-        }
-      });
-      if(r == none())
-        continue;
-      const Index pc = pos(c);
-      bool oldest = true;
-      K_.for_each_cofacet(Cell(r), [&](Cell g) { oldest = oldest && pos(Index(g)) >= pc; });
-      if(!oldest)
-        continue;
+    return internal::for_each_apparent_pair(K_, position_.data(), lo, hi, [&](Index r, Index c) {
       partner_[r] = c;
       partner_[c] = r;
+      const Index pc = pos(c);
       at[pc >> 6] |= std::uint64_t(1) << (pc & 63);
-      ++count;
-    }
-    return count;
+    });
   }
 
   bool use_two_threads() const
