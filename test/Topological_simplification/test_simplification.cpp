@@ -534,6 +534,13 @@ TEST_CASE("exact Betti numbers of a shape: union-find, duality and Euler charact
     const TS::Cubical_complex<3> K3({9, std::uint64_t(6 + t / 3), 11});
     check_shape_betti_numbers(K3, TS::make_lower_star_filtration(K3, smooth_field(K3, 2.0, rng), iso(rng)));
   }
+  // Axes of one vertex: flat grids inside a 3D one.
+  for(int t = 0; t < 6; ++t) {
+    const TS::Cubical_complex<3> flat({std::uint64_t(7 + t), 1, 9});
+    check_shape_betti_numbers(flat, TS::make_lower_star_filtration(flat, smooth_field(flat, 2.0, rng), iso(rng)));
+    const TS::Cubical_complex<2> thin({1, std::uint64_t(6 + t)});
+    check_shape_betti_numbers(thin, TS::make_lower_star_filtration(thin, smooth_field(thin, 1.5, rng), iso(rng)));
+  }
   const auto K = toposimp_test::kuhn_triangulation<3>({6, 5, 5});
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for(int t = 0; t < 20; ++t) {

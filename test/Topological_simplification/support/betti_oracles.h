@@ -82,6 +82,8 @@ std::vector<std::size_t> betti_by_components_and_euler(const Complex& K, InSubco
       continue;
     std::vector<Cell> sides;
     K.for_each_cofacet(c, [&](Cell t) { sides.push_back(t); });
+    if(sides.empty()) // no top cell on either side (a flat grid): not in the dual graph
+      continue;
     const std::size_t a = std::size_t(sides[0]), b = sides.size() > 1 ? std::size_t(sides[1]) : N;
     if(complement.unite(a, b))
       --components;

@@ -3,8 +3,8 @@
 //
 // Exact Betti numbers of the shape {f < 0} of a filtration of a contractible
 // complex of dimension 1 to 3, without persistence: one pass over the cells
-// in id order (local accesses; on two threads, a half each), two
-// union-finds and a cell count.
+// in id order (local accesses; on two threads, a half each; on cubical
+// grids without decoding cell ids), two union-finds and a cell count.
 //  - b_0: components of the graph of negative vertices and edges;
 //  - b_{n-1}: by duality, the components of the positive top cells joined
 //    through positive (n-1)-cells, plus one outside node that every
@@ -27,6 +27,7 @@
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/persistence/internal/union_find.h>
 
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -34,6 +35,110 @@
 namespace CGAL {
 namespace Topological_simplification {
 namespace internal {
+
+// The cells of ids [begin, ...) one after the other, with what the count
+// below asks of each: its dimension, the nodes at the ends of an edge, the
+// nodes on both sides of an (n-1)-cell. Any complex: each is decoded from
+// the cell id.
+template <class Complex, class Index>
+class Cell_walk
+{
+public:
+  using Cell = typename Complex::Cell;
+  Cell_walk(const Complex& K, const Union_find_nodes<Complex, Index>& nodes, std::size_t begin)
+    : K_(K), nodes_(nodes), c_(Cell(begin))
+  {}
+  int dimension() const { return K_.cell_dimension(c_); }
+  int edge_ends(Index ends[2]) const { return edge_end_nodes(K_, nodes_, c_, ends); }
+  int dual_edge_ends(Index outside, Index ends[2]) const { return dual_edge_end_nodes(K_, nodes_, c_, outside, ends); }
+  void next() { ++c_; }
+
+private:
+  const Complex& K_;
+  const Union_find_nodes<Complex, Index>& nodes_;
+  Cell c_;
+};
+
+// Cubical grids: the Khalimsky coordinates are kept and stepped with the
+// id (the first axis fastest), so nothing is decoded; the node ids are
+// those of Union_find_nodes (vertex ids, and cubes in the grid of cubes).
+template <int D, class Index>
+class Cell_walk<Cubical_complex<D>, Index>
+{
+public:
+  using Complex = Cubical_complex<D>;
+  Cell_walk(const Complex& K, const Union_find_nodes<Complex, Index>&, std::size_t begin)
+    : size_(K.khalimsky_sizes()), x_(K.coordinates(typename Complex::Cell(begin)))
+  {
+    std::uint64_t v = 1, t = 1;
+    for(int i = 0; i < D; ++i) {
+      vertex_stride_[i] = v;
+      top_stride_[i] = t;
+      v *= K.vertex_counts()[i];
+      t *= K.vertex_counts()[i] - 1;
+    }
+    count_odd();
+  }
+  int dimension() const { return odd_; }
+  // An edge: one odd axis a; its vertices are x - e_a and x + e_a.
+  int edge_ends(Index ends[2]) const
+  {
+    std::uint64_t v = 0, step = 0;
+    for(int i = 0; i < D; ++i) {
+      v += (x_[i] >> 1) * vertex_stride_[i];
+      if(x_[i] & 1u)
+        step = vertex_stride_[i];
+    }
+    ends[0] = Index(v);
+    ends[1] = Index(v + step);
+    return 2;
+  }
+  // An (n-1)-cell: one even axis a; its co-facets are the cubes at x - e_a
+  // and x + e_a that lie inside the grid, in that order.
+  int dual_edge_ends(Index outside, Index ends[2]) const
+  {
+    std::uint64_t t = 0;
+    int a = 0;
+    for(int i = 0; i < D; ++i) {
+      if(x_[i] & 1u)
+        t += (x_[i] >> 1) * top_stride_[i];
+      else
+        a = i;
+    }
+    ends[0] = ends[1] = outside;
+    int m = 0;
+    if(x_[a] > 0)
+      ends[m++] = Index(t + (x_[a] / 2 - 1) * top_stride_[a]);
+    if(x_[a] + 1 < size_[a])
+      ends[m++] = Index(t + (x_[a] / 2) * top_stride_[a]);
+    return m;
+  }
+  void next()
+  {
+    if(++x_[0] < size_[0]) {
+      odd_ += (x_[0] & 1u) ? 1 : -1;
+      return;
+    }
+    for(int i = 0; i < D; ++i) {
+      if(i > 0 && ++x_[i] < size_[i])
+        break;
+      x_[i] = 0;
+    }
+    count_odd();
+  }
+
+private:
+  void count_odd()
+  {
+    odd_ = 0;
+    for(int i = 0; i < D; ++i)
+      odd_ += int(x_[i] & 1u);
+  }
+
+  typename Complex::Coordinates size_, x_;
+  std::array<std::uint64_t, D> vertex_stride_, top_stride_;
+  int odd_ = 0;
+};
 
 template <class Index>
 bool unite(Union_find<Index>& uf, Index a, Index b)
@@ -56,7 +161,6 @@ template <class Complex, class Index>
 bool shape_betti_numbers(const Complex& K, const Filtration<Index>& F, std::vector<std::size_t>& betti,
                          bool two_threads = false)
 {
-  using Cell = typename Complex::Cell;
   const int n = K.dimension();
   if(n < 1 || n > 3)
     return false;
@@ -93,14 +197,15 @@ bool shape_betti_numbers(const Complex& K, const Filtration<Index>& F, std::vect
     Counts& k = half[h];
     auto own_vertex = [&](Index v) { return !two_threads || (v >= vertex_split) == (h == 1); };
     auto own_top = [&](Index t) { return !two_threads || (t >= top_split) == (h == 1); };
-    for(std::size_t c = begin; c < end; ++c) {
-      const int d = K.cell_dimension(Cell(c));
+    Cell_walk<Complex, Index> cell(K, nodes, begin);
+    for(std::size_t c = begin; c < end; ++c, cell.next()) {
+      const int d = cell.dimension();
       if(F.is_negative(c)) {
         ++k.negative[d];
         if(d != 1)
           continue;
         Index ends[2] = {0, 0};
-        if(edge_end_nodes(K, nodes, Cell(c), ends) != 2) {
+        if(cell.edge_ends(ends) != 2) {
           k.known = false;
           return;
         }
@@ -116,7 +221,7 @@ bool shape_betti_numbers(const Complex& K, const Filtration<Index>& F, std::vect
         if(d != n - 1)
           continue;
         Index ends[2];
-        const int m = dual_edge_end_nodes(K, nodes, Cell(c), outside, ends);
+        const int m = cell.dual_edge_ends(outside, ends);
         if(m > 2) {
           k.known = false;
           return;
