@@ -4,7 +4,9 @@
 // All of Step 2 (Algorithm 1: persistence, skeletons, cuts and fills,
 // selection, migration, every iteration) on smooth noisy fields down to a
 // trivial target, against persistence alone on the same filtration, in the
-// same run. Each case runs in its own process so its peak RSS is its own.
+// same run (persistence alone before and after Step 2; the ratio is taken
+// against their mean). Each case runs in its own process so its peak RSS is
+// its own.
 //
 //   simplification_benchmark [N ...]     default: 128 192
 
@@ -29,24 +31,35 @@ int main(int argc, char** argv)
     sizes = {128, 192};
   std::printf("Step 2 on a smooth random float field (scale 6 voxels, iso 0), target (1, 0, 0)\n");
   for(std::uint64_t n : sizes) {
-    const std::string alone = run_isolated([&]() {
-      const TS::Cubical_complex<3> grid({n, n, n});
-      const std::vector<float> field = smooth_random_field(n, 6.0, 7);
-      const auto f = TS::make_lower_star_filtration(grid, field);
-      const auto t0 = std::chrono::steady_clock::now();
-      TS::Persistence<TS::Cubical_complex<3>> P(grid, f);
-      const double s = seconds_since(t0);
-      const double cells = double(grid.number_of_cells());
-      const auto b = P.betti_numbers();
-      char buf[512];
-      std::snprintf(buf, sizeof buf,
-                    "N=%llu cells=%.0f betti=(%zu,%zu,%zu)\n  persistence alone (pairs + generators): %.2f s, "
-                    "%.3f us/cell, peak RSS %.0f MB (%.1f B/cell)",
-                    (unsigned long long)n, cells, b[0], b[1], b[2], s, 1e6 * s / cells, peak_rss_bytes() / 1e6,
-                    peak_rss_bytes() / cells);
-      return std::string(buf);
-    });
-    std::printf("%s\n", alone.c_str());
+    // Persistence alone before and after Step 2, so that the ratio is taken
+    // against their mean (the load of a shared host drifts within a run).
+    auto alone = [&]() {
+      return run_isolated([&]() {
+        const TS::Cubical_complex<3> grid({n, n, n});
+        const std::vector<float> field = smooth_random_field(n, 6.0, 7);
+        const auto f = TS::make_lower_star_filtration(grid, field);
+        const auto t0 = std::chrono::steady_clock::now();
+        TS::Persistence<TS::Cubical_complex<3>> P(grid, f);
+        const double s = seconds_since(t0);
+        const double cells = double(grid.number_of_cells());
+        const auto b = P.betti_numbers();
+        char buf[512];
+        std::snprintf(buf, sizeof buf,
+                      "%.6f\tN=%llu cells=%.0f betti=(%zu,%zu,%zu)\n  persistence alone (pairs + generators): %.2f s, "
+                      "%.3f us/cell, peak RSS %.0f MB (%.1f B/cell)",
+                      s, (unsigned long long)n, cells, b[0], b[1], b[2], s, 1e6 * s / cells, peak_rss_bytes() / 1e6,
+                      peak_rss_bytes() / cells);
+        return std::string(buf);
+      });
+    };
+    // "seconds<TAB>text" from a child: the seconds (0 if missing) and the text.
+    auto split = [](const std::string& out, double& seconds) {
+      const std::size_t tab = out.find('\t');
+      seconds = tab == std::string::npos ? 0 : std::strtod(out.c_str(), nullptr);
+      return tab == std::string::npos ? out : out.substr(tab + 1);
+    };
+    double before = 0, after = 0, step2 = 0;
+    std::printf("%s\n", split(alone(), before).c_str());
     const std::string full = run_isolated([&]() {
       const TS::Cubical_complex<3> grid({n, n, n});
       const std::vector<float> field = smooth_random_field(n, 6.0, 7);
@@ -57,8 +70,9 @@ int main(int argc, char** argv)
       const auto r = TS::simplify(grid, std::move(f), TS::Target::betti_numbers({1, 0, 0}),
                                   CGAL::parameters::validate_input_filtration(false));
       const double s = seconds_since(t0);
-      std::string out;
       char buf[512];
+      std::snprintf(buf, sizeof buf, "%.6f\t", s);
+      std::string out = buf;
       std::snprintf(buf, sizeof buf, "  Step 2 (simplify): %.2f s, %.3f us/cell, peak RSS %.0f MB (%.1f B/cell), %s\n",
                     s, 1e6 * s / cells, peak_rss_bytes() / 1e6, peak_rss_bytes() / cells,
                     r.maximal ? "maximal" : ("NOT maximal: " + r.reason).c_str());
@@ -81,7 +95,11 @@ int main(int argc, char** argv)
       }
       return out;
     });
-    std::printf("%s", full.c_str());
+    std::printf("%s", split(full, step2).c_str());
+    const std::string again = split(alone(), after);
+    std::printf("  persistence alone again:%s\n", again.substr(again.find(':', again.find("alone")) + 1).c_str());
+    if(before > 0 && after > 0 && step2 > 0)
+      std::printf("  Step 2 / persistence alone (mean of the two runs): %.2fx\n", 2 * step2 / (before + after));
     std::fflush(stdout);
   }
   return 0;
