@@ -114,6 +114,8 @@ public:
   const Coordinates& khalimsky_sizes() const { return khalimsky_sizes_; }
   /// Linear-index strides of the Khalimsky grid, per axis.
   const Coordinates& strides() const { return strides_; }
+  /// Linear-index strides of the vertex grid (vertex ids), per axis.
+  const Coordinates& vertex_strides() const { return vertex_strides_; }
   /// The spacing between consecutive vertices along each axis.
   const Point& spacing() const { return spacing_; }
   /// The position of vertex 0.

@@ -67,16 +67,10 @@ class Cell_walk<Cubical_complex<D>, Index>
 {
 public:
   using Complex = Cubical_complex<D>;
-  Cell_walk(const Complex& K, const Union_find_nodes<Complex, Index>&, std::size_t begin)
-    : size_(K.khalimsky_sizes()), x_(K.coordinates(typename Complex::Cell(begin)))
+  Cell_walk(const Complex& K, const Union_find_nodes<Complex, Index>& nodes, std::size_t begin)
+    : size_(K.khalimsky_sizes()), vertex_stride_(K.vertex_strides()), top_stride_(nodes.top_strides()),
+      x_(K.coordinates(typename Complex::Cell(begin)))
   {
-    std::uint64_t v = 1, t = 1;
-    for(int i = 0; i < D; ++i) {
-      vertex_stride_[i] = v;
-      top_stride_[i] = t;
-      v *= K.vertex_counts()[i];
-      t *= K.vertex_counts()[i] - 1;
-    }
     count_odd();
   }
   int dimension() const { return odd_; }
@@ -135,8 +129,10 @@ private:
       odd_ += int(x_[i] & 1u);
   }
 
-  typename Complex::Coordinates size_, x_;
-  std::array<std::uint64_t, D> vertex_stride_, top_stride_;
+  const typename Complex::Coordinates& size_;
+  const typename Complex::Coordinates& vertex_stride_;
+  const std::array<std::uint64_t, D>& top_stride_;
+  typename Complex::Coordinates x_;
   int odd_ = 0;
 };
 

@@ -116,6 +116,9 @@ struct Union_find_nodes<Cubical_complex<D>, Index>
   }
   std::size_t vertex_count() const { return std::size_t(K_.number_of_vertices()); }
   std::size_t top_count() const { return std::size_t(top_count_); }
+  // Strides of the grid of cubes: the node of the cube at Khalimsky
+  // coordinates x is the sum of (x_i >> 1) * top_strides()[i].
+  const std::array<std::uint64_t, D>& top_strides() const { return top_strides_; }
   Index vertex_node(Cell c) const { return Index(K_.cell_vertex(c)); }
   Cell vertex_cell(Index v) const { return K_.vertex_cell(Cell(v)); }
   Index top_node(Cell c) const
