@@ -616,3 +616,69 @@ TEST_CASE("persistence: cubical fast paths equal the generic paths (D=2,3,4)", "
   compare_cubical_with_generic<4>({4, 1, 3, 2}, 3, active);
   CHECK(active > 300);
 }
+
+namespace {
+
+// Two computations of the same filtration agree on every pair, ranking,
+// generator and co-generator.
+template <class P>
+void require_same_persistence(const P& a, const P& b, int n, std::size_t& active)
+{
+  REQUIRE(a.pairs() == b.pairs());
+  REQUIRE(a.used_union_find_top_dimension() == b.used_union_find_top_dimension());
+  for(int k = 0; k <= n; ++k) {
+    REQUIRE(a.active_pairs(k) == b.active_pairs(k));
+    for(std::size_t i : a.active_pairs(k)) {
+      ++active;
+      if(!(a.pairs()[i].is_essential() && k > 0)) {
+        const auto ga = a.generator(i), gb = b.generator(i);
+        REQUIRE(std::vector<std::uint32_t>(ga.begin(), ga.end()) == std::vector<std::uint32_t>(gb.begin(), gb.end()));
+      }
+      const auto ca = a.cogenerator(i), cb = b.cogenerator(i);
+      REQUIRE(std::vector<std::uint32_t>(ca.begin(), ca.end()) == std::vector<std::uint32_t>(cb.begin(), cb.end()));
+    }
+  }
+}
+
+} // namespace
+
+TEST_CASE("persistence: a workspace reused across computations changes no result", "[persistence]")
+{
+  // One workspace for a sequence of complexes of growing, shrinking and
+  // growing sizes (its arrays are reused when large enough, replaced when
+  // not), including a complex whose top dimension falls back to reduction
+  // (the partners are reset halfway) and both listings of pairs.
+  TS::Persistence_workspace<> workspace;
+  CHECK(workspace.memory_bytes() == 0);
+  std::mt19937_64 rng(123);
+  std::size_t active = 0;
+  const TS::Cubical_complex<3> big({9, 8, 10}), small3({4, 5, 3});
+  const TS::Cubical_complex<2> flat({12, 9});
+  const Explicit_simplicial_complex book({{0, 1, 2}, {0, 1, 3}, {0, 1, 4}, {1, 2, 5}, {2, 5, 6}});
+  for(int round = 0; round < 3; ++round) {
+    for(int all = 0; all < 2; ++all) {
+      TS::Persistence_options options;
+      options.all_pairs = all == 1;
+      auto run = [&](const auto& K) {
+        using Complex = std::decay_t<decltype(K)>;
+        const auto F = TS::make_lower_star_filtration(K, quantized(std::size_t(K.number_of_vertices()), rng, 4));
+        const TS::Persistence<Complex> fresh(K, F, options);
+        const TS::Persistence<Complex> borrowed(K, F, options, workspace);
+        require_same_persistence(fresh, borrowed, K.dimension(), active);
+        CHECK(workspace.memory_bytes() >= 5 * std::size_t(K.number_of_cells()));
+      };
+      run(small3);
+      run(big);
+      run(flat);
+      run(book);
+      REQUIRE(!TS::Persistence<Explicit_simplicial_complex>(
+                 book, TS::make_lower_star_filtration(book, quantized(book.number_of_vertices(), rng, 3)), options,
+                 workspace)
+                 .used_union_find_top_dimension());
+      run(small3);
+    }
+  }
+  CHECK(active > 100);
+  workspace.clear();
+  CHECK(workspace.memory_bytes() == 0);
+}

@@ -132,6 +132,39 @@ struct Persistence_statistics
   std::size_t result_bytes = 0;       ///< bytes held after construction
 };
 
+template <class Complex, class Index>
+class Persistence;
+
+/// \ingroup PkgTopologicalSimplificationPersistence
+/// The largest working arrays of a `Persistence` computation (a partner
+/// and a dimension per cell, 5 bytes per cell with 32-bit indices), lent to
+/// it and handed back when it ends. A caller that computes persistence
+/// again and again on the same complex, as `simplify()` does once per
+/// iteration, keeps one workspace: every computation after the first
+/// reuses storage that is already allocated and faulted in, instead of
+/// asking the kernel for fresh pages (for arrays of hundreds of megabytes
+/// that can cost several times as much as filling them). The results do
+/// not depend on it. One computation at a time.
+template <class Index = std::uint32_t>
+class Persistence_workspace
+{
+public:
+  /// Bytes held between computations.
+  std::size_t memory_bytes() const { return partners_.capacity() * sizeof(Index) + dimensions_.capacity(); }
+  /// Frees the arrays.
+  void clear()
+  {
+    std::vector<Index>().swap(partners_);
+    std::vector<std::uint8_t>().swap(dimensions_);
+  }
+
+private:
+  template <class, class>
+  friend class Persistence;
+  std::vector<Index> partners_;
+  std::vector<std::uint8_t> dimensions_;
+};
+
 /// \ingroup PkgTopologicalSimplificationPersistence
 /// Persistence pairs, active pairs and their generators for a filtration
 /// `F` of a complex `K` (a model of `CellComplex`, with fewer than
@@ -155,6 +188,16 @@ public:
   /// outlive this object.
   Persistence(const Complex& K, const Filtration<Index>& F, const Persistence_options& options = {})
     : K_(K), F_(F), options_(options)
+  {
+    check_cell_complex<Complex>();
+    compute();
+  }
+
+  /// The same, with the working arrays borrowed from `workspace` (see
+  /// `Persistence_workspace`) and handed back to it at the end.
+  Persistence(const Complex& K, const Filtration<Index>& F, const Persistence_options& options,
+              Persistence_workspace<Index>& workspace)
+    : K_(K), F_(F), options_(options), workspace_(&workspace)
   {
     check_cell_complex<Complex>();
     compute();
@@ -269,6 +312,10 @@ private:
       throw Invalid_input("persistence: too many cells for the index type");
     N_ = Index(n_cells);
     n_ = K_.dimension();
+    if(workspace_) {
+      dim_at_position_.swap(workspace_->dimensions_);
+      partner_.swap(workspace_->partners_);
+    }
     internal::assign_with_huge_pages(dim_at_position_, n_cells, std::uint8_t(0));
     for(std::size_t p = 0; p < n_cells; ++p)
       dim_at_position_[p] = static_cast<std::uint8_t>(K_.cell_dimension(Cell(order_[p])));
@@ -382,6 +429,10 @@ private:
     for(auto& r : reducers_)
       r->release();
     reducers_.clear();
+    if(workspace_) {
+      workspace_->partners_.swap(partner_);
+      workspace_->dimensions_.swap(dim_at_position_);
+    }
     std::vector<Index>().swap(partner_);
     std::vector<std::uint8_t>().swap(dim_at_position_);
     root_at_merge_.clear();
@@ -836,6 +887,7 @@ private:
   Index N_ = 0;
   int n_ = 0;
   bool uf0_ = false, uf_top_ = false;
+  Persistence_workspace<Index>* workspace_ = nullptr;
 
   std::vector<std::uint8_t> dim_at_position_;
   std::vector<std::uint64_t> cleared_at_; // positions of the (n-1)-cells paired by the top dimension

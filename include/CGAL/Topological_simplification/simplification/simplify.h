@@ -149,9 +149,10 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
   bool skip_dimension_0 = false, prediction_failed = false;
   const bool two_threads = internal::use_second_thread(F.size(), np.threads);
   using Skeleton = internal::Skeleton<Index, typename internal::Skeleton_state<Complex>::type>;
-  // Kept from one iteration to the next: its arrays are reset, not
+  // Kept from one iteration to the next: their arrays are reset, not
   // allocated (and faulted in) again.
   Skeleton S;
+  Persistence_workspace<Index> workspace;
 
   for(std::size_t iteration = 1;; ++iteration) {
     Iteration_report<Index> report;
@@ -176,7 +177,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
                                   S.template prepare_side<internal::Shape_side>(complex, F);
                                 },
                                 [&]() { S.template prepare_side<internal::Background_side>(complex, F); }};
-    Persistence<Complex, Index> P(complex, F, options);
+    Persistence<Complex, Index> P(complex, F, options, workspace); // its arrays come back for the next iteration
     report.seconds_persistence = internal::seconds_since(t0);
     if(iteration == 1) // only once: iteration 1 is never repeated
       np.input(static_cast<const Persistence<Complex, Index>&>(P));

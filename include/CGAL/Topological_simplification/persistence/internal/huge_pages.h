@@ -51,14 +51,17 @@ inline void advise_huge_pages(const void* p, std::size_t bytes, bool collapse)
 #endif
 }
 
-// v = n copies of `value`, its storage advised for huge pages before the
-// first touch.
+// v = n copies of `value`. New storage is advised for huge pages before its
+// first touch; storage that `v` already has (a workspace kept from an
+// earlier computation) is reused, already faulted in.
 template <class T>
 void assign_with_huge_pages(std::vector<T>& v, std::size_t n, const T& value)
 {
-  std::vector<T>().swap(v);
-  v.reserve(n);
-  advise_huge_pages(v.data(), n * sizeof(T), false);
+  if(v.capacity() < n) {
+    std::vector<T>().swap(v);
+    v.reserve(n);
+    advise_huge_pages(v.data(), n * sizeof(T), false);
+  }
   v.assign(n, value);
 }
 
