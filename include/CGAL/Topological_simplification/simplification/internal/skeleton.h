@@ -213,14 +213,25 @@ public:
     // A cell swept by an earlier call is skipped: a sweep ends with no swept
     // alive cell collapsible (each change that could make one so revives
     // it), so sweeping it again would change nothing.
+    // Sorted and without duplicates through a bitmap of the priorities: a
+    // few milliseconds where a comparison sort of a region of millions of
+    // cells took about a tenth of a second.
     const std::vector<State>& state = state_[Side::side];
-    std::vector<std::size_t> priorities;
-    priorities.reserve(region.size());
+    std::vector<std::uint64_t> marked((F.size() + 63) / 64, 0);
+    std::size_t count = 0;
     for(const Index c : region)
-      if(!(state[std::size_t(c)] & swept_bit))
-        priorities.push_back(Side::priority(F, std::size_t(c)));
-    std::sort(priorities.begin(), priorities.end());
-    priorities.erase(std::unique(priorities.begin(), priorities.end()), priorities.end());
+      if(!(state[std::size_t(c)] & swept_bit)) {
+        const std::size_t p = Side::priority(F, std::size_t(c));
+        std::uint64_t& w = marked[p >> 6];
+        const std::uint64_t bit = std::uint64_t(1) << (p & 63);
+        count += (w & bit) ? 0 : 1;
+        w |= bit;
+      }
+    std::vector<std::size_t> priorities;
+    priorities.reserve(count);
+    for(std::size_t i = 0; i < marked.size(); ++i)
+      for(std::uint64_t w = marked[i]; w != 0; w &= w - 1)
+        priorities.push_back(64 * i + std::size_t(__builtin_ctzll(w)));
     sweep<Side>(K, F, &priorities);
   }
 
