@@ -497,6 +497,28 @@ TEST_CASE("persistence: options and errors", "[persistence]")
 
 namespace {
 
+// Two computations of the same filtration (on the same complex, possibly
+// behind another type) agree on every pair, ranking, generator and
+// co-generator; `active` counts the active pairs compared.
+template <class PA, class PB>
+void require_same_persistence(const PA& a, const PB& b, int n, std::size_t& active)
+{
+  REQUIRE(a.pairs() == b.pairs());
+  REQUIRE(a.used_union_find_top_dimension() == b.used_union_find_top_dimension());
+  for(int k = 0; k <= n; ++k) {
+    REQUIRE(a.active_pairs(k) == b.active_pairs(k));
+    for(std::size_t i : a.active_pairs(k)) {
+      ++active;
+      if(!(a.pairs()[i].is_essential() && k > 0)) {
+        const auto ga = a.generator(i), gb = b.generator(i);
+        REQUIRE(std::vector<std::uint32_t>(ga.begin(), ga.end()) == std::vector<std::uint32_t>(gb.begin(), gb.end()));
+      }
+      const auto ca = a.cogenerator(i), cb = b.cogenerator(i);
+      REQUIRE(std::vector<std::uint32_t>(ca.begin(), ca.end()) == std::vector<std::uint32_t>(cb.begin(), cb.end()));
+    }
+  }
+}
+
 // The same cubical complex behind a type that is not `Cubical_complex`, so
 // that persistence takes its generic paths (union-find over cell ids)
 // instead of the cubical ones (compact vertex and cube nodes).
@@ -537,22 +559,7 @@ void compare_cubical_with_generic(const typename TS::Cubical_complex<D>::Coordin
     const int levels = 2 + s % 5;
     const auto F = s % 2 ? random_cell_filtration(K, rng, levels)
                          : TS::make_lower_star_filtration(K, quantized(std::size_t(K.number_of_vertices()), rng, levels));
-    const auto a = TS::compute_persistence(K, F);
-    const auto b = TS::compute_persistence(G, F);
-    REQUIRE(a.pairs() == b.pairs());
-    REQUIRE(a.used_union_find_top_dimension() == b.used_union_find_top_dimension());
-    for(int k = 0; k <= D; ++k) {
-      REQUIRE(a.active_pairs(k) == b.active_pairs(k));
-      for(std::size_t i : a.active_pairs(k)) {
-        ++active;
-        if(!(a.pairs()[i].is_essential() && k > 0)) {
-          const auto ga = a.generator(i), gb = b.generator(i);
-          REQUIRE(std::vector<std::uint32_t>(ga.begin(), ga.end()) == std::vector<std::uint32_t>(gb.begin(), gb.end()));
-        }
-        const auto ca = a.cogenerator(i), cb = b.cogenerator(i);
-        REQUIRE(std::vector<std::uint32_t>(ca.begin(), ca.end()) == std::vector<std::uint32_t>(cb.begin(), cb.end()));
-      }
-    }
+    require_same_persistence(TS::compute_persistence(K, F), TS::compute_persistence(G, F), D, active);
   }
 }
 
@@ -616,31 +623,6 @@ TEST_CASE("persistence: cubical fast paths equal the generic paths (D=2,3,4)", "
   compare_cubical_with_generic<4>({4, 1, 3, 2}, 3, active);
   CHECK(active > 300);
 }
-
-namespace {
-
-// Two computations of the same filtration agree on every pair, ranking,
-// generator and co-generator.
-template <class P>
-void require_same_persistence(const P& a, const P& b, int n, std::size_t& active)
-{
-  REQUIRE(a.pairs() == b.pairs());
-  REQUIRE(a.used_union_find_top_dimension() == b.used_union_find_top_dimension());
-  for(int k = 0; k <= n; ++k) {
-    REQUIRE(a.active_pairs(k) == b.active_pairs(k));
-    for(std::size_t i : a.active_pairs(k)) {
-      ++active;
-      if(!(a.pairs()[i].is_essential() && k > 0)) {
-        const auto ga = a.generator(i), gb = b.generator(i);
-        REQUIRE(std::vector<std::uint32_t>(ga.begin(), ga.end()) == std::vector<std::uint32_t>(gb.begin(), gb.end()));
-      }
-      const auto ca = a.cogenerator(i), cb = b.cogenerator(i);
-      REQUIRE(std::vector<std::uint32_t>(ca.begin(), ca.end()) == std::vector<std::uint32_t>(cb.begin(), cb.end()));
-    }
-  }
-}
-
-} // namespace
 
 TEST_CASE("persistence: a workspace reused across computations changes no result", "[persistence]")
 {
