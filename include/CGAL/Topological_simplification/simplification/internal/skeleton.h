@@ -212,10 +212,10 @@ public:
       initialize<Side>(K, F, protect);
     // A cell swept by an earlier call is skipped: a sweep ends with no swept
     // alive cell collapsible (each change that could make one so revives
-    // it), so sweeping it again would change nothing.
-    // Sorted and without duplicates through a bitmap of the priorities: a
-    // few milliseconds where a comparison sort of a region of millions of
-    // cells took about a tenth of a second.
+    // it), so sweeping it again would change nothing. The priorities are
+    // sorted and freed of duplicates through a bitmap: a third of the time
+    // of a comparison sort on the regions of millions of cells of later
+    // iterations, whose priorities are scattered.
     const std::vector<State>& state = state_[Side::side];
     std::vector<std::uint64_t> marked((F.size() + 63) / 64, 0);
     std::size_t count = 0;
