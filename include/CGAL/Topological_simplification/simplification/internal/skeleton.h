@@ -218,17 +218,13 @@ public:
     // iterations, whose priorities are scattered.
     const std::vector<State>& state = state_[Side::side];
     std::vector<std::uint64_t> marked((F.size() + 63) / 64, 0);
-    std::size_t count = 0;
     for(const Index c : region)
       if(!(state[std::size_t(c)] & swept_bit)) {
         const std::size_t p = Side::priority(F, std::size_t(c));
-        std::uint64_t& w = marked[p >> 6];
-        const std::uint64_t bit = std::uint64_t(1) << (p & 63);
-        count += (w & bit) ? 0 : 1;
-        w |= bit;
+        marked[p >> 6] |= std::uint64_t(1) << (p & 63);
       }
     std::vector<std::size_t> priorities;
-    priorities.reserve(count);
+    priorities.reserve(region.size());
     for(std::size_t i = 0; i < marked.size(); ++i)
       for(std::uint64_t w = marked[i]; w != 0; w &= w - 1)
         priorities.push_back(64 * i + std::size_t(__builtin_ctzll(w)));
