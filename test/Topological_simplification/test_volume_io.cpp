@@ -705,6 +705,241 @@ TEST_CASE("VTK: bad inputs", "[io]")
 
 // ============================================================== RAW
 
+// ============================================================== VTK XML image data
+
+namespace {
+
+const Kind vti_kinds[] = {Kind::int8,  Kind::uint8,  Kind::int16, Kind::uint16,  Kind::int32,
+                          Kind::uint32, Kind::int64, Kind::uint64, Kind::float32, Kind::float64};
+
+// The values of a fixture over `dims` samples, x fastest: value(i, j, k).
+std::vector<double> vti_values(Kind k, std::array<std::uint64_t, 3> dims)
+{
+  return fixtures::pattern(k, std::size_t(dims[0] * dims[1] * dims[2]));
+}
+
+} // namespace
+
+TEST_CASE("VTK XML: every type, every encoding, compression, header widths, byte orders", "[io]")
+{
+  const std::string dir = fixtures::scratch_dir("vti_types");
+  const std::array<long, 6> whole{{0, 2, 0, 3, 0, 1}};
+  const std::array<std::uint64_t, 3> dims{{3, 4, 2}};
+  struct Layout { std::string format, encoding; bool compressed, header64, big, one_stream, active; std::size_t block; };
+  std::vector<Layout> layouts = {{"ascii", "raw", false, false, false, false, true, 32768}};
+  for(const char* format : {"binary", "appended raw", "appended base64"})
+    for(int bits = 0; bits < 16; ++bits) {
+      Layout l;
+      const std::string f = format;
+      l.format = f.substr(0, f.find(' '));
+      l.encoding = f.find("base64") != std::string::npos ? "base64" : "raw";
+      l.compressed = bits & 1;
+      l.header64 = bits & 2;
+      l.big = bits & 4;
+      l.one_stream = bits & 8;
+      l.active = !(bits & 8);
+      l.block = bits & 8 ? 10 : 32768; // blocks that split samples
+      layouts.push_back(l);
+    }
+  std::size_t files = 0;
+  for(Kind kind : vti_kinds)
+    for(const Layout& l : layouts) {
+      fixtures::Vti_options o;
+      o.format = l.format;
+      o.encoding = l.encoding;
+      o.compressed = l.compressed;
+      o.header64 = l.header64;
+      o.big = l.big;
+      o.one_stream = l.one_stream;
+      o.active_scalars = l.active;
+      o.block_bytes = l.block;
+      const std::vector<double> values = vti_values(kind, dims);
+      auto value = [&](long i, long j, long k) { return values[std::size_t(i + 3 * (j + 4 * k))]; };
+      const std::string path = join(dir, "v" + std::to_string(files++) + ".vti");
+      fixtures::write_file(path, fixtures::vti_file(kind, whole, {whole}, value, o));
+      INFO(path << ": " << fixtures::kind_name(kind) << " " << l.format << " " << l.encoding << " compressed "
+                << l.compressed << " header64 " << l.header64 << " big " << l.big << " one stream " << l.one_stream);
+      const TS::Scalar_volume v = TS::read_volume(path);
+      check_volume(v, dims, values, fixtures::kind_name(kind));
+      CHECK(v.spacing == std::array<double, 3>{{0.5, 1, 2}});
+      CHECK(v.origin == std::array<double, 3>{{1, 2, 3}});
+    }
+  CHECK(files == 10 * 49);
+}
+
+TEST_CASE("VTK XML: pieces, extents that do not start at 0, cell data", "[io]")
+{
+  const std::string dir = fixtures::scratch_dir("vti_pieces");
+  const Kind kind = Kind::int16;
+  // Point data over WholeExtent 2..6 x -1..2 x 0..1 in three pieces that share
+  // their boundary points; the origin moves to Origin + Spacing * start.
+  const std::array<long, 6> whole{{2, 6, -1, 2, 0, 1}};
+  const std::array<std::uint64_t, 3> dims{{5, 4, 2}};
+  const std::vector<double> values = vti_values(kind, dims);
+  auto value = [&](long i, long j, long k) { return values[std::size_t(i + 5 * (j + 4 * k))]; };
+  const std::vector<std::array<long, 6>> pieces = {
+    {{2, 4, -1, 2, 0, 1}}, {{4, 6, -1, 0, 0, 1}}, {{4, 6, 0, 2, 0, 1}}};
+  for(const char* format : {"binary", "appended", "ascii"}) {
+    fixtures::Vti_options o;
+    o.format = format;
+    o.compressed = std::string(format) == "appended";
+    const std::string path = join(dir, std::string("p_") + format + ".vti");
+    fixtures::write_file(path, fixtures::vti_file(kind, whole, pieces, value, o));
+    INFO(path);
+    const TS::Scalar_volume v = TS::read_volume(path);
+    check_volume(v, dims, values, "int16");
+    CHECK(v.origin == std::array<double, 3>{{1 + 0.5 * 2, 2 - 1, 3}});
+  }
+  // Pieces that leave a gap.
+  {
+    fixtures::Vti_options o;
+    const std::string path = join(dir, "gap.vti");
+    fixtures::write_file(path, fixtures::vti_file(kind, whole, {pieces[0], pieces[1]}, value, o));
+    check_error(path, "do not cover the WholeExtent");
+  }
+  // Cell data: one sample per cell, at the cell centres; a flat axis keeps one layer.
+  for(const std::array<long, 6>& w : {std::array<long, 6>{{0, 3, 0, 4, 0, 2}}, std::array<long, 6>{{0, 3, 0, 4, 5, 5}}}) {
+    const bool flat = w[4] == w[5];
+    const std::array<std::uint64_t, 3> cells{{3, 4, flat ? 1u : 2u}};
+    const std::vector<double> cv = vti_values(Kind::float32, cells);
+    auto cvalue = [&](long i, long j, long k) { return cv[std::size_t(i + 3 * (j + 4 * k))]; };
+    fixtures::Vti_options o;
+    o.cell_data = true;
+    o.compressed = true;
+    const std::string path = join(dir, flat ? "cells_flat.vti" : "cells.vti");
+    fixtures::write_file(path, fixtures::vti_file(Kind::float32, w, {w}, cvalue, o, "1 2 4", "0 0 0"));
+    INFO(path);
+    const TS::Scalar_volume v = TS::read_volume(path);
+    check_volume(v, cells, cv, "float32");
+    CHECK(v.origin == std::array<double, 3>{{0.5, 1, flat ? 20.0 : 2.0}});
+    CHECK(v.spacing == std::array<double, 3>{{1, 2, 4}});
+  }
+}
+
+TEST_CASE("VTK XML: bad inputs", "[io]")
+{
+  const std::string dir = fixtures::scratch_dir("vti_bad");
+  const std::array<long, 6> whole{{0, 2, 0, 3, 0, 1}};
+  const std::vector<double> values = vti_values(Kind::uint16, {{3, 4, 2}});
+  auto value = [&](long i, long j, long k) { return values[std::size_t(i + 3 * (j + 4 * k))]; };
+  fixtures::Vti_options o;
+  o.compressed = true;
+  o.format = "appended";
+  const std::string good = fixtures::vti_file(Kind::uint16, whole, {whole}, value, o);
+  auto file = [&](const std::string& name, const std::string& text) {
+    fixtures::write_file(join(dir, name), text);
+    return join(dir, name);
+  };
+  auto replaced = [&](std::string text, const std::string& from, const std::string& to) {
+    const std::size_t p = text.find(from);
+    REQUIRE(p != std::string::npos);
+    return text.replace(p, from.size(), to);
+  };
+  CHECK(TS::read_volume(file("good.vti", good)).values == values);
+  CHECK(TS::read_volume(file("good.dat", good)).values == values); // by magic bytes
+  check_error(file("poly.vti", replaced(good, "type=\"ImageData\"", "type=\"PolyData\"")), "ImageData expected");
+  check_error(file("lz4.vti", replaced(good, "vtkZLibDataCompressor", "vtkLZ4DataCompressor")), "not supported");
+  check_error(file("order.vti", replaced(good, "LittleEndian", "MiddleEndian")), "byte_order");
+  check_error(file("htype.vti", replaced(good, "header_type=\"UInt32\"", "header_type=\"Int16\"")), "header_type");
+  check_error(file("xml.vti", replaced(good, "<Piece ", "<Piece <")), "malformed XML");
+  check_error(file("noxml.vti", "hello"), "malformed XML");
+  check_error(file("root.vti", "<?xml version=\"1.0\"?>\n<VTKFil type=\"ImageData\"/>\n"), "no VTKFile element");
+  check_error(file("extent.vti", replaced(good, "WholeExtent=\"0 2", "WholeExtent=\"2 0")), "below its start");
+  check_error(file("inside.vti", replaced(good, "Extent=\"0 2 0 3 0 1\">", "Extent=\"0 3 0 3 0 1\">")),
+              "not inside the WholeExtent");
+  check_error(file("type.vti", replaced(good, "type=\"UInt16\" Name=\"v\"", "type=\"Bit\" Name=\"v\"")),
+              "type 'Bit' is not supported");
+  check_error(file("name.vti", replaced(good, "Scalars=\"v\"", "Scalars=\"w\"")), "no DataArray named");
+  check_error(file("comp.vti", replaced(good, "Name=\"v\"", "Name=\"v\" NumberOfComponents=\"2\"")), "components");
+  check_error(file("noapp.vti", good.substr(0, good.find("<AppendedData")) + "</VTKFile>\n"), "no AppendedData");
+  check_error(file("enc.vti", replaced(good, "encoding=\"raw\"", "encoding=\"ascii85\"")), "encoding 'ascii85'");
+  check_error(file("under.vti", replaced(good, "   _", "   #")), "does not start with '_'");
+  check_error(file("trunc.vti", good.substr(0, good.size() - 40)), "truncated");
+  {
+    // A compression header that declares another size, and a damaged block.
+    const std::string key = "Name=\"v\" format=\"appended\" offset=\"";
+    const std::size_t data = good.find("   _") + 4 + std::stoul(good.substr(good.find(key) + key.size()));
+    std::string bad = good;
+    bad[data + 8] = char(bad[data + 8] + 1); // the size of the last block
+    check_error(file("csize.vti", bad), "compression header");
+    bad = good;
+    bad[data + 16 + 4] = char(bad[data + 16 + 4] ^ 0x55); // inside the first zlib block
+    read_or_clean_error(file("zlib.vti", bad));
+  }
+  {
+    fixtures::Vti_options b;
+    const std::string binary = fixtures::vti_file(Kind::uint16, whole, {whole}, value, b);
+    CHECK(TS::read_volume(file("b.vti", binary)).values == values);
+    check_error(file("b64.vti", replaced(binary, "Name=\"v\" format=\"binary\">\n        ",
+                                                        "Name=\"v\" format=\"binary\">\n        A")),
+                "base64");
+    check_error(file("count.vti", replaced(binary, "Name=\"v\" format=\"binary\"", "Name=\"v\" format=\"base85\"")), "format");
+    fixtures::Vti_options a;
+    a.format = "ascii";
+    const std::string ascii = fixtures::vti_file(Kind::uint16, whole, {whole}, value, a);
+    CHECK(TS::read_volume(file("a.vti", ascii)).values == values);
+    check_error(file("few.vti", replaced(ascii, "</DataArray>\n    </PointData>", "7 </DataArray>\n    </PointData>")),
+                "25 values, 24 expected");
+    check_error(file("nan.vti", replaced(ascii, "Name=\"v\" format=\"ascii\">\n        0",
+                                         "Name=\"v\" format=\"ascii\">\n        nan")),
+                "value 0 is NaN");
+  }
+  // Damage anywhere: a clean error or a volume, never a crash.
+  for(std::size_t cut = 0; cut < good.size(); cut += 7)
+    read_or_clean_error(file("cut.vti", good.substr(0, cut)));
+  for(std::size_t at = 0; at < good.size(); at += 5) {
+    std::string bad = good;
+    bad[at] = char(bad[at] ^ 0x21);
+    read_or_clean_error(file("flip.vti", bad));
+  }
+}
+
+// ============================================================== VolVis SLC
+
+TEST_CASE("SLC: run-length and raw slices, header, bad inputs", "[io]")
+{
+  const std::string dir = fixtures::scratch_dir("slc");
+  const std::array<std::uint64_t, 3> dims{{37, 5, 4}};
+  // Long runs and literal stretches, so that both codes and the 127 limit occur.
+  std::vector<double> values(std::size_t(dims[0] * dims[1] * dims[2]));
+  for(std::size_t n = 0; n < values.size(); ++n)
+    values[n] = (n / 150) % 2 ? double((n * 37) % 256) : double(n < 300 ? 0 : 200);
+  for(bool compressed : {true, false}) {
+    const std::string path = join(dir, compressed ? "rle.slc" : "raw.slc");
+    fixtures::write_file(path, fixtures::slc_file(dims, values, compressed));
+    INFO(path);
+    const TS::Scalar_volume v = TS::read_volume(path);
+    check_volume(v, dims, values, "uint8");
+    CHECK(v.spacing == std::array<double, 3>{{1, 2, 0.5}});
+  }
+  const std::string good = fixtures::slc_file(dims, values, true);
+  auto file = [&](const std::string& name, const std::string& text) {
+    fixtures::write_file(join(dir, name), text);
+    return join(dir, name);
+  };
+  check_error(file("magic.slc", "11112" + good.substr(5)), "magic number 11111");
+  check_error(file("bits.slc", "11111\n37 5 4 16" + good.substr(good.find('\n', 6))), "bits per voxel");
+  check_error(file("comp.slc", "11111\n37 5 4 8\n1 1 1\n1 6 0 2\n4 3 X"), "compression 2");
+  check_error(file("short.slc", "11111\n37 5"), "header is truncated");
+  check_error(file("trunc.slc", good.substr(0, good.size() - 9)), "truncated");
+  check_error(file("spacing.slc", "11111\n37 5 4 8\n1 0 1\n1 6 0 1\n4 3 X"), "spacing");
+  {
+    // Slice 0 is 150 zeros then 35 other bytes: (127, 0), (23, 0), (0x80 | 35, ...), 0. One
+    // more zero in the second run leaves no room for the literal run.
+    std::string bad = good;
+    const std::size_t first = bad.find('X', bad.find("4 3 X") + 5 + 36) + 1;
+    REQUIRE(std::uint8_t(bad[first]) == 127);
+    REQUIRE(std::uint8_t(bad[first + 2]) == 23);
+    bad[first + 2] = char(24);
+    check_error(file("over.slc", bad), "slice 0: the run-length data decode to more than the 185 bytes");
+  }
+  for(std::size_t cut = 0; cut < good.size(); cut += 11)
+    read_or_clean_error(file("cut.slc", good.substr(0, cut)));
+  // By magic bytes, whatever the extension.
+  fixtures::write_file(join(dir, "s.dat"), good);
+  CHECK(TS::read_volume(join(dir, "s.dat")).values == values);
+}
+
 TEST_CASE("RAW: every type, both byte orders, options", "[io]")
 {
   const std::string dir = fixtures::scratch_dir("raw_types");
@@ -1066,6 +1301,27 @@ TEST_CASE("shared data: original volumes", "[data]")
       TS::read_volume(d + "/converted/ironProt_68x68x68_uint8.raw", raw_options_from_name("ironProt_68x68x68_uint8.raw"));
     CHECK(v.values == r.values);
     CHECK(fg6_betti(v, 128) == std::array<long, 3>{{25, 0, 0}});
+  }
+  SECTION("vase.vti, hydrogen.vti (zlib-compressed VTK XML) and nut.slc, neghip.slc (run-length SLC) equal their "
+          "converted RAWs")
+  {
+    for(const auto& [original, converted] :
+        {std::pair<const char*, const char*>{"vase.vti", "vase_115x101x75_uint8.raw"},
+         {"hydrogen.vti", "hydrogen_64x64x64_float32le.raw"},
+         {"nut.slc", "nut_68x41x59_uint8.raw"},
+         {"neghip.slc", "neghip_66x66x66_uint8.raw"}}) {
+      INFO(original);
+      const TS::Volume_read_options o = raw_options_from_name(converted);
+      const TS::Scalar_volume v = TS::read_volume(d + "/volumes/" + original);
+      const TS::Scalar_volume r = TS::read_volume(d + "/converted/" + converted, o);
+      CHECK(v.size == o.raw_dims);
+      CHECK(v.source_type == r.source_type);
+      CHECK(v.values == r.values);
+      CHECK(v.spacing == std::array<double, 3>{{1, 1, 1}});
+    }
+    // The topology the data README gives for the originals.
+    CHECK(fg6_betti(TS::read_volume(d + "/volumes/hydrogen.vti"), 0.1) == std::array<long, 3>{{3, 1, 0}});
+    CHECK(fg6_betti(TS::read_volume(d + "/volumes/nut.slc"), 128) == std::array<long, 3>{{1, 1, 0}});
   }
 }
 

@@ -11,13 +11,17 @@
 
 #include <zlib.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fixtures {
@@ -243,6 +247,212 @@ inline std::string mrc_header_bytes(const Mrc_header& h)
   std::string label = "written by the toposimp test fixtures";
   label.resize(800, ' ');
   s += label;
+  return s;
+}
+
+// ------------------------------------------------------------ VTK XML image data
+
+// RFC 4648 base64 with '=' padding.
+inline std::string base64(const std::string& bytes)
+{
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for(std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t b0 = std::uint8_t(bytes[i]), b1 = i + 1 < bytes.size() ? std::uint8_t(bytes[i + 1]) : 0,
+                        b2 = i + 2 < bytes.size() ? std::uint8_t(bytes[i + 2]) : 0;
+    const std::uint32_t w = (b0 << 16) | (b1 << 8) | b2;
+    out += alphabet[(w >> 18) & 63];
+    out += alphabet[(w >> 12) & 63];
+    out += i + 1 < bytes.size() ? alphabet[(w >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? alphabet[w & 63] : '=';
+  }
+  return out;
+}
+
+inline const char* vti_type_name(Kind k)
+{
+  static const char* names[] = {"Int8",  "UInt8",  "Int16", "UInt16",  "Int32",  "UInt32",
+                                "Int64", "UInt64", "none",  "Float32", "Float64"};
+  return names[int(k)];
+}
+
+struct Vti_options
+{
+  std::string format = "binary";     // ascii, binary or appended
+  std::string encoding = "raw";      // of the appended data: raw or base64
+  bool compressed = false;           // vtkZLibDataCompressor
+  std::size_t block_bytes = 32768;   // uncompressed bytes per compressed block
+  bool header64 = false;             // header_type UInt64
+  bool big = false;                  // BigEndian
+  bool one_stream = false;           // binary: header and data in one base64 stream (else two)
+  bool cell_data = false;            // the samples are cell data
+  bool active_scalars = true;        // PointData Scalars="v" (else v is the first one-component array)
+};
+
+// What VTK stores for one array: the header (a byte count, or the block
+// table of the compressed layout) and the payload.
+inline std::pair<std::string, std::string> vti_stored(const std::string& data, const Vti_options& o)
+{
+  const int w = o.header64 ? 8 : 4;
+  std::string head, payload;
+  if(!o.compressed) {
+    put_int(head, data.size(), w, o.big);
+    return {head, data};
+  }
+  const std::size_t n = (data.size() + o.block_bytes - 1) / o.block_bytes;
+  std::vector<std::string> blocks;
+  for(std::size_t b = 0; b < n; ++b)
+    blocks.push_back(deflate_bytes(data.substr(b * o.block_bytes, o.block_bytes), false));
+  put_int(head, n, w, o.big);
+  put_int(head, o.block_bytes, w, o.big);
+  put_int(head, n ? data.size() - (n - 1) * o.block_bytes : 0, w, o.big);
+  for(const std::string& z : blocks) {
+    put_int(head, z.size(), w, o.big);
+    payload += z;
+  }
+  return {head, payload};
+}
+
+inline std::string extent_text(const std::array<long, 6>& e)
+{
+  std::string s;
+  for(int i = 0; i < 6; ++i)
+    s += (i ? " " : "") + std::to_string(e[std::size_t(i)]);
+  return s;
+}
+
+// A .vti file of kind `k` over `whole` (x0 x1 y0 y1 z0 z1) whose sample at
+// index (i, j, k) of the whole extent (points, or cells with
+// `o.cell_data`), counted from its start, is value(i, j, k); split into the
+// `pieces` given (each an extent). Each piece also holds a one-component
+// array "other" of zeros before "v" (with active scalars) or a
+// three-component array "vec" before it (without), so that the wrong choice
+// of array shows.
+template <class Value>
+std::string vti_file(Kind k, const std::array<long, 6>& whole, const std::vector<std::array<long, 6>>& pieces,
+                     Value&& value, const Vti_options& o, const std::string& spacing = "0.5 1 2",
+                     const std::string& origin = "1 2 3")
+{
+  std::string appended;
+  auto element = [&](const std::string& name, int components, const std::string& data, std::size_t count) {
+    std::string e = std::string("      <DataArray type=\"") + vti_type_name(k) + "\" Name=\"" + name + "\"" +
+                    (components != 1 ? " NumberOfComponents=\"" + std::to_string(components) + "\"" : "") +
+                    " format=\"" + o.format + "\"";
+    if(o.format == "appended")
+      e += " offset=\"" + std::to_string(appended.size()) + "\"";
+    e += ">";
+    if(o.format == "ascii") {
+      // The values back from their bytes would be a decoder; the caller's doubles are kept instead.
+      (void)data;
+      e += "\n        ";
+      for(std::size_t n = 0; n < count; ++n)
+        e += "0 ";
+    } else {
+      const auto [head, payload] = vti_stored(data, o);
+      const std::string text = o.one_stream && !o.compressed ? base64(head + payload) : base64(head) + base64(payload);
+      if(o.format == "binary")
+        e += "\n        " + text + "\n      ";
+      else
+        appended += o.encoding == "base64" ? text : head + payload;
+    }
+    return e + "</DataArray>\n";
+  };
+  std::string xml = std::string("<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"") +
+                    (o.big ? "BigEndian" : "LittleEndian") + "\" header_type=\"" + (o.header64 ? "UInt64" : "UInt32") +
+                    "\"" + (o.compressed ? " compressor=\"vtkZLibDataCompressor\"" : "") + ">\n" +
+                    "  <ImageData WholeExtent=\"" + extent_text(whole) + "\" Origin=\"" + origin + "\" Spacing=\"" +
+                    spacing + "\" Direction=\"1 0 0 0 1 0 0 0 1\">\n";
+  for(const auto& p : pieces) {
+    std::array<long, 3> n;
+    for(int a = 0; a < 3; ++a) {
+      const long span = p[std::size_t(2 * a + 1)] - p[std::size_t(2 * a)];
+      n[std::size_t(a)] = o.cell_data ? std::max(span, 1L) : span + 1;
+    }
+    std::string data, text;
+    std::size_t count = 0;
+    for(long z = 0; z < n[2]; ++z)
+      for(long y = 0; y < n[1]; ++y)
+        for(long x = 0; x < n[0]; ++x) {
+          const double v = value(x + p[0] - whole[0], y + p[2] - whole[2], z + p[4] - whole[4]);
+          put_sample(data, k, v, o.big);
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "%.17g%s", v, count % 7 == 6 ? "\n" : " ");
+          text += buf;
+          ++count;
+        }
+    const char* group = o.cell_data ? "CellData" : "PointData";
+    xml += "  <Piece Extent=\"" + extent_text(p) + "\">\n    <" + group +
+           (o.active_scalars ? " Scalars=\"v\"" : "") + ">\n";
+    if(o.active_scalars)
+      xml += element("other", 1, std::string(data.size(), '\0'), count);
+    else {
+      std::string vec;
+      for(std::size_t i = 0; i < 3 * count; ++i)
+        put_sample(vec, k, 0, o.big);
+      xml += element("vec", 3, vec, 3 * count);
+    }
+    std::string v = element("v", 1, data, count);
+    if(o.format == "ascii") // the text of the values, not zeros
+      v = v.substr(0, v.find('>') + 1) + "\n        " + text + "\n      </DataArray>\n";
+    xml += v + "    </" + group + ">\n  </Piece>\n";
+  }
+  xml += "  </ImageData>\n";
+  if(o.format == "appended")
+    xml += "  <AppendedData encoding=\"" + o.encoding + "\">\n   _" + appended + "\n  </AppendedData>\n";
+  return xml + "</VTKFile>\n";
+}
+
+// ------------------------------------------------------------ VolVis SLC
+
+// One slice in the run-length code: runs of 3 or more equal bytes as
+// (count, value), the rest as (0x80 | count, bytes...), counts up to 127,
+// then a 0.
+inline std::string slc_rle(const std::string& plane)
+{
+  std::string out, literal;
+  auto flush = [&]() {
+    for(std::size_t i = 0; i < literal.size(); i += 127) {
+      const std::string part = literal.substr(i, 127);
+      out += char(0x80 | part.size());
+      out += part;
+    }
+    literal.clear();
+  };
+  for(std::size_t i = 0; i < plane.size();) {
+    std::size_t j = i;
+    while(j < plane.size() && plane[j] == plane[i] && j - i < 127)
+      ++j;
+    if(j - i >= 3) {
+      flush();
+      out += char(j - i);
+      out += plane[i];
+    } else
+      literal.append(plane, i, j - i);
+    i = j;
+  }
+  flush();
+  return out + char(0);
+}
+
+// An SLC file of uint8 `values` (x fastest) with a 4 x 3 icon.
+inline std::string slc_file(const std::array<std::uint64_t, 3>& dims, const std::vector<double>& values,
+                            bool compressed, const std::string& spacing = "1.000000 2.000000 0.500000")
+{
+  std::string s = "11111\n" + std::to_string(dims[0]) + " " + std::to_string(dims[1]) + " " +
+                  std::to_string(dims[2]) + " 8\n" + spacing + "\n1 6 0 " + (compressed ? "1" : "0") + "\n4 3 X";
+  for(int i = 0; i < 3 * 12; ++i)
+    s += char(i * 7);
+  const std::size_t plane = std::size_t(dims[0] * dims[1]);
+  for(std::uint64_t z = 0; z < dims[2]; ++z) {
+    std::string p;
+    for(std::size_t i = 0; i < plane; ++i)
+      p += char(std::uint8_t(values[std::size_t(z) * plane + i]));
+    if(compressed) {
+      const std::string r = slc_rle(p);
+      s += std::to_string(r.size()) + " X" + r;
+    } else
+      s += p;
+  }
   return s;
 }
 

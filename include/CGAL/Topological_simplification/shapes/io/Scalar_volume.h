@@ -119,7 +119,7 @@ inline std::optional<Sample_type> sample_type_from_name(const std::string& name)
 struct Volume_read_options
 {
   /// Force a format instead of choosing by extension and magic bytes: "", "nrrd",
-  /// "metaimage", "npy", "mrc", "vtk" or "raw".
+  /// "metaimage", "npy", "mrc", "vtk", "vti", "slc" or "raw".
   std::string format;
   /// RAW: points along x, y, z (all > 0; z = 1 for a single slice). Required.
   std::array<std::uint64_t, 3> raw_dims{{0, 0, 0}};

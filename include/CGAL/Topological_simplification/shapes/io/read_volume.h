@@ -13,6 +13,8 @@
 #include <CGAL/Topological_simplification/shapes/io/read_npy.h>
 #include <CGAL/Topological_simplification/shapes/io/read_nrrd.h>
 #include <CGAL/Topological_simplification/shapes/io/read_raw.h>
+#include <CGAL/Topological_simplification/shapes/io/read_slc.h>
+#include <CGAL/Topological_simplification/shapes/io/read_vti.h>
 #include <CGAL/Topological_simplification/shapes/io/read_vtk.h>
 
 #include <new>
@@ -24,9 +26,10 @@ namespace Topological_simplification {
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Reads a scalar volume, choosing the reader by `options.format`, else by extension:
 /// `.nrrd`/`.nhdr` NRRD, `.mha`/`.mhd` MetaImage, `.npy` NumPy, `.mrc`/`.map`/`.ccp4`/`.mrcs`
-/// MRC/CCP4, `.vtk` legacy VTK, `.raw` RAW (which needs `options.raw_dims` and
-/// `options.raw_type`), else by magic bytes (NRRD, NumPy, VTK, MRC); a file of another
-/// extension is read as RAW when `options.raw_type` is set.
+/// MRC/CCP4, `.vtk` legacy VTK, `.vti` VTK XML image data, `.slc` VolVis SLC, `.raw` RAW
+/// (which needs `options.raw_dims` and `options.raw_type`), else by magic bytes (NRRD, NumPy,
+/// VTK, VTK XML, SLC, MRC); a file of another extension is read as RAW when `options.raw_type`
+/// is set.
 ///
 /// Every header field is validated before anything is allocated.
 /// \throws Volume_read_error (an `Invalid_input`) with a one-line message naming the file and
@@ -49,6 +52,10 @@ inline Scalar_volume read_volume(const std::string& path, const Volume_read_opti
         format = "mrc";
       else if(ext == ".vtk")
         format = "vtk";
+      else if(ext == ".vti")
+        format = "vti";
+      else if(ext == ".slc")
+        format = "slc";
       else if(ext == ".raw" || options.raw_type)
         format = "raw";
       else {
@@ -60,11 +67,15 @@ inline Scalar_volume read_volume(const std::string& path, const Volume_read_opti
           format = "npy";
         else if(lowercase(head.substr(0, 14)) == "# vtk datafile")
           format = "vtk";
+        else if(head.find("<VTKFile") != std::string::npos && head.find("\"ImageData\"") != std::string::npos)
+          format = "vti";
+        else if(head.compare(0, 6, "11111\n") == 0 || head.compare(0, 7, "11111\r\n") == 0)
+          format = "slc";
         else if(head.size() == 1024 && head.compare(208, 3, "MAP") == 0)
           format = "mrc";
         else
           file.fail("unknown volume format (extension " + shown(ext) +
-                    "); known: .nrrd .nhdr .mha .mhd .npy .mrc .map .ccp4 .vtk .raw");
+                    "); known: .nrrd .nhdr .mha .mhd .npy .mrc .map .ccp4 .vtk .vti .slc .raw");
       }
     }
     if(format == "nrrd")
@@ -77,10 +88,14 @@ inline Scalar_volume read_volume(const std::string& path, const Volume_read_opti
       return read_mrc(path, options);
     if(format == "vtk")
       return read_vtk(path, options);
+    if(format == "vti")
+      return read_vti(path, options);
+    if(format == "slc")
+      return read_slc(path, options);
     if(format == "raw")
       return read_raw(path, options);
     throw Volume_read_error(path, "unknown format option " + shown(options.format) +
-                                    " (nrrd, metaimage, npy, mrc, vtk or raw expected)");
+                                    " (nrrd, metaimage, npy, mrc, vtk, vti, slc or raw expected)");
   } catch(const std::bad_alloc&) {
     throw Volume_read_error(path, "not enough memory to read the volume");
   } catch(const std::length_error&) {
