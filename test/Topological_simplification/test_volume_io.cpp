@@ -796,6 +796,8 @@ TEST_CASE("VTK XML: pieces, extents that do not start at 0, cell data", "[io]")
     const std::string path = join(dir, "gap.vti");
     fixtures::write_file(path, fixtures::vti_file(kind, whole, {pieces[0], pieces[1]}, value, o));
     check_error(path, "do not cover the WholeExtent");
+    fixtures::write_file(path, fixtures::vti_file(kind, whole, {pieces[0]}, value, o));
+    check_error(path, "do not cover the WholeExtent");
   }
   // Cell data: one sample per cell, at the cell centres; a flat axis keeps one layer.
   for(const std::array<long, 6>& w : {std::array<long, 6>{{0, 3, 0, 4, 0, 2}}, std::array<long, 6>{{0, 3, 0, 4, 5, 5}}}) {

@@ -18,7 +18,8 @@
 #include <boost/property_tree/xml_parser.hpp>
 
 #include <optional>
-#include <sstream>
+#include <istream>
+#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -61,39 +62,61 @@ inline std::optional<Sample_type> vti_type(const std::string& name)
 inline std::vector<unsigned char> decode_base64(const Input_file& f, const char* begin, const char* end,
                                                 const std::string& what)
 {
-  auto value = [](char c) -> int {
-    if(c >= 'A' && c <= 'Z') return c - 'A';
-    if(c >= 'a' && c <= 'z') return c - 'a' + 26;
-    if(c >= '0' && c <= '9') return c - '0' + 52;
-    if(c == '+') return 62;
-    if(c == '/') return 63;
-    if(c == '=') return 64;
-    if(c == ' ' || c == '\n' || c == '\r' || c == '\t') return 65;
-    return -1;
+  // 0-63 a digit, 64 '=', 65 blank, 66 anything else.
+  struct Table
+  {
+    unsigned char v[256];
+    Table()
+    {
+      for(int c = 0; c < 256; ++c)
+        v[c] = 66;
+      for(int i = 0; i < 26; ++i) {
+        v['A' + i] = static_cast<unsigned char>(i);
+        v['a' + i] = static_cast<unsigned char>(26 + i);
+      }
+      for(int i = 0; i < 10; ++i)
+        v['0' + i] = static_cast<unsigned char>(52 + i);
+      v[int('+')] = 62;
+      v[int('/')] = 63;
+      v[int('=')] = 64;
+      for(char c : {' ', '\n', '\r', '\t'})
+        v[static_cast<unsigned char>(c)] = 65;
+    }
   };
-  std::vector<unsigned char> out;
-  out.reserve(std::size_t(end - begin) / 4 * 3 + 3);
-  int quantum[4], have = 0;
+  static const Table table;
+  std::vector<unsigned char> out(std::size_t(end - begin) / 4 * 3 + 3);
+  std::size_t o = 0;
+  unsigned quantum[4];
+  int have = 0;
   for(const char* p = begin; p < end; ++p) {
-    const int v = value(*p);
-    if(v == 65)
-      continue;
-    if(v < 0)
+    const unsigned v = table.v[static_cast<unsigned char>(*p)];
+    if(v >= 65) {
+      if(v == 65)
+        continue;
       break;
+    }
     quantum[have++] = v;
     if(have < 4)
       continue;
     have = 0;
-    if(quantum[0] == 64 || quantum[1] == 64 || (quantum[2] == 64 && quantum[3] != 64))
+    if(quantum[3] < 64) { // the common case: no padding
+      const unsigned w = (quantum[0] << 18) | (quantum[1] << 12) | (quantum[2] << 6) | quantum[3];
+      if((quantum[0] | quantum[1] | quantum[2]) >= 64)
+        f.fail(what + ": misplaced '=' in the base64 data");
+      out[o++] = static_cast<unsigned char>(w >> 16);
+      out[o++] = static_cast<unsigned char>(w >> 8);
+      out[o++] = static_cast<unsigned char>(w);
+      continue;
+    }
+    if(quantum[0] == 64 || quantum[1] == 64)
       f.fail(what + ": misplaced '=' in the base64 data");
-    out.push_back(static_cast<unsigned char>((quantum[0] << 2) | (quantum[1] >> 4)));
+    out[o++] = static_cast<unsigned char>((quantum[0] << 2) | (quantum[1] >> 4));
     if(quantum[2] != 64)
-      out.push_back(static_cast<unsigned char>(((quantum[1] & 15) << 4) | (quantum[2] >> 2)));
-    if(quantum[3] != 64)
-      out.push_back(static_cast<unsigned char>(((quantum[2] & 3) << 6) | quantum[3]));
+      out[o++] = static_cast<unsigned char>(((quantum[1] & 15) << 4) | (quantum[2] >> 2));
   }
   if(have != 0)
     f.fail(what + ": the base64 data ends in the middle of a group of 4 characters");
+  out.resize(o);
   return out;
 }
 
@@ -230,6 +253,7 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
     const std::string tag = "<AppendedData";
     std::uint64_t found = file.size();
     std::string prefix;
+    prefix.reserve(std::size_t(std::min<std::uint64_t>(file.size(), std::uint64_t(1) << 26)));
     for(std::uint64_t at = 0; at < file.size() && found == file.size();) {
       const std::string chunk = file.read_prefix(io_chunk_bytes, at);
       prefix += chunk;
@@ -257,11 +281,17 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
   }
   Ptree tree;
   try {
-    std::istringstream in(xml);
+    // Read in place (no copy of inline data that can be hundreds of megabytes).
+    struct View : std::streambuf
+    {
+      explicit View(std::string& s) { setg(&s[0], &s[0], &s[0] + s.size()); }
+    } view(xml);
+    std::istream in(&view);
     boost::property_tree::read_xml(in, tree);
   } catch(const boost::property_tree::xml_parser_error& e) {
     file.fail("malformed XML: " + e.message() + " at line " + std::to_string(e.line()));
   }
+  std::string().swap(xml);
   const auto root = tree.get_child_optional("VTKFile");
   if(!root)
     file.fail("not a VTK XML file: no VTKFile element");
@@ -387,7 +417,10 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
     file.fail("DataArray " + shown(name) + ": type " + shown(type_name) + " is not supported");
   const Grid grid = check_grid(file, counts(whole), *sample, options);
   Scalar_volume v = make_volume(grid, *sample);
-  std::vector<char> covered(pieces.size() > 1 ? std::size_t(grid.points) : 0, 0);
+  // One piece over the whole extent (the usual file): its samples are the
+  // volume's; otherwise each piece is copied in and the coverage checked.
+  const bool whole_piece = pieces.size() == 1 && pieces[0].extent == whole;
+  std::vector<char> covered(whole_piece ? 0 : std::size_t(grid.points), 0);
 
   std::vector<double> values;
   for(std::size_t k = 0; k < pieces.size(); ++k) {
@@ -400,6 +433,8 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
                 " as in the first Piece");
     const std::vector<std::uint64_t> n = counts(pieces[k].extent);
     const std::uint64_t points = n[0] * n[1] * n[2];
+    if(whole_piece)
+      values.swap(v.values);
     values.resize(std::size_t(points));
     const std::string format = xml_attribute(a, "format").value_or("");
     if(format == "ascii") {
@@ -453,6 +488,10 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
       const std::size_t bad = decode_samples(raw.data(), values.size(), *sample, layout.order, values.data());
       if(bad < values.size())
         file.fail(what + ": value " + std::to_string(bad) + " is NaN or infinite");
+    }
+    if(whole_piece) {
+      values.swap(v.values);
+      continue;
     }
     // Into the whole extent (x fastest).
     const std::array<std::int64_t, 6>& e = pieces[k].extent;
