@@ -725,46 +725,45 @@ TEST_CASE("VTK XML: every type, every encoding, compression, header widths, byte
   const std::string dir = fixtures::scratch_dir("vti_types");
   const std::array<long, 6> whole{{0, 2, 0, 3, 0, 1}};
   const std::array<std::uint64_t, 3> dims{{3, 4, 2}};
-  struct Layout { std::string format, encoding; bool compressed, header64, big, one_stream, active; std::size_t block; };
-  std::vector<Layout> layouts = {{"ascii", "raw", false, false, false, false, true, 32768}};
+  std::vector<fixtures::Vti_options> layouts(1);
+  layouts[0].format = "ascii";
   for(const char* format : {"binary", "appended raw", "appended base64"})
-    for(int bits = 0; bits < 16; ++bits) {
-      Layout l;
+    for(int bits = 0; bits < 64; ++bits) {
+      fixtures::Vti_options o;
       const std::string f = format;
-      l.format = f.substr(0, f.find(' '));
-      l.encoding = f.find("base64") != std::string::npos ? "base64" : "raw";
-      l.compressed = bits & 1;
-      l.header64 = bits & 2;
-      l.big = bits & 4;
-      l.one_stream = bits & 8;
-      l.active = !(bits & 8);
-      l.block = bits & 8 ? 10 : 32768; // blocks that split samples
-      layouts.push_back(l);
+      o.format = f.substr(0, f.find(' '));
+      o.encoding = f.find("base64") != std::string::npos ? "base64" : "raw";
+      o.compressed = bits & 1;
+      o.header64 = bits & 2;
+      o.big = bits & 4;
+      o.active_scalars = !(bits & 8);
+      const int variant = bits >> 4; // uncompressed: one or two base64 streams; compressed: the block size
+      if(!o.compressed && variant > 1)
+        continue;
+      if(o.compressed && variant > 2)
+        continue;
+      o.split_streams = !o.compressed && variant == 1;
+      // Blocks of 10 bytes split samples; blocks of 8 bytes divide every array (last block full: size 0).
+      o.block_bytes = !o.compressed || variant == 0 ? 32768 : variant == 1 ? 10 : 8;
+      layouts.push_back(o);
     }
+  REQUIRE(layouts.size() == 1 + 3 * (16 + 24));
   std::size_t files = 0;
   for(Kind kind : vti_kinds)
-    for(const Layout& l : layouts) {
-      fixtures::Vti_options o;
-      o.format = l.format;
-      o.encoding = l.encoding;
-      o.compressed = l.compressed;
-      o.header64 = l.header64;
-      o.big = l.big;
-      o.one_stream = l.one_stream;
-      o.active_scalars = l.active;
-      o.block_bytes = l.block;
+    for(const fixtures::Vti_options& o : layouts) {
       const std::vector<double> values = vti_values(kind, dims);
       auto value = [&](long i, long j, long k) { return values[std::size_t(i + 3 * (j + 4 * k))]; };
       const std::string path = join(dir, "v" + std::to_string(files++) + ".vti");
       fixtures::write_file(path, fixtures::vti_file(kind, whole, {whole}, value, o));
-      INFO(path << ": " << fixtures::kind_name(kind) << " " << l.format << " " << l.encoding << " compressed "
-                << l.compressed << " header64 " << l.header64 << " big " << l.big << " one stream " << l.one_stream);
+      INFO(path << ": " << fixtures::kind_name(kind) << " " << o.format << " " << o.encoding << " compressed "
+                << o.compressed << " blocks of " << o.block_bytes << " header64 " << o.header64 << " big " << o.big
+                << " split streams " << o.split_streams << " active scalars " << o.active_scalars);
       const TS::Scalar_volume v = TS::read_volume(path);
       check_volume(v, dims, values, fixtures::kind_name(kind));
       CHECK(v.spacing == std::array<double, 3>{{0.5, 1, 2}});
       CHECK(v.origin == std::array<double, 3>{{1, 2, 3}});
     }
-  CHECK(files == 10 * 49);
+  CHECK(files == 10 * 121);
 }
 
 TEST_CASE("VTK XML: pieces, extents that do not start at 0, cell data", "[io]")
@@ -779,11 +778,13 @@ TEST_CASE("VTK XML: pieces, extents that do not start at 0, cell data", "[io]")
   auto value = [&](long i, long j, long k) { return values[std::size_t(i + 5 * (j + 4 * k))]; };
   const std::vector<std::array<long, 6>> pieces = {
     {{2, 4, -1, 2, 0, 1}}, {{4, 6, -1, 0, 0, 1}}, {{4, 6, 0, 2, 0, 1}}};
-  for(const char* format : {"binary", "appended", "ascii"}) {
+  for(const char* format : {"binary", "appended", "appended base64", "ascii"}) {
     fixtures::Vti_options o;
-    o.format = format;
-    o.compressed = std::string(format) == "appended";
-    const std::string path = join(dir, std::string("p_") + format + ".vti");
+    const std::string f = format;
+    o.format = f.substr(0, f.find(' '));
+    o.encoding = f.find("base64") != std::string::npos ? "base64" : "raw";
+    o.compressed = o.format == "appended";
+    const std::string path = join(dir, "p_" + std::to_string(f.size()) + ".vti");
     fixtures::write_file(path, fixtures::vti_file(kind, whole, pieces, value, o));
     INFO(path);
     const TS::Scalar_volume v = TS::read_volume(path);
@@ -816,6 +817,23 @@ TEST_CASE("VTK XML: pieces, extents that do not start at 0, cell data", "[io]")
     CHECK(v.origin == std::array<double, 3>{{0.5, 1, flat ? 20.0 : 2.0}});
     CHECK(v.spacing == std::array<double, 3>{{1, 2, 4}});
   }
+  // Cell data in two pieces (they share no cell), and a piece flat along an axis
+  // along which the whole extent is not: it has no cells.
+  {
+    const std::array<long, 6> w{{0, 3, 0, 4, 0, 2}};
+    const std::array<std::uint64_t, 3> cells{{3, 4, 2}};
+    const std::vector<double> cv = vti_values(Kind::uint8, cells);
+    auto cvalue = [&](long i, long j, long k) { return cv[std::size_t(i + 3 * (j + 4 * k))]; };
+    fixtures::Vti_options o;
+    o.cell_data = true;
+    o.format = "appended";
+    o.encoding = "base64";
+    const std::string path = join(dir, "cells2.vti");
+    fixtures::write_file(path, fixtures::vti_file(Kind::uint8, w, {{{0, 3, 0, 4, 0, 1}}, {{0, 3, 0, 4, 1, 2}}}, cvalue, o));
+    check_volume(TS::read_volume(path), cells, cv, "uint8");
+    fixtures::write_file(path, fixtures::vti_file(Kind::uint8, w, {w, {{0, 3, 0, 4, 2, 2}}}, cvalue, o));
+    check_error(path, "is flat along axis 2: no cells there");
+  }
 }
 
 TEST_CASE("VTK XML: bad inputs", "[io]")
@@ -839,6 +857,17 @@ TEST_CASE("VTK XML: bad inputs", "[io]")
   };
   CHECK(TS::read_volume(file("good.vti", good)).values == values);
   CHECK(TS::read_volume(file("good.dat", good)).values == values); // by magic bytes
+  // The AppendedData tag across the reader's 4 MiB chunks: its '>' or the '_'
+  // after it in the next chunk.
+  {
+    const std::size_t tag = good.find("<AppendedData"), underscore = good.find("   _") + 3;
+    for(const std::size_t before : {std::size_t(5), std::size_t(20), underscore - tag, underscore - tag + 1}) {
+      INFO("the chunk ends " << before << " bytes after the tag starts");
+      const std::string padded = good.substr(0, tag) + std::string((std::size_t(1) << 22) - before - tag, ' ') +
+                                 good.substr(tag);
+      CHECK(TS::read_volume(file("padded.vti", padded)).values == values);
+    }
+  }
   check_error(file("poly.vti", replaced(good, "type=\"ImageData\"", "type=\"PolyData\"")), "ImageData expected");
   check_error(file("lz4.vti", replaced(good, "vtkZLibDataCompressor", "vtkLZ4DataCompressor")), "not supported");
   check_error(file("order.vti", replaced(good, "LittleEndian", "MiddleEndian")), "byte_order");
@@ -855,6 +884,17 @@ TEST_CASE("VTK XML: bad inputs", "[io]")
   check_error(file("comp.vti", replaced(good, "Name=\"v\"", "Name=\"v\" NumberOfComponents=\"2\"")), "components");
   check_error(file("noapp.vti", good.substr(0, good.find("<AppendedData")) + "</VTKFile>\n"), "no AppendedData");
   check_error(file("enc.vti", replaced(good, "encoding=\"raw\"", "encoding=\"ascii85\"")), "encoding 'ascii85'");
+  check_error(file("self.vti", good.substr(0, good.find("<AppendedData")) + "<AppendedData encoding=\"raw\"/>\n</VTKFile>\n"),
+              "no AppendedData");
+  {
+    const std::string key = "Name=\"v\" format=\"appended\" offset=\"";
+    const std::size_t at = good.find(key) + key.size();
+    std::string far = good;
+    far.replace(at, good.find('"', at) - at, "18446744073709551600");
+    check_error(file("offset.vti", far), "beyond the end of the file");
+  }
+  check_error(file("far.vti", replaced(good, "WholeExtent=\"0 2", "WholeExtent=\"-9223372036854775807 2")),
+              "beyond +-2^62");
   check_error(file("under.vti", replaced(good, "   _", "   #")), "does not start with '_'");
   check_error(file("trunc.vti", good.substr(0, good.size() - 40)), "truncated");
   {
@@ -866,7 +906,7 @@ TEST_CASE("VTK XML: bad inputs", "[io]")
     check_error(file("csize.vti", bad), "compression header");
     bad = good;
     bad[data + 16 + 4] = char(bad[data + 16 + 4] ^ 0x55); // inside the first zlib block
-    read_or_clean_error(file("zlib.vti", bad));
+    check_error(file("zlib.vti", bad), "compressed data");
   }
   {
     fixtures::Vti_options b;
@@ -882,6 +922,12 @@ TEST_CASE("VTK XML: bad inputs", "[io]")
     CHECK(TS::read_volume(file("a.vti", ascii)).values == values);
     check_error(file("few.vti", replaced(ascii, "</DataArray>\n    </PointData>", "7 </DataArray>\n    </PointData>")),
                 "25 values, 24 expected");
+    check_error(file("range.vti", replaced(ascii, "Name=\"v\" format=\"ascii\">\n        0",
+                                           "Name=\"v\" format=\"ascii\">\n        65536")),
+                "'65536', is not a uint16");
+    check_error(file("frac.vti", replaced(ascii, "Name=\"v\" format=\"ascii\">\n        0",
+                                          "Name=\"v\" format=\"ascii\">\n        0.5")),
+                "'0.5', is not a uint16");
     check_error(file("nan.vti", replaced(ascii, "Name=\"v\" format=\"ascii\">\n        0",
                                          "Name=\"v\" format=\"ascii\">\n        nan")),
                 "value 0 is NaN");
@@ -924,6 +970,8 @@ TEST_CASE("SLC: run-length and raw slices, header, bad inputs", "[io]")
   check_error(file("comp.slc", "11111\n37 5 4 8\n1 1 1\n1 6 0 2\n4 3 X"), "compression 2");
   check_error(file("short.slc", "11111\n37 5"), "header is truncated");
   check_error(file("trunc.slc", good.substr(0, good.size() - 9)), "truncated");
+  const std::string raw = fixtures::slc_file(dims, values, false);
+  check_error(file("trunc_raw.slc", raw.substr(0, raw.size() - 1)), "slice 3 is truncated");
   check_error(file("spacing.slc", "11111\n37 5 4 8\n1 0 1\n1 6 0 1\n4 3 X"), "spacing");
   {
     // Slice 0 is 150 zeros then 35 other bytes: (127, 0), (23, 0), (0x80 | 35, ...), 0. One

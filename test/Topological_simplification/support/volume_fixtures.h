@@ -284,7 +284,7 @@ struct Vti_options
   std::size_t block_bytes = 32768;   // uncompressed bytes per compressed block
   bool header64 = false;             // header_type UInt64
   bool big = false;                  // BigEndian
-  bool one_stream = false;           // binary: header and data in one base64 stream (else two)
+  bool split_streams = false;        // uncompressed: header and data as two base64 streams (VTK writes one)
   bool cell_data = false;            // the samples are cell data
   bool active_scalars = true;        // PointData Scalars="v" (else v is the first one-component array)
 };
@@ -305,7 +305,7 @@ inline std::pair<std::string, std::string> vti_stored(const std::string& data, c
     blocks.push_back(deflate_bytes(data.substr(b * o.block_bytes, o.block_bytes), false));
   put_int(head, n, w, o.big);
   put_int(head, o.block_bytes, w, o.big);
-  put_int(head, n ? data.size() - (n - 1) * o.block_bytes : 0, w, o.big);
+  put_int(head, data.size() % o.block_bytes, w, o.big); // as VTK: 0 when the last block is full
   for(const std::string& z : blocks) {
     put_int(head, z.size(), w, o.big);
     payload += z;
@@ -349,7 +349,8 @@ std::string vti_file(Kind k, const std::array<long, 6>& whole, const std::vector
         e += "0 ";
     } else {
       const auto [head, payload] = vti_stored(data, o);
-      const std::string text = o.one_stream && !o.compressed ? base64(head + payload) : base64(head) + base64(payload);
+      // VTK: one stream for uncompressed data, two (header, blocks) for compressed data.
+      const std::string text = o.compressed || o.split_streams ? base64(head) + base64(payload) : base64(head + payload);
       if(o.format == "binary")
         e += "\n        " + text + "\n      ";
       else

@@ -20,45 +20,55 @@ namespace Topological_simplification {
 namespace internal {
 namespace volume_io {
 
-// Blank-separated tokens of a byte buffer, for the SLC header: the binary
-// icon and slices follow its last token ('X') directly.
+// Blank-separated tokens of the SLC header, read from the file a few bytes
+// at a time: the binary icon and slices follow a token ('X') directly, and
+// the slices are read from the file one at a time, never the whole file.
 class Slc_cursor
 {
 public:
-  Slc_cursor(const Input_file& f, const std::vector<unsigned char>& bytes) : f_(f), b_(bytes) {}
-  std::string_view token(const std::string& what)
+  explicit Slc_cursor(Input_file& f) : f_(f) {}
+  std::string token(const std::string& what)
   {
-    while(pos_ < b_.size() && std::isspace(b_[pos_]))
-      ++pos_;
-    const std::size_t start = pos_;
-    while(pos_ < b_.size() && !std::isspace(b_[pos_]) && b_[pos_] != 'X' && pos_ - start < 64)
-      ++pos_;
-    if(pos_ == start && pos_ < b_.size() && b_[pos_] == 'X')
-      ++pos_;
-    if(pos_ == start)
+    const std::string w = f_.read_prefix(128, pos_);
+    std::size_t i = 0;
+    while(i < w.size() && std::isspace(static_cast<unsigned char>(w[i])))
+      ++i;
+    const std::size_t start = i;
+    while(i < w.size() && !std::isspace(static_cast<unsigned char>(w[i])) && w[i] != 'X' && i - start < 64)
+      ++i;
+    if(i == start && i < w.size() && w[i] == 'X')
+      ++i;
+    if(i == start)
       f_.fail("header is truncated: no " + what);
-    return std::string_view(reinterpret_cast<const char*>(b_.data()) + start, pos_ - start);
+    pos_ += i;
+    return w.substr(start, i - start);
   }
   std::uint64_t number(const std::string& what) { return parse_u64(f_, token(what), what); }
+  std::int64_t integer(const std::string& what) { return parse_i64(f_, token(what), what); }
   // The 'X' that ends an icon or slice size.
   void marker(const std::string& what)
   {
     if(token("'X' after the " + what) != "X")
       f_.fail("'X' expected after the " + what);
   }
-  std::size_t position() const { return pos_; }
   void skip(std::uint64_t n, const std::string& what)
   {
-    if(n > b_.size() - pos_)
-      f_.fail(what + " is truncated: " + std::to_string(n) + " bytes expected, " + std::to_string(b_.size() - pos_) +
+    const std::uint64_t available = f_.size() > pos_ ? f_.size() - pos_ : 0;
+    if(n > available)
+      f_.fail(what + " is truncated: " + std::to_string(n) + " bytes expected, " + std::to_string(available) +
               " found");
-    pos_ += std::size_t(n);
+    pos_ += n;
+  }
+  // The next `n` bytes (checked against the file size before allocating).
+  void read(std::uint64_t n, std::vector<unsigned char>& out, const std::string& what)
+  {
+    f_.read_exact(pos_, n, out, what.c_str());
+    pos_ += n;
   }
 
 private:
-  const Input_file& f_;
-  const std::vector<unsigned char>& b_;
-  std::size_t pos_ = 0;
+  Input_file& f_;
+  std::uint64_t pos_ = 0;
 };
 
 // One run-length encoded slice into `out` (exactly out_len bytes): a byte c
@@ -109,9 +119,8 @@ inline Scalar_volume read_slc(const std::string& path, const Volume_read_options
 {
   using namespace internal::volume_io;
   Input_file file(path);
-  const std::vector<unsigned char> bytes = file.read_exact(0, file.size(), "file");
-  Slc_cursor in(file, bytes);
-  const std::string_view magic = in.token("magic number");
+  Slc_cursor in(file);
+  const std::string magic = in.token("magic number");
   if(magic != "11111")
     file.fail("not an SLC file: it does not start with the magic number 11111");
   std::vector<std::uint64_t> sizes(3);
@@ -125,9 +134,9 @@ inline Scalar_volume read_slc(const std::string& path, const Volume_read_options
   for(int a = 0; a < 3; ++a)
     spacing[std::size_t(a)] = checked_spacing(file, parse_finite(file, in.token("spacing"), "spacing"),
                                               "spacing along axis " + std::to_string(a));
-  in.number("units");
-  in.number("data origin");
-  in.number("data modification");
+  in.integer("units");
+  in.integer("data origin");
+  in.integer("data modification");
   const std::uint64_t compression = in.number("compression");
   if(compression > 1)
     file.fail("compression " + std::to_string(compression) + " is not supported (0 none or 1 run-length)");
@@ -141,19 +150,16 @@ inline Scalar_volume read_slc(const std::string& path, const Volume_read_options
 
   Scalar_volume v = make_volume(grid, Sample_type::uint8);
   const std::size_t plane = std::size_t(sizes[0] * sizes[1]);
-  std::vector<unsigned char> slice(plane);
+  std::vector<unsigned char> slice(plane), stored;
   for(std::uint64_t z = 0; z < sizes[2]; ++z) {
     const std::string what = "slice " + std::to_string(z);
     if(compression == 1) {
       const std::uint64_t n = in.number(what + " size");
       in.marker(what + " size");
-      const std::size_t start = in.position();
-      in.skip(n, what);
-      slc_decode_rle(file, bytes.data() + start, std::size_t(n), slice.data(), plane, z);
+      in.read(n, stored, what);
+      slc_decode_rle(file, stored.data(), stored.size(), slice.data(), plane, z);
     } else {
-      const std::size_t start = in.position();
-      in.skip(plane, what);
-      std::copy(bytes.begin() + std::ptrdiff_t(start), bytes.begin() + std::ptrdiff_t(start + plane), slice.begin());
+      in.read(plane, slice, what);
     }
     std::copy(slice.begin(), slice.end(), v.values.begin() + std::ptrdiff_t(z * plane));
   }

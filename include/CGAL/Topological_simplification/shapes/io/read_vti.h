@@ -38,25 +38,26 @@ inline std::optional<std::string> xml_attribute(const Ptree& node, const char* n
   return std::nullopt;
 }
 
-inline std::optional<Sample_type> vti_type(const std::string& name)
+// The names VTK writes and reads (exact case).
+inline std::optional<Sample_type> vti_type(const std::string& t)
 {
-  const std::string t = lowercase(name);
-  if(t == "int8" || t == "char") return Sample_type::int8;
-  if(t == "uint8" || t == "unsigned_char") return Sample_type::uint8;
-  if(t == "int16") return Sample_type::int16;
-  if(t == "uint16") return Sample_type::uint16;
-  if(t == "int32") return Sample_type::int32;
-  if(t == "uint32") return Sample_type::uint32;
-  if(t == "int64") return Sample_type::int64;
-  if(t == "uint64") return Sample_type::uint64;
-  if(t == "float32") return Sample_type::float32;
-  if(t == "float64") return Sample_type::float64;
+  if(t == "Int8") return Sample_type::int8;
+  if(t == "UInt8") return Sample_type::uint8;
+  if(t == "Int16") return Sample_type::int16;
+  if(t == "UInt16") return Sample_type::uint16;
+  if(t == "Int32") return Sample_type::int32;
+  if(t == "UInt32") return Sample_type::uint32;
+  if(t == "Int64") return Sample_type::int64;
+  if(t == "UInt64") return Sample_type::uint64;
+  if(t == "Float32") return Sample_type::float32;
+  if(t == "Float64") return Sample_type::float64;
   return std::nullopt;
 }
 
-// Base64 text from `begin` to `end` (whitespace skipped). VTK encodes a
-// compression header and the data as separate streams, each with its own
-// padding, so a quantum that ends in '=' may be followed by another stream.
+// Base64 text from `begin` to `end` (whitespace skipped). VTK encodes the
+// header of compressed data and the blocks as two streams, each with its own
+// padding, so a quantum that ends in '=' may be followed by another stream
+// (uncompressed data is one stream).
 // Stops at the first character that is neither base64 nor whitespace (the
 // end of an appended section).
 inline std::vector<unsigned char> decode_base64(const Input_file& f, const char* begin, const char* end,
@@ -210,6 +211,14 @@ inline std::vector<unsigned char> vti_samples(const Input_file& f, Vti_bytes& in
   return out;
 }
 
+inline std::string extent_string(const std::array<std::int64_t, 6>& e)
+{
+  std::string s;
+  for(int i = 0; i < 6; ++i)
+    s += (i ? " " : "'") + std::to_string(e[std::size_t(i)]);
+  return s + "'";
+}
+
 // Integers of an Extent attribute: x0 x1 y0 y1 z0 z1, each pair increasing.
 inline std::array<std::int64_t, 6> vti_extent(const Input_file& f, const std::string& text, const std::string& what)
 {
@@ -217,9 +226,13 @@ inline std::array<std::int64_t, 6> vti_extent(const Input_file& f, const std::st
   std::array<std::int64_t, 6> r;
   for(int i = 0; i < 6; ++i)
     r[std::size_t(i)] = e[std::size_t(i)];
-  for(int a = 0; a < 3; ++a)
+  const std::int64_t limit = std::int64_t(1) << 62; // differences stay in range
+  for(int a = 0; a < 3; ++a) {
     if(r[std::size_t(2 * a + 1)] < r[std::size_t(2 * a)])
       f.fail(what + " " + shown(text) + ": the end along axis " + std::to_string(a) + " is below its start");
+    if(r[std::size_t(2 * a)] < -limit || r[std::size_t(2 * a + 1)] > limit)
+      f.fail(what + " " + shown(text) + ": an index beyond +-2^62");
+  }
   return r;
 }
 
@@ -266,22 +279,38 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
     if(found == file.size()) {
       xml = std::move(prefix);
     } else {
-      const std::size_t close = prefix.find('>', std::size_t(found));
-      if(close == std::string::npos)
-        file.fail("the AppendedData tag is not closed");
-      std::size_t underscore = close + 1;
-      while(underscore < prefix.size() && std::isspace(static_cast<unsigned char>(prefix[underscore])))
-        ++underscore;
-      if(underscore >= prefix.size() || prefix[underscore] != '_')
-        file.fail("AppendedData: the data does not start with '_'");
-      appended_start = underscore + 1;
-      appended_end = file.size();
-      xml = prefix.substr(0, close + 1) + "</AppendedData></VTKFile>";
+      // The tag's '>' and the '_' after it may lie in the next chunk.
+      auto more = [&]() {
+        const std::string chunk = file.read_prefix(io_chunk_bytes, prefix.size());
+        prefix += chunk;
+        return !chunk.empty();
+      };
+      std::size_t close;
+      while((close = prefix.find('>', std::size_t(found))) == std::string::npos)
+        if(!more())
+          file.fail("the AppendedData tag is not closed");
+      if(prefix[close - 1] == '/') { // <AppendedData/>: no data
+        xml = prefix.substr(0, close + 1) + "</VTKFile>";
+      } else {
+        std::size_t underscore = close + 1;
+        for(;;) {
+          while(underscore < prefix.size() && std::isspace(static_cast<unsigned char>(prefix[underscore])))
+            ++underscore;
+          if(underscore < prefix.size() || !more())
+            break;
+        }
+        if(underscore >= prefix.size() || prefix[underscore] != '_')
+          file.fail("AppendedData: the data does not start with '_'");
+        appended_start = underscore + 1;
+        appended_end = file.size();
+        xml = prefix.substr(0, close + 1) + "</AppendedData></VTKFile>";
+      }
     }
   }
   Ptree tree;
   try {
-    // Read in place (no copy of inline data that can be hundreds of megabytes).
+    // Read from the string itself: the parser copies it once into its own
+    // buffer, an istringstream would add a second copy.
     struct View : std::streambuf
     {
       explicit View(std::string& s) { setg(&s[0], &s[0], &s[0] + s.size()); }
@@ -299,10 +328,13 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
   if(type != "ImageData")
     file.fail("VTKFile type " + shown(type) + " is not supported (ImageData expected)");
   Vti_layout layout;
+  layout.order = host_is_little_endian() ? Byte_order::little : Byte_order::big; // as VTK without byte_order
   if(const auto bo = xml_attribute(*root, "byte_order")) {
     if(*bo == "BigEndian")
       layout.order = Byte_order::big;
-    else if(*bo != "LittleEndian")
+    else if(*bo == "LittleEndian")
+      layout.order = Byte_order::little;
+    else
       file.fail("byte_order " + shown(*bo) + " is not LittleEndian or BigEndian");
   }
   if(const auto ht = xml_attribute(*root, "header_type")) {
@@ -401,12 +433,28 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
   }
   if(pieces.empty())
     file.fail("ImageData has no Piece");
+  // The offsets of every appended array, where each one's base64 text ends.
+  std::vector<std::uint64_t> offsets;
+  for(const auto& child : *image)
+    if(child.first == "Piece")
+      for(const auto& group : child.second)
+        for(const auto& a : group.second)
+          if(a.first == "DataArray") {
+            std::uint64_t x = 0;
+            if(to_u64(xml_attribute(a.second, "offset").value_or(""), x))
+              offsets.push_back(x);
+          }
 
-  // Samples per axis: points, or cells (a flat axis keeps one).
+  // Samples per axis: points, or cells (an axis along which the whole
+  // extent is flat keeps one; a piece flat along another axis has no cell).
   auto counts = [&](const std::array<std::int64_t, 6>& e) {
     std::vector<std::uint64_t> n(3);
     for(int a = 0; a < 3; ++a) {
       const std::uint64_t span = std::uint64_t(e[std::size_t(2 * a + 1)] - e[std::size_t(2 * a)]);
+      const bool flat_whole = whole[std::size_t(2 * a + 1)] == whole[std::size_t(2 * a)];
+      if(cells && span == 0 && !flat_whole)
+        file.fail("Piece Extent " + extent_string(e) + " is flat along axis " + std::to_string(a) +
+                  ": no cells there");
       n[std::size_t(a)] = cells ? std::max<std::uint64_t>(span, 1) : span + 1;
     }
     return n;
@@ -433,6 +481,10 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
                 " as in the first Piece");
     const std::vector<std::uint64_t> n = counts(pieces[k].extent);
     const std::uint64_t points = n[0] * n[1] * n[2];
+    for(int a = 0; a < 3; ++a) // inside the volume (checked for points by the extents already)
+      if(std::uint64_t(pieces[k].extent[std::size_t(2 * a)] - whole[std::size_t(2 * a)]) + n[std::size_t(a)] >
+         v.size[std::size_t(a)])
+        file.fail(what + ": its extent " + extent_string(pieces[k].extent) + " reaches beyond the WholeExtent");
     if(whole_piece)
       values.swap(v.values);
     values.resize(std::size_t(points));
@@ -466,12 +518,9 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
         if(appended_base64) {
           // Up to the next array's offset (or the end of the section).
           std::uint64_t next = appended_end - appended_start;
-          for(const Piece& p : pieces) {
-            const std::string o = xml_attribute(*p.array, "offset").value_or("");
-            std::uint64_t x = 0;
-            if(to_u64(o, x) && x > offset)
+          for(const std::uint64_t x : offsets)
+            if(x > offset)
               next = std::min(next, x);
-          }
           if(offset >= appended_end - appended_start)
             file.fail(what + ": offset " + std::to_string(offset) + " is beyond the end of the file");
           std::vector<unsigned char> text;
@@ -479,8 +528,11 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
                           "appended data");
           const char* t = reinterpret_cast<const char*>(text.data());
           bytes.emplace(decode_base64(file, t, t + text.size(), what));
-        } else
+        } else {
+          if(offset >= appended_end - appended_start)
+            file.fail(what + ": offset " + std::to_string(offset) + " is beyond the end of the file");
           bytes.emplace(file, appended_start + offset);
+        }
       } else
         file.fail(what + ": format " + shown(format) + " is not supported (ascii, binary or appended)");
       const std::vector<unsigned char> raw =

@@ -575,6 +575,23 @@ inline std::size_t decode_text_samples(const Input_file& f, const std::string& t
     if(r.ec != std::errc() || (r.ptr < end && !std::isspace(static_cast<unsigned char>(*r.ptr)) && *r.ptr != ','))
       f.fail("value " + std::to_string(i) + " of the text data, " +
              shown(std::string_view(p, std::size_t(std::min<std::ptrdiff_t>(end - p, 20)))) + ", is not a number");
+    if(type != Sample_type::float16 && type != Sample_type::float32 && type != Sample_type::float64 &&
+       std::isfinite(v)) { // an integer of the type's range, as a binary sample would be
+      double lo = 0, hi = 0;
+      switch(type) {
+      case Sample_type::int8: lo = -128; hi = 127; break;
+      case Sample_type::uint8: hi = 255; break;
+      case Sample_type::int16: lo = -32768; hi = 32767; break;
+      case Sample_type::uint16: hi = 65535; break;
+      case Sample_type::int32: lo = -2147483648.0; hi = 2147483647.0; break;
+      case Sample_type::uint32: hi = 4294967295.0; break;
+      case Sample_type::int64: lo = -9223372036854775808.0; hi = 9223372036854775807.0; break;
+      default: hi = 18446744073709551615.0; break;
+      }
+      if(v != std::floor(v) || v < lo || v > hi)
+        f.fail("value " + std::to_string(i) + " of the text data, " +
+               shown(std::string_view(p, std::size_t(r.ptr - p))) + ", is not a " + sample_type_name(type));
+    }
     p = r.ptr;
     if(type == Sample_type::float32 || type == Sample_type::float16)
       v = std::fabs(v) > double(std::numeric_limits<float>::max()) ? v * HUGE_VAL : double(float(v));
