@@ -187,10 +187,16 @@ TEST_CASE("NRRD: detached header, geometry, skips, text encoding", "[io]")
                                      "space: right-anterior-superior\nspace directions: (0.5,0,0) (0,-2,0) (0,0,3)\n"
                                      "space origin: (1.5,-2,10)\nkinds: domain domain domain\n") +
                            "\n" + raw);
+    // The y axis points backwards: its 3 points come back in reverse order, from y = -2 - 2 * 2.
     TS::Scalar_volume v = TS::read_volume(join(dir, "g.nrrd"));
-    check_volume(v, dims, values, "int16");
     CHECK(v.spacing == std::array<double, 3>{{0.5, 2, 3}});
-    CHECK(v.origin == std::array<double, 3>{{1.5, -2, 10}});
+    CHECK(v.origin == std::array<double, 3>{{1.5, -6, 10}});
+    std::size_t wrong = 0;
+    for(std::uint64_t k = 0; k < 4; ++k)
+      for(std::uint64_t j = 0; j < 3; ++j)
+        for(std::uint64_t i = 0; i < 2; ++i)
+          wrong += v.value(i, 2 - j, k) != values[std::size_t(i + 2 * (j + 3 * k))];
+    CHECK(wrong == 0);
     fixtures::write_file(join(dir, "h.nrrd"),
                          nrrd_header("short", "raw", "big", "2 3 4", "spacings: 0.25 nan 4\naxis mins: 1 2 3\n") + "\n" +
                            raw);
@@ -654,6 +660,24 @@ TEST_CASE("VTK: binary (big-endian) of every type and ASCII", "[io]")
   const TS::Scalar_volume v = TS::read_volume(join(dir, "a.vtk"));
   check_volume(v, dims, values, "float64");
   CHECK(v.spacing == std::array<double, 3>{{2, 2, 2}});
+  // Negative spacings (flipped axes): every point keeps its position, point i of
+  // a flipped axis of n points coming back as point n - 1 - i.
+  {
+    const std::vector<double> f = fixtures::pattern(Kind::int16, 24);
+    const std::string path = join(dir, "flipped.vtk");
+    fixtures::write_file(path, "# vtk DataFile Version 3.0\nflipped\nBINARY\nDATASET STRUCTURED_POINTS\n"
+                               "DIMENSIONS 3 4 2\nSPACING -0.5 1 -2\nORIGIN 1 2 3\nPOINT_DATA 24\nSCALARS v short\n" +
+                                 fixtures::encode(Kind::int16, f, true));
+    const TS::Scalar_volume v = TS::read_volume(path);
+    CHECK(v.spacing == std::array<double, 3>{{0.5, 1, 2}});
+    CHECK(v.origin == std::array<double, 3>{{1 - 0.5 * 2, 2, 3 - 2 * 1}});
+    std::size_t wrong = 0;
+    for(std::uint64_t k = 0; k < 2; ++k)
+      for(std::uint64_t j = 0; j < 4; ++j)
+        for(std::uint64_t i = 0; i < 3; ++i)
+          wrong += v.value(2 - i, j, 1 - k) != f[std::size_t(i + 3 * (j + 4 * k))];
+    CHECK(wrong == 0);
+  }
   // Without LOOKUP_TABLE (ASCII).
   const std::size_t lt = text.find("LOOKUP_TABLE default\n");
   fixtures::write_file(join(dir, "n.vtk"), text.substr(0, lt) + text.substr(lt + 21));
@@ -823,7 +847,10 @@ TEST_CASE("VTK XML: pieces, extents that do not start at 0, cell data", "[io]")
     const std::array<long, 6> w{{0, 3, 0, 4, 0, 2}};
     const std::array<std::uint64_t, 3> cells{{3, 4, 2}};
     const std::vector<double> cv = vti_values(Kind::uint8, cells);
-    auto cvalue = [&](long i, long j, long k) { return cv[std::size_t(i + 3 * (j + 4 * k))]; };
+    auto cvalue = [&](long i, long j, long k) { // 0 for the flat piece's cell beyond the volume
+      const std::size_t n = std::size_t(i + 3 * (j + 4 * k));
+      return n < cv.size() ? cv[n] : 0.0;
+    };
     fixtures::Vti_options o;
     o.cell_data = true;
     o.format = "appended";

@@ -100,7 +100,9 @@ inline std::vector<std::vector<double>> nrrd_vectors(const Input_file& f, std::s
 /// Geometry: `space directions` give the spacing as the length of each axis vector and
 /// `space origin` the origin; otherwise `spacings` (`nan` means 1) and `axis mins`. A rotated
 /// or permuted frame is approximated by its axis-aligned counterpart (the grid keeps its own
-/// index axes; the topology does not change); a negative spacing gives its absolute value.
+/// index axes; the topology does not change). A flipped axis (a negative `spacings` entry, or
+/// an axis vector pointing mostly backwards along its own axis, as in LPS frames) has its points
+/// reordered so that each keeps its position and the spacing is positive.
 ///
 /// \throws Volume_read_error on any unsupported or inconsistent header, missing or truncated
 /// data, NaN or infinite values.
@@ -203,6 +205,10 @@ inline Scalar_volume read_nrrd(const std::string& path, const Volume_read_option
       for(double c : dirs[a])
         n2 += c * c;
       spacing[a] = dirs[a].empty() ? 1.0 : std::sqrt(n2);
+      // An axis vector pointing mostly backwards along its own axis is a flipped axis.
+      if(std::size_t(a) < dirs[a].size() && dirs[a][std::size_t(a)] < 0 &&
+         dirs[a][std::size_t(a)] * dirs[a][std::size_t(a)] * 2 > n2)
+        spacing[a] = -spacing[a];
     }
   } else if(!spacings_w.empty()) {
     if(spacings_w.size() != 3)

@@ -25,6 +25,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #if defined(__unix__) || defined(__APPLE__)
@@ -312,8 +313,8 @@ auto parse_list(const Input_file& f, const std::vector<std::string_view>& w, std
   return r;
 }
 
-// A spacing as stored in a file: finite and non-zero; a negative spacing
-// (a flipped axis) gives its absolute value.
+// A spacing as stored in a file: finite and non-zero; its absolute value
+// (set_geometry() reverses a flipped axis).
 inline double checked_spacing(const Input_file& f, double s, const std::string& what)
 {
   if(!std::isfinite(s) || s == 0)
@@ -678,6 +679,22 @@ inline Scalar_volume inflate_samples(const Input_file& file, const std::vector<u
   return v;
 }
 
+// Reverses the order of the points along axis `a` (x fastest).
+inline void flip_axis(Scalar_volume& v, int a)
+{
+  const std::array<std::uint64_t, 3> n = v.size;
+  for(std::uint64_t k = 0; k < (a == 2 ? n[2] / 2 : n[2]); ++k)
+    for(std::uint64_t j = 0; j < (a == 1 ? n[1] / 2 : n[1]); ++j)
+      for(std::uint64_t i = 0; i < (a == 0 ? n[0] / 2 : n[0]); ++i) {
+        const std::uint64_t mi = a == 0 ? n[0] - 1 - i : i, mj = a == 1 ? n[1] - 1 - j : j,
+                            mk = a == 2 ? n[2] - 1 - k : k;
+        std::swap(v.values[v.index(i, j, k)], v.values[v.index(mi, mj, mk)]);
+      }
+}
+
+// The spacing and origin of the grid. A negative spacing is a flipped axis
+// (point i at origin + spacing * i): the points are reordered along it, so
+// that the spacing is positive and every point keeps its position.
 inline void set_geometry(const Input_file& f, Scalar_volume& v, const std::array<double, 3>& spacing,
                          const std::array<double, 3>& origin)
 {
@@ -686,6 +703,12 @@ inline void set_geometry(const Input_file& f, Scalar_volume& v, const std::array
     if(!std::isfinite(origin[a]))
       f.fail("origin along axis " + std::to_string(a) + " is not finite");
     v.origin[a] = origin[a];
+    if(spacing[a] < 0) {
+      v.origin[a] = origin[a] + spacing[a] * double(v.size[a] - 1);
+      if(!std::isfinite(v.origin[a]))
+        f.fail("origin along axis " + std::to_string(a) + " is not finite once the flipped axis is reversed");
+      flip_axis(v, a);
+    }
   }
 }
 
