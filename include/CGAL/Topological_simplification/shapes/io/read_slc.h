@@ -131,9 +131,10 @@ inline Scalar_volume read_slc(const std::string& path, const Volume_read_options
   if(bits != 8)
     file.fail(std::to_string(bits) + " bits per voxel are not supported (8 expected)");
   std::array<double, 3> spacing{{1, 1, 1}};
-  for(int a = 0; a < 3; ++a)
-    spacing[std::size_t(a)] = checked_spacing(file, parse_finite(file, in.token("spacing"), "spacing"),
-                                              "spacing along axis " + std::to_string(a));
+  for(int a = 0; a < 3; ++a) { // checked now, kept signed: set_geometry() reverses a flipped axis
+    spacing[std::size_t(a)] = parse_finite(file, in.token("spacing"), "spacing");
+    checked_spacing(file, spacing[std::size_t(a)], "spacing along axis " + std::to_string(a));
+  }
   in.integer("units");
   in.integer("data origin");
   in.integer("data modification");
