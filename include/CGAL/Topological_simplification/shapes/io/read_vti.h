@@ -515,24 +515,21 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
         if(appended_start == 0)
           file.fail(what + " is appended but the file has no AppendedData");
         const std::uint64_t offset = parse_u64(file, xml_attribute(a, "offset").value_or(""), what + " offset");
+        const std::uint64_t section = appended_end - appended_start;
+        if(offset >= section)
+          file.fail(what + ": offset " + std::to_string(offset) + " is beyond the end of the file");
         if(appended_base64) {
           // Up to the next array's offset (or the end of the section).
-          std::uint64_t next = appended_end - appended_start;
+          std::uint64_t next = section;
           for(const std::uint64_t x : offsets)
             if(x > offset)
               next = std::min(next, x);
-          if(offset >= appended_end - appended_start)
-            file.fail(what + ": offset " + std::to_string(offset) + " is beyond the end of the file");
           std::vector<unsigned char> text;
-          file.read_exact(appended_start + offset, std::min(next, appended_end - appended_start) - offset, text,
-                          "appended data");
+          file.read_exact(appended_start + offset, next - offset, text, "appended data");
           const char* t = reinterpret_cast<const char*>(text.data());
           bytes.emplace(decode_base64(file, t, t + text.size(), what));
-        } else {
-          if(offset >= appended_end - appended_start)
-            file.fail(what + ": offset " + std::to_string(offset) + " is beyond the end of the file");
+        } else
           bytes.emplace(file, appended_start + offset);
-        }
       } else
         file.fail(what + ": format " + shown(format) + " is not supported (ascii, binary or appended)");
       const std::vector<unsigned char> raw =
