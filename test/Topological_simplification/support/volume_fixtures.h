@@ -334,7 +334,9 @@ std::string vti_file(Kind k, const std::array<long, 6>& whole, const std::vector
                      const std::string& origin = "1 2 3")
 {
   std::string appended;
-  auto element = [&](const std::string& name, int components, const std::string& data, std::size_t count) {
+  // `data`: the samples' bytes; `text`: the same values as ascii (from the
+  // caller's doubles: reading them back from the bytes would be a decoder).
+  auto element = [&](const std::string& name, int components, const std::string& data, const std::string& text) {
     std::string e = std::string("      <DataArray type=\"") + vti_type_name(k) + "\" Name=\"" + name + "\"" +
                     (components != 1 ? " NumberOfComponents=\"" + std::to_string(components) + "\"" : "") +
                     " format=\"" + o.format + "\"";
@@ -342,19 +344,15 @@ std::string vti_file(Kind k, const std::array<long, 6>& whole, const std::vector
       e += " offset=\"" + std::to_string(appended.size()) + "\"";
     e += ">";
     if(o.format == "ascii") {
-      // The values back from their bytes would be a decoder; the caller's doubles are kept instead.
-      (void)data;
-      e += "\n        ";
-      for(std::size_t n = 0; n < count; ++n)
-        e += "0 ";
+      e += "\n        " + text + "\n      ";
     } else {
       const auto [head, payload] = vti_stored(data, o);
       // VTK: one stream for uncompressed data, two (header, blocks) for compressed data.
-      const std::string text = o.compressed || o.split_streams ? base64(head) + base64(payload) : base64(head + payload);
+      const std::string b64 = o.compressed || o.split_streams ? base64(head) + base64(payload) : base64(head + payload);
       if(o.format == "binary")
-        e += "\n        " + text + "\n      ";
+        e += "\n        " + b64 + "\n      ";
       else
-        appended += o.encoding == "base64" ? text : head + payload;
+        appended += o.encoding == "base64" ? b64 : head + payload;
     }
     return e + "</DataArray>\n";
   };
@@ -384,18 +382,15 @@ std::string vti_file(Kind k, const std::array<long, 6>& whole, const std::vector
     const char* group = o.cell_data ? "CellData" : "PointData";
     xml += "  <Piece Extent=\"" + extent_text(p) + "\">\n    <" + group +
            (o.active_scalars ? " Scalars=\"v\"" : "") + ">\n";
-    if(o.active_scalars)
-      xml += element("other", 1, std::string(data.size(), '\0'), count);
-    else {
-      std::string vec;
-      for(std::size_t i = 0; i < 3 * count; ++i)
-        put_sample(vec, k, 0, o.big);
-      xml += element("vec", 3, vec, 3 * count);
+    // The distractor holds zeros, one per component and sample.
+    const std::size_t zeros = (o.active_scalars ? 1 : 3) * count;
+    std::string zero_data, zero_text;
+    for(std::size_t i = 0; i < zeros; ++i) {
+      put_sample(zero_data, k, 0, o.big);
+      zero_text += "0 ";
     }
-    std::string v = element("v", 1, data, count);
-    if(o.format == "ascii") // the text of the values, not zeros
-      v = v.substr(0, v.find('>') + 1) + "\n        " + text + "\n      </DataArray>\n";
-    xml += v + "    </" + group + ">\n  </Piece>\n";
+    xml += o.active_scalars ? element("other", 1, zero_data, zero_text) : element("vec", 3, zero_data, zero_text);
+    xml += element("v", 1, data, text) + "    </" + group + ">\n  </Piece>\n";
   }
   xml += "  </ImageData>\n";
   if(o.format == "appended")
