@@ -116,8 +116,9 @@ int main(int argc, char** argv)
     if(alone_s.size() == std::size_t(rounds)) {
       std::sort(alone_s.begin(), alone_s.end());
       std::sort(step_s.begin(), step_s.end());
-      std::printf("  Step 2 / persistence alone (medians of %d rounds: %.2f s / %.2f s): %.2fx\n", rounds, step_s[1],
-                  alone_s[1], step_s[1] / alone_s[1]);
+      const double step_median = step_s[rounds / 2], alone_median = alone_s[rounds / 2];
+      std::printf("  Step 2 / persistence alone (medians of %d rounds: %.2f s / %.2f s): %.2fx\n", rounds, step_median,
+                  alone_median, step_median / alone_median);
     }
     std::fflush(stdout);
   }
