@@ -4,12 +4,15 @@
 // simplify_mesh(): a triangle soup through both complexes. The oracle is the
 // construction: an analytic torus (Betti numbers (1, 1, 0)), optionally with
 // a disjoint sphere, and the output mesh's Euler characteristic and
-// components counted here from its faces.
+// components counted here from its faces. Also simplify_volume() in a rotated
+// or left-handed frame.
 
 #include <CGAL/Topological_simplification/shapes/simplify_mesh.h>
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -175,4 +178,71 @@ TEST_CASE("signed_distance_volume with a shared winding number equals the plain 
   const TS::Scalar_volume b = TS::signed_distance_volume(soup, w, o);
   CHECK(a.size == b.size);
   CHECK(a.values == b.values);
+}
+
+// simplify_volume() in a rotated or left-handed frame: the mesh is the one of
+// the axis-aligned volume moved by origin + D (p - origin), vertex for
+// vertex, and still faces outwards. Oracles: the map computed here, and the
+// signed volume (divergence theorem) of each mesh.
+TEST_CASE("simplify_volume: the mesh is in the volume's world frame", "[mesh][simplify_volume]")
+{
+  TS::Scalar_volume v;
+  v.size = {{26, 22, 18}};
+  v.spacing = {{0.5, 0.55, 0.6}};
+  v.origin = {{-6.5, -6, -5}};
+  v.values.resize(std::size_t(v.number_of_voxels()));
+  for(std::uint64_t k = 0; k < v.size[2]; ++k)
+    for(std::uint64_t j = 0; j < v.size[1]; ++j)
+      for(std::uint64_t i = 0; i < v.size[0]; ++i) {
+        const double x = v.origin[0] + double(i) * v.spacing[0], y = v.origin[1] + double(j) * v.spacing[1],
+                     z = v.origin[2] + double(k) * v.spacing[2];
+        const double q = std::sqrt(x * x + y * y) - 3.2;
+        v.values[v.index(i, j, k)] = std::sqrt(q * q + z * z) - 1.3; // a solid torus
+      }
+  auto signed_volume = [](const TS::Volume_simplification_result::Mesh& m) {
+    double s = 0;
+    for(auto f : m.faces()) {
+      std::vector<TS::Volume_simplification_result::Point> p;
+      for(auto h : CGAL::halfedges_around_face(m.halfedge(f), m))
+        p.push_back(m.point(m.target(h)));
+      for(std::size_t i = 1; i + 1 < p.size(); ++i)
+        s += CGAL::determinant(p[0] - CGAL::ORIGIN, p[i] - CGAL::ORIGIN, p[i + 1] - CGAL::ORIGIN) / 6;
+    }
+    return s;
+  };
+  TS::Volume_simplification_options o;
+  o.target = TS::Target::betti_numbers({1, 0, 0});
+  const auto plain = TS::simplify_volume(v, o);
+  REQUIRE(plain.success());
+  const double plain_volume = signed_volume(plain.mesh);
+  CHECK(plain_volume > 0);
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  // Row-major, columns = axis directions: a rotation about (1,1,1)-ish axes,
+  // and the same with two columns swapped (determinant -1).
+  const std::array<double, 9> rotation{{c, -s, 0, s * c, c * c, -s, s * s, s * c, c}};
+  const std::array<double, 9> left{{rotation[1], rotation[0], rotation[2], rotation[4], rotation[3], rotation[5],
+                                    rotation[7], rotation[6], rotation[8]}};
+  for(const auto& D : {rotation, left}) {
+    TS::Scalar_volume w = v;
+    w.direction = D;
+    const auto r = TS::simplify_volume(w, o);
+    CHECK(r.success());
+    CHECK(r.mesh_report.oriented_outward);
+    CHECK(r.betti == plain.betti);
+    REQUIRE(r.mesh.number_of_vertices() == plain.mesh.number_of_vertices());
+    REQUIRE(r.mesh.number_of_faces() == plain.mesh.number_of_faces());
+    double worst = 0;
+    for(auto x : plain.mesh.vertices()) {
+      const auto& p = plain.mesh.point(x);
+      const double d[3] = {p.x() - v.origin[0], p.y() - v.origin[1], p.z() - v.origin[2]};
+      const auto& q = r.mesh.point(x);
+      const double e[3] = {q.x(), q.y(), q.z()};
+      for(std::size_t row = 0; row < 3; ++row)
+        worst = std::max(worst, std::fabs(e[row] - (v.origin[row] + D[3 * row] * d[0] + D[3 * row + 1] * d[1] +
+                                                     D[3 * row + 2] * d[2])));
+    }
+    CHECK(worst < 1e-12);
+    // A rigid motion or a reflection keeps the enclosed volume; the faces still face outwards.
+    CHECK(signed_volume(r.mesh) == Approx(plain_volume).epsilon(1e-9));
+  }
 }

@@ -203,13 +203,17 @@ TEST_CASE("NRRD: detached header, geometry, skips, text encoding", "[io]")
     v = TS::read_volume(join(dir, "h.nrrd"));
     CHECK(v.spacing == std::array<double, 3>{{0.25, 1, 4}});
     CHECK(v.origin == std::array<double, 3>{{1, 2, 3}});
-    // A rotated frame is approximated: spacing = length of each axis vector.
+    // A rotated frame: spacing = length of each axis vector, direction = its unit vector.
     fixtures::write_file(join(dir, "r.nrrd"),
                          nrrd_header("short", "raw", "big", "2 3 4",
                                      "space directions: (0.6,0.8,0) (-0.8,0.6,0) (0,0,1)\n") + "\n" + raw);
     v = TS::read_volume(join(dir, "r.nrrd"));
     CHECK(v.spacing[0] == Approx(1.0));
     CHECK(v.spacing[1] == Approx(1.0));
+    CHECK(!v.has_identity_direction());
+    const std::array<double, 9> rotation{{0.6, -0.8, 0, 0.8, 0.6, 0, 0, 0, 1}};
+    for(std::size_t e = 0; e < 9; ++e)
+      CHECK(v.direction[e] == Approx(rotation[e]).margin(1e-15));
   }
   SECTION("byte skip, line skip, byte skip -1, key/value pairs and CRLF")
   {
@@ -235,6 +239,177 @@ TEST_CASE("NRRD: detached header, geometry, skips, text encoding", "[io]")
     fixtures::write_file(join(dir, "x.nrrd"), nrrd_header("short", "ascii", "", "2 3 4") + "\n" + text);
     check_volume(TS::read_volume(join(dir, "x.nrrd")), dims, values, "int16");
   }
+}
+
+// Rotated, permuted, sheared and flipped frames: every sample keeps its world
+// position. The oracle is the header's own definition, point (i, j, k) of the
+// file at o + i u0 + j u1 + k u2, computed here; each sample is found by its
+// value (all distinct).
+namespace {
+
+struct Frame
+{
+  std::array<std::array<double, 3>, 3> axes; // world step of index axes 0, 1, 2
+  std::array<double, 3> origin;
+};
+
+void check_frame(const TS::Scalar_volume& v, const Frame& f, const std::array<std::uint64_t, 3>& dims)
+{
+  REQUIRE(v.size == dims);
+  std::size_t wrong = 0;
+  double worst = 0;
+  for(std::uint64_t k = 0; k < dims[2]; ++k)
+    for(std::uint64_t j = 0; j < dims[1]; ++j)
+      for(std::uint64_t i = 0; i < dims[0]; ++i) {
+        const double x = v.value(i, j, k);
+        // File sample n = i0 + d0 (j0 + d1 k0) has value n.
+        const std::uint64_t n = std::uint64_t(x);
+        const std::uint64_t fi = n % dims[0], fj = (n / dims[0]) % dims[1], fk = n / (dims[0] * dims[1]);
+        std::array<double, 3> expected = f.origin;
+        for(std::size_t c = 0; c < 3; ++c)
+          expected[c] += double(fi) * f.axes[0][c] + double(fj) * f.axes[1][c] + double(fk) * f.axes[2][c];
+        const std::array<double, 3> got =
+          v.world_point({{v.origin[0] + double(i) * v.spacing[0], v.origin[1] + double(j) * v.spacing[1],
+                          v.origin[2] + double(k) * v.spacing[2]}});
+        for(std::size_t c = 0; c < 3; ++c)
+          worst = std::max(worst, std::fabs(got[c] - expected[c]));
+        wrong += x != double(n) ? 1 : 0;
+      }
+  CHECK(wrong == 0);
+  CHECK(worst < 1e-12);
+  for(int a = 0; a < 3; ++a)
+    CHECK(v.spacing[std::size_t(a)] > 0);
+}
+
+std::string nrrd_vector(const std::array<double, 3>& u)
+{
+  char b[128];
+  std::snprintf(b, sizeof b, "(%.17g,%.17g,%.17g)", u[0], u[1], u[2]);
+  return b;
+}
+
+std::string numbers(const double* x, std::size_t n)
+{
+  std::string s;
+  for(std::size_t i = 0; i < n; ++i) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%s%.17g", i ? " " : "", x[i]);
+    s += b;
+  }
+  return s;
+}
+
+} // namespace
+
+TEST_CASE("volume frames: rotated, permuted, sheared and flipped axes in NRRD, MetaImage and VTK XML", "[io]")
+{
+  const std::string dir = fixtures::scratch_dir("frames");
+  const std::array<std::uint64_t, 3> dims{{3, 4, 5}};
+  std::vector<double> values(60);
+  std::iota(values.begin(), values.end(), 0.0);
+  const std::string raw = fixtures::encode(Kind::int16, values, true);
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  const std::vector<Frame> frames = {
+    {{{{{0.5, 0, 0}}, {{0, 2, 0}}, {{0, 0, 3}}}}, {{1, 2, 3}}},                // axis-aligned
+    {{{{{0.5 * c, 0.5 * s, 0}}, {{-2 * s, 2 * c, 0}}, {{0, 0, 3}}}}, {{1, -2, 0.5}}}, // rotated about z
+    {{{{{0, 0.5, 0}}, {{2, 0, 0}}, {{0, 0, 3}}}}, {{-1, 0, 4}}},               // x and y swapped: left-handed
+    {{{{{-0.5, 0, 0}}, {{0, -2 * c, 2 * s}}, {{0, 0, 3}}}}, {{0, 0, 0}}},       // flipped, and flipped and rotated
+    {{{{{0.5, 0, 0}}, {{0, 2, 0}}, {{1.5, 0, 3}}}}, {{2, 2, 2}}},              // sheared
+    {{{{{-0.3, -0.4, 0}}, {{0.8, -0.6, 0}}, {{0, 0, -1}}}}, {{5, 5, 5}}},       // LPS-like with a rotation
+  };
+  for(std::size_t t = 0; t < frames.size(); ++t) {
+    const Frame& f = frames[t];
+    INFO("frame " << t);
+    // NRRD: the axis vectors themselves.
+    const std::string nrrd = join(dir, "f" + std::to_string(t) + ".nrrd");
+    fixtures::write_file(nrrd, nrrd_header("short", "raw", "big", "3 4 5",
+                                           "space: 3D-right-handed\nspace directions: " + nrrd_vector(f.axes[0]) + " " +
+                                             nrrd_vector(f.axes[1]) + " " + nrrd_vector(f.axes[2]) +
+                                             "\nspace origin: " + nrrd_vector(f.origin) + "\n") +
+                                 "\n" + raw);
+    check_frame(TS::read_volume(nrrd), f, dims);
+    // MetaImage: lengths as ElementSpacing, unit vectors one after another in TransformMatrix.
+    double length[3], unit[9];
+    for(std::size_t a = 0; a < 3; ++a) {
+      length[a] = std::sqrt(f.axes[a][0] * f.axes[a][0] + f.axes[a][1] * f.axes[a][1] + f.axes[a][2] * f.axes[a][2]);
+      for(std::size_t q = 0; q < 3; ++q)
+        unit[3 * a + q] = f.axes[a][q] / length[a];
+    }
+    const std::string mha = join(dir, "f" + std::to_string(t) + ".mha");
+    fixtures::write_file(mha, metaimage_header("MET_SHORT", true, "3 4 5", "LOCAL",
+                                               "TransformMatrix = " + numbers(unit, 9) + "\nOffset = " +
+                                                 numbers(f.origin.data(), 3) + "\nElementSpacing = " +
+                                                 numbers(length, 3) + "\n") +
+                              raw);
+    check_frame(TS::read_volume(mha), f, dims);
+    // VTK XML: Direction row-major (column a = unit vector of axis a), and an
+    // extent that starts at (1, -2, 3): point (i, j, k) of the file is at
+    // Origin + Direction (Spacing * (index + start)).
+    double row_major[9];
+    for(std::size_t r = 0; r < 3; ++r)
+      for(std::size_t a = 0; a < 3; ++a)
+        row_major[3 * r + a] = unit[3 * a + r];
+    const std::array<long, 6> whole{{1, 3, -2, 1, 3, 7}};
+    Frame g = f; // the Origin attribute is where index 0 would be
+    for(std::size_t q = 0; q < 3; ++q)
+      g.origin[q] = f.origin[q] - 1 * f.axes[0][q] + 2 * f.axes[1][q] - 3 * f.axes[2][q];
+    std::string vti = fixtures::vti_file(
+      Kind::int16, whole, {whole},
+      [&](long i, long j, long k) { return values[std::size_t(i + 3 * (j + 4 * k))]; }, fixtures::Vti_options{},
+      numbers(length, 3), numbers(g.origin.data(), 3));
+    const std::string identity = "Direction=\"1 0 0 0 1 0 0 0 1\"";
+    REQUIRE(vti.find(identity) != std::string::npos); // the fixture's, replaced
+    vti.replace(vti.find(identity), identity.size(), "Direction=\"" + numbers(row_major, 9) + "\"");
+    const std::string vti_path = join(dir, "f" + std::to_string(t) + ".vti");
+    fixtures::write_file(vti_path, vti);
+    check_frame(TS::read_volume(vti_path), f, dims);
+  }
+  // The conventions spelled out: axis 0 along world y, axis 1 along world -x.
+  // MetaImage lists the axis directions one after another; VTK XML's
+  // Direction is row-major, its columns the axis directions.
+  {
+    fixtures::write_file(join(dir, "literal.mha"),
+                         metaimage_header("MET_SHORT", true, "3 4 5", "LOCAL",
+                                          "TransformMatrix = 0 1 0 -1 0 0 0 0 1\nElementSpacing = 2 3 4\n") + raw);
+    std::string vti = fixtures::vti_file(
+      Kind::int16, {{0, 2, 0, 3, 0, 4}}, {{{0, 2, 0, 3, 0, 4}}},
+      [&](long i, long j, long k) { return values[std::size_t(i + 3 * (j + 4 * k))]; }, fixtures::Vti_options{},
+      "2 3 4", "0 0 0");
+    const std::string identity = "Direction=\"1 0 0 0 1 0 0 0 1\"";
+    vti.replace(vti.find(identity), identity.size(), "Direction=\"0 -1 0 1 0 0 0 0 1\"");
+    fixtures::write_file(join(dir, "literal.vti"), vti);
+    for(const std::string name : {"literal.mha", "literal.vti"}) {
+      INFO(name);
+      const TS::Scalar_volume v = TS::read_volume(join(dir, name));
+      // Sample n of the file, at index (i, j, k) = (n % 3, n / 3 % 4, n / 12), is at (-3 j, 2 i, 4 k).
+      std::size_t wrong = 0;
+      for(std::uint64_t k = 0; k < 5; ++k)
+        for(std::uint64_t j = 0; j < 4; ++j)
+          for(std::uint64_t i = 0; i < 3; ++i) {
+            const std::uint64_t n = std::uint64_t(v.value(i, j, k));
+            const std::array<double, 3> w =
+              v.world_point({{v.origin[0] + double(i) * v.spacing[0], v.origin[1] + double(j) * v.spacing[1],
+                              v.origin[2] + double(k) * v.spacing[2]}});
+            wrong += w != std::array<double, 3>{{-3.0 * double(n / 3 % 4), 2.0 * double(n % 3), 4.0 * double(n / 12)}};
+          }
+      CHECK(wrong == 0);
+    }
+  }
+  // A frame that is only flipped comes out as the identity, a rotated one not.
+  CHECK(TS::read_volume(join(dir, "f3.nrrd")).direction[0] == 1.0);
+  CHECK(TS::read_volume(join(dir, "f0.nrrd")).has_identity_direction());
+  CHECK(!TS::read_volume(join(dir, "f1.mha")).has_identity_direction());
+  // Linearly dependent axes and a zero direction are errors naming the file.
+  fixtures::write_file(join(dir, "dep.nrrd"),
+                       nrrd_header("short", "raw", "big", "3 4 5",
+                                   "space directions: (1,0,0) (2,0,0) (0,0,1)\n") + "\n" + raw);
+  check_error(join(dir, "dep.nrrd"), "linearly dependent");
+  fixtures::write_file(join(dir, "zero.mha"), metaimage_header("MET_SHORT", true, "3 4 5", "LOCAL",
+                                                               "TransformMatrix = 1 0 0 0 0 0 0 0 1\n") + raw);
+  check_error(join(dir, "zero.mha"), "zero vector");
+  fixtures::write_file(join(dir, "short.mha"), metaimage_header("MET_SHORT", true, "3 4 5", "LOCAL",
+                                                                "TransformMatrix = 1 0 0 0 1 0\n") + raw);
+  check_error(join(dir, "short.mha"), "TransformMatrix");
 }
 
 TEST_CASE("NRRD: bad inputs", "[io]")

@@ -22,9 +22,11 @@
 #include <CGAL/Topological_simplification/simplification/simplify.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <functional>
 #include <limits>
@@ -92,7 +94,7 @@ struct Volume_simplification_result
   /// (dimension, birth time, death time, active) of every pair of positive
   /// persistence and every essential class of the input (for diagrams).
   std::vector<std::tuple<int, double, double, bool>> input_pairs;
-  Mesh mesh;                                   ///< the output surface, with face property `f:label`
+  Mesh mesh;                                   ///< the output surface in the volume's world frame, with face property `f:label`
   Contouring_statistics contouring;            ///< what the contouring did
   Mesh_check_report mesh_report;               ///< the checks of the mesh
   bool mesh_matches = false;                   ///< the mesh's solid has exactly `betti`
@@ -124,6 +126,22 @@ std::vector<double> padded_values(const Scalar_volume& v, double iso, Inside ins
   return out;
 }
 
+// The mesh, contoured in the grid's index frame, moved to the volume's
+// world frame (Scalar_volume::world_point()); a left-handed frame would
+// turn the faces inwards, so their orientation is reversed then.
+template <class Mesh>
+void to_world_frame(const Scalar_volume& volume, Mesh& mesh)
+{
+  using Point = typename Mesh::Point;
+  for(auto v : mesh.vertices()) {
+    const Point& p = mesh.point(v);
+    const std::array<double, 3> w = volume.world_point({{p.x(), p.y(), p.z()}});
+    mesh.point(v) = Point(w[0], w[1], w[2]);
+  }
+  if(volume.direction_determinant() < 0)
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(mesh);
+}
+
 template <class Index, class Measure>
 void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplification_options& opt, const Measure& measure,
                           Volume_simplification_result& r)
@@ -141,8 +159,12 @@ void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplificati
                      [&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
                          Volume_simplification_result& out) {
                        out.contouring = contour_cubical_shape(K, G, f, out.mesh, copt);
+                       const bool rotated = !volume.has_identity_direction();
+                       if(rotated)
+                         to_world_frame(volume, out.mesh);
                        return std::to_string(out.contouring.vertices) + " vertices, " +
-                              std::to_string(out.contouring.faces) + " faces";
+                              std::to_string(out.contouring.faces) + " faces" +
+                              (rotated ? ", mapped to the volume's frame" : "");
                      });
 }
 
@@ -150,7 +172,8 @@ void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplificati
 
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Simplifies the topology of the iso-surface of `volume` (3D) and extracts
-/// a closed manifold mesh of the result, checked.
+/// a closed manifold mesh of the result, checked, in the volume's world frame
+/// (`origin`, `spacing` and `direction`).
 /// \throws Invalid_input for a 2D volume or invalid options.
 inline Volume_simplification_result simplify_volume(const Scalar_volume& volume,
                                                     const Volume_simplification_options& options)
@@ -160,6 +183,12 @@ inline Volume_simplification_result simplify_volume(const Scalar_volume& volume,
                         "D)");
   if(!std::isfinite(options.iso))
     throw Invalid_input("simplify_volume: the iso value is not finite");
+  for(double x : volume.direction)
+    if(!std::isfinite(x))
+      throw Invalid_input("simplify_volume: the volume's direction matrix is not finite");
+  if(!(std::fabs(volume.direction_determinant()) > 1e-6))
+    throw Invalid_input("simplify_volume: the volume's direction matrix is singular (its columns are the unit "
+                        "vectors of the index axes)");
   Volume_simplification_result r;
   std::uint64_t cells = 1;
   for(int a = 0; a < 3; ++a)

@@ -21,9 +21,15 @@ namespace Topological_simplification {
 
 /// \ingroup PkgTopologicalSimplificationShapes
 /// A scalar field sampled at the vertices of a regular grid of `size[0] x size[1] x size[2]`
-/// points. Point `(i,j,k)` is at `origin + (i spacing[0], j spacing[1], k spacing[2])` and its
-/// value is `values[i + size[0] (j + size[1] k)]` (x varies fastest). A 2D image has
+/// points. Point `(i,j,k)` is at `origin + D (i spacing[0], j spacing[1], k spacing[2])`,
+/// where the columns of `D = direction` are the unit vectors of the index axes in world
+/// coordinates (the identity unless the file gives a rotated, permuted or sheared frame), and
+/// its value is `values[i + size[0] (j + size[1] k)]` (x varies fastest). A 2D image has
 /// `dimension == 2` and `size[2] == 1`.
+///
+/// Code that reads only `origin` and `spacing` sees the grid in its index frame; that is the
+/// world frame exactly when `has_identity_direction()`. `simplify_volume()` contours in the
+/// index frame and maps the mesh to the world frame with `world_point()`.
 ///
 /// Values are stored as `double`: exact for every sample type up to 32-bit integers and
 /// float64; 64-bit integers above 2^53 in magnitude are rounded. Readers never return NaN or
@@ -34,6 +40,10 @@ struct Scalar_volume
   std::array<std::uint64_t, 3> size{{0, 0, 0}};     ///< points per axis, x first; trailing 1 in 2D
   std::array<double, 3> spacing{{1.0, 1.0, 1.0}};   ///< distance between points per axis, > 0
   std::array<double, 3> origin{{0.0, 0.0, 0.0}};    ///< position of point (0,0,0)
+  /// Row-major 3x3 matrix whose column `a` is the unit vector of index axis `a` in world
+  /// coordinates; its determinant is not 0 (the readers check it), and it is negative for a
+  /// left-handed frame.
+  std::array<double, 9> direction{{1, 0, 0, 0, 1, 0, 0, 0, 1}};
   std::vector<double> values;                       ///< x fastest, then y, then z
   std::string source_type;                          ///< sample type in the file: "uint8", "int16", "float32", ...
 
@@ -48,6 +58,30 @@ struct Scalar_volume
 
   /// Value at point `(i,j,k)` (unchecked).
   double value(std::uint64_t i, std::uint64_t j, std::uint64_t k = 0) const { return values[index(i, j, k)]; }
+  /// The determinant of `direction`: negative for a left-handed frame.
+  double direction_determinant() const
+  {
+    const auto& d = direction;
+    return d[0] * (d[4] * d[8] - d[5] * d[7]) - d[1] * (d[3] * d[8] - d[5] * d[6]) +
+           d[2] * (d[3] * d[7] - d[4] * d[6]);
+  }
+  /// Whether `direction` is the identity: the index frame is the world frame.
+  bool has_identity_direction() const
+  {
+    return direction == std::array<double, 9>{{1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  }
+  /// The world position of a point `p` given in the index frame (`origin + (i spacing[0],
+  /// j spacing[1], k spacing[2])` for point `(i,j,k)`, at any real `i, j, k`): `origin +
+  /// D (p - origin)`.
+  std::array<double, 3> world_point(const std::array<double, 3>& p) const
+  {
+    const double d[3] = {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]};
+    std::array<double, 3> w;
+    for(int r = 0; r < 3; ++r)
+      w[std::size_t(r)] = origin[std::size_t(r)] + direction[std::size_t(3 * r)] * d[0] +
+                          direction[std::size_t(3 * r + 1)] * d[1] + direction[std::size_t(3 * r + 2)] * d[2];
+    return w;
+  }
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes

@@ -10,6 +10,8 @@
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
 
+#include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,8 +60,9 @@ inline std::optional<Sample_type> metaimage_type(std::string_view value)
 /// MET_ULONG_LONG, MET_FLOAT, MET_DOUBLE; byte order from `BinaryDataByteOrderMSB` or
 /// `ElementByteOrderMSB`; spacing from `ElementSpacing` (else `ElementSize`); origin from
 /// `Offset`, `Origin` or `Position`; `HeaderSize` (-1: data at the end of the file).
-/// `ElementNumberOfChannels` must be 1; `TransformMatrix` is ignored (the grid keeps its index
-/// axes).
+/// `ElementNumberOfChannels` must be 1. `TransformMatrix` (or `Rotation`, `Orientation`) gives
+/// the `direction`: its numbers `3a` to `3a+2` are the direction of index axis `a`, as ITK
+/// reads them.
 ///
 /// \throws Volume_read_error on any unsupported or inconsistent header, missing or truncated
 /// data, NaN or infinite values.
@@ -72,7 +75,7 @@ inline Scalar_volume read_metaimage(const std::string& path, const Volume_read_o
 
   std::optional<std::uint64_t> ndims;
   std::optional<Sample_type> type;
-  std::vector<std::string_view> dims_w, spacing_w, size_w, origin_w;
+  std::vector<std::string_view> dims_w, spacing_w, size_w, origin_w, matrix_w;
   std::string data_file;
   bool binary = true, compressed = false, msb = false, have_data_file = false;
   std::optional<std::uint64_t> compressed_size;
@@ -103,6 +106,8 @@ inline Scalar_volume read_metaimage(const std::string& path, const Volume_read_o
       size_w = words(value);
     else if(key == "offset" || key == "origin" || key == "position")
       origin_w = words(value);
+    else if(key == "transformmatrix" || key == "rotation" || key == "orientation")
+      matrix_w = words(value);
     else if(key == "binarydata")
       binary = metaimage_bool(file, value, "BinaryData");
     else if(key == "binarydatabyteordermsb" || key == "elementbyteordermsb")
@@ -143,6 +148,20 @@ inline Scalar_volume read_metaimage(const std::string& path, const Volume_read_o
   if(!origin_w.empty()) {
     const std::vector<double> o = parse_list(file, origin_w, 3, "Offset", parse_finite);
     std::copy(o.begin(), o.end(), origin.begin());
+  }
+  // TransformMatrix: the direction of index axis a is its numbers 3a..3a+2
+  // (as ITK reads it; the step of axis a is spacing[a] times it).
+  std::array<std::array<double, 3>, 3> axes{};
+  for(std::size_t a = 0; a < 3; ++a)
+    axes[a][a] = spacing[a];
+  if(!matrix_w.empty()) {
+    const std::vector<double> m = parse_list(file, matrix_w, 9, "TransformMatrix", parse_finite);
+    for(std::size_t a = 0; a < 3; ++a) {
+      if(m[3 * a] == 0 && m[3 * a + 1] == 0 && m[3 * a + 2] == 0)
+        file.fail("TransformMatrix: the direction of axis " + std::to_string(a) + " is the zero vector");
+      for(std::size_t c = 0; c < 3; ++c)
+        axes[a][c] = spacing[a] * m[3 * a + c];
+    }
   }
 
   std::optional<Input_file> detached;
@@ -185,7 +204,7 @@ inline Scalar_volume read_metaimage(const std::string& path, const Volume_read_o
       offset += std::uint64_t(header_size);
     v = read_samples(data, offset, grid, *type, order);
   }
-  set_geometry(file, v, spacing, origin);
+  set_geometry(file, v, axes, origin);
   return v;
 }
 

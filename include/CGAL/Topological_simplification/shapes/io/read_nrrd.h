@@ -97,12 +97,13 @@ inline std::vector<std::vector<double>> nrrd_vectors(const Input_file& f, std::s
 /// `gzip`/`gz` and `text`/`ascii`; every NRRD spelling of the types int8 ... uint64, float,
 /// double; `endian` little or big.
 ///
-/// Geometry: `space directions` give the spacing as the length of each axis vector and
-/// `space origin` the origin; otherwise `spacings` (`nan` means 1) and `axis mins`. A rotated
-/// or permuted frame is approximated by its axis-aligned counterpart (the grid keeps its own
-/// index axes; the topology does not change). A flipped axis (a negative `spacings` entry, or
-/// an axis vector pointing mostly backwards along its own axis, as in LPS frames) has its points
-/// reordered so that each keeps its position and the spacing is positive.
+/// Geometry: `space directions` give the spacing as the length of each axis vector and the
+/// `direction` as its unit vector (a rotated, permuted or sheared frame is kept exactly when
+/// the space is 3D; in a space of another dimension only the lengths are used), and
+/// `space origin` the origin; otherwise `spacings` (`nan` means 1) and `axis mins`. A flipped
+/// axis (a negative `spacings` entry, or an axis vector pointing mostly backwards along its own
+/// axis, as in LPS frames) has its points reordered so that each keeps its position and the
+/// spacing is positive.
 ///
 /// \throws Volume_read_error on any unsupported or inconsistent header, missing or truncated
 /// data, NaN or infinite values.
@@ -196,10 +197,17 @@ inline Scalar_volume read_nrrd(const std::string& path, const Volume_read_option
   const Grid grid = check_grid(file, sizes, *type, options);
 
   std::array<double, 3> spacing{{1, 1, 1}}, origin{{0, 0, 0}};
+  // The axis vectors, when every one has 3 components (a 3D space).
+  std::optional<std::array<std::array<double, 3>, 3>> axes;
   if(!directions_s.empty()) {
     const auto dirs = nrrd_vectors(file, directions_s, "space directions");
     if(dirs.size() != 3)
       file.fail("space directions: 3 vectors expected, " + std::to_string(dirs.size()) + " found");
+    if(dirs[0].size() == 3 && dirs[1].size() == 3 && dirs[2].size() == 3) {
+      axes.emplace();
+      for(std::size_t a = 0; a < 3; ++a)
+        std::copy(dirs[a].begin(), dirs[a].end(), (*axes)[a].begin());
+    }
     for(int a = 0; a < 3; ++a) {
       double n2 = 0;
       for(double c : dirs[a])
@@ -292,7 +300,10 @@ inline Scalar_volume read_nrrd(const std::string& path, const Volume_read_option
       offset += std::uint64_t(byte_skip);
     v = read_samples(data, offset, grid, *type, order);
   }
-  set_geometry(file, v, spacing, origin);
+  if(axes)
+    set_geometry(file, v, *axes, origin);
+  else
+    set_geometry(file, v, spacing, origin);
   return v;
 }
 

@@ -17,6 +17,7 @@
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 
+#include <array>
 #include <optional>
 #include <istream>
 #include <streambuf>
@@ -241,7 +242,8 @@ inline std::array<std::int64_t, 6> vti_extent(const Input_file& f, const std::st
 
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Reads a VTK XML image data file (`.vti`, `type="ImageData"`): `WholeExtent`, `Origin`,
-/// `Spacing` (`Direction` is ignored: the grid keeps its index axes), and one or several
+/// `Spacing`, `Direction` (the `direction` of the volume: a row-major matrix whose column `a`
+/// is the direction of index axis `a`), and one or several
 /// `Piece`s placed by their `Extent`. The array read is the point data's active scalars
 /// (`PointData Scalars="name"`), else its first one-component array; a file with cell data
 /// only gives one sample per cell, at the cell centres. Every encoding VTK writes: `ascii`,
@@ -374,6 +376,13 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
   if(const auto o = xml_attribute(*image, "Origin")) {
     const std::vector<double> v = parse_list(file, words(*o), 3, "Origin", parse_finite);
     std::copy(v.begin(), v.end(), origin.begin());
+  }
+  // Direction: a row-major 3x3 matrix whose column a is the direction of
+  // index axis a (VTK 9); point = Origin + Direction (Spacing * index).
+  std::array<double, 9> direction{{1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  if(const auto d = xml_attribute(*image, "Direction")) {
+    const std::vector<double> v = parse_list(file, words(*d), 9, "Direction", parse_finite);
+    std::copy(v.begin(), v.end(), direction.begin());
   }
 
   // The pieces, and in each the array: the same kind (point or cell data)
@@ -560,15 +569,19 @@ inline Scalar_volume read_vti(const std::string& path, const Volume_read_options
     if(!covered[p])
       file.fail("the Pieces do not cover the WholeExtent " + shown(*whole_text) + ": sample " + std::to_string(p) +
                 " is in none");
-  // Point (i, j, k) of the extent is at Origin + Spacing * index; a cell
-  // sample at the centre of its cell.
-  std::array<double, 3> first;
-  for(int a = 0; a < 3; ++a) {
-    const bool flat = whole[std::size_t(2 * a + 1)] == whole[std::size_t(2 * a)];
-    first[std::size_t(a)] = origin[std::size_t(a)] +
-                            spacing[std::size_t(a)] * (double(whole[std::size_t(2 * a)]) + (cells && !flat ? 0.5 : 0.0));
+  // Point (i, j, k) of the extent is at Origin + Direction (Spacing *
+  // index); a cell sample at the centre of its cell.
+  std::array<std::array<double, 3>, 3> axes;
+  std::array<double, 3> first = origin;
+  for(std::size_t a = 0; a < 3; ++a) {
+    const bool flat = whole[2 * a + 1] == whole[2 * a];
+    const double start = double(whole[2 * a]) + (cells && !flat ? 0.5 : 0.0);
+    for(std::size_t c = 0; c < 3; ++c) {
+      axes[a][c] = spacing[a] * direction[3 * c + a];
+      first[c] += start * axes[a][c];
+    }
   }
-  set_geometry(file, v, spacing, first);
+  set_geometry(file, v, axes, first);
   return v;
 }
 

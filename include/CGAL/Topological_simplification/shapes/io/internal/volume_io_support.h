@@ -17,6 +17,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -692,24 +693,66 @@ inline void flip_axis(Scalar_volume& v, int a)
       }
 }
 
-// The spacing and origin of the grid. A negative spacing is a flipped axis
-// (point i at origin + spacing * i): the points are reordered along it, so
-// that the spacing is positive and every point keeps its position.
+// The geometry of the grid from the world step vector of each index axis
+// (point (i,j,k) at origin + i axes[0] + j axes[1] + k axes[2]): spacing =
+// its length, direction column = its unit vector. An axis whose vector
+// points mostly backwards along its own axis (a negative spacing, or an LPS
+// frame) is flipped: its points are reordered and its vector reversed, so
+// that every point keeps its position and a frame that is only flipped
+// comes out as the identity.
+inline void set_geometry(const Input_file& f, Scalar_volume& v, const std::array<std::array<double, 3>, 3>& axes,
+                         const std::array<double, 3>& origin)
+{
+  std::array<double, 3> o = origin;
+  for(int a = 0; a < 3; ++a)
+    if(!std::isfinite(o[std::size_t(a)]))
+      f.fail("origin along axis " + std::to_string(a) + " is not finite");
+  std::array<std::array<double, 3>, 3> u = axes;
+  for(std::size_t a = 0; a < 3; ++a) {
+    std::array<double, 3>& w = u[a];
+    const double along = w[a];
+    // hypot: exact for one non-zero component, no overflow or underflow.
+    const double length = std::hypot(w[0], w[1], w[2]);
+    const bool aligned = w[(a + 1) % 3] == 0 && w[(a + 2) % 3] == 0;
+    if(aligned) // the message of a spacing, as the file gives one
+      v.spacing[a] = checked_spacing(f, along, "spacing along axis " + std::to_string(a));
+    else if(!std::isfinite(length) || length == 0)
+      f.fail("the step vector of axis " + std::to_string(a) + " is not finite and non-zero");
+    else
+      v.spacing[a] = length;
+    const bool flipped = along < 0 && std::fabs(along) * std::sqrt(2.0) > length;
+    if(flipped) {
+      for(std::size_t c = 0; c < 3; ++c)
+        if(w[c] != 0) { // (a zero component keeps the sign of the origin's zero)
+          o[c] += w[c] * double(v.size[a] - 1);
+          w[c] = -w[c];
+        }
+      for(int c = 0; c < 3; ++c)
+        if(!std::isfinite(o[std::size_t(c)]))
+          f.fail("origin along axis " + std::to_string(c) + " is not finite once the flipped axis is reversed");
+      flip_axis(v, int(a));
+    }
+    for(std::size_t c = 0; c < 3; ++c) // column a, row c; +0 rather than -0
+      v.direction[3 * c + a] = w[c] == 0 ? 0.0 : w[c] / length;
+  }
+  v.origin = o;
+  const double det = v.direction_determinant();
+  if(!(std::fabs(det) > 1e-6)) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%g", det);
+    f.fail("the axis directions are linearly dependent (determinant " + std::string(b) + ")");
+  }
+}
+
+// The same for an axis-aligned grid: axis a steps by spacing[a] along world
+// axis a (a negative spacing is a flipped axis).
 inline void set_geometry(const Input_file& f, Scalar_volume& v, const std::array<double, 3>& spacing,
                          const std::array<double, 3>& origin)
 {
-  for(int a = 0; a < 3; ++a) {
-    v.spacing[a] = checked_spacing(f, spacing[a], "spacing along axis " + std::to_string(a));
-    if(!std::isfinite(origin[a]))
-      f.fail("origin along axis " + std::to_string(a) + " is not finite");
-    v.origin[a] = origin[a];
-    if(spacing[a] < 0) {
-      v.origin[a] = origin[a] + spacing[a] * double(v.size[a] - 1);
-      if(!std::isfinite(v.origin[a]))
-        f.fail("origin along axis " + std::to_string(a) + " is not finite once the flipped axis is reversed");
-      flip_axis(v, a);
-    }
-  }
+  std::array<std::array<double, 3>, 3> axes{};
+  for(int a = 0; a < 3; ++a)
+    axes[std::size_t(a)][std::size_t(a)] = spacing[std::size_t(a)];
+  set_geometry(f, v, axes, origin);
 }
 
 } // namespace volume_io
