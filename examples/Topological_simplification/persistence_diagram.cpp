@@ -6,8 +6,9 @@
 // numbers of the shape {f < 0}, and optionally a CSV of the pairs, a JSON
 // summary and an SVG picture.
 //
-//   persistence_diagram INPUT.npy [--iso V] [--inside below|above]
+//   persistence_diagram INPUT [--iso V] [--inside below|above]
 //                       [--pairs P.csv] [--summary S.json] [--diagram D.svg]
+//                       [--raw-dims X,Y,Z --raw-type T [--raw-endian little|big]]
 //
 // Times are filtration times: value - iso (inside below) or iso - value
 // (inside above). Exit codes: 0 done, 2 bad input or usage.
@@ -47,6 +48,7 @@ struct Options
   std::string input, pairs, summary, diagram;
   double iso = 0;
   std::string inside = "below";
+  std::string raw_dims, raw_type, raw_endian = "little";
 };
 
 // Fails with the one-line message the tool prints for an unwritable output.
@@ -154,8 +156,9 @@ int run(const TS::Scalar_volume& volume, const Options& opt, nlohmann::json& sum
 int main(int argc, char** argv)
 {
   Options opt;
-  CLI::App app{"The persistence diagram of the lower-star filtration of a 2D or 3D scalar field "
-               "(NumPy .npy; also NRRD, MetaImage, MRC, VTK)."};
+  CLI::App app{"The persistence diagram of the lower-star filtration of a 2D or 3D scalar field: NumPy (.npy), "
+               "NRRD, MetaImage, MRC/CCP4, legacy VTK, VTK XML image data (.vti), VolVis SLC, or RAW (.raw with "
+               "--raw-dims and --raw-type)."};
   app.add_option("INPUT", opt.input, "input field")->required();
   app.add_option("--iso", opt.iso, "iso value (default 0)");
   app.add_option("--inside", opt.inside, "which side of the iso value is the shape")
@@ -163,7 +166,12 @@ int main(int argc, char** argv)
   app.add_option("--pairs", opt.pairs, "CSV of the pairs: dim,birth,death,birth_cell,death_cell,active");
   app.add_option("--summary", opt.summary, "JSON summary: cells, Betti numbers, pair counts, timings, memory");
   app.add_option("--diagram", opt.diagram, "SVG picture of the diagram");
-  app.footer("Example:\n  persistence_diagram ct.npy --iso 300 --inside above --diagram d.svg --pairs p.csv\n"
+  app.add_option("--raw-dims", opt.raw_dims, "RAW input: X,Y,Z (Z = 1 for a 2D image)");
+  app.add_option("--raw-type", opt.raw_type, "RAW input: uint8|int8|uint16|int16|uint32|int32|float32|float64");
+  app.add_option("--raw-endian", opt.raw_endian, "RAW input: little (default) or big")
+    ->check(CLI::IsMember({"little", "big"}));
+  app.footer("Examples:\n  persistence_diagram ct.npy --iso 300 --inside above --diagram d.svg --pairs p.csv\n"
+             "  persistence_diagram skull.raw --raw-dims 256,256,256 --raw-type uint8 --iso 60 --inside above\n"
              "Exit codes: 0 done, 2 bad input or usage.");
   try {
     app.parse(argc, argv);
@@ -174,7 +182,10 @@ int main(int argc, char** argv)
     return 2;
   }
   try {
-    const TS::Scalar_volume volume = TS::read_volume(opt.input);
+    TS::Volume_read_options ropt;
+    if(!opt.raw_dims.empty() || !opt.raw_type.empty())
+      ropt = TS::raw_read_options(opt.raw_dims, opt.raw_type, opt.raw_endian);
+    const TS::Scalar_volume volume = TS::read_volume(opt.input, ropt);
     nlohmann::json summary;
     int rc = volume.dimension == 2 ? run<2>(volume, opt, summary) : run<3>(volume, opt, summary);
     if(!opt.summary.empty()) {

@@ -169,6 +169,23 @@ TEST_CASE("persistence_diagram: active pairs are the Betti numbers of the shape"
     const std::string svg = fixtures::read_file(dir + "/d.svg");
     CHECK_THAT(svg, Catch::StartsWith("<?xml") || Catch::StartsWith("<svg"));
     CHECK_THAT(svg, Catch::Contains("</svg>"));
+    // The same field as a headerless RAW file (big-endian float64): the same Betti numbers.
+    if(t < 2) {
+      const std::string raw = dir + "/field" + std::to_string(t) + ".raw";
+      fixtures::write_file(raw, fixtures::encode(fixtures::Kind::float64, values, true));
+      const std::string raw_command = exe + " " + raw + " --raw-dims " + std::to_string(nx) + "," +
+                                      std::to_string(ny) + "," + std::to_string(nz) +
+                                      " --raw-type float64 --raw-endian big --summary " + dir + "/r.json";
+      const Run rr = run(raw_command, dir);
+      INFO(raw_command << "\n" << rr.err);
+      REQUIRE(rr.exit_code == 0);
+      CHECK_THAT(fixtures::read_file(dir + "/r.json"), Catch::Contains(betti));
+      // Without its dimensions a RAW file is refused in one line naming it.
+      const Run missing = run(exe + " " + raw, dir);
+      CHECK(missing.exit_code == 2);
+      CHECK(count_lines(missing.err) == 1);
+      CHECK_THAT(missing.err, Catch::Contains("field" + std::to_string(t) + ".raw"));
+    }
   }
 }
 
