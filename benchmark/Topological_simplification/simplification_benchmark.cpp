@@ -33,8 +33,7 @@ int main(int argc, char** argv)
     sizes = {128, 192};
   std::printf("Step 2 on a smooth random float field (scale 6 voxels, iso 0), target (1, 0, 0)\n");
   for(std::uint64_t n : sizes) {
-    // Persistence alone before and after Step 2, so that the ratio is taken
-    // against their mean (the load of a shared host drifts within a run).
+    // Persistence alone, timed in a process of its own (one round).
     auto alone = [&]() {
       return run_isolated([&]() {
         const TS::Cubical_complex<3> grid({n, n, n});

@@ -196,36 +196,37 @@ inline Scalar_volume read_nrrd(const std::string& path, const Volume_read_option
   const std::vector<std::uint64_t> sizes = parse_list(file, sizes_w, 3, "sizes", parse_u64);
   const Grid grid = check_grid(file, sizes, *type, options);
 
-  std::array<double, 3> spacing{{1, 1, 1}}, origin{{0, 0, 0}};
-  // The axis vectors, when every one has 3 components (a 3D space).
-  std::optional<std::array<std::array<double, 3>, 3>> axes;
+  // The world step of each index axis: the vectors themselves in a 3D
+  // space; otherwise a signed length along the axis (negative: flipped).
+  std::array<std::array<double, 3>, 3> axes{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
+  std::array<double, 3> origin{{0, 0, 0}};
   if(!directions_s.empty()) {
     const auto dirs = nrrd_vectors(file, directions_s, "space directions");
     if(dirs.size() != 3)
       file.fail("space directions: 3 vectors expected, " + std::to_string(dirs.size()) + " found");
-    if(dirs[0].size() == 3 && dirs[1].size() == 3 && dirs[2].size() == 3) {
-      axes.emplace();
-      for(std::size_t a = 0; a < 3; ++a)
-        std::copy(dirs[a].begin(), dirs[a].end(), (*axes)[a].begin());
-    }
-    for(int a = 0; a < 3; ++a) {
+    const bool three = dirs[0].size() == 3 && dirs[1].size() == 3 && dirs[2].size() == 3;
+    for(std::size_t a = 0; a < 3; ++a) {
+      if(three) {
+        std::copy(dirs[a].begin(), dirs[a].end(), axes[a].begin());
+        continue;
+      }
       double n2 = 0;
       for(double c : dirs[a])
         n2 += c * c;
-      spacing[a] = dirs[a].empty() ? 1.0 : std::sqrt(n2);
+      double length = dirs[a].empty() ? 1.0 : std::sqrt(n2);
       // An axis vector pointing mostly backwards along its own axis is a flipped axis.
-      if(std::size_t(a) < dirs[a].size() && dirs[a][std::size_t(a)] < 0 &&
-         dirs[a][std::size_t(a)] * dirs[a][std::size_t(a)] * 2 > n2)
-        spacing[a] = -spacing[a];
+      if(a < dirs[a].size() && dirs[a][a] < 0 && dirs[a][a] * dirs[a][a] * 2 > n2)
+        length = -length;
+      axes[a][a] = length;
     }
   } else if(!spacings_w.empty()) {
     if(spacings_w.size() != 3)
       file.fail("spacings: 3 values expected, " + std::to_string(spacings_w.size()) + " found");
-    for(int a = 0; a < 3; ++a) {
+    for(std::size_t a = 0; a < 3; ++a) {
       double s = 0;
       if(!to_double(spacings_w[a], s))
         file.fail("spacings: " + shown(spacings_w[a]) + " is not a number");
-      spacing[a] = std::isnan(s) ? 1.0 : s;
+      axes[a][a] = std::isnan(s) ? 1.0 : s;
     }
   }
   if(!origin_s.empty()) {
@@ -300,10 +301,7 @@ inline Scalar_volume read_nrrd(const std::string& path, const Volume_read_option
       offset += std::uint64_t(byte_skip);
     v = read_samples(data, offset, grid, *type, order);
   }
-  if(axes)
-    set_geometry(file, v, *axes, origin);
-  else
-    set_geometry(file, v, spacing, origin);
+  set_geometry(file, v, axes, origin);
   return v;
 }
 
