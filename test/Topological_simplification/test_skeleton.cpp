@@ -195,9 +195,10 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
   auto shape = [&](Cell c) { return F.is_negative(std::size_t(c)); };
   const auto shape_betti = toposimp_test::z2_betti_numbers(K, shape);
 
-  // The state word of the complex (a byte on small cubical grids), and the
-  // 32-bit one as a reference: the same collapse.
-  TS::internal::Skeleton<std::uint32_t, typename TS::internal::Skeleton_state<Complex>::type> S(F);
+  // The skeleton of the complex (on small cubical grids a byte per cell,
+  // partners as step codes), and 32-bit words with an array of partner
+  // ids as a reference: the same collapse.
+  TS::internal::Skeleton_for<Complex, std::uint32_t> S(F);
   S.template collapse<Shape_side>(K, F, protect_shape);
   S.template collapse<Background_side>(K, F, protect_background);
   TS::internal::Skeleton<std::uint32_t, std::uint32_t> R(F);
@@ -224,7 +225,7 @@ void check_skeletons(const Complex& K, std::mt19937_64& rng)
   // the collapse, or first, or one side at a time (as Algorithm 1 does
   // beside the persistence) from nothing or after a collapse: the same
   // collapse, word for word.
-  using Skeleton = TS::internal::Skeleton<std::uint32_t, typename TS::internal::Skeleton_state<Complex>::type>;
+  using Skeleton = TS::internal::Skeleton_for<Complex, std::uint32_t>;
   for(int variant = 0; variant < 8; ++variant) {
     const bool two = variant & 1;
     const int setup = variant >> 1;
@@ -280,7 +281,7 @@ template <class Complex>
 void check_partial_skeletons(const Complex& K, std::mt19937_64& rng)
 {
   using Cell = typename Complex::Cell;
-  using Skeleton = TS::internal::Skeleton<std::uint32_t, typename TS::internal::Skeleton_state<Complex>::type>;
+  using Skeleton = TS::internal::Skeleton_for<Complex, std::uint32_t>;
   std::set<std::uint32_t> protect_shape, protect_background;
   const auto F = random_filtration(K, rng, 2, protect_shape, protect_background);
   const std::size_t n = F.size();
@@ -361,6 +362,10 @@ TEST_CASE("skeletons keep the topology and the protected cells; generating sets"
     INFO("simplicial trial " << t);
     check_skeletons(toposimp_test::kuhn_triangulation<3>({4, 3, 3}), rng);
     check_skeletons(TS::Cubical_complex<1>({15}), rng);
+    // A flat axis: two axes have the same stride, so a step code may name
+    // either (both decode to the same cell).
+    check_skeletons(TS::Cubical_complex<3>({1, 6, 5}), rng);
+    check_skeletons(TS::Cubical_complex<3>({5, 1, 6}), rng);
   }
 }
 

@@ -135,7 +135,7 @@ int main(int argc, char** argv)
   {
     // Partial skeletons (the later iterations): both sides collapsed in
     // regions, side by side, twice over, equal one side after the other.
-    using Skeleton = TS::internal::Skeleton<std::uint32_t, TS::internal::Skeleton_state<TS::Cubical_complex<3>>::type>;
+    using Skeleton = TS::internal::Skeleton_for<TS::Cubical_complex<3>, std::uint32_t>;
     std::vector<std::size_t> seeds;
     for(std::size_t i = 1; i <= 16; ++i)
       seeds.push_back(F.cell(i * (F.size() - 1) / 17));

@@ -148,7 +148,7 @@ Simplification_result<Index> simplify(const Complex& complex, Filtration<Index>&
   // of Proposition 5.1 failed.
   bool skip_dimension_0 = false, prediction_failed = false;
   const bool two_threads = internal::use_second_thread(F.size(), np.threads);
-  using Skeleton = internal::Skeleton<Index, typename internal::Skeleton_state<Complex>::type>;
+  using Skeleton = internal::Skeleton_for<Complex, Index>;
   // Kept from one iteration to the next: their arrays are reset, not
   // allocated (and faulted in) again.
   Skeleton S;

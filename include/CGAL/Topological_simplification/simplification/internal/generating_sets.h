@@ -65,9 +65,9 @@ private:
 };
 
 // Appends the generating set of `seed` (isolated in `S`) to `out`.
-template <class Side, class Complex, class Index, class State>
-void append_generating_set(const Complex& K, const Filtration<Index>& F, const Skeleton<Index, State>& S, std::size_t seed,
-                           Cell_marker& marker, Cell_sets<Index>& out)
+template <class Side, class Complex, class Index, class State, int StepAxes>
+void append_generating_set(const Complex& K, const Filtration<Index>& F, const Skeleton<Index, State, StepAxes>& S,
+                           std::size_t seed, Cell_marker& marker, Cell_sets<Index>& out)
 {
   using Cell = typename Complex::Cell;
   std::vector<Index>& cells = out.open();
@@ -84,7 +84,7 @@ void append_generating_set(const Complex& K, const Filtration<Index>& F, const S
       // Up-neighbours of removed cells were removed before them, so every
       // cell reached here belongs to a removed pair.
       const Index partner = S.partner(t);
-      if(partner == Skeleton<Index, State>::no_partner)
+      if(partner == Skeleton<Index, State, StepAxes>::no_partner)
         throw std::logic_error("Topological_simplification: generating set reached a cell of the skeleton");
       if(!marker.test_and_set(std::size_t(partner)))
         cells.push_back(partner);

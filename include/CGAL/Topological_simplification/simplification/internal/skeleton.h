@@ -11,10 +11,13 @@
 //
 // Data: per side, one state word per cell (alive, protected, on-this-side,
 // swept and waited-on flags, and the number of alive up-neighbours on the
-// same side; a byte on cubical grids up to 3D, 32 bits otherwise), and one
-// partner id per cell. Each side reads and writes only its own words and the partners of
-// its own cells, so the two collapses can run at the same time on two
-// threads with the same result as one after the other;
+// same side; a byte on cubical grids up to 3D, 32 bits otherwise), and the
+// partner of each removed cell: on cubical grids a step code in the bits
+// of the count, which a removed cell no longer needs, so that a removal
+// writes no cache line besides the words that the collapse reads anyway;
+// otherwise an id per cell. Each side reads and writes only its own words
+// and the partners of its own cells, so the two collapses can run at the
+// same time on two threads with the same result as one after the other;
 // candidates come from a sweep in priority order plus a heap of the cells
 // that an earlier removal made collapsible again. The sweep is memory
 // bound (cells in priority order are scattered): positions are read only
@@ -29,6 +32,7 @@
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <queue>
@@ -82,33 +86,42 @@ struct Background_side
 // The state word of a cell: 32 bits in general; one byte on cubical grids
 // of dimension <= 3, where a cell has at most 6 facets and 6 co-facets, so
 // that the words that the collapse reads at random are 4 times denser.
+// On a cubical grid of dimension D (`step_axes`), the partner of a removed
+// cell is one step away along one axis: 2D codes of the axis and the sign.
 template <class Complex>
 struct Skeleton_state
 {
   using type = std::uint32_t;
+  static constexpr int step_axes = 0; // partners are ids
 };
 template <int D>
 struct Skeleton_state<Cubical_complex<D>>
 {
   using type = std::conditional_t<(2 * D <= 7), std::uint8_t, std::uint32_t>;
+  static constexpr int step_axes = D;
 };
 
-// State of the collapses of both sides.
-template <class Index, class State = std::uint32_t>
+// State of the collapses of both sides. With `StepAxes` > 0 (only for a
+// cubical grid of that dimension, see Skeleton_state) the partners are
+// step codes in the state words; otherwise ids in an array.
+template <class Index, class State = std::uint32_t, int StepAxes = 0>
 class Skeleton
 {
   static_assert(std::is_unsigned<State>::value, "the state word is an unsigned integer");
   static constexpr int bits = int(8 * sizeof(State));
+  static constexpr bool coded = StepAxes > 0;
 
 public:
   // From the top: alive, protected, on this side (so that side tests read
   // the word that the collapse reads anyway instead of the filtration's
   // position array), passed by the sweep, waited on (an up-neighbour was
   // swept and found no facet to collapse with, see try_collapse()); the low
-  // bits count the alive up-neighbours on the same side.
+  // bits count the alive up-neighbours on the same side (in a removed cell
+  // with step codes: the code of its partner, see step_code()).
   static constexpr State alive_bit = State(State(1) << (bits - 1)), protected_bit = State(State(1) << (bits - 2)),
                          on_side_bit = State(State(1) << (bits - 3)), swept_bit = State(State(1) << (bits - 4)),
                          waited_on_bit = State(State(1) << (bits - 5)), count_mask = State(waited_on_bit - 1);
+  static_assert(2 * StepAxes <= int(count_mask), "the state word is too small for the step codes");
   static constexpr Index no_partner = std::numeric_limits<Index>::max();
 
   bool is_alive(std::size_t c) const { return (word(c) & alive_bit) != 0; }
@@ -116,7 +129,19 @@ public:
   // Alive with no alive up-neighbour on its side.
   bool is_isolated(std::size_t c) const { return is_alive(c) && (word(c) & count_mask) == 0; }
   // The other cell of the removed pair of `c`, or no_partner.
-  Index partner(std::size_t c) const { return partner_[c]; }
+  Index partner(std::size_t c) const
+  {
+    if constexpr(coded) {
+      const State w = word(c);
+      const unsigned code = unsigned(w & count_mask);
+      if((w & alive_bit) || code == 0)
+        return no_partner;
+      const std::uint64_t step = steps_[(code - 1) >> 1];
+      return Index((code - 1) & 1u ? c + step : c - step);
+    } else {
+      return partner_[c];
+    }
+  }
   // Over both sides collapsed so far.
   std::size_t number_of_removed_pairs() const { return removed_pairs_[0] + removed_pairs_[1]; }
   std::size_t number_of_alive_cells() const { return alive_[0] + alive_[1]; }
@@ -158,7 +183,14 @@ public:
     reset_side<Side>(F);
     count<Side>(K, F);
   }
-  void reset_partners(const Filtration<Index>& F) { partner_.assign(F.size(), no_partner); }
+  // (Step codes need no array: a cell's word holds its code once removed.)
+  void reset_partners(const Filtration<Index>& F)
+  {
+    if constexpr(coded)
+      (void)F;
+    else
+      partner_.assign(F.size(), no_partner);
+  }
 
   // Collapses both sides, each never removing a cell of its protected range;
   // on two threads when `two_threads` (falls back to one thread if the
@@ -266,6 +298,7 @@ private:
     if(counted_[Side::side])
       throw std::logic_error("Topological_simplification: a skeleton side counted twice without reset()");
     counted_[Side::side] = true;
+    bind_steps(K);
     std::vector<State>& state = state_[Side::side];
     alive_[Side::side] += Side::number_of_cells(F);
     // In cell id order, not in priority order: the same words, written
@@ -320,16 +353,19 @@ private:
 
   // The sweep meets cells in priority order, scattered in memory: a few
   // steps ahead, fetch what try_collapse() reads or writes for `c` (its
-  // word, its partner slot, and the words and positions of its
-  // down-neighbours, the candidates that it ranks). The words alone do not
-  // help; with the positions and the partner slot the sweep takes about a
-  // third less time.
+  // word, its partner slot unless partners are step codes, and the words
+  // and positions of its down-neighbours, the candidates that it ranks).
+  // The words alone do not help; with the positions and the partner slot
+  // the sweep takes about a third less time. Fetching, a few steps later
+  // when their words have come, the positions of only the down-neighbours
+  // that look like candidates made the sweep more than half again slower.
   template <class Side, class Complex>
   void prefetch_ahead(const Complex& K, const Filtration<Index>& F, const std::vector<State>& state,
                       std::size_t c) const
   {
     prefetch_for_write(&state[c]);
-    prefetch_for_write(&partner_[c]);
+    if constexpr(!coded)
+      prefetch_for_write(&partner_[c]);
     const Index* positions = F.positions().data();
     Side::down(K, typename Complex::Cell(c), [&](typename Complex::Cell d) {
       prefetch_for_write(&state[std::size_t(d)]);
@@ -392,10 +428,15 @@ private:
       });
       return;
     }
-    state[sigma] &= State(~alive_bit);
-    state[phi] &= State(~alive_bit);
-    partner_[sigma] = Index(phi);
-    partner_[phi] = Index(sigma);
+    if constexpr(coded) { // the counts are not read once a cell is removed
+      state[sigma] = State((state[sigma] & ~(alive_bit | count_mask)) | step_code(sigma, phi));
+      state[phi] = State((state[phi] & ~(alive_bit | count_mask)) | step_code(phi, sigma));
+    } else {
+      state[sigma] &= State(~alive_bit);
+      state[phi] &= State(~alive_bit);
+      partner_[sigma] = Index(phi);
+      partner_[phi] = Index(sigma);
+    }
     ++removed_pairs_[Side::side];
     alive_[Side::side] -= 2;
     constexpr State alive_here = State(on_side_bit | alive_bit);
@@ -423,11 +464,39 @@ private:
     Side::down(K, Cell(phi), lose_up_neighbour);
   }
 
+  // The steps of the grid (its Khalimsky strides), for the codes.
+  template <class Complex>
+  void bind_steps(const Complex& K)
+  {
+    if constexpr(coded) {
+      for(int a = 0; a < StepAxes; ++a)
+        steps_[std::size_t(a)] = std::uint64_t(K.strides()[std::size_t(a)]);
+    } else {
+      (void)K;
+    }
+  }
+
+  // The code of the step from `from` to its facet or co-facet `to`: 1 + 2a
+  // for -strides[a], 2 + 2a for +strides[a] (never 0: 0 means no partner).
+  State step_code(std::size_t from, std::size_t to) const
+  {
+    const std::uint64_t d = to > from ? to - from : from - to;
+    for(int a = 0; a < StepAxes; ++a)
+      if(steps_[std::size_t(a)] == d)
+        return State(1 + 2 * a + (to > from ? 1 : 0));
+    throw std::logic_error("Topological_simplification: a skeleton pair that is not one grid step apart");
+  }
+
   std::vector<State> state_[2]; // indexed by Side::side
-  std::vector<Index> partner_;
+  std::vector<Index> partner_;  // without step codes
+  std::array<std::uint64_t, (StepAxes > 0 ? StepAxes : 1)> steps_{};
   std::size_t removed_pairs_[2] = {0, 0}, alive_[2] = {0, 0};
   bool counted_[2] = {false, false}, initialized_[2] = {false, false};
 };
+
+// The skeleton that Algorithm 1 uses on `Complex`.
+template <class Complex, class Index>
+using Skeleton_for = Skeleton<Index, typename Skeleton_state<Complex>::type, Skeleton_state<Complex>::step_axes>;
 
 } // namespace internal
 } // namespace Topological_simplification
