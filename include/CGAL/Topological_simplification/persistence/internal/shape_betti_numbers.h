@@ -182,7 +182,10 @@ bool shape_betti_numbers(const Complex& K, const Filtration<Index>& F, std::vect
   };
   const Index vertex_split = first_node_above(nodes.vertex_count(), [&](Index v) { return nodes.vertex_cell(v); });
   const Index top_split = dual ? first_node_above(nodes.top_count(), [&](Index t) { return nodes.top_cell(t); }) : 0;
-  struct Counts
+  // One per thread, each on cache lines of its own: the counters are
+  // written at nearly every cell, and a line shared by the two threads
+  // would pass to and fro.
+  struct alignas(64) Counts
   {
     std::int64_t negative[4] = {0, 0, 0, 0};
     std::int64_t vertex_merges = 0, positive_tops = 0, top_merges = 0;

@@ -325,6 +325,11 @@ private:
     std::vector<State>& state = state_[Side::side];
     const std::size_t m = Side::number_of_cells(F);
     std::priority_queue<std::size_t> revived;
+    // Counted here and added at the end: the counters of the two sides share
+    // a cache line, which two threads writing at every removal would pass to
+    // and fro (that made the two sweeps side by side up to twice as slow as
+    // one after the other).
+    std::size_t removed = 0;
     std::size_t next = order ? order->size() : m; // entries below `next` are still to be swept
     auto sweep_priority = [&](std::size_t i) { return order ? (*order)[i] : i; };
     // A cell below the sweep is reached by the sweep anyway (or, outside
@@ -345,8 +350,10 @@ private:
         if(next >= prefetch_distance)
           prefetch_ahead<Side>(K, F, state, Side::cell(F, sweep_priority(next - prefetch_distance)));
       }
-      try_collapse<Side>(K, F, state, Side::cell(F, p), revive);
+      removed += try_collapse<Side>(K, F, state, Side::cell(F, p), revive) ? 1 : 0;
     }
+    removed_pairs_[Side::side] += removed;
+    alive_[Side::side] -= 2 * removed;
   }
 
   static constexpr std::size_t prefetch_distance = 16;
@@ -383,14 +390,15 @@ private:
   // Removes {phi, sigma} if sigma is isolated and unprotected and has an
   // alive unprotected down-neighbour phi whose only alive up-neighbour is
   // sigma (the one of highest priority among several). `revive` is called for
-  // each cell that may have become collapsible.
+  // each cell that may have become collapsible. Returns whether it removed
+  // the pair.
   template <class Side, class Complex, class Revive>
-  void try_collapse(const Complex& K, const Filtration<Index>& F, std::vector<State>& state, std::size_t sigma,
+  bool try_collapse(const Complex& K, const Filtration<Index>& F, std::vector<State>& state, std::size_t sigma,
                     Revive&& revive)
   {
     using Cell = typename Complex::Cell;
     if((state[sigma] & (alive_bit | protected_bit | count_mask)) != alive_bit)
-      return;
+      return false;
     // Among the candidates (on this side, alive, unprotected, one alive
     // up-neighbour), the one of highest priority; positions are read only
     // when there are several.
@@ -426,7 +434,7 @@ private:
         if((state[c] & (can_become | protected_bit)) == can_become)
           state[c] |= waited_on_bit;
       });
-      return;
+      return false;
     }
     if constexpr(coded) { // the counts are not read once a cell is removed
       state[sigma] = State((state[sigma] & ~(alive_bit | count_mask)) | step_code(sigma, phi));
@@ -437,8 +445,6 @@ private:
       partner_[sigma] = Index(phi);
       partner_[phi] = Index(sigma);
     }
-    ++removed_pairs_[Side::side];
-    alive_[Side::side] -= 2;
     constexpr State alive_here = State(on_side_bit | alive_bit);
     auto lose_up_neighbour = [&](Cell d) {
       const std::size_t c = std::size_t(d);
@@ -462,6 +468,7 @@ private:
     };
     Side::down(K, Cell(sigma), lose_up_neighbour);
     Side::down(K, Cell(phi), lose_up_neighbour);
+    return true;
   }
 
   // The steps of the grid (its Khalimsky strides), for the codes.
