@@ -366,6 +366,8 @@ TEST_CASE("skeletons keep the topology and the protected cells; generating sets"
     // either (both decode to the same cell).
     check_skeletons(TS::Cubical_complex<3>({1, 6, 5}), rng);
     check_skeletons(TS::Cubical_complex<3>({5, 1, 6}), rng);
+    // 32-bit words with 8 step codes.
+    check_skeletons(TS::Cubical_complex<4>({3, 3, 2, 3}), rng);
   }
 }
 

@@ -327,7 +327,7 @@ private:
     std::priority_queue<std::size_t> revived;
     // Counted here and added at the end: the counters of the two sides share
     // a cache line, which two threads writing at every removal would pass to
-    // and fro (that made the two sweeps side by side up to twice as slow as
+    // and fro (that made the two sweeps side by side up to 60 % slower than
     // one after the other).
     std::size_t removed = 0;
     std::size_t next = order ? order->size() : m; // entries below `next` are still to be swept
