@@ -132,11 +132,12 @@ public:
   Index partner(std::size_t c) const
   {
     if constexpr(coded) {
-      const State w = word(c);
+      const int side = (state_[Shape_side::side][c] & on_side_bit) ? Shape_side::side : Background_side::side;
+      const State w = state_[side][c];
       const unsigned code = unsigned(w & count_mask);
       if((w & alive_bit) || code == 0)
         return no_partner;
-      const std::uint64_t step = steps_[(code - 1) >> 1];
+      const std::uint64_t step = steps_[side][(code - 1) >> 1];
       return Index((code - 1) & 1u ? c + step : c - step);
     } else {
       return partner_[c];
@@ -298,7 +299,7 @@ private:
     if(counted_[Side::side])
       throw std::logic_error("Topological_simplification: a skeleton side counted twice without reset()");
     counted_[Side::side] = true;
-    bind_steps(K);
+    bind_steps<Side>(K);
     std::vector<State>& state = state_[Side::side];
     alive_[Side::side] += Side::number_of_cells(F);
     // In cell id order, not in priority order: the same words, written
@@ -437,8 +438,8 @@ private:
       return false;
     }
     if constexpr(coded) { // the counts are not read once a cell is removed
-      state[sigma] = State((state[sigma] & ~(alive_bit | count_mask)) | step_code(sigma, phi));
-      state[phi] = State((state[phi] & ~(alive_bit | count_mask)) | step_code(phi, sigma));
+      state[sigma] = State((state[sigma] & ~(alive_bit | count_mask)) | step_code<Side>(sigma, phi));
+      state[phi] = State((state[phi] & ~(alive_bit | count_mask)) | step_code<Side>(phi, sigma));
     } else {
       state[sigma] &= State(~alive_bit);
       state[phi] &= State(~alive_bit);
@@ -471,13 +472,15 @@ private:
     return true;
   }
 
-  // The steps of the grid (its Khalimsky strides), for the codes.
-  template <class Complex>
+  // The steps of the grid (its Khalimsky strides), for the codes: a copy
+  // per side, each written by its own side only (the two may be set up at
+  // the same time).
+  template <class Side, class Complex>
   void bind_steps(const Complex& K)
   {
     if constexpr(coded) {
       for(int a = 0; a < StepAxes; ++a)
-        steps_[std::size_t(a)] = std::uint64_t(K.strides()[std::size_t(a)]);
+        steps_[Side::side][std::size_t(a)] = std::uint64_t(K.strides()[std::size_t(a)]);
     } else {
       (void)K;
     }
@@ -485,18 +488,19 @@ private:
 
   // The code of the step from `from` to its facet or co-facet `to`: 1 + 2a
   // for -strides[a], 2 + 2a for +strides[a] (never 0: 0 means no partner).
+  template <class Side>
   State step_code(std::size_t from, std::size_t to) const
   {
     const std::uint64_t d = to > from ? to - from : from - to;
     for(int a = 0; a < StepAxes; ++a)
-      if(steps_[std::size_t(a)] == d)
+      if(steps_[Side::side][std::size_t(a)] == d)
         return State(1 + 2 * a + (to > from ? 1 : 0));
     throw std::logic_error("Topological_simplification: a skeleton pair that is not one grid step apart");
   }
 
   std::vector<State> state_[2]; // indexed by Side::side
   std::vector<Index> partner_;  // without step codes
-  std::array<std::uint64_t, (StepAxes > 0 ? StepAxes : 1)> steps_{};
+  std::array<std::uint64_t, (StepAxes > 0 ? StepAxes : 1)> steps_[2]{}; // indexed by Side::side
   std::size_t removed_pairs_[2] = {0, 0}, alive_[2] = {0, 0};
   bool counted_[2] = {false, false}, initialized_[2] = {false, false};
 };
