@@ -132,7 +132,7 @@ public:
   Index partner(std::size_t c) const
   {
     if constexpr(coded) {
-      const int side = (state_[Shape_side::side][c] & on_side_bit) ? Shape_side::side : Background_side::side;
+      const int side = side_of(c);
       const State w = state_[side][c];
       const unsigned code = unsigned(w & count_mask);
       if((w & alive_bit) || code == 0)
@@ -382,11 +382,12 @@ private:
   }
 
   // The word of `c` on its own side.
-  State word(std::size_t c) const
+  // The side of `c` (Side::side), and its word there.
+  int side_of(std::size_t c) const
   {
-    const State s = state_[Shape_side::side][c];
-    return (s & on_side_bit) ? s : state_[Background_side::side][c];
+    return (state_[Shape_side::side][c] & on_side_bit) ? Shape_side::side : Background_side::side;
   }
+  State word(std::size_t c) const { return state_[side_of(c)][c]; }
 
   // Removes {phi, sigma} if sigma is isolated and unprotected and has an
   // alive unprotected down-neighbour phi whose only alive up-neighbour is
