@@ -23,3 +23,9 @@ target_compile_definitions(pipeline_benchmark PRIVATE TOPOSIMP_SHARED_DATA_DIR="
 add_executable(mesh_benchmark mesh_benchmark.cpp)
 target_link_libraries(mesh_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
 target_compile_definitions(mesh_benchmark PRIVATE TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# Checksums of the results on the benchmark inputs (before and after a change
+# that must not alter them).
+add_executable(result_checksum result_checksum.cpp)
+target_link_libraries(result_checksum PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
+target_compile_definitions(result_checksum PRIVATE TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
