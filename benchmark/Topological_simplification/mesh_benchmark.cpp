@@ -69,9 +69,9 @@ std::string run_case(const std::string& path, const TS::Tetrahedralization_optio
     const double t_read = seconds_since(t0);
     const TS::Tetrahedral_shape shape = TS::tetrahedralize_mesh(soup, inside, topt);
     const auto& st = shape.statistics;
-    TS::Volume_simplification_options opt;
+    TS::Shape_simplification_options opt;
     opt.target = TS::Target::betti_numbers({1, 0, 0});
-    const auto r = TS::simplify_tetrahedral_shape(shape.complex, shape.values, opt);
+    const auto r = TS::simplify_tetrahedral_shape(shape.complex, shape.values, TS::Level_set{}, opt);
     const double total = seconds_since(t0);
     char line[2048];
     int n = std::snprintf(

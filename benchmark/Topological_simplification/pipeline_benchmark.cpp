@@ -34,11 +34,9 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     const double cpu0 = cpu_seconds();
     const TS::Scalar_volume volume = make();
     const double t_read = seconds_since(t0);
-    TS::Volume_simplification_options opt;
-    opt.iso = iso;
-    opt.inside = inside;
+    TS::Shape_simplification_options opt;
     opt.target = TS::Target::betti_numbers({1, 0, 0});
-    const auto r = TS::simplify_volume(volume, opt);
+    const auto r = TS::simplify_volume(volume, TS::Level_set{iso, inside}, opt);
     const auto t1 = std::chrono::steady_clock::now();
     // TOPOSIMP_BENCH_KEEP=dir keeps every case's mesh (to compare two builds).
     const char* keep = std::getenv("TOPOSIMP_BENCH_KEEP");

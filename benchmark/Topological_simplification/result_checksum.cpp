@@ -284,9 +284,9 @@ int main(int argc, char** argv)
     v.size = {n, n, n};
     const auto field = smooth_random_field(n, 8.0, 5);
     v.values.assign(field.begin(), field.end());
-    TS::Volume_simplification_options opt;
+    TS::Shape_simplification_options opt;
     opt.target = TS::Target::betti_numbers({1, 0, 0});
-    line("volume noise " + std::to_string(n), pipeline_hash(TS::simplify_volume(v, opt)));
+    line("volume noise " + std::to_string(n), pipeline_hash(TS::simplify_volume(v, TS::Level_set{}, opt)));
   }
   for(const Vol& v : volumes) {
     const std::string path = data + "/converted/" + v.file;
@@ -297,11 +297,10 @@ int main(int argc, char** argv)
     vol.size = v.dims;
     const auto values = read_raw(path, v.dims[0] * v.dims[1] * v.dims[2], v.is_float);
     vol.values.assign(values.begin(), values.end());
-    TS::Volume_simplification_options opt;
-    opt.iso = v.iso;
-    opt.inside = TS::Inside::above;
+    TS::Shape_simplification_options opt;
     opt.target = TS::Target::betti_numbers({1, 0, 0});
-    line("volume " + std::string(v.file).substr(0, std::string(v.file).find('_')), pipeline_hash(TS::simplify_volume(vol, opt)));
+    line("volume " + std::string(v.file).substr(0, std::string(v.file).find('_')),
+         pipeline_hash(TS::simplify_volume(vol, TS::Level_set{v.iso, TS::Inside::above}, opt)));
   }
 
   // The mesh pipeline, both complexes.

@@ -86,10 +86,10 @@ int main(int argc, char** argv)
               << st.seconds_transfer << " s, distances " << st.seconds_distances << " s, inside "
               << st.seconds_inside << " s, complex " << st.seconds_complex << " s\n";
 
-    TS::Volume_simplification_options opt;
+    TS::Shape_simplification_options opt;
     opt.target = TS::Target::betti_numbers({1, 0, 0});
     opt.progress = [](const std::string& line) { std::cout << line << "\n"; };
-    const auto r = TS::simplify_tetrahedral_shape(shape.complex, shape.values, opt);
+    const auto r = TS::simplify_tetrahedral_shape(shape.complex, shape.values, TS::Level_set{}, opt);
     TS::write_mesh(output, r.mesh);
     std::cout << "wrote " << output << ": " << r.mesh.number_of_vertices() << " vertices, "
               << r.mesh.number_of_faces() << " faces; " << (r.success() ? "success" : "FAILED") << "\n";

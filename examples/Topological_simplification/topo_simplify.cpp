@@ -31,6 +31,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -84,10 +85,18 @@ struct Options
   bool quiet = false, analyze = false;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t0)
+// Wall-clock seconds since construction.
+class Stopwatch
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+public:
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+
+private:
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+// A line of progress (nothing with --quiet).
+using Say = std::function<void(const std::string&)>;
 
 std::size_t peak_rss_bytes()
 {
@@ -181,8 +190,6 @@ TS::Scalar_volume demo_volume()
   return v;
 }
 
-json betti_json(const std::vector<std::size_t>& b) { return json(b); }
-
 // Output paths are checked before any work: a long run must not end on a
 // folder that does not exist.
 void check_writable(const std::string& path)
@@ -200,12 +207,22 @@ void check_writable(const std::string& path)
     throw TS::Invalid_input(path + ": is a folder");
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+// What a run produced: the pipeline's result and what the report says of
+// the input.
+struct Run
 {
-  Options opt;
-  CLI::App app{description, "topo_simplify"};
+  bool demo = false, mesh_input = false;
+  TS::Target target;
+  TS::Scalar_volume volume;                       // the input volume (its size and type for the report)
+  TS::Shape_simplification_result result;
+  json mesh_input_json;                           // what reading and meshing a mesh input did
+  std::vector<TS::Pipeline_phase> mesh_phases;    // the phases of simplify_mesh() before the pipeline's
+  double read_seconds = 0, write_seconds = 0;
+};
+
+// The command line into `opt`; -1 to go on, else the exit code.
+int parse_command_line(int argc, char** argv, Options& opt, CLI::App& app)
+{
   app.add_option("INPUT", opt.input, "input volume (omit to run the built-in demo)");
   app.add_option("-o,--output", opt.output, "output mesh: .ply (binary, with cut/fill colours), .off, .obj or .stl");
   auto* target = app.add_option("--target", opt.target, "Betti numbers to keep, B0,B1,B2 ('*' keeps all of one)");
@@ -249,319 +266,412 @@ int main(int argc, char** argv)
     std::cerr << "topo_simplify: " << e.what() << " (see --help)\n";
     return 2;
   }
+  return -1;
+}
 
-  const auto t_start = std::chrono::steady_clock::now();
-  auto say = [&](const std::string& line) {
-    if(!opt.quiet)
-      std::cerr << "[" << std::fixed;
-    if(!opt.quiet) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%7.2f s", seconds_since(t_start));
-      std::cerr << buf << "] " << line << "\n";
+// The demo's default outputs and target; the checks of the options that
+// need no input read, and of the output paths (before any work).
+void complete_and_check(Options& opt, bool demo)
+{
+  if(demo) {
+    if(opt.output.empty() && !opt.analyze)
+      opt.output = "topo_simplify_demo.ply";
+    if(opt.report.empty())
+      opt.report = "topo_simplify_demo_report.json";
+    if(opt.diagram.empty())
+      opt.diagram = "topo_simplify_demo_diagram.svg";
+    if(opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0)
+      opt.target = "1,1,0";
+  } else if(!opt.analyze && opt.output.empty())
+    throw TS::Invalid_input("-o OUTPUT is needed (or --analyze)");
+  if(!opt.analyze && opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0)
+    throw TS::Invalid_input("say what to keep: --target B0,B1,B2, --keep-persistence T or --keep-percent P "
+                            "(or --analyze)");
+  if(!opt.output.empty()) {
+    const std::string ext = TS::internal::lower_extension(opt.output);
+    if(ext != ".ply" && ext != ".off" && ext != ".obj" && ext != ".stl")
+      throw TS::Invalid_input("-o " + opt.output + ": unknown mesh extension (use .ply, .off, .obj or .stl)");
+  }
+  if(!std::isfinite(opt.iso))
+    throw TS::Invalid_input("--iso: the iso value must be a finite number");
+  for(const std::string* f : {&opt.output, &opt.report, &opt.diagram, &opt.pairs})
+    check_writable(*f);
+}
+
+TS::Target target_of(const Options& opt)
+{
+  if(!opt.target.empty())
+    return parse_target(opt.target);
+  if(opt.keep_persistence >= 0)
+    return TS::Target::persistence_threshold(opt.keep_persistence);
+  if(opt.keep_percent >= 0)
+    return TS::Target::top_percent(opt.keep_percent);
+  return TS::Target();
+}
+
+// An error of the library names the input file.
+[[noreturn]] void rethrow_naming(const std::string& file, const TS::Invalid_input& e)
+{
+  std::string what = e.what();
+  const std::string prefix = "Topological_simplification: ";
+  if(what.compare(0, prefix.size(), prefix) == 0)
+    what = what.substr(prefix.size());
+  throw TS::Invalid_input(file + ": " + what);
+}
+
+json mesh_input_report(const TS::Mesh_read_report& rr, const TS::Mesh_simplification_result& mr)
+{
+  const auto& rep = mr.repair;
+  json j = {{"format", rr.format},
+            {"vertices_read", rr.vertices_read},
+            {"polygons_read", rr.polygons_read},
+            {"polygons_triangulated", rr.polygons_triangulated},
+            {"polygons_dropped", rr.polygons_dropped},
+            {"stl_vertices_merged", rr.stl_vertices_merged},
+            {"triangles_read", rr.triangles},
+            {"vertices_welded", rep.vertices_welded},
+            {"unused_vertices_removed", rep.unused_vertices_removed},
+            {"repeated_index_faces_removed", rep.repeated_index_faces_removed},
+            {"zero_area_faces_removed", rep.zero_area_faces_removed},
+            {"duplicate_faces_removed", rep.duplicate_faces_removed},
+            {"components", rep.components},
+            {"closed_components", rep.closed_components},
+            {"non_orientable_components", rep.non_orientable_components},
+            {"inner_shells", rep.inner_shells},
+            {"faces_flipped", rep.faces_flipped_for_consistency},
+            {"components_reversed", rep.components_reversed},
+            {"boundary_edges", rep.boundary_edges},
+            {"non_manifold_edges", rep.non_manifold_edges},
+            {"complex", TS::to_string(mr.complex)},
+            {"resolution", mr.resolution},
+            {"winding_nodes", mr.winding_nodes}};
+  if(mr.complex == TS::Mesh_complex::tetrahedral) {
+    const auto& st = mr.tetrahedralization;
+    j["tetrahedralization"] = {
+      {"path", st.path == TS::Tetrahedralization_path::constrained ? "constrained" : "delaunay"},
+      {"fallback_reason", st.fallback_reason},
+      {"switches", st.switches},
+      {"vertices", st.vertices},
+      {"tetrahedra", st.tetrahedra},
+      {"input_triangles", st.input_triangles},
+      {"delta", st.delta},
+      {"mean_edge_length", st.mean_edge_length},
+      {"box", st.box},
+      {"seconds", st.seconds}};
+  } else {
+    const auto& sd = mr.signed_distance;
+    j["grid"] = {{"size", mr.grid},
+                 {"points", sd.points},
+                 {"exact_distances", sd.exact_distances},
+                 {"inside_points", sd.inside_points},
+                 {"degenerate_triangles", sd.degenerate_triangles},
+                 {"seconds_winding", sd.seconds_winding},
+                 {"seconds_distance", sd.seconds_distance}};
+  }
+  return j;
+}
+
+// A mesh input: read, then simplify_mesh() (repair, winding number, complex, pipeline).
+void run_on_mesh(const Options& opt, const CLI::App& app, const TS::Shape_simplification_options& sopt,
+                 const Say& say, Run& run)
+{
+  if(app.count("--iso") || opt.inside != "below" || !opt.raw_dims.empty() || !opt.raw_type.empty())
+    throw TS::Invalid_input(opt.input + ": --iso, --inside and --raw-* do not apply to a mesh input");
+  const Stopwatch read;
+  TS::Mesh_read_report rr;
+  const TS::Triangle_soup soup = TS::read_mesh(opt.input, &rr);
+  say("read: " + opt.input + ", " + rr.to_string());
+  run.read_seconds = read.seconds();
+  TS::Mesh_simplification_options mopt;
+  mopt.complex = opt.complex == "cubical" ? TS::Mesh_complex::cubical : TS::Mesh_complex::tetrahedral;
+  mopt.resolution = double(opt.resolution); // 0: the default of the complex
+  mopt.simplification = sopt;
+  TS::Mesh_simplification_result mr;
+  try {
+    mr = TS::simplify_mesh(soup, mopt);
+  } catch(const TS::Invalid_input& e) {
+    rethrow_naming(opt.input, e);
+  }
+  run.mesh_input_json = mesh_input_report(rr, mr);
+  if(mr.complex == TS::Mesh_complex::cubical) {
+    run.volume.size = mr.grid;
+    run.volume.source_type = "float64 (signed distance grid)";
+  }
+  run.mesh_phases = mr.phases;
+  run.result = std::move(mr.simplification);
+  // Only the pipeline's phases stay in the result; the mesh phases are added to the timings.
+  run.mesh_phases.resize(run.mesh_phases.size() - run.result.phases.size());
+}
+
+// A volume input (or the demo): read, then simplify_volume().
+void run_on_volume(const Options& opt, const CLI::App& app, const TS::Volume_read_options& ropt,
+                   const TS::Shape_simplification_options& sopt, const Say& say, Run& run)
+{
+  if(app.count("--resolution") || app.count("--complex"))
+    throw TS::Invalid_input("--resolution and --complex apply to a mesh input (.off, .obj, .ply, .stl) only");
+  const Stopwatch read;
+  run.volume = run.demo ? demo_volume() : TS::read_volume(opt.input, ropt);
+  const TS::Scalar_volume& v = run.volume;
+  if(v.dimension != 3)
+    throw TS::Invalid_input((run.demo ? std::string("demo") : opt.input) + ": a 3D volume is needed, this one is " +
+                            std::to_string(v.dimension) + "D");
+  run.read_seconds = read.seconds();
+  say("read: " +
+      (run.demo ? std::string("built-in demo volume (a noisy solid torus with voids and specks)") : opt.input) + ", " +
+      std::to_string(v.size[0]) + "x" + std::to_string(v.size[1]) + "x" + std::to_string(v.size[2]) + " " +
+      v.source_type);
+  const TS::Level_set level_set{opt.iso, opt.inside == "above" ? TS::Inside::above : TS::Inside::below};
+  run.result = TS::simplify_volume(v, level_set, sopt);
+}
+
+// Reads the input and runs the pipeline of its kind.
+Run run_pipeline(const Options& opt, const CLI::App& app, const Say& say)
+{
+  Run run;
+  run.demo = opt.input.empty();
+  run.target = target_of(opt);
+  TS::Shape_simplification_options sopt;
+  sopt.target = run.target;
+  sopt.measure = parse_measure(opt.measure);
+  sopt.max_iterations = opt.max_iterations;
+  sopt.simplify = !opt.analyze;
+  sopt.progress = say;
+  TS::Volume_read_options ropt; // checked first, whatever the input
+  if(!opt.raw_dims.empty() || !opt.raw_type.empty())
+    ropt = TS::raw_read_options(opt.raw_dims, opt.raw_type, opt.raw_endian);
+  const std::string ext = run.demo ? std::string() : TS::internal::lower_extension(opt.input);
+  run.mesh_input = ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
+  if(run.mesh_input)
+    run_on_mesh(opt, app, sopt, say, run);
+  else
+    run_on_volume(opt, app, ropt, sopt, say, run);
+  return run;
+}
+
+void write_pairs_csv(const std::string& path, const TS::Shape_simplification_result& r)
+{
+  std::ofstream out(path);
+  if(!out)
+    throw TS::Invalid_input(path + ": cannot open for writing");
+  out << "dim,birth,death,active\n";
+  char line[128];
+  for(const auto& p : r.input_pairs) {
+    if(std::isinf(std::get<2>(p)))
+      std::snprintf(line, sizeof line, "%d,%.17g,inf,%d\n", std::get<0>(p), std::get<1>(p), int(std::get<3>(p)));
+    else
+      std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%d\n", std::get<0>(p), std::get<1>(p), std::get<2>(p),
+                    int(std::get<3>(p)));
+    out << line;
+  }
+}
+
+void write_diagram_svg(const std::string& path, const std::string& title, const TS::Shape_simplification_result& r)
+{
+  std::ofstream out(path);
+  if(!out)
+    throw TS::Invalid_input(path + ": cannot open for writing");
+  std::vector<TS::Diagram_point> points;
+  for(const auto& p : r.input_pairs)
+    points.push_back({std::get<0>(p), std::get<1>(p), std::get<2>(p)});
+  TS::Diagram_svg_options svg;
+  svg.title = title;
+  TS::write_persistence_diagram_svg(out, points, svg);
+}
+
+// The mesh, the pairs and the diagram; returns the files written (the report comes later).
+std::vector<std::string> write_outputs(const Options& opt, Run& run)
+{
+  const Stopwatch write;
+  if(!opt.analyze && !opt.output.empty())
+    TS::write_mesh(opt.output, run.result.mesh);
+  if(!opt.pairs.empty())
+    write_pairs_csv(opt.pairs, run.result);
+  if(!opt.diagram.empty())
+    write_diagram_svg(opt.diagram,
+                      "Persistence diagram of " + (run.demo ? std::string("the demo volume") : opt.input), run.result);
+  run.write_seconds = write.seconds();
+  std::vector<std::string> written;
+  for(const std::string* f : {&opt.output, &opt.report, &opt.diagram, &opt.pairs})
+    if(!f->empty() && !(f == &opt.output && opt.analyze))
+      written.push_back(*f);
+  return written;
+}
+
+// --analyze: per dimension, the number of features and the most persistent ones.
+void print_persistence_summary(const TS::Shape_simplification_result& r)
+{
+  for(int k = 0; k < 3; ++k) {
+    std::vector<double> pers;
+    for(const auto& p : r.input_pairs)
+      if(std::get<0>(p) == k && std::get<3>(p))
+        pers.push_back(std::get<2>(p) - std::get<1>(p));
+    std::sort(pers.rbegin(), pers.rend());
+    std::ostringstream s;
+    s << "b" << k << " = " << pers.size();
+    if(!pers.empty()) {
+      s << "; most persistent:";
+      for(std::size_t i = 0; i < std::min<std::size_t>(8, pers.size()); ++i)
+        s << " " << pers[i];
     }
+    std::cout << s.str() << "\n";
+  }
+}
+
+json iteration_reports_json(const TS::Shape_simplification_result& r)
+{
+  json per_iteration = json::array();
+  for(const auto& it : r.iteration_reports)
+    per_iteration.push_back({{"iteration", it.iteration},
+                             {"active", it.active},
+                             {"minor", it.minor},
+                             {"candidate_cuts", it.candidate_cuts},
+                             {"candidate_fills", it.candidate_fills},
+                             {"selected_cuts", it.selected_cuts},
+                             {"selected_fills", it.selected_fills},
+                             {"cells_cut", it.cells_cut},
+                             {"cells_filled", it.cells_filled},
+                             {"from_betti_numbers", it.from_betti_numbers},
+                             {"partial_skeletons", it.partial_skeletons},
+                             {"seconds",
+                              {{"persistence", it.seconds_persistence},
+                               {"skeletons", it.seconds_skeletons},
+                               {"candidates", it.seconds_candidates},
+                               {"selection", it.seconds_selection},
+                               {"migration", it.seconds_migration},
+                               {"betti_check", it.seconds_betti_check}}}});
+  return per_iteration;
+}
+
+// What failed, in the words of the report and of the summary.
+std::vector<std::string> failures_of(const Options& opt, const TS::Shape_simplification_result& r)
+{
+  std::vector<std::string> failures;
+  if(!r.maximal)
+    failures.push_back("target not reached: " + r.reason);
+  if(!opt.analyze && !r.mesh_matches)
+    failures.push_back("mesh check failed: " + r.mesh_report.to_string());
+  return failures;
+}
+
+json make_report(const Options& opt, const Run& run, const std::vector<std::string>& failures, double total_seconds)
+{
+  const TS::Shape_simplification_result& r = run.result;
+  json report;
+  report["input"] = {{"file", run.demo ? "built-in demo" : opt.input},
+                     {"size", run.volume.size},
+                     {"type", run.volume.source_type},
+                     {"iso", opt.iso},
+                     {"inside", opt.inside},
+                     {"cells", r.cells},
+                     {"betti", json(r.input_betti)}};
+  if(run.mesh_input) {
+    report["mesh_input"] = run.mesh_input_json;
+    if(run.mesh_input_json["complex"] == "tetrahedral") {
+      report["input"].erase("size");
+      report["input"]["type"] = "triangle soup on a tetrahedral complex";
+    }
+  }
+  report["target"] = opt.analyze ? json("analysis only")
+                                 : json{{"rule", run.target.description(3)}, {"betti", r.target_betti}};
+  report["achieved"] = {{"betti", json(r.betti)}};
+  report["maximal"] = r.maximal;
+  report["reason"] = r.reason;
+  report["warnings"] = r.warnings;
+  report["iterations"] = r.iterations;
+  report["cuts"] = r.cut_cells;
+  report["fills"] = r.filled_cells;
+  report["iteration_reports"] = iteration_reports_json(r);
+  if(!opt.analyze) {
+    const auto& m = r.mesh_report;
+    report["mesh"] = {{"file", opt.output},
+                      {"vertices", m.vertices},
+                      {"faces", m.faces},
+                      {"closed", m.closed},
+                      {"manifold", m.edge_manifold && m.vertex_manifold},
+                      {"oriented_outward", m.oriented_outward},
+                      {"self_intersections", m.self_intersecting_pairs},
+                      {"components", m.components},
+                      {"betti", m.betti},
+                      {"betti_match_shape", r.mesh_matches},
+                      {"refined_cells", r.contouring.refined_cells}};
+  }
+  json timings = {{"read", run.read_seconds}};
+  for(const auto& ph : run.mesh_phases)
+    timings[ph.name] = ph.seconds;
+  for(const auto& ph : r.phases)
+    timings[ph.name] = ph.seconds;
+  timings["write"] = run.write_seconds;
+  timings["total"] = total_seconds;
+  report["timings"] = timings;
+  report["peak_memory_bytes"] = peak_rss_bytes();
+  report["failures"] = failures;
+  report["success"] = failures.empty();
+  return report;
+}
+
+void write_report(const std::string& path, const json& report)
+{
+  std::ofstream out(path);
+  if(!out)
+    throw TS::Invalid_input(path + ": cannot open for writing");
+  out << report.dump(2) << "\n";
+}
+
+// The closing lines on stderr: Betti numbers, the mesh, warnings, failures, files.
+void print_summary(const Options& opt, const Run& run, const std::vector<std::string>& written,
+                   const std::vector<std::string>& failures)
+{
+  const TS::Shape_simplification_result& r = run.result;
+  auto b = [](const std::vector<std::size_t>& v) {
+    return "(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + ")";
+  };
+  std::cerr << "input Betti numbers " << b(r.input_betti);
+  if(!opt.analyze)
+    std::cerr << ", target " << b(r.target_betti) << ", achieved " << b(r.betti) << (r.maximal ? "" : " (NOT maximal)")
+              << "; mesh " << r.mesh_report.vertices << " vertices, " << r.mesh_report.faces << " faces, solid "
+              << b({r.mesh_report.betti[0], r.mesh_report.betti[1], r.mesh_report.betti[2]})
+              << (r.mesh_matches ? ", verified" : ", CHECK FAILED");
+  std::cerr << "\n";
+  for(const auto& w : r.warnings)
+    std::cerr << "warning: " << w << "\n";
+  for(const auto& f : failures)
+    std::cerr << "FAILED: " << f << "\n";
+  if(!written.empty()) {
+    std::cerr << "wrote:";
+    for(const auto& f : written)
+      std::cerr << " " << f;
+    std::cerr << (run.demo ? " (in the current folder)" : "") << "\n";
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options opt;
+  CLI::App app{description, "topo_simplify"};
+  if(const int code = parse_command_line(argc, argv, opt, app); code >= 0)
+    return code;
+  const Stopwatch total;
+  const Say say = [&](const std::string& line) {
+    if(opt.quiet)
+      return;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%7.2f s", total.seconds());
+    std::cerr << "[" << buf << "] " << line << "\n";
   };
   try {
-    const bool demo = opt.input.empty();
-    TS::Volume_simplification_options vopt;
-    if(demo) {
-      if(opt.output.empty() && !opt.analyze)
-        opt.output = "topo_simplify_demo.ply";
-      if(opt.report.empty())
-        opt.report = "topo_simplify_demo_report.json";
-      if(opt.diagram.empty())
-        opt.diagram = "topo_simplify_demo_diagram.svg";
-      if(opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0)
-        opt.target = "1,1,0";
-    } else if(!opt.analyze && opt.output.empty())
-      throw TS::Invalid_input("-o OUTPUT is needed (or --analyze)");
-    if(!opt.analyze && opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0)
-      throw TS::Invalid_input("say what to keep: --target B0,B1,B2, --keep-persistence T or --keep-percent P "
-                              "(or --analyze)");
-    if(!opt.output.empty()) {
-      const std::string ext = TS::internal::lower_extension(opt.output);
-      if(ext != ".ply" && ext != ".off" && ext != ".obj" && ext != ".stl")
-        throw TS::Invalid_input("-o " + opt.output + ": unknown mesh extension (use .ply, .off, .obj or .stl)");
-    }
-    if(!std::isfinite(opt.iso))
-      throw TS::Invalid_input("--iso: the iso value must be a finite number");
-    for(const std::string* f : {&opt.output, &opt.report, &opt.diagram, &opt.pairs})
-      check_writable(*f);
-    if(!opt.target.empty())
-      vopt.target = parse_target(opt.target);
-    else if(opt.keep_persistence >= 0)
-      vopt.target = TS::Target::persistence_threshold(opt.keep_persistence);
-    else if(opt.keep_percent >= 0)
-      vopt.target = TS::Target::top_percent(opt.keep_percent);
-    vopt.iso = opt.iso;
-    vopt.inside = opt.inside == "above" ? TS::Inside::above : TS::Inside::below;
-    vopt.measure = parse_measure(opt.measure);
-    vopt.max_iterations = opt.max_iterations;
-    vopt.simplify = !opt.analyze;
-    vopt.progress = say;
-
-    // Read.
-    auto t0 = std::chrono::steady_clock::now();
-    TS::Volume_read_options ropt;
-    if(!opt.raw_dims.empty() || !opt.raw_type.empty())
-      ropt = TS::raw_read_options(opt.raw_dims, opt.raw_type, opt.raw_endian);
-    const std::string in_ext = demo ? std::string() : TS::internal::lower_extension(opt.input);
-    const bool mesh_input = in_ext == ".off" || in_ext == ".obj" || in_ext == ".ply" || in_ext == ".stl";
-    json mesh_input_json;
-    double t_read = 0;
-    TS::Scalar_volume volume;
-    TS::Volume_simplification_result r;
-    std::vector<TS::Pipeline_phase> mesh_phases;
-    if(mesh_input) {
-      if(app.count("--iso") || opt.inside != "below" || !opt.raw_dims.empty() || !opt.raw_type.empty())
-        throw TS::Invalid_input(opt.input + ": --iso, --inside and --raw-* do not apply to a mesh input");
-      TS::Mesh_read_report rr;
-      const TS::Triangle_soup soup = TS::read_mesh(opt.input, &rr);
-      say("read: " + opt.input + ", " + rr.to_string());
-      t_read = seconds_since(t0);
-      TS::Mesh_simplification_options mopt;
-      mopt.complex = opt.complex == "cubical" ? TS::Mesh_complex::cubical : TS::Mesh_complex::tetrahedral;
-      mopt.resolution = double(opt.resolution); // 0: the default of the complex
-      mopt.simplification = vopt;
-      TS::Mesh_simplification_result mr;
-      try {
-        mr = TS::simplify_mesh(soup, mopt);
-      } catch(const TS::Invalid_input& e) { // name the file
-        std::string what = e.what();
-        const std::string prefix = "Topological_simplification: ";
-        if(what.compare(0, prefix.size(), prefix) == 0)
-          what = what.substr(prefix.size());
-        throw TS::Invalid_input(opt.input + ": " + what);
-      }
-      const auto& rep = mr.repair;
-      mesh_input_json = {{"format", rr.format},
-                         {"vertices_read", rr.vertices_read},
-                         {"polygons_read", rr.polygons_read},
-                         {"polygons_triangulated", rr.polygons_triangulated},
-                         {"polygons_dropped", rr.polygons_dropped},
-                         {"stl_vertices_merged", rr.stl_vertices_merged},
-                         {"triangles_read", rr.triangles},
-                         {"vertices_welded", rep.vertices_welded},
-                         {"unused_vertices_removed", rep.unused_vertices_removed},
-                         {"repeated_index_faces_removed", rep.repeated_index_faces_removed},
-                         {"zero_area_faces_removed", rep.zero_area_faces_removed},
-                         {"duplicate_faces_removed", rep.duplicate_faces_removed},
-                         {"components", rep.components},
-                         {"closed_components", rep.closed_components},
-                         {"non_orientable_components", rep.non_orientable_components},
-                         {"inner_shells", rep.inner_shells},
-                         {"faces_flipped", rep.faces_flipped_for_consistency},
-                         {"components_reversed", rep.components_reversed},
-                         {"boundary_edges", rep.boundary_edges},
-                         {"non_manifold_edges", rep.non_manifold_edges},
-                         {"complex", TS::to_string(mr.complex)},
-                         {"resolution", mr.resolution},
-                         {"winding_nodes", mr.winding_nodes}};
-      if(mr.complex == TS::Mesh_complex::tetrahedral) {
-        const auto& st = mr.tetrahedralization;
-        mesh_input_json["tetrahedralization"] = {
-          {"path", st.path == TS::Tetrahedralization_path::constrained ? "constrained" : "delaunay"},
-          {"fallback_reason", st.fallback_reason},
-          {"switches", st.switches},
-          {"vertices", st.vertices},
-          {"tetrahedra", st.tetrahedra},
-          {"input_triangles", st.input_triangles},
-          {"delta", st.delta},
-          {"mean_edge_length", st.mean_edge_length},
-          {"box", st.box},
-          {"seconds", st.seconds}};
-      } else {
-        const auto& sd = mr.signed_distance;
-        mesh_input_json["grid"] = {{"size", mr.grid},
-                                   {"points", sd.points},
-                                   {"exact_distances", sd.exact_distances},
-                                   {"inside_points", sd.inside_points},
-                                   {"degenerate_triangles", sd.degenerate_triangles},
-                                   {"seconds_winding", sd.seconds_winding},
-                                   {"seconds_distance", sd.seconds_distance}};
-        volume.size = mr.grid;
-        volume.source_type = "float64 (signed distance grid)";
-      }
-      mesh_phases = mr.phases;
-      r = std::move(mr.simplification);
-      // Only the pipeline's phases stay in r; the mesh phases are added to the timings below.
-      mesh_phases.resize(mesh_phases.size() - r.phases.size());
-    } else {
-      if(app.count("--resolution") || app.count("--complex"))
-        throw TS::Invalid_input("--resolution and --complex apply to a mesh input (.off, .obj, .ply, .stl) only");
-      volume = demo ? demo_volume() : TS::read_volume(opt.input, ropt);
-      if(volume.dimension != 3)
-        throw TS::Invalid_input((demo ? std::string("demo") : opt.input) + ": a 3D volume is needed, this one is " +
-                                std::to_string(volume.dimension) + "D");
-      t_read = seconds_since(t0);
-      say("read: " + (demo ? std::string("built-in demo volume (a noisy solid torus with voids and specks)")
-                           : opt.input) +
-          ", " + std::to_string(volume.size[0]) + "x" + std::to_string(volume.size[1]) + "x" +
-          std::to_string(volume.size[2]) + " " + volume.source_type);
-      r = TS::simplify_volume(volume, vopt);
-    }
-
-    // Outputs.
-    t0 = std::chrono::steady_clock::now();
-    if(!opt.analyze && !opt.output.empty())
-      TS::write_mesh(opt.output, r.mesh);
-    if(!opt.pairs.empty()) {
-      std::ofstream out(opt.pairs);
-      if(!out)
-        throw TS::Invalid_input(opt.pairs + ": cannot open for writing");
-      out << "dim,birth,death,active\n";
-      char line[128];
-      for(const auto& p : r.input_pairs) {
-        if(std::isinf(std::get<2>(p)))
-          std::snprintf(line, sizeof line, "%d,%.17g,inf,%d\n", std::get<0>(p), std::get<1>(p), int(std::get<3>(p)));
-        else
-          std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%d\n", std::get<0>(p), std::get<1>(p), std::get<2>(p),
-                        int(std::get<3>(p)));
-        out << line;
-      }
-    }
-    if(!opt.diagram.empty()) {
-      std::ofstream out(opt.diagram);
-      if(!out)
-        throw TS::Invalid_input(opt.diagram + ": cannot open for writing");
-      std::vector<TS::Diagram_point> points;
-      for(const auto& p : r.input_pairs)
-        points.push_back({std::get<0>(p), std::get<1>(p), std::get<2>(p)});
-      TS::Diagram_svg_options svg;
-      svg.title = "Persistence diagram of " + (demo ? std::string("the demo volume") : opt.input);
-      TS::write_persistence_diagram_svg(out, points, svg);
-    }
-    const double t_write = seconds_since(t0);
-    std::vector<std::string> written;
-    for(const std::string* f : {&opt.output, &opt.report, &opt.diagram, &opt.pairs})
-      if(!f->empty() && !(f == &opt.output && opt.analyze))
-        written.push_back(*f);
-
-    // Persistence summary for --analyze: the most persistent active pairs.
-    if(opt.analyze) {
-      for(int k = 0; k < 3; ++k) {
-        std::vector<double> pers;
-        for(const auto& p : r.input_pairs)
-          if(std::get<0>(p) == k && std::get<3>(p))
-            pers.push_back(std::get<2>(p) - std::get<1>(p));
-        std::sort(pers.rbegin(), pers.rend());
-        std::ostringstream s;
-        s << "b" << k << " = " << pers.size();
-        if(!pers.empty()) {
-          s << "; most persistent:";
-          for(std::size_t i = 0; i < std::min<std::size_t>(8, pers.size()); ++i)
-            s << " " << pers[i];
-        }
-        std::cout << s.str() << "\n";
-      }
-    }
-
-    // Report.
-    const bool target_ok = r.maximal;
-    const bool mesh_ok = opt.analyze || r.mesh_matches;
-    json report;
-    report["input"] = {{"file", demo ? "built-in demo" : opt.input},
-                       {"size", volume.size},
-                       {"type", volume.source_type},
-                       {"iso", opt.iso},
-                       {"inside", opt.inside},
-                       {"cells", r.cells},
-                       {"betti", betti_json(r.input_betti)}};
-    if(mesh_input) {
-      report["mesh_input"] = mesh_input_json;
-      if(mesh_input_json["complex"] == "tetrahedral") {
-        report["input"].erase("size");
-        report["input"]["type"] = "triangle soup on a tetrahedral complex";
-      }
-    }
-    report["target"] = opt.analyze ? json("analysis only")
-                                   : json{{"rule", vopt.target.description(3)}, {"betti", r.target_betti}};
-    report["achieved"] = {{"betti", betti_json(r.betti)}};
-    report["maximal"] = r.maximal;
-    report["reason"] = r.reason;
-    report["warnings"] = r.warnings;
-    report["iterations"] = r.iterations;
-    report["cuts"] = r.cut_cells;
-    report["fills"] = r.filled_cells;
-    json per_iteration = json::array();
-    for(const auto& it : r.iteration_reports)
-      per_iteration.push_back({{"iteration", it.iteration},
-                               {"active", it.active},
-                               {"minor", it.minor},
-                               {"candidate_cuts", it.candidate_cuts},
-                               {"candidate_fills", it.candidate_fills},
-                               {"selected_cuts", it.selected_cuts},
-                               {"selected_fills", it.selected_fills},
-                               {"cells_cut", it.cells_cut},
-                               {"cells_filled", it.cells_filled},
-                               {"from_betti_numbers", it.from_betti_numbers},
-                               {"partial_skeletons", it.partial_skeletons},
-                               {"seconds",
-                                {{"persistence", it.seconds_persistence},
-                                 {"skeletons", it.seconds_skeletons},
-                                 {"candidates", it.seconds_candidates},
-                                 {"selection", it.seconds_selection},
-                                 {"migration", it.seconds_migration},
-                                 {"betti_check", it.seconds_betti_check}}}});
-    report["iteration_reports"] = per_iteration;
-    if(!opt.analyze) {
-      const auto& m = r.mesh_report;
-      report["mesh"] = {{"file", opt.output},
-                        {"vertices", m.vertices},
-                        {"faces", m.faces},
-                        {"closed", m.closed},
-                        {"manifold", m.edge_manifold && m.vertex_manifold},
-                        {"oriented_outward", m.oriented_outward},
-                        {"self_intersections", m.self_intersecting_pairs},
-                        {"components", m.components},
-                        {"betti", m.betti},
-                        {"betti_match_shape", r.mesh_matches},
-                        {"refined_cubes", r.contouring.refined_cubes}};
-    }
-    json timings = {{"read", t_read}};
-    for(const auto& ph : mesh_phases)
-      timings[ph.name] = ph.seconds;
-    for(const auto& ph : r.phases)
-      timings[ph.name] = ph.seconds;
-    timings["write"] = t_write;
-    timings["total"] = seconds_since(t_start);
-    report["timings"] = timings;
-    report["peak_memory_bytes"] = peak_rss_bytes();
-    std::vector<std::string> failures;
-    if(!target_ok)
-      failures.push_back("target not reached: " + r.reason);
-    if(!mesh_ok)
-      failures.push_back("mesh check failed: " + r.mesh_report.to_string());
-    report["failures"] = failures;
-    report["success"] = failures.empty();
-    if(!opt.report.empty()) {
-      std::ofstream out(opt.report);
-      if(!out)
-        throw TS::Invalid_input(opt.report + ": cannot open for writing");
-      out << report.dump(2) << "\n";
-    }
-
-    auto b = [](const std::vector<std::size_t>& v) {
-      return "(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + ")";
-    };
+    complete_and_check(opt, opt.input.empty());
+    Run run = run_pipeline(opt, app, say);
+    const std::vector<std::string> written = write_outputs(opt, run);
+    if(opt.analyze)
+      print_persistence_summary(run.result);
+    const std::vector<std::string> failures = failures_of(opt, run.result);
+    if(!opt.report.empty())
+      write_report(opt.report, make_report(opt, run, failures, total.seconds()));
     if(!opt.quiet) {
       say("write: " + std::to_string(written.size()) + " file(s)");
-      std::cerr << "input Betti numbers " << b(r.input_betti);
-      if(!opt.analyze)
-        std::cerr << ", target " << b(r.target_betti) << ", achieved " << b(r.betti) << (r.maximal ? "" : " (NOT maximal)")
-                  << "; mesh " << r.mesh_report.vertices << " vertices, " << r.mesh_report.faces << " faces, solid "
-                  << b({r.mesh_report.betti[0], r.mesh_report.betti[1], r.mesh_report.betti[2]})
-                  << (r.mesh_matches ? ", verified" : ", CHECK FAILED");
-      std::cerr << "\n";
-      for(const auto& w : r.warnings)
-        std::cerr << "warning: " << w << "\n";
-      for(const auto& f : failures)
-        std::cerr << "FAILED: " << f << "\n";
-      if(!written.empty()) {
-        std::cerr << "wrote:";
-        for(const auto& f : written)
-          std::cerr << " " << f;
-        std::cerr << (demo ? " (in the current folder)" : "") << "\n";
-      }
+      print_summary(opt, run, written, failures);
     }
     return failures.empty() ? 0 : 3;
   } catch(const TS::Invalid_input& e) {

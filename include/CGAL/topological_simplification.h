@@ -36,6 +36,8 @@
 #include <CGAL/Topological_simplification/shapes/winding_number.h>
 #include <CGAL/Topological_simplification/shapes/mesh_to_volume.h>
 
+#include <CGAL/Topological_simplification/shapes/Contouring_options.h>
+#include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>

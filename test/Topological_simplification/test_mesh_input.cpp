@@ -405,10 +405,10 @@ std::array<std::size_t, 3> cubical_betti(const Soup& s, std::uint64_t resolution
   TS::Signed_distance_options o;
   o.resolution = resolution;
   const TS::Scalar_volume v = TS::signed_distance_volume(s, o);
-  TS::Volume_simplification_options vo;
+  TS::Shape_simplification_options vo;
   vo.simplify = false;
   vo.contour = false;
-  const auto r = TS::simplify_volume(v, vo);
+  const auto r = TS::simplify_volume(v, TS::Level_set{}, vo);
   REQUIRE(r.input_betti.size() == 3);
   return {{r.input_betti[0], r.input_betti[1], r.input_betti[2]}};
 }

@@ -45,7 +45,7 @@ void add_torus(TS::Triangle_soup& s, double cx, double R, double r, int n, int m
 }
 
 // V - E + F and components (union-find on faces through shared vertices) of a mesh.
-std::pair<long long, long long> euler_and_components(const TS::Volume_simplification_result::Mesh& mesh)
+std::pair<long long, long long> euler_and_components(const TS::Shape_simplification_result::Mesh& mesh)
 {
   std::vector<std::vector<std::size_t>> faces;
   for(auto f : mesh.faces()) {
@@ -199,10 +199,10 @@ TEST_CASE("simplify_volume: the mesh is in the volume's world frame", "[mesh][si
         const double q = std::sqrt(x * x + y * y) - 3.2;
         v.values[v.index(i, j, k)] = std::sqrt(q * q + z * z) - 1.3; // a solid torus
       }
-  auto signed_volume = [](const TS::Volume_simplification_result::Mesh& m) {
+  auto signed_volume = [](const TS::Shape_simplification_result::Mesh& m) {
     double s = 0;
     for(auto f : m.faces()) {
-      std::vector<TS::Volume_simplification_result::Point> p;
+      std::vector<TS::Shape_simplification_result::Point> p;
       for(auto h : CGAL::halfedges_around_face(m.halfedge(f), m))
         p.push_back(m.point(m.target(h)));
       for(std::size_t i = 1; i + 1 < p.size(); ++i)
@@ -210,9 +210,9 @@ TEST_CASE("simplify_volume: the mesh is in the volume's world frame", "[mesh][si
     }
     return s;
   };
-  TS::Volume_simplification_options o;
+  TS::Shape_simplification_options o;
   o.target = TS::Target::betti_numbers({1, 0, 0});
-  const auto plain = TS::simplify_volume(v, o);
+  const auto plain = TS::simplify_volume(v, TS::Level_set{}, o);
   REQUIRE(plain.success());
   const double plain_volume = signed_volume(plain.mesh);
   CHECK(plain_volume > 0);
@@ -225,7 +225,7 @@ TEST_CASE("simplify_volume: the mesh is in the volume's world frame", "[mesh][si
   for(const auto& D : {rotation, left}) {
     TS::Scalar_volume w = v;
     w.direction = D;
-    const auto r = TS::simplify_volume(w, o);
+    const auto r = TS::simplify_volume(w, TS::Level_set{}, o);
     CHECK(r.success());
     CHECK(r.mesh_report.oriented_outward);
     CHECK(r.betti == plain.betti);

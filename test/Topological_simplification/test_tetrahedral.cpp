@@ -211,16 +211,15 @@ void check_shape(const TS::Triangle_soup& soup, std::array<std::size_t, 3> betti
     negative += v < 0;
   CHECK(negative >= soup.points.size());
 
-  TS::Volume_simplification_options opt;
+  TS::Shape_simplification_options opt;
   opt.simplify = false;
-  const auto analysis = TS::simplify_tetrahedral_shape(shape.complex, shape.values, opt);
+  const auto analysis = TS::simplify_tetrahedral_shape(shape.complex, shape.values, TS::Level_set{}, opt);
   CHECK(analysis.input_betti == std::vector<std::size_t>{betti[0], betti[1], betti[2]});
-  CHECK(analysis.grid == (std::array<std::uint64_t, 3>{{0, 0, 0}}));
 
   opt.simplify = true;
   opt.target = TS::Target::betti_numbers({1, 0, 0});
   TS::Simplicial_contouring_statistics cs;
-  const auto r = TS::simplify_tetrahedral_shape(shape.complex, shape.values, opt, &cs);
+  const auto r = TS::simplify_tetrahedral_shape(shape.complex, shape.values, TS::Level_set{}, opt, &cs);
   INFO(r.mesh_report.to_string());
   CHECK(r.maximal);
   CHECK(r.betti == std::vector<std::size_t>{1, 0, 0});
@@ -534,9 +533,9 @@ TEST_CASE("Tetrahedral: intersecting triangles are left out of the constraints",
   CHECK(st.constrained_triangles == soup.triangles.size() - crossing_triangles.size());
   CHECK(st.path == TS::Tetrahedralization_path::constrained);
   check_timers(st);
-  TS::Volume_simplification_options opt;
+  TS::Shape_simplification_options opt;
   opt.simplify = false;
-  const auto analysis = TS::simplify_tetrahedral_shape(shape.complex, shape.values, opt);
+  const auto analysis = TS::simplify_tetrahedral_shape(shape.complex, shape.values, TS::Level_set{}, opt);
   CHECK(analysis.input_betti == std::vector<std::size_t>{1, 1, 0});
   // The gap refinement took the sides from the regions, with the tetrahedra
   // meeting a dropped triangle left to the samples; the same splits as with
@@ -591,11 +590,11 @@ TEST_CASE("Tetrahedral: bad inputs", "[tetrahedral]")
 
   std::mt19937 rng(7);
   const auto K = random_delaunay(rng, 20);
-  TS::Volume_simplification_options opt;
-  CHECK_THROWS_AS(TS::simplify_tetrahedral_shape(K, std::vector<double>(3, 0.0), opt), TS::Invalid_input);
+  TS::Shape_simplification_options opt;
+  CHECK_THROWS_AS(TS::simplify_tetrahedral_shape(K, std::vector<double>(3, 0.0), TS::Level_set{}, opt), TS::Invalid_input);
   std::vector<double> values(std::size_t(K.number_of_vertices()), -1.0);
   values[0] = std::nan("");
-  CHECK_THROWS_AS(TS::simplify_tetrahedral_shape(K, values, opt), TS::Invalid_input);
+  CHECK_THROWS_AS(TS::simplify_tetrahedral_shape(K, values, TS::Level_set{}, opt), TS::Invalid_input);
   // Not a 3-ball: two tetrahedra sharing only an edge is pure but fine; three
   // tetrahedra on one triangle is not.
   const std::vector<std::array<int, 4>> fan = {{0, 1, 2, 3}, {0, 1, 2, 4}, {0, 1, 2, 5}};
@@ -841,9 +840,9 @@ TEST_CASE("Tetrahedral: a hole narrower than the spacing is kept by the gap refi
   check_timers(st);
   // With: the ring's handle, by brute force and by the package's analysis.
   CHECK(brute_force_betti(refined) == std::vector<std::size_t>{1, 1, 0, 0});
-  TS::Volume_simplification_options opt;
+  TS::Shape_simplification_options opt;
   opt.simplify = false;
-  const auto analysis = TS::simplify_tetrahedral_shape(refined.complex, refined.values, opt);
+  const auto analysis = TS::simplify_tetrahedral_shape(refined.complex, refined.values, TS::Level_set{}, opt);
   CHECK(analysis.input_betti == std::vector<std::size_t>{1, 1, 0});
   check_refined(soup, refined);
   // The unrefined complex fails the check the refined one passes.

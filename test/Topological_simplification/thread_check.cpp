@@ -160,9 +160,9 @@ int main(int argc, char** argv)
   }
 
   // The whole pipeline (default threads) and its mesh's self-intersection test.
-  TS::Volume_simplification_options options;
+  TS::Shape_simplification_options options;
   options.target = target;
-  const auto r = TS::simplify_volume(volume, options);
+  const auto r = TS::simplify_volume(volume, TS::Level_set{}, options);
   std::printf("mesh of %zu faces\n", std::size_t(r.mesh.number_of_faces()));
   expect(r.success(), "simplify_volume reaches (1, 0, 0) with a checked mesh");
   expect(r.mesh.number_of_faces() >= 100000, "the mesh is large enough for the checks' second thread");

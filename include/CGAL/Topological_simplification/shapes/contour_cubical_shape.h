@@ -63,10 +63,11 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_CONTOUR_CUBICAL_SHAPE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_CONTOUR_CUBICAL_SHAPE_H
 
-#include <CGAL/Topological_simplification/shapes/internal/labelled_mesh_output.h>
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/shapes/Contouring_options.h>
+#include <CGAL/Topological_simplification/shapes/internal/labelled_mesh_output.h>
 #include <CGAL/Topological_simplification/shapes/internal/cube_contour_table.h>
 #include <CGAL/Topological_simplification/shapes/internal/flat_hash_map.h>
 
@@ -81,50 +82,6 @@
 
 namespace CGAL {
 namespace Topological_simplification {
-
-/// \ingroup PkgTopologicalSimplificationShapes
-/// The values of the face property `f:label` of a contoured mesh.
-enum class Change_label : std::uint8_t
-{
-  unchanged = 0, ///< the surface there comes from cells left alone
-  cut = 1,       ///< the surface there bounds cells that were cut (left the shape)
-  filled = 2     ///< the surface there bounds cells that were filled (joined the shape)
-};
-
-/// \ingroup PkgTopologicalSimplificationShapes
-/// Options of `contour_cubical_shape()`.
-struct Contouring_options
-{
-  /// Crossings on the edges of refined cells lie at this fraction of the way
-  /// from the inside vertex to the centre (in (0,1)).
-  double refined_crossing = 0.5;
-  /// Interpolated crossings are clamped into [e, 1 - e] along their edge so
-  /// that no two mesh vertices coincide (in (0, 0.5)).
-  double minimum_edge_fraction = 1e-3;
-  /// Cut/fill label source: cell ids (of the complex) that were cut and that
-  /// were filled, in any order; for example the `cell` members of
-  /// `Simplification_result::cut_cells` and `filled_cells`. A triangle lying
-  /// in the grid cube Q gets label `filled` when a cell of the closed cube Q
-  /// was filled, otherwise `cut` when one was cut, otherwise `unchanged`. The
-  /// labels are written to the face property `f:label` (`std::uint8_t`),
-  /// which is always added (all 0 when both lists are empty).
-  std::vector<std::uint64_t> cut_cells;
-  /// Cells that were filled (see `cut_cells`).
-  std::vector<std::uint64_t> filled_cells;
-};
-
-/// \ingroup PkgTopologicalSimplificationShapes
-/// What `contour_cubical_shape()` did.
-struct Contouring_statistics
-{
-  std::size_t cubes_visited = 0;       ///< cubes with at least one inside vertex
-  std::size_t table_cubes = 0;         ///< cubes contoured by the Marching Cubes table
-  std::size_t refined_cubes = 0;       ///< cubes coned from their centre
-  std::size_t nontrivial_cells = 0;    ///< positive cells with only negative vertices (counted per cube they refine)
-  std::size_t vertices = 0;            ///< vertices of the output
-  std::size_t faces = 0;               ///< triangles of the output
-  std::size_t rejected_faces = 0;      ///< faces `Surface_mesh::add_face` refused (0 unless there is a bug)
-};
 
 namespace internal {
 
@@ -356,7 +313,7 @@ private:
     }
     if(mask == 0)
       return;
-    ++stats_.cubes_visited;
+    ++stats_.cells_visited;
     const PK Q{2 * i + 1, 2 * j + 1, 2 * k + 1};
 
     // Subdivided edges and squares (only possible where all vertices are in).
@@ -397,7 +354,7 @@ private:
       return; // entirely inside
     const std::uint8_t label = cube_label(Q);
     if(!cone) {
-      ++stats_.table_cubes;
+      ++stats_.table_cells;
       std::uint32_t loop[12];
       for(const auto& edges : table[mask].loops) {
         std::size_t n = 0;
@@ -409,7 +366,7 @@ private:
       }
       return;
     }
-    ++stats_.refined_cubes;
+    ++stats_.refined_cells;
     cone_cube(Q, corner, mask, edge_sub, face_sub, !(cube_nontrivial || any_sub), label);
   }
 

@@ -4,7 +4,10 @@
 // Step 3 for simplicial complexes in 3D (Section 6.2 of the paper): a
 // closed, manifold, outward-oriented triangle mesh bounding a solid with
 // exactly the homology of the shape complex S = {cells with negative time}
-// of a triangulated 3-ball (TetGen output, a Delaunay triangulation, ...).
+// of a triangulated 3-ball (TetGen output, a Delaunay triangulation, ...)
+// given as any model of EmbeddedCellComplex whose cells are simplices: the
+// contourer sees it through the concept only (cell ids, dimensions, facets,
+// co-facets, vertices, points).
 //
 // Method: localized refinement, then Marching Tetrahedra.
 //
@@ -48,20 +51,23 @@
 // or filled) the crossing is halfway; crossings towards a barycentre lie at
 // `refined_crossing` of the way from the inside vertex.
 //
-// Cost: one pass over the tetrahedra reading one byte per vertex; facet
+// Cost: two passes over the cells for the checks (purity, simplices, the
+// border) and one over the tetrahedra reading one byte per vertex; facet
 // look-ups only in tetrahedra with an inside vertex, filtration look-ups only
-// for cells whose vertices are all inside. Memory: a byte per vertex, a
-// 32-bit slot per edge for its crossing, hash maps for the (few) barycentres
-// and their crossings, and the output.
+// for cells whose vertices are all inside. Memory: a byte per vertex, flat
+// hash maps for the crossed edges, the labelled tetrahedra, the (few)
+// barycentres and their crossings, and the output.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_CONTOUR_SIMPLICIAL_SHAPE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_CONTOUR_SIMPLICIAL_SHAPE_H
 
-#include <CGAL/Topological_simplification/shapes/internal/labelled_mesh_output.h>
-#include <CGAL/Topological_simplification/complexes/Simplicial_complex.h>
+#include <CGAL/Topological_simplification/complexes/cell_complex_traits.h>
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
-#include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
+#include <CGAL/Topological_simplification/shapes/Contouring_options.h>
+#include <CGAL/Topological_simplification/shapes/internal/flat_hash_map.h>
+#include <CGAL/Topological_simplification/shapes/internal/labelled_mesh_output.h>
+#include <CGAL/Topological_simplification/shapes/internal/point_coordinates.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -79,26 +85,20 @@ namespace CGAL {
 namespace Topological_simplification {
 
 /// \ingroup PkgTopologicalSimplificationShapes
-/// What `contour_simplicial_shape()` did.
-struct Simplicial_contouring_statistics
+/// What `contour_simplicial_shape()` did: the counts of every contouring
+/// (top cells are tetrahedra), and those of the refinement of simplices.
+struct Simplicial_contouring_statistics : Contouring_statistics
 {
-  std::size_t tetrahedra_visited = 0;     ///< tetrahedra with at least one inside vertex
-  std::size_t refined_tetrahedra = 0;     ///< tetrahedra that were star-subdivided
   std::size_t subdivided_edges = 0;       ///< edges that were subdivided (all nontrivial)
   std::size_t subdivided_triangles = 0;   ///< triangles that were subdivided (nontrivial or with a subdivided edge)
-  std::size_t nontrivial_cells = 0;       ///< distinct positive cells with only negative vertices
   std::size_t border_triangles = 0;       ///< border triangles of the complex coned to the outside (0 unless the shape touches the border)
-  std::size_t vertices = 0;               ///< vertices of the output
-  std::size_t faces = 0;                  ///< triangles of the output
-  std::size_t rejected_faces = 0;         ///< faces `Surface_mesh::add_face` refused (0 unless there is a bug)
 };
 
 namespace internal {
 
-template <class Index, class KPoint, class Point>
+template <class Complex, class Index, class Point>
 class Simplicial_contourer
 {
-  using Complex = Simplicial_complex<KPoint>;
   using Cell = typename Complex::Cell;
   using Mesh = CGAL::Surface_mesh<Point>;
   using P3 = std::array<double, 3>;
@@ -130,34 +130,9 @@ public:
     nv_ = std::uint32_t(K.number_of_vertices());
     inside_.resize(nv_);
     for(std::uint32_t v = 0; v < nv_; ++v)
-      inside_[v] = F.is_negative(std::size_t(v)) ? 1 : 0;
-    // Purity and the border: every triangle has one or two tetrahedra.
-    for(Cell t = K.offset(2); t < K.offset(3); ++t) {
-      int n = 0;
-      Cell tet = 0;
-      K.for_each_cofacet(t, [&](Cell c) {
-        ++n;
-        tet = c;
-      });
-      if(n == 0 || n > 2)
-        throw Invalid_input(who + "triangle " + std::to_string(t) + " lies in " + std::to_string(n) +
-                            " tetrahedra; the complex must be a triangulated 3-ball (1 or 2)");
-      if(n == 1) {
-        bool any_in = false;
-        K.for_each_vertex(t, [&](Cell v) { any_in = any_in || inside_[std::size_t(v)]; });
-        if(any_in)
-          border_.push_back({t, tet});
-      }
-    }
-    for(int k = 0; k < 2; ++k)
-      for(Cell c = K.offset(k); c < K.offset(k + 1); ++c) {
-        bool has = false;
-        K.for_each_cofacet(c, [&](Cell) { has = true; });
-        if(!has)
-          throw Invalid_input(who + "cell " + std::to_string(c) + " of dimension " + std::to_string(k) +
-                              " is in no higher simplex; the complex must be pure (a triangulated 3-ball)");
-      }
-    edge_crossing_.assign(std::size_t(K.number_of_cells(1)), none);
+      inside_[v] = F.is_negative(std::size_t(K.vertex_cell(Cell(v)))) ? 1 : 0;
+    check_triangles_and_find_border();
+    check_simplices_and_purity();
     build_labels();
     if(!border_.empty()) {
       for(int a = 0; a < 3; ++a) {
@@ -176,8 +151,9 @@ public:
 
   Simplicial_contouring_statistics run(Mesh& out)
   {
-    for(Cell c = K_.offset(3); c < K_.offset(4); ++c)
-      process_tetrahedron(c);
+    for(Cell c = 0; c < K_.number_of_cells(); ++c)
+      if(K_.cell_dimension(c) == 3)
+        process_tetrahedron(c);
     // The offset of the border crossings: a quarter of the shortest edge of a coned border triangle.
     double shortest = std::numeric_limits<double>::infinity();
     for(const auto& b : border_) {
@@ -190,11 +166,60 @@ public:
     apex_offset_ = 0.25 * std::sqrt(shortest);
     for(const auto& b : border_)
       process_border(b.first, b.second);
+    stats_.table_cells = stats_.cells_visited - stats_.refined_cells;
     write_labelled_triangles(points_, triangles_, out, stats_);
     return stats_;
   }
 
 private:
+  // Every triangle lies in one or two tetrahedra (a 3-manifold with
+  // border); those in one with an inside vertex are the border to close.
+  void check_triangles_and_find_border()
+  {
+    const std::string who = "contour_simplicial_shape: ";
+    for(Cell t = 0; t < K_.number_of_cells(); ++t) {
+      if(K_.cell_dimension(t) != 2)
+        continue;
+      int n = 0;
+      Cell tet = 0;
+      K_.for_each_cofacet(t, [&](Cell c) {
+        ++n;
+        tet = c;
+      });
+      if(n == 0 || n > 2)
+        throw Invalid_input(who + "triangle " + std::to_string(t) + " lies in " + std::to_string(n) +
+                            " tetrahedra; the complex must be a triangulated 3-ball (1 or 2)");
+      if(n == 1) {
+        bool any_in = false;
+        K_.for_each_vertex(t, [&](Cell v) { any_in = any_in || inside_[std::size_t(v)]; });
+        if(any_in)
+          border_.push_back({t, tet});
+      }
+    }
+  }
+
+  // Every cell is a simplex (k + 1 vertices: the contourer reads tetrahedra
+  // as four vertices), and every vertex and edge lies in a higher simplex.
+  void check_simplices_and_purity() const
+  {
+    const std::string who = "contour_simplicial_shape: ";
+    for(Cell c = 0; c < K_.number_of_cells(); ++c) {
+      const int k = K_.cell_dimension(c);
+      int vertices = 0;
+      K_.for_each_vertex(c, [&](Cell) { ++vertices; });
+      if(vertices != k + 1)
+        throw Invalid_input(who + "cell " + std::to_string(c) + " of dimension " + std::to_string(k) + " has " +
+                            std::to_string(vertices) + " vertices; the complex must be simplicial");
+      if(k >= 2)
+        continue;
+      bool has = false;
+      K_.for_each_cofacet(c, [&](Cell) { has = true; });
+      if(!has)
+        throw Invalid_input(who + "cell " + std::to_string(c) + " of dimension " + std::to_string(k) +
+                            " is in no higher simplex; the complex must be pure (a triangulated 3-ball)");
+    }
+  }
+
   struct Triangle
   {
     std::uint32_t v[3];
@@ -215,15 +240,17 @@ private:
 
   P3 kpoint(std::uint32_t v) const
   {
-    const KPoint& p = K_.point(Cell(v));
-    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    return coordinates_3(K_.point(Cell(v)));
   }
 
   P3 position(std::uint32_t r) const { return r < nv_ ? kpoint(r) : centres_[r - nv_]; }
 
   bool is_in(std::uint32_t r) const { return r < nv_ && inside_[r]; }
 
-  double value(std::uint32_t v) const { return values_.empty() ? F_.time(std::size_t(v)) : values_[v]; }
+  double value(std::uint32_t v) const
+  {
+    return values_.empty() ? F_.time(std::size_t(K_.vertex_cell(Cell(v)))) : values_[v];
+  }
 
   static P3 lerp(const P3& a, const P3& b, double t)
   {
@@ -260,19 +287,19 @@ private:
   std::uint32_t crossing(const Context& x, std::uint32_t a, std::uint32_t b)
   {
     if(b < nv_) { // an edge of the complex
-      const Cell e = x.edge[local(x, a)][local(x, b)] - K_.offset(1);
-      std::uint32_t& slot = edge_crossing_[std::size_t(e)];
-      if(slot == none) {
-        double t = 0.5;
-        const double fa = value(a), fb = value(b);
-        if(fa < 0 && fb >= 0) {
-          t = fa / (fa - fb);
-          const double m = opt_.minimum_edge_fraction;
-          t = std::isfinite(t) ? std::min(std::max(t, m), 1.0 - m) : 0.5;
-        }
-        slot = new_vertex(lerp(kpoint(a), kpoint(b), t));
+      const Cell e = x.edge[local(x, a)][local(x, b)];
+      if(const std::uint32_t* known = edge_crossing_.find(std::uint64_t(e)))
+        return *known;
+      double t = 0.5;
+      const double fa = value(a), fb = value(b);
+      if(fa < 0 && fb >= 0) {
+        t = fa / (fa - fb);
+        const double m = opt_.minimum_edge_fraction;
+        t = std::isfinite(t) ? std::min(std::max(t, m), 1.0 - m) : 0.5;
       }
-      return slot;
+      const std::uint32_t v = new_vertex(lerp(kpoint(a), kpoint(b), t));
+      edge_crossing_.insert(std::uint64_t(e), v);
+      return v;
     }
     const std::uint64_t key = (std::uint64_t(b) << 32) | a;
     auto it = centre_crossing_.find(key);
@@ -403,29 +430,44 @@ private:
     }
   }
 
-  // Fills the context of tetrahedron c; returns its orientation sign.
+  // Fills the context of tetrahedron c; returns its orientation sign. Its
+  // faces are named by the local indices of their vertices, so any order
+  // of the model's facets will do.
   int load(Cell c, Context& x)
   {
     int n = 0;
     K_.for_each_vertex(c, [&](Cell v) { x.v[n++] = std::uint32_t(v); });
-    n = 0;
-    K_.for_each_facet(c, [&](Cell t) { x.triangle[n++] = t; });
-    for(int i = 0; i < 4; ++i) {
-      int L[3], m = 0;
-      for(int j = 0; j < 4; ++j)
-        if(j != i)
-          L[m++] = j;
-      int j = 0;
-      K_.for_each_facet(x.triangle[i], [&](Cell e) {
-        const int a = L[j == 0 ? 1 : 0], b = L[j == 2 ? 1 : 2];
+    // The local vertices of a face of c, as bits.
+    auto local_bits = [&](Cell face) {
+      unsigned bits = 0;
+      K_.for_each_vertex(face, [&](Cell v) { bits |= 1u << local(x, std::uint32_t(v)); });
+      return bits;
+    };
+    K_.for_each_facet(c, [&](Cell t) {
+      const unsigned in_t = local_bits(t);
+      int omitted = 0;
+      while(in_t & (1u << omitted))
+        ++omitted;
+      x.triangle[omitted] = t;
+      K_.for_each_facet(t, [&](Cell e) {
+        const unsigned ends = local_bits(e);
+        int a = 0;
+        while(!(ends & (1u << a)))
+          ++a;
+        int b = a + 1;
+        while(!(ends & (1u << b)))
+          ++b;
         x.edge[a][b] = x.edge[b][a] = e;
-        ++j;
       });
-    }
+    });
     for(int a = 0; a < 4; ++a)
       for(int b = 0; b < 4; ++b)
         x.edge_sub[a][b] = a != b && inside_[x.v[a]] && inside_[x.v[b]] && !F_.is_negative(std::size_t(x.edge[a][b]));
-    x.label = label_.empty() ? 0 : label_[std::size_t(c - K_.offset(3))];
+    const std::uint8_t* bits = label_.find(std::uint64_t(c));
+    x.label = !bits ? 0
+              : (*bits & 2) ? std::uint8_t(Change_label::filled)
+              : (*bits & 1) ? std::uint8_t(Change_label::cut)
+                            : 0;
     const CGAL::Orientation o =
       CGAL::orientation(epoint(x.v[0]), epoint(x.v[1]), epoint(x.v[2]), epoint(x.v[3]));
     if(o == CGAL::COPLANAR)
@@ -449,7 +491,7 @@ private:
     });
     if(ni == 0)
       return;
-    ++stats_.tetrahedra_visited;
+    ++stats_.cells_visited;
     Context x;
     const int sign = load(c, x);
     bool sub = false;
@@ -471,7 +513,7 @@ private:
       march(x, x.v, sign);
       return;
     }
-    ++stats_.refined_tetrahedra;
+    ++stats_.refined_cells;
     stats_.nontrivial_cells += nontrivial;
     P3 p{0, 0, 0};
     for(int i = 0; i < 4; ++i) {
@@ -518,7 +560,6 @@ private:
   {
     if(opt_.cut_cells.empty() && opt_.filled_cells.empty())
       return;
-    label_.assign(std::size_t(K_.number_of_cells(3)), 0);
     std::vector<Cell> stack;
     auto mark = [&](const std::vector<std::uint64_t>& cells, std::uint8_t bit, const char* what) {
       for(std::uint64_t c : cells) {
@@ -530,7 +571,7 @@ private:
           const Cell s = stack.back();
           stack.pop_back();
           if(K_.cell_dimension(s) == 3)
-            label_[std::size_t(s - K_.offset(3))] |= bit;
+            label_[std::uint64_t(s)] |= bit;
           else
             K_.for_each_cofacet(s, [&](Cell u) { stack.push_back(u); });
         }
@@ -538,8 +579,6 @@ private:
     };
     mark(opt_.cut_cells, 1, "cut");
     mark(opt_.filled_cells, 2, "filled");
-    for(std::uint8_t& l : label_)
-      l = (l & 2) ? std::uint8_t(Change_label::filled) : (l & 1) ? std::uint8_t(Change_label::cut) : 0;
   }
 
   const Complex& K_;
@@ -551,8 +590,8 @@ private:
   std::vector<std::pair<Cell, Cell>> border_; // (border triangle, its tetrahedron)
   double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};
   double apex_offset_ = 0;
-  std::vector<std::uint8_t> label_; // per tetrahedron
-  std::vector<std::uint32_t> edge_crossing_;
+  Flat_hash_map<std::uint8_t> label_; // of the labelled tetrahedra only
+  Flat_hash_map<std::uint32_t> edge_crossing_; // crossed edge -> mesh vertex
   std::unordered_map<Cell, std::uint32_t> edge_centre_, triangle_centre_;
   std::unordered_map<std::uint64_t, std::uint32_t> centre_crossing_;
   std::vector<P3> centres_;
@@ -575,30 +614,34 @@ private:
 /// in (for the border cones: of the border triangle's tetrahedron),
 /// otherwise `cut` when a cut cell is, otherwise `unchanged`.
 ///
-/// \tparam KPoint a point type with `x()`, `y()`, `z()`.
-/// \param K a pure 3D complex whose triangles each lie in one or two
-///        tetrahedra, none of them flat (a triangulated ball).
+/// \tparam Complex a model of `EmbeddedCellComplex` whose cells are
+///         simplices (for example `Simplicial_complex<Point>` or
+///         `Triangulation_3_complex`); its `Point` has `x()`, `y()`, `z()` or
+///         `operator[]`.
+/// \param K a pure 3D simplicial complex whose triangles each lie in one or
+///        two tetrahedra, none of them flat (a triangulated ball).
 /// \param F a filtration of `K`, e.g. after simplification; any subcomplex
 ///        closed under faces is a valid shape.
-/// \param vertex_values f at each vertex (negative inside), for the linear
-///        interpolation of crossings; empty to use the filtration's vertex
-///        times. Where a vertex's side differs from the sign of its value,
-///        crossings are put halfway.
+/// \param vertex_values f at each vertex id (negative inside), for the
+///        linear interpolation of crossings; empty to use the filtration's
+///        vertex times. Where a vertex's side differs from the sign of its
+///        value, crossings are put halfway.
 /// \param out the output mesh, cleared first.
 /// \param options crossing placement and the cut/fill label source (the
 ///        same options as `contour_cubical_shape()`).
 /// \returns counts of what was done.
 /// \throws Invalid_input on sizes that do not match `K`, bad options, a
-///         complex that is not pure 3D with one or two tetrahedra at every
-///         triangle, or a flat tetrahedron met by the surface.
-template <class Index, class KPoint, class Point>
-Simplicial_contouring_statistics contour_simplicial_shape(const Simplicial_complex<KPoint>& K,
-                                                          const Filtration<Index>& F,
+///         complex that is not simplicial, not pure 3D with one or two
+///         tetrahedra at every triangle, or a flat tetrahedron met by the
+///         surface.
+template <class Complex, class Index, class Point>
+Simplicial_contouring_statistics contour_simplicial_shape(const Complex& K, const Filtration<Index>& F,
                                                           const std::vector<double>& vertex_values,
                                                           CGAL::Surface_mesh<Point>& out,
                                                           const Contouring_options& options = Contouring_options())
 {
-  internal::Simplicial_contourer<Index, KPoint, Point> contourer(K, F, vertex_values, options);
+  check_embedded_cell_complex<Complex>();
+  internal::Simplicial_contourer<Complex, Index, Point> contourer(K, F, vertex_values, options);
   return contourer.run(out);
 }
 

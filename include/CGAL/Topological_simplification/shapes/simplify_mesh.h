@@ -13,6 +13,8 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_SIMPLIFY_MESH_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
+#include <CGAL/Topological_simplification/shapes/internal/shape_pipeline.h>
 #include <CGAL/Topological_simplification/shapes/io/Triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/mesh_to_volume.h>
 #include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
@@ -22,12 +24,9 @@
 #include <CGAL/Topological_simplification/shapes/winding_number.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -75,9 +74,9 @@ struct Mesh_simplification_options
   /// The other options of the cubical path (margin cells, band width).
   Signed_distance_options signed_distance;
   /// Target, measure, iterations, analysis only (`simplify = false`),
-  /// contouring and progress, shared by both pipelines; `iso` and `inside`
-  /// are ignored (the values are negative inside the solid: iso 0, below).
-  Volume_simplification_options simplification;
+  /// contouring and progress, shared by both pipelines (their level set is
+  /// fixed: the values are negative inside the solid, iso 0, below).
+  Shape_simplification_options simplification;
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -86,7 +85,7 @@ struct Mesh_simplification_result
 {
   /// The result of the pipeline: Betti numbers of the input solid and of
   /// the simplified one, the mesh and its checks.
-  Volume_simplification_result simplification;
+  Shape_simplification_result simplification;
   /// What the repair of the soup did.
   Soup_repair_report repair;
   /// The complex used.
@@ -109,6 +108,74 @@ struct Mesh_simplification_result
   bool success() const { return simplification.success(); }
 };
 
+namespace internal {
+
+// The options against their ranges; the resolution with its default applied.
+inline double checked_mesh_resolution(const Triangle_soup& soup, const Mesh_simplification_options& options)
+{
+  const std::string who = "simplify_mesh: ";
+  const double resolution = options.resolution == 0 ? default_mesh_resolution(options.complex) : options.resolution;
+  if(!std::isfinite(resolution) || resolution < 0)
+    throw Invalid_input(who + "the resolution must be a finite number >= 0 (0: the default)");
+  if(options.complex == Mesh_complex::cubical &&
+     (resolution < 2 || resolution > 4096 || resolution != std::floor(resolution)))
+    throw Invalid_input(who + "the resolution of the cubical complex must be an integer from 2 to 4096");
+  if(options.complex == Mesh_complex::tetrahedral && resolution < 1)
+    throw Invalid_input(who + "the resolution of the tetrahedral complex must be at least 1");
+  if(!(options.beta > 0) || !std::isfinite(options.beta))
+    throw Invalid_input(who + "beta must be finite and positive");
+  if(soup.points.empty() || soup.triangles.empty())
+    throw Invalid_input(who + "the triangle soup is empty");
+  return resolution;
+}
+
+// The solid's values are negative inside: iso 0, below.
+inline Level_set solid_level_set() { return Level_set{0, Inside::below}; }
+
+// The tetrahedral route: TetGen's tetrahedralization of the enlarged box,
+// with the winding number as inside test, then the tetrahedral pipeline.
+inline void simplify_mesh_on_tetrahedra(const Triangle_soup& repaired, const Fast_winding_number& winding,
+                                        const Mesh_simplification_options& options, Mesh_simplification_result& r,
+                                        Phase_log& log)
+{
+  Tetrahedralization_options topt = options.tetrahedralization;
+  topt.resolution = r.resolution;
+  auto inside = [&winding](const std::vector<Triangle_soup::Point>& points) {
+    const std::vector<double> w = winding(points); // the batch: two threads on many points
+    std::vector<char> in(points.size());
+    for(std::size_t i = 0; i < points.size(); ++i)
+      in[i] = w[i] >= 0.5 ? 1 : 0;
+    return in;
+  };
+  const Tetrahedral_shape shape = tetrahedralize_mesh(repaired, inside, topt);
+  r.tetrahedralization = shape.statistics;
+  const auto& st = shape.statistics;
+  log.end_phase("tetrahedralization",
+                std::to_string(st.vertices) + " vertices, " + std::to_string(st.tetrahedra) + " tetrahedra, " +
+                  (st.path == Tetrahedralization_path::constrained ? std::string("constrained")
+                                                                   : "Delaunay fallback (" + st.fallback_reason + ")"));
+  r.simplification = simplify_tetrahedral_shape(shape.complex, shape.values, solid_level_set(), options.simplification);
+}
+
+// The cubical route: a signed distance grid, then the volume pipeline.
+inline void simplify_mesh_on_grid(const Triangle_soup& repaired, const Fast_winding_number& winding,
+                                  const Mesh_simplification_options& options, Mesh_simplification_result& r,
+                                  Phase_log& log)
+{
+  Signed_distance_options sopt = options.signed_distance;
+  sopt.resolution = std::uint64_t(r.resolution);
+  sopt.beta = options.beta;
+  const Scalar_volume volume = signed_distance_volume(repaired, winding, sopt, &r.signed_distance);
+  r.grid = volume.size;
+  log.end_phase("signed distance", std::to_string(r.grid[0]) + "x" + std::to_string(r.grid[1]) + "x" +
+                                     std::to_string(r.grid[2]) + " grid, " +
+                                     std::to_string(r.signed_distance.exact_distances) + " exact distances, " +
+                                     std::to_string(r.signed_distance.inside_points) + " points inside");
+  r.simplification = simplify_volume(volume, solid_level_set(), options.simplification);
+}
+
+} // namespace internal
+
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Simplifies the topology of the solid bounded by a triangle soup (its
 /// generalized winding number is at least 1/2) and extracts a closed
@@ -125,79 +192,26 @@ struct Mesh_simplification_result
 ///         area, an option is out of range, or both tetrahedralizations fail.
 inline Mesh_simplification_result simplify_mesh(const Triangle_soup& soup, const Mesh_simplification_options& options)
 {
-  const std::string who = "simplify_mesh: ";
-  using Clock = std::chrono::steady_clock;
   Mesh_simplification_result r;
   r.complex = options.complex;
-  r.resolution = options.resolution == 0 ? default_mesh_resolution(options.complex) : options.resolution;
-  if(!std::isfinite(r.resolution) || r.resolution < 0)
-    throw Invalid_input(who + "the resolution must be a finite number >= 0 (0: the default)");
-  if(options.complex == Mesh_complex::cubical &&
-     (r.resolution < 2 || r.resolution > 4096 || r.resolution != std::floor(r.resolution)))
-    throw Invalid_input(who + "the resolution of the cubical complex must be an integer from 2 to 4096");
-  if(options.complex == Mesh_complex::tetrahedral && r.resolution < 1)
-    throw Invalid_input(who + "the resolution of the tetrahedral complex must be at least 1");
-  if(!(options.beta > 0) || !std::isfinite(options.beta))
-    throw Invalid_input(who + "beta must be finite and positive");
-  if(soup.points.empty() || soup.triangles.empty())
-    throw Invalid_input(who + "the triangle soup is empty");
-
-  const auto& progress = options.simplification.progress;
-  auto t0 = Clock::now();
-  auto phase = [&](const std::string& name, const std::string& detail) {
-    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-    r.phases.push_back({name, s});
-    if(progress) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.2f", s);
-      progress(name + ": " + detail + " (" + buf + " s)");
-    }
-    t0 = Clock::now();
-  };
+  r.resolution = internal::checked_mesh_resolution(soup, options);
+  internal::Phase_log log(r.phases, options.simplification.progress);
 
   Triangle_soup repaired = soup;
   r.repair = repair_triangle_soup(repaired, options.repair);
-  phase("repair", r.repair.to_string());
+  log.end_phase("repair", r.repair.to_string());
   if(repaired.triangles.empty())
-    throw Invalid_input(who + "no triangle of non-zero area is left after the repair");
+    throw Invalid_input("simplify_mesh: no triangle of non-zero area is left after the repair");
 
   const Fast_winding_number winding(repaired, options.beta);
   r.winding_nodes = winding.number_of_nodes();
-  phase("winding number", std::to_string(r.winding_nodes) + " nodes, beta " + std::to_string(options.beta).substr(0, 4));
+  log.end_phase("winding number",
+                std::to_string(r.winding_nodes) + " nodes, beta " + std::to_string(options.beta).substr(0, 4));
 
-  Volume_simplification_options vopt = options.simplification;
-  vopt.iso = 0;
-  vopt.inside = Inside::below;
-  if(options.complex == Mesh_complex::tetrahedral) {
-    Tetrahedralization_options topt = options.tetrahedralization;
-    topt.resolution = r.resolution;
-    auto inside = [&winding](const std::vector<Triangle_soup::Point>& points) {
-      const std::vector<double> w = winding(points); // the batch: two threads on many points
-      std::vector<char> in(points.size());
-      for(std::size_t i = 0; i < points.size(); ++i)
-        in[i] = w[i] >= 0.5 ? 1 : 0;
-      return in;
-    };
-    const Tetrahedral_shape shape = tetrahedralize_mesh(repaired, inside, topt);
-    r.tetrahedralization = shape.statistics;
-    const auto& st = shape.statistics;
-    phase("tetrahedralization",
-          std::to_string(st.vertices) + " vertices, " + std::to_string(st.tetrahedra) + " tetrahedra, " +
-            (st.path == Tetrahedralization_path::constrained ? std::string("constrained")
-                                                             : "Delaunay fallback (" + st.fallback_reason + ")"));
-    r.simplification = simplify_tetrahedral_shape(shape.complex, shape.values, vopt);
-  } else {
-    Signed_distance_options sopt = options.signed_distance;
-    sopt.resolution = std::uint64_t(r.resolution);
-    sopt.beta = options.beta;
-    const Scalar_volume volume = signed_distance_volume(repaired, winding, sopt, &r.signed_distance);
-    r.grid = volume.size;
-    phase("signed distance", std::to_string(r.grid[0]) + "x" + std::to_string(r.grid[1]) + "x" +
-                               std::to_string(r.grid[2]) + " grid, " +
-                               std::to_string(r.signed_distance.exact_distances) + " exact distances, " +
-                               std::to_string(r.signed_distance.inside_points) + " points inside");
-    r.simplification = simplify_volume(volume, vopt);
-  }
+  if(options.complex == Mesh_complex::tetrahedral)
+    internal::simplify_mesh_on_tetrahedra(repaired, winding, options, r, log);
+  else
+    internal::simplify_mesh_on_grid(repaired, winding, options, r, log);
   for(const auto& p : r.simplification.phases)
     r.phases.push_back(p);
   return r;

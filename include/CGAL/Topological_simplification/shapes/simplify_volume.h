@@ -12,103 +12,27 @@
 
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/exceptions.h>
-#include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
-#include <CGAL/Topological_simplification/persistence/Persistence.h>
+#include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
-#include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 #include <CGAL/Topological_simplification/shapes/internal/shape_pipeline.h>
-#include <CGAL/Topological_simplification/shapes/mesh_checks.h>
-#include <CGAL/Topological_simplification/simplification/geometric_measures.h>
-#include <CGAL/Topological_simplification/simplification/simplify.h>
+#include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
-#include <functional>
-#include <limits>
+#include <cmath>
+#include <cstdint>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Topological_simplification {
 
-/// \ingroup PkgTopologicalSimplificationShapes
-/// The geometric measures selectable at run time (the tool's `--measure`).
-enum class Measure_kind
-{
-  time,        ///< `Time_measure`, the paper's default
-  size,        ///< `Size_measure`
-  prefer_cut,  ///< `Prefer_cut_measure`
-  prefer_fill  ///< `Prefer_fill_measure`
-};
-
-/// \ingroup PkgTopologicalSimplificationShapes
-/// Options of `simplify_volume()`.
-struct Volume_simplification_options
-{
-  double iso = 0;                         ///< iso value
-  Inside inside = Inside::below;          ///< which side of `iso` is the shape
-  Target target;                          ///< what to keep (default: everything)
-  Measure_kind measure = Measure_kind::time; ///< cost of cuts and fills
-  std::size_t max_iterations = 1000;      ///< of Algorithm 1
-  bool simplify = true;                   ///< false: only the input's persistence (analysis)
-  bool contour = true;                    ///< extract and check the mesh
-  /// Called with a line of progress at the end of each phase.
-  std::function<void(const std::string&)> progress;
-};
-
-/// \ingroup PkgTopologicalSimplificationShapes
-/// One timed phase of the pipeline.
-struct Pipeline_phase
-{
-  std::string name; ///< e.g. "filtration", "simplification", "contouring", "checks"
-  double seconds;   ///< wall-clock time
-};
-
-/// \ingroup PkgTopologicalSimplificationShapes
-/// What `simplify_volume()` returns.
-struct Volume_simplification_result
-{
-  /// The mesh point type: EPICK points.
-  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
-  /// The output mesh type.
-  using Mesh = CGAL::Surface_mesh<Point>;
-
-  std::uint64_t cells = 0;                     ///< cells of the padded grid complex
-  std::array<std::uint64_t, 3> grid{{0, 0, 0}}; ///< vertices per axis of the padded grid
-  std::vector<std::size_t> input_betti;        ///< Betti numbers of the input shape
-  std::vector<std::size_t> target_betti;       ///< what the target keeps (after clamping)
-  std::vector<std::size_t> betti;              ///< Betti numbers of the simplified shape complex
-  bool maximal = false;                        ///< no minor pair left
-  std::string reason;                          ///< why not maximal
-  std::vector<std::string> warnings;           ///< e.g. clamped targets
-  std::size_t iterations = 0;                  ///< of Algorithm 1 (including the final check)
-  std::size_t cut_cells = 0;                   ///< cells removed from the shape
-  std::size_t filled_cells = 0;                ///< cells added to the shape
-  std::vector<Iteration_report<std::uint64_t>> iteration_reports; ///< per iteration
-  /// (dimension, birth time, death time, active) of every pair of positive
-  /// persistence and every essential class of the input (for diagrams).
-  std::vector<std::tuple<int, double, double, bool>> input_pairs;
-  Mesh mesh;                                   ///< the output surface in the volume's world frame, with face property `f:label`
-  Contouring_statistics contouring;            ///< what the contouring did
-  Mesh_check_report mesh_report;               ///< the checks of the mesh
-  bool mesh_matches = false;                   ///< the mesh's solid has exactly `betti`
-  std::vector<Pipeline_phase> phases;          ///< time per phase
-
-  /// The target is reached and the mesh passed every check with the right topology.
-  bool success() const { return maximal && (mesh_report.faces == 0 || mesh_matches) && mesh_matches; }
-};
-
 namespace internal {
 
 // The volume padded by one layer of vertices strictly outside the shape.
-template <class Index>
-std::vector<double> padded_values(const Scalar_volume& v, double iso, Inside inside, std::array<std::uint64_t, 3>& n)
+inline std::vector<double> padded_values(const Scalar_volume& v, double iso, Inside inside, std::array<std::uint64_t, 3>& n)
 {
   for(int a = 0; a < 3; ++a)
     n[std::size_t(a)] = v.size[std::size_t(a)] + 2;
@@ -143,45 +67,55 @@ void to_world_frame(const Scalar_volume& volume, Mesh& mesh)
 }
 
 template <class Index, class Measure>
-void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplification_options& opt, const Measure& measure,
+void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_set,
+                          const Shape_simplification_options& opt, const Measure& measure,
                           Volume_simplification_result& r)
 {
-  Phase_clock<Volume_simplification_options, Volume_simplification_result> phase(opt, r);
+  Phase_log log(r.phases, opt.progress);
   // Step 1: the padded grid.
   std::array<std::uint64_t, 3> n;
-  const std::vector<double> values = padded_values<Index>(volume, opt.iso, opt.inside, n);
+  const std::vector<double> values = padded_values(volume, level_set.iso, level_set.inside, n);
   const Cubical_complex<3> K(n, volume.spacing,
                              {volume.origin[0] - volume.spacing[0], volume.origin[1] - volume.spacing[1],
                               volume.origin[2] - volume.spacing[2]});
   r.grid = n;
-  // Steps 1 (filtration), 2 and 3.
-  run_shape_pipeline<Index>(K, values, opt, measure, r, phase,
-                     [&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
-                         Volume_simplification_result& out) {
-                       out.contouring = contour_cubical_shape(K, G, f, out.mesh, copt);
-                       const bool rotated = !volume.has_identity_direction();
-                       if(rotated)
-                         to_world_frame(volume, out.mesh);
-                       return std::to_string(out.contouring.vertices) + " vertices, " +
-                              std::to_string(out.contouring.faces) + " faces" +
-                              (rotated ? ", mapped to the volume's frame" : "");
-                     });
+  // Steps 1 (filtration), 2 and 3: contoured in the index frame, where the
+  // topology is the same, then moved to the volume's world frame.
+  Shape_pipeline<Index, Cubical_complex<3>, Measure> pipeline(K, values, level_set, opt, measure, r, log);
+  pipeline([&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
+               Shape_simplification_result& out) {
+    out.contouring = contour_cubical_shape(K, G, f, out.mesh, copt);
+    const bool rotated = !volume.has_identity_direction();
+    if(rotated)
+      to_world_frame(volume, out.mesh);
+    return std::to_string(out.contouring.vertices) + " vertices, " + std::to_string(out.contouring.faces) + " faces" +
+           (rotated ? ", mapped to the volume's frame" : "");
+  });
 }
 
 } // namespace internal
 
 /// \ingroup PkgTopologicalSimplificationShapes
-/// Simplifies the topology of the iso-surface of `volume` (3D) and extracts
-/// a closed manifold mesh of the result, checked, in the volume's world frame
-/// (`origin`, `spacing` and `direction`).
-/// \throws Invalid_input for a 2D volume or invalid options.
-inline Volume_simplification_result simplify_volume(const Scalar_volume& volume,
-                                                    const Volume_simplification_options& options)
+/// Simplifies the topology of the shape `level_set` selects in `volume`
+/// (3D): Step 1 pads the grid with one layer of outside and builds the
+/// lower-star filtration of `value - iso` (or `iso - value`), Step 2 runs
+/// Algorithm 1 towards `options.target`, Step 3 extracts a closed manifold
+/// mesh of the result (`contour_cubical_shape()`), which is checked
+/// (`check_mesh()`) and given in the volume's world frame (`origin`,
+/// `spacing` and `direction`).
+///
+/// \param volume a 3D volume
+/// \param level_set the iso value and the side of it that is the shape
+/// \param options target, measure, iterations, analysis only, contouring, progress
+/// \throws Invalid_input for a 2D volume, a non-finite iso value or a
+///         singular direction matrix.
+inline Volume_simplification_result simplify_volume(const Scalar_volume& volume, const Level_set& level_set,
+                                                    const Shape_simplification_options& options = {})
 {
   if(volume.dimension != 3)
     throw Invalid_input("simplify_volume: a 3D volume is needed (this one is " + std::to_string(volume.dimension) +
                         "D)");
-  if(!std::isfinite(options.iso))
+  if(!std::isfinite(level_set.iso))
     throw Invalid_input("simplify_volume: the iso value is not finite");
   for(double x : volume.direction)
     if(!std::isfinite(x))
@@ -193,18 +127,29 @@ inline Volume_simplification_result simplify_volume(const Scalar_volume& volume,
   std::uint64_t cells = 1;
   for(int a = 0; a < 3; ++a)
     cells *= 2 * (volume.size[std::size_t(a)] + 2) - 1;
-  auto run = [&](auto index_tag) {
+  internal::with_index_type(cells, [&](auto index_tag) {
     using Index = decltype(index_tag);
     internal::with_measure(options.measure, [&](const auto& measure) {
-      internal::simplify_volume_impl<Index>(volume, options, measure, r);
+      internal::simplify_volume_impl<Index>(volume, level_set, options, measure, r);
     });
-  };
-  if(cells < std::uint64_t(std::numeric_limits<std::uint32_t>::max()))
-    run(std::uint32_t());
-  else
-    run(std::uint64_t());
+  });
   return r;
 }
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+#endif
+/// \ingroup PkgTopologicalSimplificationShapes
+/// \deprecated Use `simplify_volume(volume, Level_set{iso, inside}, options)`.
+[[deprecated("use simplify_volume(volume, Level_set, Shape_simplification_options)")]] inline Volume_simplification_result
+simplify_volume(const Scalar_volume& volume, const Volume_simplification_options& options)
+{
+  return simplify_volume(volume, Level_set{options.iso, options.inside}, options);
+}
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
 
 } // namespace Topological_simplification
 } // namespace CGAL

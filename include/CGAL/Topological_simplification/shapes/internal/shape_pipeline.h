@@ -3,28 +3,31 @@
 //
 // What the shape pipelines (simplify_volume() on grids,
 // simplify_tetrahedral_shape() on tetrahedra) share once they have a complex
-// and its lower-star filtration: the input's diagram and Betti numbers (from
-// the first iteration of Step 2, so persistence is not computed twice), Step
-// 2, Step 3 through the caller's contouring function, the mesh checks, and
-// the timed phases reported through the progress callback. The option and
-// result types are template parameters (Volume_simplification_options and
-// Volume_simplification_result) so that this header does not depend on the
-// pipeline headers that define them.
+// and a value per vertex, as named steps: the filtration (Step 1), the
+// input's diagram and Betti numbers (from the first iteration of Step 2, so
+// that persistence is not computed twice), Step 2, Step 3 through the
+// caller's contouring, and the checks of the mesh. Each step is one timed
+// phase, reported through the progress callback. Also the phase log that
+// simplify_mesh() shares with them, and the choice of measure and of index
+// type that every pipeline makes at run time.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SHAPE_PIPELINE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SHAPE_PIPELINE_H
 
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
+#include <CGAL/Topological_simplification/internal/phase_clock.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
-#include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
+#include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 #include <CGAL/Topological_simplification/simplification/geometric_measures.h>
 #include <CGAL/Topological_simplification/simplification/simplify.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,28 +36,30 @@ namespace CGAL {
 namespace Topological_simplification {
 namespace internal {
 
-// Wall-clock phases: each call closes the phase that started at the previous
-// one, records it and reports "name: detail (s)".
-template <class Options, class Result>
-class Phase_clock
+// The phases of a pipeline: each end_phase() closes the phase that began
+// at the previous one, records it and reports "name: detail (s)".
+class Phase_log
 {
 public:
-  Phase_clock(const Options& opt, Result& r) : opt_(opt), r_(r), t0_(std::chrono::steady_clock::now()) {}
-  void operator()(const std::string& name, const std::string& detail)
+  Phase_log(std::vector<Pipeline_phase>& phases, const std::function<void(const std::string&)>& progress)
+    : phases_(phases), progress_(progress)
+  {}
+
+  void end_phase(const std::string& name, const std::string& detail)
   {
-    const double s = seconds_since(t0_);
-    r_.phases.push_back({name, s});
-    if(opt_.progress) {
-      const std::string t = std::to_string(s);
-      opt_.progress(name + ": " + detail + " (" + t.substr(0, t.find('.') + 3) + " s)");
+    const double s = clock_.lap();
+    phases_.push_back({name, s});
+    if(progress_) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f", s);
+      progress_(name + ": " + detail + " (" + buf + " s)");
     }
-    t0_ = std::chrono::steady_clock::now();
   }
 
 private:
-  const Options& opt_;
-  Result& r_;
-  std::chrono::steady_clock::time_point t0_;
+  std::vector<Pipeline_phase>& phases_;
+  const std::function<void(const std::string&)>& progress_;
+  Phase_clock clock_;
 };
 
 inline std::string betti_text(const std::vector<std::size_t>& b)
@@ -66,91 +71,156 @@ inline std::string betti_text(const std::vector<std::size_t>& b)
 }
 
 // Calls run(measure) with the measure `kind` names.
-template <class Kind, class Run>
-void with_measure(Kind kind, Run run)
+template <class Run>
+void with_measure(Measure_kind kind, Run run)
 {
   switch(kind) {
-  case Kind::size: run(Size_measure()); break;
-  case Kind::prefer_cut: run(Prefer_cut_measure()); break;
-  case Kind::prefer_fill: run(Prefer_fill_measure()); break;
+  case Measure_kind::size: run(Size_measure()); break;
+  case Measure_kind::prefer_cut: run(Prefer_cut_measure()); break;
+  case Measure_kind::prefer_fill: run(Prefer_fill_measure()); break;
   default: run(Time_measure());
   }
 }
 
-// Step 1 (the lower-star filtration of `values`, one per vertex of the 3D
-// complex K), Steps 2 and 3 and the checks.
+// Calls run(Index()) with the narrowest filtration index type that holds
+// `cells` (32 bits when it can: half the memory of the filtration).
+template <class Run>
+void with_index_type(std::uint64_t cells, Run run)
+{
+  if(cells < std::uint64_t(std::numeric_limits<std::uint32_t>::max()))
+    run(std::uint32_t());
+  else
+    run(std::uint64_t());
+}
+
+// Steps 1 to 3 and the checks on the 3D complex K with one value per vertex.
 // `contour(filtration, contouring_options, f, result)` extracts the mesh
 // into result.mesh, fills result.contouring and returns the detail of the
 // "contouring" phase; f is value - iso (or iso - value), negative inside.
-template <class Index, class Complex, class Options, class Result, class Measure, class Contour>
-void run_shape_pipeline(const Complex& K, const std::vector<double>& values, const Options& opt, const Measure& measure,
-                        Result& r, Phase_clock<Options, Result>& phase, Contour contour)
+template <class Index, class Complex, class Measure>
+class Shape_pipeline
 {
-  r.cells = K.number_of_cells();
-  Filtration<Index> F = make_lower_star_filtration<Index>(K, values, opt.iso, opt.inside);
-  phase("filtration", std::to_string(r.cells) + " cells, " + std::to_string(F.number_of_negative_cells()) +
-                        " in the shape");
+public:
+  // `log` times the phases from the caller's start (its set-up, such as
+  // padding a grid, goes into the first phase, "filtration").
+  Shape_pipeline(const Complex& K, const std::vector<double>& values, const Level_set& level_set,
+                 const Shape_simplification_options& options, const Measure& measure, Shape_simplification_result& r,
+                 Phase_log& log)
+    : K_(K), values_(values), level_set_(level_set), opt_(options), measure_(measure), r_(r), log_(log)
+  {}
 
-  // The input's diagram and Betti numbers, from the persistence that the
-  // first iteration of Step 2 computes anyway (with generators; the pairs
-  // do not depend on them).
-  auto record_input = [&](const auto& P) {
-    for(const auto& p : P.pairs())
-      if(p.is_essential() || P.death_time(p) > P.birth_time(p))
-        r.input_pairs.emplace_back(p.dimension, P.birth_time(p), P.death_time(p), P.is_active(p));
-    r.input_betti = P.betti_numbers();
-    r.input_betti.resize(3);
-    phase("persistence", "Betti numbers " + betti_text(r.input_betti));
-  };
-  if(!opt.simplify) {
-    record_input(Persistence<Complex, Index>(K, F, Persistence_options{false, false}));
-    r.betti = r.input_betti;
-    r.maximal = true;
-    return;
+  template <class Contour>
+  void operator()(Contour&& contour)
+  {
+    Filtration<Index> F = filtration();
+    if(!opt_.simplify) {
+      analysis(F);
+      return;
+    }
+    const Simplification_result<Index> s = simplification(std::move(F));
+    if(!opt_.contour)
+      return;
+    contouring(s, contour);
+    checks();
   }
 
-  // Step 2.
-  auto np = CGAL::parameters::geometric_measure(measure)
-              .maximum_number_of_iterations(opt.max_iterations)
-              .validate_input_filtration(false)
-              .progress_callback([&](const std::string& m) {
-                if(opt.progress)
-                  opt.progress("  " + m);
-              })
-              .input_persistence_callback(record_input);
-  const auto s = simplify(K, std::move(F), opt.target, np); // F is not needed after
-  r.target_betti = s.target_betti;
-  r.betti = s.betti;
-  r.maximal = s.maximal;
-  r.reason = s.reason;
-  r.warnings = s.warnings;
-  r.iterations = s.iterations.size();
-  r.cut_cells = s.cut_cells.size();
-  r.filled_cells = s.filled_cells.size();
-  for(const auto& it : s.iterations)
-    r.iteration_reports.emplace_back(it);
-  phase("simplification", std::to_string(r.iterations) + " iteration(s), " + std::to_string(r.cut_cells) +
-                            " cells cut, " + std::to_string(r.filled_cells) + " filled, Betti numbers " +
-                            betti_text(r.betti) + (r.maximal ? "" : ", NOT maximal: " + r.reason));
-  if(!opt.contour)
-    return;
+private:
+  // Step 1: the lower-star filtration of the values.
+  Filtration<Index> filtration()
+  {
+    r_.cells = K_.number_of_cells();
+    Filtration<Index> F = make_lower_star_filtration<Index>(K_, values_, level_set_.iso, level_set_.inside);
+    log_.end_phase("filtration", std::to_string(r_.cells) + " cells, " + std::to_string(F.number_of_negative_cells()) +
+                                   " in the shape");
+    return F;
+  }
 
-  // Step 3 and the checks.
-  Contouring_options copt;
-  for(const auto& c : s.cut_cells)
-    copt.cut_cells.push_back(std::uint64_t(c.cell));
-  for(const auto& c : s.filled_cells)
-    copt.filled_cells.push_back(std::uint64_t(c.cell));
-  std::vector<double> f(values.size());
-  for(std::size_t v = 0; v < values.size(); ++v)
-    f[v] = opt.inside == Inside::below ? values[v] - opt.iso : opt.iso - values[v];
-  phase("contouring", contour(s.filtration, copt, f, r));
-  r.mesh_report = check_mesh(r.mesh);
-  r.mesh_matches = r.mesh_report.betti_valid && r.betti.size() == 3 &&
-                   std::equal(r.betti.begin(), r.betti.end(), r.mesh_report.betti.begin());
-  phase("checks", r.mesh_matches ? "closed, manifold, outward, no self-intersection, solid Betti numbers match"
-                                 : "FAILED: " + r.mesh_report.to_string());
-}
+  // The input's diagram and Betti numbers, from a persistence computation
+  // (the first iteration's, with generators: the pairs do not depend on them).
+  template <class Persistence>
+  void record_input(const Persistence& P)
+  {
+    for(const auto& p : P.pairs())
+      if(p.is_essential() || P.death_time(p) > P.birth_time(p))
+        r_.input_pairs.emplace_back(p.dimension, P.birth_time(p), P.death_time(p), P.is_active(p));
+    r_.input_betti = P.betti_numbers();
+    r_.input_betti.resize(3);
+    log_.end_phase("persistence", "Betti numbers " + betti_text(r_.input_betti));
+  }
+
+  // Without simplification: the input's persistence only.
+  void analysis(const Filtration<Index>& F)
+  {
+    Persistence_options no_generators;
+    no_generators.generators = no_generators.cogenerators = false;
+    record_input(Persistence<Complex, Index>(K_, F, no_generators));
+    r_.betti = r_.input_betti;
+    r_.maximal = true;
+  }
+
+  // Step 2, which takes the filtration over (it is not needed after).
+  Simplification_result<Index> simplification(Filtration<Index>&& F)
+  {
+    auto np = CGAL::parameters::geometric_measure(measure_)
+                .maximum_number_of_iterations(opt_.max_iterations)
+                .validate_input_filtration(false)
+                .progress_callback([this](const std::string& m) {
+                  if(opt_.progress)
+                    opt_.progress("  " + m);
+                })
+                .input_persistence_callback([this](const auto& P) { record_input(P); });
+    Simplification_result<Index> s = simplify(K_, std::move(F), opt_.target, np);
+    r_.target_betti = s.target_betti;
+    r_.betti = s.betti;
+    r_.maximal = s.maximal;
+    r_.reason = s.reason;
+    r_.warnings = s.warnings;
+    r_.iterations = s.iterations.size();
+    r_.cut_cells = s.cut_cells.size();
+    r_.filled_cells = s.filled_cells.size();
+    for(const auto& it : s.iterations)
+      r_.iteration_reports.emplace_back(it);
+    log_.end_phase("simplification", std::to_string(r_.iterations) + " iteration(s), " + std::to_string(r_.cut_cells) +
+                                       " cells cut, " + std::to_string(r_.filled_cells) + " filled, Betti numbers " +
+                                       betti_text(r_.betti) + (r_.maximal ? "" : ", NOT maximal: " + r_.reason));
+    return s;
+  }
+
+  // Step 3, with the changed cells as the label source.
+  template <class Contour>
+  void contouring(const Simplification_result<Index>& s, Contour& contour)
+  {
+    Contouring_options copt;
+    for(const auto& c : s.cut_cells)
+      copt.cut_cells.push_back(std::uint64_t(c.cell));
+    for(const auto& c : s.filled_cells)
+      copt.filled_cells.push_back(std::uint64_t(c.cell));
+    std::vector<double> f(values_.size());
+    for(std::size_t v = 0; v < values_.size(); ++v)
+      f[v] = level_set_.inside == Inside::below ? values_[v] - level_set_.iso : level_set_.iso - values_[v];
+    const std::string detail = contour(s.filtration, copt, f, r_);
+    r_.contoured = true;
+    log_.end_phase("contouring", detail);
+  }
+
+  // The mesh's own checks, and its solid's Betti numbers against the shape's.
+  void checks()
+  {
+    r_.mesh_report = check_mesh(r_.mesh);
+    r_.mesh_matches = r_.mesh_report.betti_valid && r_.betti.size() == 3 &&
+                      std::equal(r_.betti.begin(), r_.betti.end(), r_.mesh_report.betti.begin());
+    log_.end_phase("checks", r_.mesh_matches ? "closed, manifold, outward, no self-intersection, solid Betti numbers match"
+                                             : "FAILED: " + r_.mesh_report.to_string());
+  }
+
+  const Complex& K_;
+  const std::vector<double>& values_;
+  const Level_set& level_set_;
+  const Shape_simplification_options& opt_;
+  const Measure& measure_;
+  Shape_simplification_result& r_;
+  Phase_log& log_;
+};
 
 } // namespace internal
 } // namespace Topological_simplification

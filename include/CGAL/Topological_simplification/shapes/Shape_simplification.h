@@ -1,0 +1,133 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The vocabulary that every shape pipeline shares (simplify_volume() on
+// grids, simplify_tetrahedral_shape() on tetrahedra, simplify_mesh() on
+// triangle soups): where the shape is in a scalar field (Level_set, only for
+// the pipelines that take a field), what to do with it (options), and what
+// came out (the result with its mesh, checks and timed phases).
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_SHAPE_SIMPLIFICATION_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_SHAPE_SIMPLIFICATION_H
+
+#include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
+#include <CGAL/Topological_simplification/shapes/Contouring_options.h>
+#include <CGAL/Topological_simplification/shapes/mesh_checks.h>
+#include <CGAL/Topological_simplification/simplification/Simplification_result.h>
+#include <CGAL/Topological_simplification/simplification/Target.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_simplification {
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The geometric measures selectable at run time (the tool's `--measure`).
+enum class Measure_kind
+{
+  time,        ///< `Time_measure`, the paper's default
+  size,        ///< `Size_measure`
+  prefer_cut,  ///< `Prefer_cut_measure`
+  prefer_fill  ///< `Prefer_fill_measure`
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Where the shape is in a scalar field given per vertex: the side `inside`
+/// of the level `iso`. Its filtration is the lower-star filtration of
+/// `value - iso` (or `iso - value`), so the shape's cells are those whose
+/// vertices are all inside; on a grid, that is the topology of the inside
+/// voxels with 6-connectivity. Taken only by the pipelines of a field
+/// (`simplify_volume()`, `simplify_tetrahedral_shape()`).
+struct Level_set
+{
+  double iso = 0;                ///< the level
+  Inside inside = Inside::below; ///< which side of `iso` is the shape
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// What a shape pipeline does: Step 2 towards `target`, then Step 3 and the
+/// checks of the mesh.
+struct Shape_simplification_options
+{
+  Target target;                              ///< what to keep (default: everything)
+  Measure_kind measure = Measure_kind::time;  ///< cost of cuts and fills
+  std::size_t max_iterations = 1000;          ///< of Algorithm 1
+  bool simplify = true;                       ///< false: only the input's persistence (analysis)
+  bool contour = true;                        ///< extract and check the mesh
+  /// Called with a line of progress at the end of each phase.
+  std::function<void(const std::string&)> progress;
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// One timed phase of a pipeline.
+struct Pipeline_phase
+{
+  std::string name; ///< e.g. "filtration", "simplification", "contouring", "checks"
+  double seconds;   ///< wall-clock time
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// What a shape pipeline returns.
+struct Shape_simplification_result
+{
+  /// The mesh point type: EPICK points.
+  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
+  /// The output mesh type.
+  using Mesh = CGAL::Surface_mesh<Point>;
+
+  std::uint64_t cells = 0;                     ///< cells of the complex
+  std::vector<std::size_t> input_betti;        ///< Betti numbers of the input shape
+  std::vector<std::size_t> target_betti;       ///< what the target keeps (after clamping)
+  std::vector<std::size_t> betti;              ///< Betti numbers of the simplified shape complex
+  bool maximal = false;                        ///< no minor pair left
+  std::string reason;                          ///< why not maximal
+  std::vector<std::string> warnings;           ///< e.g. clamped targets
+  std::size_t iterations = 0;                  ///< of Algorithm 1 (including the final check)
+  std::size_t cut_cells = 0;                   ///< cells removed from the shape
+  std::size_t filled_cells = 0;                ///< cells added to the shape
+  std::vector<Iteration_report<std::uint64_t>> iteration_reports; ///< per iteration
+  /// (dimension, birth time, death time, active) of every pair of positive
+  /// persistence and every essential class of the input (for diagrams).
+  std::vector<std::tuple<int, double, double, bool>> input_pairs;
+  Mesh mesh;                                   ///< the output surface, with face property `f:label`
+  bool contoured = false;                      ///< Step 3 ran: `mesh`, `contouring` and `mesh_report` are set
+  Contouring_statistics contouring;            ///< what the contouring did
+  Mesh_check_report mesh_report;               ///< the checks of the mesh
+  bool mesh_matches = false;                   ///< the mesh passed every check and its solid has exactly `betti`
+  std::vector<Pipeline_phase> phases;          ///< time per phase
+
+  /// The target is reached and, when a mesh was extracted, it passed every
+  /// check with the right topology.
+  bool success() const { return maximal && (!contoured || mesh_matches); }
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// What `simplify_volume()` returns: the result of every shape pipeline and
+/// the grid it ran on.
+struct Volume_simplification_result : Shape_simplification_result
+{
+  std::array<std::uint64_t, 3> grid{{0, 0, 0}}; ///< vertices per axis of the padded grid
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// \deprecated The options of `simplify_volume()` before the level set had
+/// a type of its own: use `Level_set` and `Shape_simplification_options`.
+struct [[deprecated("use Level_set and Shape_simplification_options")]] Volume_simplification_options
+  : Shape_simplification_options
+{
+  double iso = 0;                ///< `Level_set::iso`
+  Inside inside = Inside::below; ///< `Level_set::inside`
+};
+
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_SHAPE_SIMPLIFICATION_H
