@@ -1,10 +1,12 @@
-# One example per complex type, and (later) the topo_simplify tool.
+# One example per complex type (and one of the user's own), and the topo_simplify tool.
 add_executable(cubical_complex_example cubical_complex_example.cpp)
 target_link_libraries(cubical_complex_example PRIVATE CGAL::Topological_simplification)
 add_executable(simplify_cubical_2d simplify_cubical_2d.cpp)
 target_link_libraries(simplify_cubical_2d PRIVATE CGAL::Topological_simplification)
 add_executable(simplify_cubical_3d simplify_cubical_3d.cpp)
 target_link_libraries(simplify_cubical_3d PRIVATE CGAL::Topological_simplification)
+add_executable(my_own_complex my_own_complex.cpp)
+target_link_libraries(my_own_complex PRIVATE CGAL::Topological_simplification)
 
 # Programs with a command line: CLI11 for options, nlohmann-json for reports.
 find_package(CLI11 REQUIRED)

@@ -6,18 +6,23 @@
 // plus smooth noise, so the shape {field < 0} is a torus with spurious
 // handles, tunnels, bubbles and specks. The finite part of the triangulation
 // (the convex hull of the points, a ball) is the cell complex; its points are
-// not copied. Prints the Betti numbers before and after.
+// not copied. simplify_tetrahedral_shape() simplifies it, contours the result
+// into a closed manifold mesh (Marching Tetrahedra on the triangulation) and
+// checks that mesh; the mesh is written with its cut and fill labels.
 //
-//   simplify_triangulation_3 [b0 b1 b2]   (default: 1 1 0, the clean torus)
+//   simplify_triangulation_3 [b0 b1 b2 [OUT.ply]]
+//   (default: 1 1 0, the clean torus, into simplify_triangulation_3.ply)
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/topological_simplification.h>
+#include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace TS = CGAL::Topological_simplification;
@@ -27,11 +32,14 @@ using Delaunay = CGAL::Delaunay_triangulation_3<Kernel>;
 int main(int argc, char** argv)
 {
   std::vector<std::size_t> target{1, 1, 0};
-  if(argc == 4)
+  std::string output = "simplify_triangulation_3.ply";
+  if(argc == 4 || argc == 5) {
     for(int k = 0; k < 3; ++k)
       target[std::size_t(k)] = std::size_t(std::strtoul(argv[k + 1], nullptr, 10));
-  else if(argc != 1) {
-    std::cerr << "usage: simplify_triangulation_3 [b0 b1 b2]\n";
+    if(argc == 5)
+      output = argv[4];
+  } else if(argc != 1) {
+    std::cerr << "usage: simplify_triangulation_3 [b0 b1 b2 [OUT.ply]]\n";
     return 2;
   }
   std::mt19937_64 rng(11);
@@ -54,9 +62,19 @@ int main(int argc, char** argv)
     const double noise = std::sin(11 * x + 2) * std::sin(13 * y + 1) * std::sin(12 * z + 3);
     field[std::size_t(v)] = torus + 0.1 * noise + 0.1 * u(rng);
   }
-  const auto filtration = TS::make_lower_star_filtration(K, field);
-  const auto result = TS::simplify(K, filtration, TS::Target::betti_numbers(target));
-
-  std::cout << result.summary();
-  return result.maximal ? 0 : 3;
+  // Steps 1 to 3 on the triangulation: the shape is {field < 0}.
+  TS::Shape_simplification_options options;
+  options.target = TS::Target::betti_numbers(target);
+  const TS::Shape_simplification_result r = TS::simplify_tetrahedral_shape(K, field, TS::Level_set{}, options);
+  auto text = [](const std::vector<std::size_t>& b) {
+    return "(" + std::to_string(b[0]) + ", " + std::to_string(b[1]) + ", " + std::to_string(b[2]) + ")";
+  };
+  std::cout << "Betti numbers " << text(r.input_betti) << " -> " << text(r.betti) << ", " << r.cut_cells
+            << " cells cut, " << r.filled_cells << " filled, in " << r.iterations << " iteration(s)\n"
+            << "mesh: " << r.mesh_report.vertices << " vertices, " << r.mesh_report.faces << " faces, "
+            << r.contouring.refined_cells << " tetrahedra refined; " << r.mesh_report.to_string() << "\n"
+            << (r.success() ? "target reached, mesh verified" : "FAILED") << "\n";
+  TS::write_mesh(output, r.mesh);
+  std::cout << "wrote " << output << "\n";
+  return r.success() ? 0 : 3;
 }

@@ -19,6 +19,7 @@ add_executable(toposimp_tests
   test_simplify_mesh.cpp
   test_simplicial_complexes.cpp
   test_tetrahedral.cpp
+  test_triangulation_meshes.cpp
   test_volume_io.cpp)
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
 # -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.
@@ -65,6 +66,19 @@ set_tests_properties(install_and_consume PROPERTIES LABELS install)
 add_test(NAME simplification_full_random_batch COMMAND toposimp_tests "[batch]")
 set_tests_properties(simplification_full_random_batch PROPERTIES
   ENVIRONMENT TOPOSIMP_FULL_BATCH=1 LABELS heavy)
+
+# The examples, run as a user runs them (each checks its own result: exit 0).
+if(TOPOSIMP_BUILD_EXAMPLES)
+  foreach(example cubical_complex_example simplify_cubical_2d simplify_cubical_3d simplify_triangulation_2
+                  simplify_triangulation_3 simplify_triangulation_dD my_own_complex)
+    add_test(NAME example_${example} COMMAND ${example})
+    set_tests_properties(example_${example} PROPERTIES LABELS "examples" WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  endforeach()
+  set_tests_properties(example_my_own_complex PROPERTIES
+    PASS_REGULAR_EXPRESSION "input   \\(b0, b1\\) = \\(1, 1\\).*result  \\(b0, b1\\) = \\(1, 0\\)")
+  set_tests_properties(example_simplify_triangulation_3 PROPERTIES
+    PASS_REGULAR_EXPRESSION "-> \\(1, 1, 0\\).*target reached, mesh verified")
+endif()
 
 # The command-line programs, run as a user runs them.
 if(TOPOSIMP_BUILD_EXAMPLES)

@@ -11,12 +11,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/mesh_oracles.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
-#include <numeric>
-#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,45 +41,6 @@ void add_torus(TS::Triangle_soup& s, double cx, double R, double r, int n, int m
       s.triangles.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
       s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
     }
-}
-
-// V - E + F and components (union-find on faces through shared vertices) of a mesh.
-std::pair<long long, long long> euler_and_components(const TS::Shape_simplification_result::Mesh& mesh)
-{
-  std::vector<std::vector<std::size_t>> faces;
-  for(auto f : mesh.faces()) {
-    std::vector<std::size_t> v;
-    for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
-      v.push_back(std::size_t(mesh.target(h)));
-    faces.push_back(v);
-  }
-  std::set<std::pair<std::size_t, std::size_t>> edges;
-  std::set<std::size_t> vertices;
-  std::vector<std::size_t> parent(faces.size());
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto find = [&](std::size_t x) {
-    while(parent[x] != x)
-      x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  std::map<std::size_t, std::size_t> first;
-  for(std::size_t f = 0; f < faces.size(); ++f)
-    for(std::size_t i = 0; i < faces[f].size(); ++i) {
-      const std::size_t a = faces[f][i], b = faces[f][(i + 1) % faces[f].size()];
-      edges.insert({std::min(a, b), std::max(a, b)});
-      vertices.insert(a);
-      const auto it = first.find(a);
-      if(it == first.end())
-        first[a] = f;
-      else
-        parent[find(f)] = find(it->second);
-    }
-  long long components = 0;
-  for(std::size_t f = 0; f < faces.size(); ++f)
-    components += find(f) == f;
-  return {static_cast<long long>(vertices.size()) - static_cast<long long>(edges.size()) +
-            static_cast<long long>(faces.size()),
-          components};
 }
 
 bool has_phase(const TS::Mesh_simplification_result& r, const std::string& name)
@@ -130,9 +90,9 @@ TEST_CASE("simplify_mesh: a torus soup through both complexes", "[mesh][simplify
     const TS::Mesh_simplification_result s = TS::simplify_mesh(soup, o);
     CHECK(s.success());
     CHECK(s.simplification.betti == std::vector<std::size_t>{1, 0, 0});
-    const auto ec = euler_and_components(s.simplification.mesh);
-    CHECK(ec.first == 2);
-    CHECK(ec.second == 1);
+    const auto ec = toposimp_test::euler_and_components(s.simplification.mesh);
+    CHECK(ec.euler == 2);
+    CHECK(ec.components == 1);
   }
 }
 
