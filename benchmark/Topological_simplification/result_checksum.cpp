@@ -230,6 +230,12 @@ void delaunay_case()
     values[v] = std::hypot(r, p.z()) - 0.3 + 0.1 * std::sin(17 * p.x() + 5 * p.y() * p.z());
   }
   step2_cases("delaunay 3000", C, values, 1);
+  // Rougher: spurious handles, voids and specks to remove.
+  for(std::size_t v = 0; v < values.size(); ++v) {
+    const auto& p = C.point(v);
+    values[v] += 0.2 * std::sin(23 * p.x() + 1) * std::sin(19 * p.y() + 2) * std::sin(21 * p.z() + 3);
+  }
+  step2_cases("delaunay 3000 rough", C, values, 0);
 }
 
 } // namespace
