@@ -14,6 +14,9 @@ endif()
 option(TOPOSIMP_BUILD_EXAMPLES "Build the examples and the topo_simplify tool" ${TOPOSIMP_TOP_LEVEL})
 option(TOPOSIMP_BUILD_TESTS "Build the test suite" ${TOPOSIMP_TOP_LEVEL})
 option(TOPOSIMP_BUILD_BENCHMARKS "Build the benchmarks" ${TOPOSIMP_TOP_LEVEL})
+# TetGen (AGPL-3.0) serves the tetrahedral route for meshes only; without it
+# every other part is built and meshes go through the cubical route.
+option(TOPOSIMP_WITH_TETGEN "Use TetGen, when found, for the tetrahedral mesh route" ON)
 
 if(TOPOSIMP_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -38,8 +41,20 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
-find_package(TetGen REQUIRED)
 find_package(Threads REQUIRED)
+set(TOPOSIMP_HAS_TETGEN OFF)
+if(TOPOSIMP_WITH_TETGEN)
+  find_package(TetGen)
+  if(TetGen_FOUND)
+    set(TOPOSIMP_HAS_TETGEN ON)
+  endif()
+endif()
+if(TOPOSIMP_HAS_TETGEN)
+  message(STATUS "TetGen: found (${TetGen_LIBRARY}); the tetrahedral mesh route is built")
+else()
+  message(STATUS "TetGen: not used (not found, or TOPOSIMP_WITH_TETGEN=OFF); everything but the tetrahedral mesh "
+                 "route is built, and meshes go through the cubical route")
+endif()
 
 add_library(Topological_simplification INTERFACE)
 add_library(CGAL::Topological_simplification ALIAS Topological_simplification)
@@ -48,7 +63,12 @@ target_include_directories(Topological_simplification INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(Topological_simplification INTERFACE cxx_std_17)
 target_link_libraries(Topological_simplification INTERFACE
-  CGAL::CGAL Boost::headers Eigen3::Eigen ZLIB::ZLIB TetGen::TetGen Threads::Threads)
+  CGAL::CGAL Boost::headers Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
+if(TOPOSIMP_HAS_TETGEN)
+  # The macro tells the headers that the tetrahedral route can be compiled.
+  target_link_libraries(Topological_simplification INTERFACE TetGen::TetGen)
+  target_compile_definitions(Topological_simplification INTERFACE CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN)
+endif()
 set_target_properties(Topological_simplification PROPERTIES EXPORT_NAME Topological_simplification)
 
 # --- install: headers, target, package config --------------------------------

@@ -20,9 +20,11 @@ target_link_libraries(pipeline_benchmark PRIVATE CGAL::Topological_simplificatio
 target_compile_definitions(pipeline_benchmark PRIVATE TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 # Closed meshes through the tetrahedral path (TetGen).
-add_executable(mesh_benchmark mesh_benchmark.cpp)
-target_link_libraries(mesh_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
-target_compile_definitions(mesh_benchmark PRIVATE TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+if(TOPOSIMP_HAS_TETGEN)
+  add_executable(mesh_benchmark mesh_benchmark.cpp)
+  target_link_libraries(mesh_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
+  target_compile_definitions(mesh_benchmark PRIVATE TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+endif()
 
 # Checksums of the results on the benchmark inputs (before and after a change
 # that must not alter them).

@@ -23,5 +23,7 @@ foreach(example simplify_triangulation_2 simplify_triangulation_3 simplify_trian
 endforeach()
 
 # Meshes through TetGen: the tetrahedral path.
-add_executable(simplify_mesh_tetgen simplify_mesh_tetgen.cpp)
-target_link_libraries(simplify_mesh_tetgen PRIVATE CGAL::Topological_simplification)
+if(TOPOSIMP_HAS_TETGEN)
+  add_executable(simplify_mesh_tetgen simplify_mesh_tetgen.cpp)
+  target_link_libraries(simplify_mesh_tetgen PRIVATE CGAL::Topological_simplification)
+endif()

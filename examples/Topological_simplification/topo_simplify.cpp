@@ -54,8 +54,9 @@ const char* const description =
   "triangle or polygon soup, open, non-manifold or self-intersecting) is repaired; its solid is where\n"
   "the generalized winding number is at least 1/2.\n"
   "It is simplified on a TetGen tetrahedralization of its enlarged box (--complex tetrahedral, the\n"
-  "default; --resolution = tetrahedron edges along the longest side, default 64) or on a signed\n"
-  "distance grid (--complex cubical; --resolution = cells along the longest side, default 128).\n"
+  "default when the tool is built with TetGen; --resolution = tetrahedron edges along the longest side,\n"
+  "default 64) or on a signed distance grid (--complex cubical, the default without TetGen;\n"
+  "--resolution = cells along the longest side, default 128).\n"
   "Without INPUT, a built-in demo volume is simplified and the outputs are written into the current\n"
   "folder.";
 
@@ -78,7 +79,7 @@ const char* const examples =
 struct Options
 {
   std::string input, output, report, diagram, pairs, target, measure = "time", inside = "below";
-  std::string raw_dims, raw_type, raw_endian = "little", complex = "tetrahedral";
+  std::string raw_dims, raw_type, raw_endian = "little", complex = TS::to_string(TS::default_mesh_complex());
   std::uint64_t resolution = 0;
   double iso = 0, keep_persistence = -1, keep_percent = -1;
   std::size_t max_iterations = 1000;
@@ -255,7 +256,9 @@ int parse_command_line(int argc, char** argv, Options& opt, CLI::App& app)
                  "along the longest side, 2 to 4096")
     ->check(CLI::Range(2, 4096));
   app.add_option("--complex", opt.complex,
-                 "mesh input: the cell complex, tetrahedral (TetGen, default) or cubical (a signed distance grid)")
+                 std::string("mesh input: the cell complex, tetrahedral (TetGen") +
+                   (TS::has_tetrahedral_mesh_route() ? ", default)" : "; not in this build)") +
+                   " or cubical (a signed distance grid" + (TS::has_tetrahedral_mesh_route() ? ")" : ", default)"))
     ->check(CLI::IsMember({"tetrahedral", "cubical"}));
   app.footer(examples);
   try {

@@ -7,7 +7,7 @@ include(Catch)
 add_library(toposimp_catch_main OBJECT test_main.cpp)
 target_link_libraries(toposimp_catch_main PUBLIC Catch2::Catch2)
 
-add_executable(toposimp_tests
+set(toposimp_test_sources
   test_complexes.cpp
   test_contouring.cpp
   test_filtration.cpp
@@ -18,9 +18,12 @@ add_executable(toposimp_tests
   test_simplification.cpp
   test_simplify_mesh.cpp
   test_simplicial_complexes.cpp
-  test_tetrahedral.cpp
   test_triangulation_meshes.cpp
   test_volume_io.cpp)
+if(TOPOSIMP_HAS_TETGEN)
+  list(APPEND toposimp_test_sources test_tetrahedral.cpp) # the tetrahedral mesh route
+endif()
+add_executable(toposimp_tests ${toposimp_test_sources})
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
 # -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.
 target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra -Wno-maybe-uninitialized)

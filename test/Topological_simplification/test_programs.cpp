@@ -97,6 +97,13 @@ std::vector<double> quantized(std::size_t n, std::mt19937_64& rng)
 
 const std::string exe = TOPOSIMP_PERSISTENCE_DIAGRAM_EXE;
 
+// Whether the tools were built with TetGen (the tetrahedral mesh route).
+#ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN
+constexpr bool built_with_tetgen = true;
+#else
+constexpr bool built_with_tetgen = false;
+#endif
+
 } // namespace
 
 TEST_CASE("persistence_diagram: active pairs are the Betti numbers of the shape", "[programs]")
@@ -742,7 +749,8 @@ TEST_CASE("topo_simplify: the closed data meshes' solid Betti numbers through bo
     const std::string dir = fixtures::scratch_dir("tool_mesh_analyze");
     for(const Known_mesh& m : fast_meshes)
       for(const std::string complex : {"cubical", "tetrahedral"})
-        check_analysis(m, complex, dir);
+        if(complex == "cubical" || built_with_tetgen)
+          check_analysis(m, complex, dir);
     for(const Known_mesh& m : slow_meshes)
       if(m.cubical_resolution > 0)
         check_analysis(m, "cubical", dir);
@@ -752,8 +760,8 @@ TEST_CASE("topo_simplify: the closed data meshes' solid Betti numbers through bo
 TEST_CASE("topo_simplify: the larger closed data meshes through the tetrahedral complex",
           "[programs][tool][mesh][data]")
 {
-  if(!have_data())
-    SUCCEED("shared data folder absent: skipped");
+  if(!have_data() || !built_with_tetgen)
+    SUCCEED("shared data folder absent, or no TetGen: skipped");
   else {
     const std::string dir = fixtures::scratch_dir("tool_mesh_analyze_larger");
     for(const Known_mesh& m : slow_meshes)
@@ -779,6 +787,8 @@ TEST_CASE("topo_simplify: data meshes simplified to genus 0, checked on the file
                                                          {"plate_holes.STL", "cubical --resolution 64"},
                                                          {"fixed_top.ply", "cubical --resolution 64"}};
     for(const auto& c : cases) {
+      if(!built_with_tetgen && std::string(c.second).rfind("tetrahedral", 0) == 0)
+        continue;
       const std::string out = dir + "/ball.off", report = dir + "/ball.json";
       std::filesystem::remove(out);
       const std::string command = "timeout 300 " + tool + " " + data_dir + "/meshes/closed/" + c.first +
@@ -850,7 +860,8 @@ TEST_CASE("topo_simplify: a torus with handles and specks in the soup is recover
 // At 48 tetrahedron edges the specks and handles are all resolved.
 TEST_CASE("topo_simplify: the noisy torus through the tetrahedral complex", "[programs][tool][mesh]")
 {
-  check_noise_recovery("tetrahedral --resolution 48");
+  if(built_with_tetgen)
+    check_noise_recovery("tetrahedral --resolution 48");
 }
 
 void sweep(const std::string& complex, const std::set<std::string>& excluded)
@@ -892,8 +903,8 @@ TEST_CASE("topo_simplify: every noisy and Thingi10K data file ends with 0, 2 or 
 TEST_CASE("topo_simplify: the noisy and Thingi10K files through the tetrahedral complex",
           "[programs][tool][mesh][data]")
 {
-  if(!have_data())
-    SUCCEED("shared data folder absent: skipped");
+  if(!have_data() || !built_with_tetgen)
+    SUCCEED("shared data folder absent, or no TetGen: skipped");
   else
     sweep("tetrahedral --resolution 12", {});
 }
@@ -936,4 +947,28 @@ TEST_CASE("topo_simplify: bad mesh options exit 2 with one line naming the optio
   CHECK(help.exit_code == 0);
   for(const char* s : {"--complex", "--resolution", "tetrahedral", "cubical", ".stl --target 1,0,0"})
     CHECK_THAT(help.out, Catch::Contains(s));
+}
+
+// With TetGen the tetrahedral complex is the default for meshes; without,
+// the cubical one is, and asking for the tetrahedral one is a clear error.
+TEST_CASE("topo_simplify: the default mesh complex, with and without TetGen", "[programs][tool][mesh][tetgen]")
+{
+  const std::string dir = fixtures::scratch_dir("tool_mesh_tetgen");
+  Soup_writer w;
+  add_torus(w, 2, 0.75);
+  const std::string torus = dir + "/torus.off", report = dir + "/torus.json";
+  fixtures::write_file(torus, w.off());
+  const Run analysis = run(tool + " " + torus + " --analyze -q --resolution 24 --report " + report, dir);
+  INFO(analysis.err);
+  REQUIRE(analysis.exit_code == 0);
+  const std::string rep = fixtures::read_file(report);
+  CHECK_THAT(rep, Catch::Contains(built_with_tetgen ? "\"complex\": \"tetrahedral\"" : "\"complex\": \"cubical\""));
+  CHECK(analyzed_betti(analysis.out) == std::vector<long long>{1, 1, 0});
+  if(!built_with_tetgen) {
+    const Run r = run(tool + " " + torus + " --complex tetrahedral --target 1,0,0 -o " + dir + "/o.off", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::Contains("torus.off") && Catch::Contains("TetGen"));
+  }
 }

@@ -57,7 +57,10 @@ TEST_CASE("simplify_mesh: a torus soup through both complexes", "[mesh][simplify
 {
   TS::Triangle_soup soup;
   add_torus(soup, 0, 2, 0.75, 40, 20);
-  for(TS::Mesh_complex c : {TS::Mesh_complex::tetrahedral, TS::Mesh_complex::cubical}) {
+  std::vector<TS::Mesh_complex> complexes{TS::Mesh_complex::cubical};
+  if(TS::has_tetrahedral_mesh_route())
+    complexes.push_back(TS::Mesh_complex::tetrahedral);
+  for(TS::Mesh_complex c : complexes) {
     INFO(TS::to_string(c));
     TS::Mesh_simplification_options o;
     o.complex = c;
@@ -100,9 +103,16 @@ TEST_CASE("simplify_mesh: defaults and bad options", "[mesh][simplify_mesh][erro
 {
   CHECK(TS::default_mesh_resolution(TS::Mesh_complex::tetrahedral) == 64);
   CHECK(TS::default_mesh_resolution(TS::Mesh_complex::cubical) == 128);
-  CHECK(TS::Mesh_simplification_options().complex == TS::Mesh_complex::tetrahedral);
+  CHECK(TS::Mesh_simplification_options().complex == TS::default_mesh_complex());
+  CHECK(TS::default_mesh_complex() ==
+        (TS::has_tetrahedral_mesh_route() ? TS::Mesh_complex::tetrahedral : TS::Mesh_complex::cubical));
   TS::Triangle_soup soup;
   add_torus(soup, 0, 2, 0.75, 12, 6);
+  if(!TS::has_tetrahedral_mesh_route()) { // a build without TetGen says so
+    TS::Mesh_simplification_options o;
+    o.complex = TS::Mesh_complex::tetrahedral;
+    CHECK_THROWS_WITH(TS::simplify_mesh(soup, o), Catch::Contains("without TetGen"));
+  }
   auto fails = [&](TS::Mesh_complex c, double res, double beta) {
     TS::Mesh_simplification_options o;
     o.complex = c;

@@ -20,7 +20,9 @@
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/shapes/internal/self_intersections.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+#ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN
 #include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
+#endif
 #include <CGAL/Topological_simplification/shapes/winding_number.h>
 #include <CGAL/Topological_simplification/simplification/internal/regions.h>
 #include <CGAL/Topological_simplification/simplification/simplify.h>
@@ -174,7 +176,7 @@ int main(int argc, char** argv)
   }
   expect(counts[0] == 0 && counts[1] == 0, "self-intersections: none, on one thread and on three");
 
-  // The tetrahedral path on a torus soup.
+  // The winding numbers, and the tetrahedral path (with TetGen), on a torus soup.
   {
     const TS::Triangle_soup soup = fixtures::torus_soup(2, 0.6, 96, 48);
     const TS::Fast_winding_number winding(soup);
@@ -195,6 +197,7 @@ int main(int argc, char** argv)
         same = w1(probes[q]) == w2(probes[q]);
       expect(same, "winding numbers: two hierarchies built on two threads are identical");
     }
+#ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN
     auto inside = [&winding](const std::vector<TS::Triangle_soup::Point>& q) {
       const std::vector<double> w = winding(q);
       std::vector<char> in(q.size());
@@ -217,6 +220,7 @@ int main(int argc, char** argv)
       same_shape = fa == fb;
     }
     expect(same_shape, "tetrahedralize_mesh: the same complex and values twice, a ball");
+#endif
   }
   return failures == 0 ? 0 : 1;
 }

@@ -41,6 +41,27 @@ enum class Mesh_complex
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
+/// Whether this build has the tetrahedral route: TetGen was found and is
+/// linked (the target `CGAL::Topological_simplification` then defines
+/// `CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN`).
+constexpr bool has_tetrahedral_mesh_route()
+{
+#ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN
+  return true;
+#else
+  return false;
+#endif
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The default complex of `simplify_mesh()`: tetrahedral when the build has
+/// TetGen (`has_tetrahedral_mesh_route()`), cubical otherwise.
+constexpr Mesh_complex default_mesh_complex()
+{
+  return has_tetrahedral_mesh_route() ? Mesh_complex::tetrahedral : Mesh_complex::cubical;
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
 /// The name of a `Mesh_complex`: "tetrahedral" or "cubical".
 inline std::string to_string(Mesh_complex c) { return c == Mesh_complex::cubical ? "cubical" : "tetrahedral"; }
 
@@ -56,8 +77,8 @@ inline double default_mesh_resolution(Mesh_complex c) { return c == Mesh_complex
 /// Options of `simplify_mesh()`.
 struct Mesh_simplification_options
 {
-  /// The complex built around the soup.
-  Mesh_complex complex = Mesh_complex::tetrahedral;
+  /// The complex built around the soup (default: `default_mesh_complex()`).
+  Mesh_complex complex = default_mesh_complex();
   /// The sampling density along the longest side of the box; 0 (default)
   /// for `default_mesh_resolution(complex)`. Tetrahedral: tetrahedron edge
   /// lengths, a finite number >= 1; cubical: grid cells, an integer from 2
@@ -89,7 +110,7 @@ struct Mesh_simplification_result
   /// What the repair of the soup did.
   Soup_repair_report repair;
   /// The complex used.
-  Mesh_complex complex = Mesh_complex::tetrahedral;
+  Mesh_complex complex = default_mesh_complex();
   /// The resolution used (after the default was applied).
   double resolution = 0;
   /// Nodes of the winding number hierarchy.
