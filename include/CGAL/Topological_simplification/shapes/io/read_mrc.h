@@ -7,7 +7,10 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_MRC_H
 
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
-#include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/bytes.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/input_file.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_grid.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_payload.h>
 
 #include <optional>
 #include <string>
@@ -30,14 +33,13 @@ namespace Topological_simplification {
 /// map, truncated data, NaN or infinite values.
 inline Scalar_volume read_mrc(const std::string& path, const Volume_read_options& options = {})
 {
-  using namespace internal::volume_io;
+  using namespace internal::io;
   Input_file file(path);
   if(file.size() < 1024)
     file.fail("file is shorter than the 1024-byte MRC header (" + std::to_string(file.size()) + " bytes)");
   const std::vector<unsigned char> h = file.read_exact(0, 1024, "header");
-  const bool host_little = host_is_little_endian();
-  auto word = [&](int w, bool little) { return load_sample<std::int32_t>(&h[4 * w], little != host_little); };
-  auto real = [&](int w, bool little) { return double(load_sample<float>(&h[4 * w], little != host_little)); };
+  auto word = [&](int w, bool little) { return load_in_order<std::int32_t>(&h[4 * w], !little); };
+  auto real = [&](int w, bool little) { return double(load_in_order<float>(&h[4 * w], !little)); };
   auto plausible = [&](bool little) {
     const std::int32_t mode = word(3, little);
     bool ok = mode >= 0 && mode <= 12 && word(0, little) > 0 && word(1, little) > 0 && word(2, little) > 0;
@@ -93,7 +95,7 @@ inline Scalar_volume read_mrc(const std::string& path, const Volume_read_options
   Grid grid = file_grid;
   for(int a = 0; a < 3; ++a)
     grid.size[map[a] - 1] = file_grid.size[a];
-  Scalar_volume v = read_samples(file, 1024 + std::uint64_t(nsymbt), file_grid, *type, order);
+  Scalar_volume v = Payload_reader(file, raw_payload(*type, order, 1024 + std::uint64_t(nsymbt))).read(file_grid);
   if(map[0] != 1 || map[1] != 2 || map[2] != 3) {
     std::vector<double> permuted(v.values.size());
     const std::array<std::uint64_t, 3> out_stride{{1, grid.size[0], grid.size[0] * grid.size[1]}};

@@ -7,7 +7,12 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_NPY_H
 
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
-#include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/bytes.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/header_fields.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/input_file.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/text.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_grid.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_payload.h>
 
 #include <optional>
 #include <string>
@@ -17,7 +22,7 @@ namespace CGAL {
 namespace Topological_simplification {
 
 namespace internal {
-namespace volume_io {
+namespace io {
 
 // The header of a .npy file: a Python dict literal with 'descr' (a string),
 // 'fortran_order' (True/False) and 'shape' (a tuple of integers).
@@ -91,7 +96,7 @@ inline Npy_header parse_npy_header(const Input_file& f, std::string_view h)
         while(i < h.size() && h[i] >= '0' && h[i] <= '9')
           ++i;
         std::uint64_t n = 0;
-        if(!to_u64(h.substr(b, i - b), n))
+        if(!to_number(h.substr(b, i - b), n))
           bad("non-negative integer expected");
         shape.push_back(n);
         if(shape.size() > 32)
@@ -121,7 +126,7 @@ inline Npy_header parse_npy_header(const Input_file& f, std::string_view h)
   return r;
 }
 
-} // namespace volume_io
+} // namespace io
 } // namespace internal
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -139,7 +144,7 @@ inline Npy_header parse_npy_header(const Input_file& f, std::string_view h)
 /// other than 2 or 3, an empty axis, truncated data, NaN or infinite values.
 inline Scalar_volume read_npy(const std::string& path, const Volume_read_options& options = {})
 {
-  using namespace internal::volume_io;
+  using namespace internal::io;
   Input_file file(path);
   const std::string pre = file.read_prefix(12);
   if(pre.size() < 10 || pre.compare(0, 6, "\x93NUMPY") != 0)
@@ -150,12 +155,12 @@ inline Scalar_volume read_npy(const std::string& path, const Volume_read_options
   std::uint64_t header_len = 0, start = 0;
   const unsigned char* p = reinterpret_cast<const unsigned char*>(pre.data()) + 8;
   if(major == 1) {
-    header_len = load_sample<std::uint16_t>(p, !host_is_little_endian());
+    header_len = load_in_order<std::uint16_t>(p, false);
     start = 10;
   } else {
     if(pre.size() < 12)
       file.fail("header is truncated");
-    header_len = load_sample<std::uint32_t>(p, !host_is_little_endian());
+    header_len = load_in_order<std::uint32_t>(p, false);
     start = 12;
   }
   if(header_len > max_header_bytes)
@@ -170,19 +175,13 @@ inline Scalar_volume read_npy(const std::string& path, const Volume_read_options
   const std::string& d = h.descr;
   if(d.size() < 3 || std::string("<>|=").find(d[0]) == std::string::npos)
     file.fail("unsupported dtype " + shown(d));
-  std::optional<Sample_type> type;
+  static const Type_spelling kinds[] = {
+    {"i1", Sample_type::int8},    {"u1", Sample_type::uint8},   {"b1", Sample_type::uint8},
+    {"i2", Sample_type::int16},   {"u2", Sample_type::uint16},  {"i4", Sample_type::int32},
+    {"u4", Sample_type::uint32},  {"i8", Sample_type::int64},   {"u8", Sample_type::uint64},
+    {"f2", Sample_type::float16}, {"f4", Sample_type::float32}, {"f8", Sample_type::float64}};
   const std::string ks = d.substr(1);
-  if(ks == "i1") type = Sample_type::int8;
-  else if(ks == "u1" || ks == "b1") type = Sample_type::uint8;
-  else if(ks == "i2") type = Sample_type::int16;
-  else if(ks == "u2") type = Sample_type::uint16;
-  else if(ks == "i4") type = Sample_type::int32;
-  else if(ks == "u4") type = Sample_type::uint32;
-  else if(ks == "i8") type = Sample_type::int64;
-  else if(ks == "u8") type = Sample_type::uint64;
-  else if(ks == "f2") type = Sample_type::float16;
-  else if(ks == "f4") type = Sample_type::float32;
-  else if(ks == "f8") type = Sample_type::float64;
+  const std::optional<Sample_type> type = spelled(ks, kinds);
   if(!type)
     file.fail("unsupported dtype " + shown(d) + " (float16/32/64, int8..int64, uint8..uint64 or bool expected)");
   if(d[0] == '|' && sample_type_size(*type) > 1)
@@ -198,7 +197,7 @@ inline Scalar_volume read_npy(const std::string& path, const Volume_read_options
   if(!*h.fortran_order)
     std::reverse(sizes.begin(), sizes.end()); // last axis fastest: it is x
   Grid grid = check_grid(file, sizes, *type, options);
-  Scalar_volume v = read_samples(file, start + header_len, grid, *type, order);
+  Scalar_volume v = Payload_reader(file, raw_payload(*type, order, start + header_len)).read(grid);
   if(ks == "b1")
     v.source_type = "bool";
   return v;

@@ -8,8 +8,15 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_NRRD_H
 
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
-#include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/header_fields.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/input_file.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/text.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/text_header_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_grid.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_payload.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -19,16 +26,15 @@ namespace CGAL {
 namespace Topological_simplification {
 
 namespace internal {
-namespace volume_io {
+namespace io {
 
-inline std::optional<Sample_type> nrrd_type(std::string_view spelled)
+inline std::optional<Sample_type> nrrd_type(std::string_view value)
 {
   // Every spelling of the format description, with runs of blanks folded.
   std::string t;
-  for(const std::string_view w : words(spelled))
+  for(const std::string_view w : words(value))
     t += (t.empty() ? "" : " ") + lowercase(w);
-  struct Spelling { const char* name; Sample_type type; };
-  static const Spelling table[] = {
+  static const Type_spelling table[] = {
     {"signed char", Sample_type::int8}, {"int8", Sample_type::int8}, {"int8_t", Sample_type::int8},
     {"uchar", Sample_type::uint8}, {"unsigned char", Sample_type::uint8}, {"uint8", Sample_type::uint8},
     {"uint8_t", Sample_type::uint8},
@@ -47,10 +53,7 @@ inline std::optional<Sample_type> nrrd_type(std::string_view spelled)
     {"unsigned long long int", Sample_type::uint64}, {"uint64", Sample_type::uint64},
     {"uint64_t", Sample_type::uint64},
     {"float", Sample_type::float32}, {"double", Sample_type::float64}};
-  for(const Spelling& s : table)
-    if(t == s.name)
-      return s.type;
-  return std::nullopt;
+  return spelled(t, table);
 }
 
 // "(1,0,0) (0,1,0) none" -> one entry per vector, empty for "none".
@@ -88,7 +91,182 @@ inline std::vector<std::vector<double>> nrrd_vectors(const Input_file& f, std::s
   return r;
 }
 
-} // namespace volume_io
+// The fields of a NRRD header that the reader uses (views into the header's
+// text), and the steps of read_text_header_volume() for them.
+struct Nrrd_fields
+{
+  std::optional<std::uint64_t> dimension;
+  std::optional<Sample_type> type;
+  std::string encoding, endian, data_file;
+  std::vector<std::string_view> sizes, spacings, mins;
+  std::string_view directions, origin;
+  std::int64_t byte_skip = 0;
+  std::uint64_t line_skip = 0;
+  bool blank_line = false; // ends the header; attached data follows it
+};
+
+inline void read_fields(Text_header& header, Nrrd_fields& h)
+{
+  const Input_file& file = header.file;
+  std::string_view line;
+  if(!header.lines.next(line) || line.substr(0, 7) != "NRRD000")
+    file.fail("not a NRRD file: it does not start with NRRD000x");
+  while(header.lines.next(line)) {
+    if(line.empty()) {
+      h.blank_line = true;
+      break;
+    }
+    if(line[0] == '#' || line.find(":=") != std::string_view::npos)
+      continue; // comment or key/value pair
+    std::string key;
+    std::string_view value;
+    split_field(file, header.lines, line, ":", "field: value", key, value);
+    if(key == "dimension")
+      h.dimension = parse_u64(file, value, "dimension");
+    else if(key == "type")
+      h.type = known_type(file, nrrd_type(value), value, "type");
+    else if(key == "encoding")
+      h.encoding = lowercase(value);
+    else if(key == "endian")
+      h.endian = lowercase(value);
+    else if(key == "sizes")
+      h.sizes = words(value);
+    else if(key == "spacings")
+      h.spacings = words(value);
+    else if(key == "kinds") {
+      for(std::string_view k : words(value)) {
+        const std::string kind = lowercase(k);
+        if(kind != "domain" && kind != "space" && kind != "none" && kind != "???")
+          file.fail("axis kind " + shown(k) + " is not supported (a scalar volume has domain axes only)");
+      }
+    } else if(key == "axis mins")
+      h.mins = words(value);
+    else if(key == "space directions")
+      h.directions = value;
+    else if(key == "space origin")
+      h.origin = value;
+    else if(key == "data file" || key == "datafile")
+      h.data_file = std::string(value);
+    else if(key == "byte skip")
+      h.byte_skip = parse_i64(file, value, "byte skip");
+    else if(key == "line skip")
+      h.line_skip = parse_u64(file, value, "line skip");
+    // Other fields (labels, units, centers, min, max, ...) do not change the samples.
+  }
+  if(!h.blank_line && header.text.size() < file.size())
+    file.fail("header is longer than " + std::to_string(max_header_bytes) + " bytes or has no blank line ending it");
+}
+
+// The sample type, byte order and encoding; the data's place is added later.
+inline Volume_payload encoding_of(const Text_header& header, const Nrrd_fields& h)
+{
+  const Input_file& file = header.file;
+  require_3d(file, h.dimension, "dimension");
+  require_field(file, h.type.has_value(), "type");
+  require_field(file, !h.sizes.empty(), "sizes");
+  require_field(file, !h.encoding.empty(), "encoding");
+  const bool text = h.encoding == "text" || h.encoding == "txt" || h.encoding == "ascii";
+  const bool gzip = h.encoding == "gzip" || h.encoding == "gz";
+  if(!text && !gzip && h.encoding != "raw")
+    file.fail("unsupported encoding " + shown(h.encoding) + " (raw, gzip or text expected)");
+  Volume_payload p;
+  p.type = *h.type;
+  if(h.endian == "big")
+    p.order = Byte_order::big;
+  else if(h.endian.empty() ? (!text && sample_type_size(*h.type) > 1) : h.endian != "little")
+    file.fail(h.endian.empty() ? "missing 'endian' field" : "unsupported endian " + shown(h.endian));
+  p.encoding = text ? Payload_encoding::text : gzip ? Payload_encoding::zlib : Payload_encoding::raw;
+  p.line_skip = h.line_skip;
+  p.at_end = h.byte_skip == -1;
+  p.skip = text || h.byte_skip < 0 ? 0 : std::uint64_t(h.byte_skip); // the byte skip applies to binary data
+  return p;
+}
+
+inline std::vector<std::uint64_t> sizes_of(const Input_file& file, const Nrrd_fields& h)
+{
+  return parse_list(file, h.sizes, 3, "sizes", parse_u64);
+}
+
+// "spacings" or "axis mins": a number per axis, `nan` for `unknown`.
+inline std::array<double, 3> nrrd_per_axis(const Input_file& file, const std::vector<std::string_view>& w,
+                                           const std::string& what, double unknown)
+{
+  if(w.size() != 3)
+    file.fail(what + ": 3 values expected, " + std::to_string(w.size()) + " found");
+  std::array<double, 3> r;
+  for(std::size_t a = 0; a < 3; ++a) {
+    double x = 0;
+    if(!to_number(w[a], x))
+      file.fail(what + ": " + shown(w[a]) + " is not a number");
+    r[a] = std::isnan(x) ? unknown : x;
+  }
+  return r;
+}
+
+// The world step of each index axis: the vectors themselves in a 3D space;
+// otherwise a signed length along the axis (negative: flipped).
+inline Grid_frame frame_of(const Input_file& file, const Nrrd_fields& h)
+{
+  Grid_frame frame;
+  auto& axes = frame.axes;
+  if(!h.directions.empty()) {
+    const auto dirs = nrrd_vectors(file, h.directions, "space directions");
+    if(dirs.size() != 3)
+      file.fail("space directions: 3 vectors expected, " + std::to_string(dirs.size()) + " found");
+    const bool three = dirs[0].size() == 3 && dirs[1].size() == 3 && dirs[2].size() == 3;
+    for(std::size_t a = 0; a < 3; ++a) {
+      if(three) {
+        std::copy(dirs[a].begin(), dirs[a].end(), axes[a].begin());
+        continue;
+      }
+      double n2 = 0;
+      for(double c : dirs[a])
+        n2 += c * c;
+      double length = dirs[a].empty() ? 1.0 : std::sqrt(n2);
+      // An axis vector pointing mostly backwards along its own axis is a flipped axis.
+      if(a < dirs[a].size() && dirs[a][a] < 0 && dirs[a][a] * dirs[a][a] * 2 > n2)
+        length = -length;
+      axes[a][a] = length;
+    }
+  } else if(!h.spacings.empty()) {
+    const std::array<double, 3> s = nrrd_per_axis(file, h.spacings, "spacings", 1.0);
+    for(std::size_t a = 0; a < 3; ++a)
+      axes[a][a] = s[a];
+  }
+  if(!h.origin.empty()) {
+    const auto o = nrrd_vectors(file, h.origin, "space origin");
+    if(o.size() != 1)
+      file.fail("space origin: one vector expected");
+    for(std::size_t a = 0; a < o[0].size(); ++a)
+      frame.origin[a] = o[0][a];
+  } else if(!h.mins.empty())
+    frame.origin = nrrd_per_axis(file, h.mins, "axis mins", 0.0);
+  return frame;
+}
+
+// Where the data is: the data file, or this file after the blank line.
+inline void locate_data(const Text_header& header, const Nrrd_fields& h, Volume_payload& p)
+{
+  if(!h.data_file.empty()) {
+    const std::vector<std::string_view> w = words(h.data_file);
+    if(lowercase(w[0]) == "list" || (w.size() >= 4 && h.data_file.find('%') != std::string::npos))
+      header.file.fail("data file " + shown(h.data_file) + ": lists and patterns of data files are not supported");
+    p.data_file = h.data_file;
+  } else {
+    if(!h.blank_line)
+      header.file.fail("no data: the header has no 'data file' field and no blank line followed by data");
+    p.offset = header.lines.offset();
+  }
+}
+
+// A byte skip of -1 (the data ends the file) is only for raw data.
+inline void check_skip(const Input_file& file, const Nrrd_fields& h)
+{
+  if(h.byte_skip < -1 || (h.byte_skip == -1 && h.encoding != "raw"))
+    file.fail("byte skip " + std::to_string(h.byte_skip) + " is not supported with encoding " + h.encoding);
+}
+
+} // namespace io
 } // namespace internal
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -109,200 +287,7 @@ inline std::vector<std::vector<double>> nrrd_vectors(const Input_file& f, std::s
 /// data, NaN or infinite values.
 inline Scalar_volume read_nrrd(const std::string& path, const Volume_read_options& options = {})
 {
-  using namespace internal::volume_io;
-  Input_file file(path);
-  const std::string header = file.read_prefix(max_header_bytes);
-  Header_lines lines(file, header);
-  std::string_view line;
-  if(!lines.next(line) || line.substr(0, 7) != "NRRD000")
-    file.fail("not a NRRD file: it does not start with NRRD000x");
-
-  std::optional<std::uint64_t> dimension;
-  std::optional<Sample_type> type;
-  std::string encoding, endian, data_file;
-  std::vector<std::string_view> sizes_w, spacings_w, mins_w;
-  std::string_view directions_s, origin_s;
-  std::int64_t byte_skip = 0;
-  std::uint64_t line_skip = 0;
-  bool blank_line = false;
-  while(lines.next(line)) {
-    if(line.empty()) {
-      blank_line = true;
-      break;
-    }
-    if(line[0] == '#' || line.find(":=") != std::string_view::npos)
-      continue; // comment or key/value pair
-    std::string key;
-    std::string_view value;
-    if(!split_key_value(line, ":", key, value))
-      file.fail("header line " + std::to_string(lines.line_number()) + ", " + shown(line) +
-                ", is not a 'field: value' line");
-    if(key == "dimension")
-      dimension = parse_u64(file, value, "dimension");
-    else if(key == "type") {
-      type = nrrd_type(value);
-      if(!type)
-        file.fail("unsupported type " + shown(value));
-    } else if(key == "encoding")
-      encoding = lowercase(value);
-    else if(key == "endian")
-      endian = lowercase(value);
-    else if(key == "sizes")
-      sizes_w = words(value);
-    else if(key == "spacings")
-      spacings_w = words(value);
-    else if(key == "kinds") {
-      for(std::string_view k : words(value)) {
-        const std::string kind = lowercase(k);
-        if(kind != "domain" && kind != "space" && kind != "none" && kind != "???")
-          file.fail("axis kind " + shown(k) + " is not supported (a scalar volume has domain axes only)");
-      }
-    } else if(key == "axis mins")
-      mins_w = words(value);
-    else if(key == "space directions")
-      directions_s = value;
-    else if(key == "space origin")
-      origin_s = value;
-    else if(key == "data file" || key == "datafile")
-      data_file = std::string(value);
-    else if(key == "byte skip")
-      byte_skip = parse_i64(file, value, "byte skip");
-    else if(key == "line skip")
-      line_skip = parse_u64(file, value, "line skip");
-    // Other fields (kinds, labels, units, centers, min, max, ...) do not change the samples.
-  }
-  if(!blank_line && header.size() < file.size())
-    file.fail("header is longer than " + std::to_string(max_header_bytes) + " bytes or has no blank line ending it");
-
-  if(!dimension)
-    file.fail("missing 'dimension' field");
-  if(*dimension != 3)
-    file.fail("dimension " + std::to_string(*dimension) + " is not supported (3 expected)");
-  if(!type)
-    file.fail("missing 'type' field");
-  if(sizes_w.empty())
-    file.fail("missing 'sizes' field");
-  if(encoding.empty())
-    file.fail("missing 'encoding' field");
-  const bool text = encoding == "text" || encoding == "txt" || encoding == "ascii";
-  const bool gzip = encoding == "gzip" || encoding == "gz";
-  if(!text && !gzip && encoding != "raw")
-    file.fail("unsupported encoding " + shown(encoding) + " (raw, gzip or text expected)");
-  Byte_order order = Byte_order::little;
-  if(endian == "big")
-    order = Byte_order::big;
-  else if(endian.empty() ? (!text && sample_type_size(*type) > 1) : endian != "little")
-    file.fail(endian.empty() ? "missing 'endian' field" : "unsupported endian " + shown(endian));
-  const std::vector<std::uint64_t> sizes = parse_list(file, sizes_w, 3, "sizes", parse_u64);
-  const Grid grid = check_grid(file, sizes, *type, options);
-
-  // The world step of each index axis: the vectors themselves in a 3D
-  // space; otherwise a signed length along the axis (negative: flipped).
-  std::array<std::array<double, 3>, 3> axes{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
-  std::array<double, 3> origin{{0, 0, 0}};
-  if(!directions_s.empty()) {
-    const auto dirs = nrrd_vectors(file, directions_s, "space directions");
-    if(dirs.size() != 3)
-      file.fail("space directions: 3 vectors expected, " + std::to_string(dirs.size()) + " found");
-    const bool three = dirs[0].size() == 3 && dirs[1].size() == 3 && dirs[2].size() == 3;
-    for(std::size_t a = 0; a < 3; ++a) {
-      if(three) {
-        std::copy(dirs[a].begin(), dirs[a].end(), axes[a].begin());
-        continue;
-      }
-      double n2 = 0;
-      for(double c : dirs[a])
-        n2 += c * c;
-      double length = dirs[a].empty() ? 1.0 : std::sqrt(n2);
-      // An axis vector pointing mostly backwards along its own axis is a flipped axis.
-      if(a < dirs[a].size() && dirs[a][a] < 0 && dirs[a][a] * dirs[a][a] * 2 > n2)
-        length = -length;
-      axes[a][a] = length;
-    }
-  } else if(!spacings_w.empty()) {
-    if(spacings_w.size() != 3)
-      file.fail("spacings: 3 values expected, " + std::to_string(spacings_w.size()) + " found");
-    for(std::size_t a = 0; a < 3; ++a) {
-      double s = 0;
-      if(!to_double(spacings_w[a], s))
-        file.fail("spacings: " + shown(spacings_w[a]) + " is not a number");
-      axes[a][a] = std::isnan(s) ? 1.0 : s;
-    }
-  }
-  if(!origin_s.empty()) {
-    const auto o = nrrd_vectors(file, origin_s, "space origin");
-    if(o.size() != 1)
-      file.fail("space origin: one vector expected");
-    for(std::size_t a = 0; a < o[0].size(); ++a)
-      origin[a] = o[0][a];
-  } else if(!mins_w.empty()) {
-    if(mins_w.size() != 3)
-      file.fail("axis mins: 3 values expected, " + std::to_string(mins_w.size()) + " found");
-    for(int a = 0; a < 3; ++a) {
-      double m = 0;
-      if(!to_double(mins_w[a], m))
-        file.fail("axis mins: " + shown(mins_w[a]) + " is not a number");
-      origin[a] = std::isnan(m) ? 0.0 : m;
-    }
-  }
-
-  // Where the data is: this file after the blank line, or the data file.
-  std::optional<Input_file> detached;
-  std::uint64_t offset = 0;
-  if(!data_file.empty()) {
-    const std::vector<std::string_view> w = words(data_file);
-    if(lowercase(w[0]) == "list" || (w.size() >= 4 && data_file.find('%') != std::string::npos))
-      file.fail("data file " + shown(data_file) + ": lists and patterns of data files are not supported");
-    detached.emplace(resolve_data_file(path, data_file), path);
-  } else {
-    if(!blank_line)
-      file.fail("no data: the header has no 'data file' field and no blank line followed by data");
-    offset = lines.offset();
-  }
-  Input_file& data = detached ? *detached : file;
-  {
-    std::string chunk;
-    std::size_t at = 0;
-    for(std::uint64_t l = 0; l < line_skip; ++l) {
-      std::size_t nl = chunk.find('\n', at);
-      while(nl == std::string::npos) { // read on, a chunk at a time
-        offset += chunk.size() - at;
-        chunk = data.read_prefix(max_header_bytes, offset);
-        at = 0;
-        if(chunk.empty())
-          data.fail("line skip " + std::to_string(line_skip) + " goes past the end of the data");
-        nl = chunk.find('\n');
-      }
-      offset += nl + 1 - at;
-      at = nl + 1;
-    }
-  }
-  if(byte_skip < -1 || (byte_skip == -1 && encoding != "raw"))
-    file.fail("byte skip " + std::to_string(byte_skip) + " is not supported with encoding " + encoding);
-
-  Scalar_volume v;
-  if(text) {
-    const std::uint64_t available = data.size() > offset ? data.size() - offset : 0;
-    if(available < 2 * grid.points - 1)
-      data.fail("data is truncated: " + std::to_string(grid.points) + " text values expected in " +
-                std::to_string(available) + " bytes");
-    const std::vector<unsigned char> bytes = data.read_exact(offset, available);
-    const std::string s(bytes.begin(), bytes.end());
-    v = make_volume(grid, *type);
-    check_finite(data, v, decode_text_samples(data, s, 0, v.values.size(), *type, v.values.data()));
-  } else if(gzip) {
-    const std::uint64_t skip = std::uint64_t(byte_skip);
-    const std::vector<unsigned char> z = data.read_exact(offset, data.size() > offset ? data.size() - offset : 0);
-    v = inflate_samples(data, z, skip, grid, *type, order);
-  } else {
-    if(byte_skip == -1)
-      offset = data.size() >= grid.bytes ? data.size() - grid.bytes : 0;
-    else
-      offset += std::uint64_t(byte_skip);
-    v = read_samples(data, offset, grid, *type, order);
-  }
-  set_geometry(file, v, axes, origin);
-  return v;
+  return internal::io::read_text_header_volume<internal::io::Nrrd_fields>(path, options);
 }
 
 } // namespace Topological_simplification

@@ -7,7 +7,10 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_RAW_H
 
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
-#include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/input_file.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/text.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_grid.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_payload.h>
 
 #include <string>
 
@@ -28,8 +31,8 @@ inline Volume_read_options raw_read_options(const std::string& dims, const std::
     const std::size_t comma = dims.find(',', start);
     const std::string item = dims.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     std::uint64_t v = 0;
-    if(n >= 3 || !internal::volume_io::to_u64(internal::volume_io::trim(item), v) || v == 0)
-      throw Invalid_input("--raw-dims: " + internal::volume_io::shown(dims) +
+    if(n >= 3 || !internal::io::to_number(internal::io::trim(item), v) || v == 0)
+      throw Invalid_input("--raw-dims: " + internal::io::shown(dims) +
                           " is not X,Y,Z with positive integers");
     o.raw_dims[n++] = v;
     if(comma == std::string::npos)
@@ -37,17 +40,17 @@ inline Volume_read_options raw_read_options(const std::string& dims, const std::
     start = comma + 1;
   }
   if(n < 2)
-    throw Invalid_input("--raw-dims: " + internal::volume_io::shown(dims) + " is not X,Y,Z with positive integers");
+    throw Invalid_input("--raw-dims: " + internal::io::shown(dims) + " is not X,Y,Z with positive integers");
   if(n == 2)
     o.raw_dims[2] = 1;
   o.raw_type = sample_type_from_name(type);
   if(!o.raw_type)
-    throw Invalid_input("--raw-type: " + internal::volume_io::shown(type) +
+    throw Invalid_input("--raw-type: " + internal::io::shown(type) +
                         " is not uint8, int8, uint16, int16, uint32, int32, float32 or float64");
   if(endian == "big")
     o.raw_endian = Byte_order::big;
   else if(endian != "little")
-    throw Invalid_input("--raw-endian: " + internal::volume_io::shown(endian) + " is not little or big");
+    throw Invalid_input("--raw-endian: " + internal::io::shown(endian) + " is not little or big");
   o.format = "raw";
   return o;
 }
@@ -62,7 +65,7 @@ inline Volume_read_options raw_read_options(const std::string& dims, const std::
 /// not match, on NaN or infinite values.
 inline Scalar_volume read_raw(const std::string& path, const Volume_read_options& options)
 {
-  using namespace internal::volume_io;
+  using namespace internal::io;
   Input_file file(path);
   const auto& d = options.raw_dims;
   if(d[0] == 0 || d[1] == 0 || d[2] == 0 || !options.raw_type)
@@ -80,7 +83,8 @@ inline Scalar_volume read_raw(const std::string& path, const Volume_read_options
   if(file.size() < expected)
     file.fail("data is truncated: " + std::to_string(expected) + " bytes expected for " + what + " samples, " +
               std::to_string(file.size()) + " found");
-  Scalar_volume v = read_samples(file, options.raw_header_bytes, grid, *options.raw_type, options.raw_endian);
+  Scalar_volume v =
+    Payload_reader(file, raw_payload(*options.raw_type, options.raw_endian, options.raw_header_bytes)).read(grid);
   set_geometry(file, v, options.raw_spacing, options.raw_origin);
   return v;
 }

@@ -9,8 +9,13 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_SLC_H
 
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
-#include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/header_fields.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/input_file.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_grid.h>
 
+#include <algorithm>
+#include <array>
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -18,7 +23,7 @@ namespace CGAL {
 namespace Topological_simplification {
 
 namespace internal {
-namespace volume_io {
+namespace io {
 
 // Blank-separated tokens of the SLC header, read from the file a few bytes
 // at a time: the binary icon and slices follow a token ('X') directly, and
@@ -103,7 +108,7 @@ inline void slc_decode_rle(const Input_file& f, const unsigned char* in, std::si
            " expected");
 }
 
-} // namespace volume_io
+} // namespace io
 } // namespace internal
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -117,7 +122,7 @@ inline void slc_decode_rle(const Input_file& f, const unsigned char* in, std::si
 /// inconsistent slices.
 inline Scalar_volume read_slc(const std::string& path, const Volume_read_options& options = {})
 {
-  using namespace internal::volume_io;
+  using namespace internal::io;
   Input_file file(path);
   Slc_cursor in(file);
   const std::string magic = in.token("magic number");

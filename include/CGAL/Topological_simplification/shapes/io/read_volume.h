@@ -7,7 +7,8 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_VOLUME_H
 
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
-#include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/input_file.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/text.h>
 #include <CGAL/Topological_simplification/shapes/io/read_metaimage.h>
 #include <CGAL/Topological_simplification/shapes/io/read_mrc.h>
 #include <CGAL/Topological_simplification/shapes/io/read_npy.h>
@@ -37,11 +38,11 @@ namespace Topological_simplification {
 /// memory runs out.
 inline Scalar_volume read_volume(const std::string& path, const Volume_read_options& options = {})
 {
-  using namespace internal::volume_io;
+  using namespace internal::io;
   try {
     std::string format = lowercase(options.format);
     if(format.empty()) {
-      const std::string ext = extension_of(path);
+      const std::string ext = lower_extension(path);
       if(ext == ".nrrd" || ext == ".nhdr")
         format = "nrrd";
       else if(ext == ".mha" || ext == ".mhd")

@@ -12,14 +12,22 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_VTI_H
 
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
-#include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/bytes.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/header_fields.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/input_file.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/sample_decoding.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/text.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_grid.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/vti_arrays.h>
 
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 
+#include <algorithm>
 #include <array>
-#include <optional>
+#include <cctype>
 #include <istream>
+#include <optional>
 #include <streambuf>
 #include <string>
 #include <vector>
@@ -28,7 +36,7 @@ namespace CGAL {
 namespace Topological_simplification {
 
 namespace internal {
-namespace volume_io {
+namespace io {
 
 using Ptree = boost::property_tree::ptree;
 
@@ -37,179 +45,6 @@ inline std::optional<std::string> xml_attribute(const Ptree& node, const char* n
   if(const auto a = node.get_child_optional(std::string("<xmlattr>.") + name))
     return a->data();
   return std::nullopt;
-}
-
-// The names VTK writes and reads (exact case).
-inline std::optional<Sample_type> vti_type(const std::string& t)
-{
-  if(t == "Int8") return Sample_type::int8;
-  if(t == "UInt8") return Sample_type::uint8;
-  if(t == "Int16") return Sample_type::int16;
-  if(t == "UInt16") return Sample_type::uint16;
-  if(t == "Int32") return Sample_type::int32;
-  if(t == "UInt32") return Sample_type::uint32;
-  if(t == "Int64") return Sample_type::int64;
-  if(t == "UInt64") return Sample_type::uint64;
-  if(t == "Float32") return Sample_type::float32;
-  if(t == "Float64") return Sample_type::float64;
-  return std::nullopt;
-}
-
-// Base64 text from `begin` to `end` (whitespace skipped). VTK encodes the
-// header of compressed data and the blocks as two streams, each with its own
-// padding, so a quantum that ends in '=' may be followed by another stream
-// (uncompressed data is one stream).
-// Stops at the first character that is neither base64 nor whitespace (the
-// end of an appended section).
-inline std::vector<unsigned char> decode_base64(const Input_file& f, const char* begin, const char* end,
-                                                const std::string& what)
-{
-  // 0-63 a digit, 64 '=', 65 blank, 66 anything else.
-  struct Table
-  {
-    unsigned char v[256];
-    Table()
-    {
-      for(int c = 0; c < 256; ++c)
-        v[c] = 66;
-      for(int i = 0; i < 26; ++i) {
-        v['A' + i] = static_cast<unsigned char>(i);
-        v['a' + i] = static_cast<unsigned char>(26 + i);
-      }
-      for(int i = 0; i < 10; ++i)
-        v['0' + i] = static_cast<unsigned char>(52 + i);
-      v[int('+')] = 62;
-      v[int('/')] = 63;
-      v[int('=')] = 64;
-      for(char c : {' ', '\n', '\r', '\t'})
-        v[static_cast<unsigned char>(c)] = 65;
-    }
-  };
-  static const Table table;
-  std::vector<unsigned char> out(std::size_t(end - begin) / 4 * 3 + 3);
-  std::size_t o = 0;
-  unsigned quantum[4];
-  int have = 0;
-  for(const char* p = begin; p < end; ++p) {
-    const unsigned v = table.v[static_cast<unsigned char>(*p)];
-    if(v >= 65) {
-      if(v == 65)
-        continue;
-      break;
-    }
-    quantum[have++] = v;
-    if(have < 4)
-      continue;
-    have = 0;
-    if(quantum[3] < 64) { // the common case: no padding
-      const unsigned w = (quantum[0] << 18) | (quantum[1] << 12) | (quantum[2] << 6) | quantum[3];
-      if((quantum[0] | quantum[1] | quantum[2]) >= 64)
-        f.fail(what + ": misplaced '=' in the base64 data");
-      out[o++] = static_cast<unsigned char>(w >> 16);
-      out[o++] = static_cast<unsigned char>(w >> 8);
-      out[o++] = static_cast<unsigned char>(w);
-      continue;
-    }
-    if(quantum[0] == 64 || quantum[1] == 64)
-      f.fail(what + ": misplaced '=' in the base64 data");
-    out[o++] = static_cast<unsigned char>((quantum[0] << 2) | (quantum[1] >> 4));
-    if(quantum[2] != 64)
-      out[o++] = static_cast<unsigned char>(((quantum[1] & 15) << 4) | (quantum[2] >> 2));
-  }
-  if(have != 0)
-    f.fail(what + ": the base64 data ends in the middle of a group of 4 characters");
-  out.resize(o);
-  return out;
-}
-
-// The bytes of one DataArray: decoded base64 in memory, or a range of the
-// file (appended raw data), read as needed.
-class Vti_bytes
-{
-public:
-  explicit Vti_bytes(std::vector<unsigned char> bytes) : memory_(std::move(bytes)) {}
-  Vti_bytes(Input_file& file, std::uint64_t offset) : file_(&file), position_(offset) {}
-
-  // The next `n` bytes into `out`.
-  void take(std::uint64_t n, std::vector<unsigned char>& out, const Input_file& f, const std::string& what)
-  {
-    if(file_) {
-      file_->read_exact(position_, n, out, what.c_str());
-      position_ += n;
-      return;
-    }
-    if(n > memory_.size() - position_)
-      f.fail(what + " is truncated: " + std::to_string(n) + " bytes expected, " +
-             std::to_string(memory_.size() - position_) + " found");
-    out.assign(memory_.begin() + std::ptrdiff_t(position_), memory_.begin() + std::ptrdiff_t(position_ + n));
-    position_ += n;
-  }
-
-private:
-  std::vector<unsigned char> memory_;
-  Input_file* file_ = nullptr;
-  std::uint64_t position_ = 0;
-};
-
-struct Vti_layout
-{
-  Byte_order order = Byte_order::little;
-  int header_bytes = 4; // UInt32 or UInt64
-  bool compressed = false;
-};
-
-inline std::uint64_t vti_word(const unsigned char* p, const Vti_layout& l)
-{
-  const bool swap = (l.order == Byte_order::little) != host_is_little_endian();
-  return l.header_bytes == 8 ? load_sample<std::uint64_t>(p, swap) : load_sample<std::uint32_t>(p, swap);
-}
-
-// The `expected` bytes of samples of one DataArray after its header: one
-// byte count when uncompressed; block count, block size, size of the last
-// block and each block's compressed size when compressed, then the blocks,
-// each a zlib stream.
-inline std::vector<unsigned char> vti_samples(const Input_file& f, Vti_bytes& in, const Vti_layout& l,
-                                              std::uint64_t expected, const std::string& what)
-{
-  std::vector<unsigned char> head, out;
-  const int w = l.header_bytes;
-  if(!l.compressed) {
-    in.take(std::uint64_t(w), head, f, what + " header");
-    const std::uint64_t n = vti_word(head.data(), l);
-    if(n != expected)
-      f.fail(what + ": its header says " + std::to_string(n) + " bytes, " + std::to_string(expected) +
-             " expected for its extent and type");
-    in.take(n, out, f, what);
-    return out;
-  }
-  in.take(3 * std::uint64_t(w), head, f, what + " compression header");
-  const std::uint64_t blocks = vti_word(head.data(), l), block = vti_word(head.data() + w, l),
-                      last = vti_word(head.data() + 2 * w, l);
-  std::uint64_t total = 0;
-  if(blocks > 0) {
-    const std::uint64_t last_size = last == 0 ? block : last;
-    if(block == 0 || last_size > block || __builtin_mul_overflow(blocks - 1, block, &total) ||
-       __builtin_add_overflow(total, last_size, &total))
-      f.fail(what + ": inconsistent compression header (" + std::to_string(blocks) + " blocks of " +
-             std::to_string(block) + " bytes, the last of " + std::to_string(last) + ")");
-  }
-  if(total != expected)
-    f.fail(what + ": its compression header says " + std::to_string(total) + " bytes, " +
-           std::to_string(expected) + " expected for its extent and type");
-  std::vector<unsigned char> sizes;
-  if(blocks > (std::uint64_t(1) << 40) / std::uint64_t(w))
-    f.fail(what + ": " + std::to_string(blocks) + " compressed blocks is not plausible");
-  in.take(blocks * std::uint64_t(w), sizes, f, what + " compression header");
-  out.reserve(std::size_t(expected));
-  std::vector<unsigned char> z;
-  for(std::uint64_t b = 0; b < blocks; ++b) {
-    const std::uint64_t zn = vti_word(sizes.data() + b * std::uint64_t(w), l);
-    const std::uint64_t n = b + 1 < blocks ? block : expected - (blocks - 1) * block;
-    in.take(zn, z, f, what + " block " + std::to_string(b));
-    inflate_stream(f, z.data(), z.size(), 0, n,
-                   [&](const unsigned char* data, std::size_t k) { out.insert(out.end(), data, data + k); });
-  }
-  return out;
 }
 
 inline std::string extent_string(const std::array<std::int64_t, 6>& e)
@@ -237,7 +72,404 @@ inline std::array<std::int64_t, 6> vti_extent(const Input_file& f, const std::st
   return r;
 }
 
-} // namespace volume_io
+// Reads a .vti file in named steps: the XML (cut before appended raw data),
+// the file's data layout, the image's frame, its pieces, then each piece's
+// array into the volume.
+class Vti_reader
+{
+public:
+  Vti_reader(const std::string& path, const Volume_read_options& options) : file_(path), options_(options) {}
+
+  Scalar_volume operator()()
+  {
+    parse_xml(xml_text());
+    read_layout();
+    read_frame();
+    find_pieces();
+    find_appended_offsets();
+    const std::string type_name = xml_attribute(*pieces_[0].array, "type").value_or("");
+    // The names VTK writes and reads (exact case).
+    static const Type_spelling types[] = {
+      {"Int8", Sample_type::int8},     {"UInt8", Sample_type::uint8},   {"Int16", Sample_type::int16},
+      {"UInt16", Sample_type::uint16}, {"Int32", Sample_type::int32},   {"UInt32", Sample_type::uint32},
+      {"Int64", Sample_type::int64},   {"UInt64", Sample_type::uint64}, {"Float32", Sample_type::float32},
+      {"Float64", Sample_type::float64}};
+    const std::optional<Sample_type> sample = spelled(type_name, types);
+    if(!sample)
+      file_.fail("DataArray " + shown(name_) + ": type " + shown(type_name) + " is not supported");
+    const Grid grid = check_grid(file_, counts(whole_), *sample, options_);
+    Scalar_volume v = make_volume(grid, *sample);
+    read_pieces(v, grid, *sample, type_name);
+    set_geometry(file_, v, frame());
+    return v;
+  }
+
+private:
+  struct Piece
+  {
+    std::array<std::int64_t, 6> extent;
+    const Ptree* array;
+  };
+
+  // The XML: the file up to the opening tag of AppendedData, if any (its raw
+  // bytes follow a '_' and are not XML), closed again so that it parses.
+  std::string xml_text()
+  {
+    const std::string tag = "<AppendedData";
+    std::uint64_t found = file_.size();
+    std::string prefix;
+    prefix.reserve(std::size_t(std::min<std::uint64_t>(file_.size(), std::uint64_t(1) << 26)));
+    for(std::uint64_t at = 0; at < file_.size() && found == file_.size();) {
+      const std::string chunk = file_.read_prefix(io_chunk_bytes, at);
+      prefix += chunk;
+      const std::size_t from =
+        prefix.size() > chunk.size() + tag.size() ? prefix.size() - chunk.size() - tag.size() : 0;
+      const std::size_t p = prefix.find(tag, from);
+      if(p != std::string::npos)
+        found = p;
+      at += chunk.size();
+    }
+    if(found == file_.size())
+      return prefix;
+    // The tag's '>' and the '_' after it may lie in the next chunk.
+    auto more = [&]() {
+      const std::string chunk = file_.read_prefix(io_chunk_bytes, prefix.size());
+      prefix += chunk;
+      return !chunk.empty();
+    };
+    std::size_t close;
+    while((close = prefix.find('>', std::size_t(found))) == std::string::npos)
+      if(!more())
+        file_.fail("the AppendedData tag is not closed");
+    if(prefix[close - 1] == '/') // <AppendedData/>: no data
+      return prefix.substr(0, close + 1) + "</VTKFile>";
+    std::size_t underscore = close + 1;
+    for(;;) {
+      while(underscore < prefix.size() && std::isspace(static_cast<unsigned char>(prefix[underscore])))
+        ++underscore;
+      if(underscore < prefix.size() || !more())
+        break;
+    }
+    if(underscore >= prefix.size() || prefix[underscore] != '_')
+      file_.fail("AppendedData: the data does not start with '_'");
+    appended_start_ = underscore + 1;
+    appended_end_ = file_.size();
+    return prefix.substr(0, close + 1) + "</AppendedData></VTKFile>";
+  }
+
+  void parse_xml(std::string xml)
+  {
+    try {
+      // Read from the string itself: the parser copies it once into its own
+      // buffer, an istringstream would add a second copy.
+      struct View : std::streambuf
+      {
+        explicit View(std::string& s) { setg(&s[0], &s[0], &s[0] + s.size()); }
+      } view(xml);
+      std::istream in(&view);
+      boost::property_tree::read_xml(in, tree_);
+    } catch(const boost::property_tree::xml_parser_error& e) {
+      file_.fail("malformed XML: " + e.message() + " at line " + std::to_string(e.line()));
+    }
+  }
+
+  // The VTKFile attributes (dataset type, byte order, header type,
+  // compressor) and the encoding of the appended data.
+  void read_layout()
+  {
+    const auto root = tree_.get_child_optional("VTKFile");
+    if(!root)
+      file_.fail("not a VTK XML file: no VTKFile element");
+    root_ = &*root;
+    const std::string type = xml_attribute(*root_, "type").value_or("");
+    if(type != "ImageData")
+      file_.fail("VTKFile type " + shown(type) + " is not supported (ImageData expected)");
+    layout_.order = host_is_little_endian() ? Byte_order::little : Byte_order::big; // as VTK without byte_order
+    if(const auto bo = xml_attribute(*root_, "byte_order")) {
+      if(*bo == "BigEndian")
+        layout_.order = Byte_order::big;
+      else if(*bo == "LittleEndian")
+        layout_.order = Byte_order::little;
+      else
+        file_.fail("byte_order " + shown(*bo) + " is not LittleEndian or BigEndian");
+    }
+    if(const auto ht = xml_attribute(*root_, "header_type")) {
+      if(*ht == "UInt64")
+        layout_.header_bytes = 8;
+      else if(*ht != "UInt32")
+        file_.fail("header_type " + shown(*ht) + " is not UInt32 or UInt64");
+    }
+    if(const auto c = xml_attribute(*root_, "compressor")) {
+      if(*c == "vtkZLibDataCompressor")
+        layout_.compressed = true;
+      else if(!c->empty())
+        file_.fail("compressor " + shown(*c) + " is not supported (vtkZLibDataCompressor or none); save the file "
+                                               "with zlib compression or without compression");
+    }
+    if(appended_start_ > 0) {
+      const auto section = root_->get_child_optional("AppendedData");
+      if(!section)
+        file_.fail("the AppendedData element is not inside VTKFile");
+      const std::string encoding = xml_attribute(*section, "encoding").value_or("");
+      appended_base64_ = encoding == "base64";
+      if(!appended_base64_ && encoding != "raw")
+        file_.fail("AppendedData: encoding " + shown(encoding) + " is not supported (raw or base64)");
+    }
+  }
+
+  // WholeExtent, Spacing, Origin and Direction of the ImageData element.
+  void read_frame()
+  {
+    const auto image = root_->get_child_optional("ImageData");
+    if(!image)
+      file_.fail("no ImageData element");
+    image_ = &*image;
+    const auto whole_text = xml_attribute(*image_, "WholeExtent");
+    if(!whole_text)
+      file_.fail("ImageData has no WholeExtent");
+    whole_text_ = *whole_text;
+    whole_ = vti_extent(file_, whole_text_, "WholeExtent");
+    if(const auto s = xml_attribute(*image_, "Spacing")) {
+      const std::vector<double> v = parse_list(file_, words(*s), 3, "Spacing", parse_finite);
+      std::copy(v.begin(), v.end(), spacing_.begin());
+    }
+    if(const auto o = xml_attribute(*image_, "Origin")) {
+      const std::vector<double> v = parse_list(file_, words(*o), 3, "Origin", parse_finite);
+      std::copy(v.begin(), v.end(), origin_.begin());
+    }
+    // Direction: a row-major 3x3 matrix whose column a is the direction of
+    // index axis a (VTK 9); point = Origin + Direction (Spacing * index).
+    if(const auto d = xml_attribute(*image_, "Direction")) {
+      const std::vector<double> v = parse_list(file_, words(*d), 9, "Direction", parse_finite);
+      std::copy(v.begin(), v.end(), direction_.begin());
+    }
+  }
+
+  // In `piece`'s `group` (PointData or CellData), the active scalars when
+  // `by_active` (else the first one-component array), or the array of the
+  // name chosen in the first piece.
+  const Ptree* find_array(const Ptree& piece, const char* group, bool by_active) const
+  {
+    const auto g = piece.get_child_optional(group);
+    if(!g)
+      return nullptr;
+    const std::string active = by_active ? xml_attribute(*g, "Scalars").value_or("") : name_;
+    for(const auto& a : *g) {
+      if(a.first != "DataArray")
+        continue;
+      const std::string n = xml_attribute(a.second, "Name").value_or("");
+      const std::string comps = xml_attribute(a.second, "NumberOfComponents").value_or("1");
+      if(!active.empty() ? n == active : comps == "1")
+        return &a.second;
+    }
+    if(!active.empty())
+      file_.fail(std::string(group) + ": no DataArray named " + shown(active));
+    return nullptr;
+  }
+
+  // The pieces, and in each the array: the same kind (point or cell data)
+  // and name throughout, chosen in the first piece.
+  void find_pieces()
+  {
+    for(const auto& child : *image_) {
+      if(child.first != "Piece")
+        continue;
+      const Ptree& piece = child.second;
+      const auto extent_text = xml_attribute(piece, "Extent");
+      if(!extent_text)
+        file_.fail("Piece " + std::to_string(pieces_.size()) + " has no Extent");
+      const std::array<std::int64_t, 6> e = vti_extent(file_, *extent_text, "Piece Extent");
+      for(std::size_t i = 0; i < 3; ++i)
+        if(e[2 * i] < whole_[2 * i] || e[2 * i + 1] > whole_[2 * i + 1])
+          file_.fail("Piece Extent " + shown(*extent_text) + " is not inside the WholeExtent " + shown(whole_text_));
+      const Ptree* array = nullptr;
+      if(pieces_.empty()) {
+        array = find_array(piece, "PointData", true);
+        if(!array) {
+          array = find_array(piece, "CellData", true);
+          cells_ = array != nullptr;
+        }
+        if(!array)
+          file_.fail("no one-component DataArray in the PointData or CellData of the first Piece");
+        name_ = xml_attribute(*array, "Name").value_or("");
+      } else {
+        array = find_array(piece, cells_ ? "CellData" : "PointData", false);
+        if(!array)
+          file_.fail("Piece " + std::to_string(pieces_.size()) + " has no array " + shown(name_));
+      }
+      pieces_.push_back({e, array});
+    }
+    if(pieces_.empty())
+      file_.fail("ImageData has no Piece");
+  }
+
+  // The offsets of every appended array, where each one's base64 text ends.
+  void find_appended_offsets()
+  {
+    for(const auto& child : *image_)
+      if(child.first == "Piece")
+        for(const auto& group : child.second)
+          for(const auto& a : group.second)
+            if(a.first == "DataArray") {
+              std::uint64_t x = 0;
+              if(to_number(xml_attribute(a.second, "offset").value_or(""), x))
+                offsets_.push_back(x);
+            }
+  }
+
+  // Samples per axis: points, or cells (an axis along which the whole
+  // extent is flat keeps one; a piece flat along another axis has no cell).
+  std::vector<std::uint64_t> counts(const std::array<std::int64_t, 6>& e) const
+  {
+    std::vector<std::uint64_t> n(3);
+    for(std::size_t a = 0; a < 3; ++a) {
+      const std::uint64_t span = std::uint64_t(e[2 * a + 1] - e[2 * a]);
+      const bool flat_whole = whole_[2 * a + 1] == whole_[2 * a];
+      if(cells_ && span == 0 && !flat_whole)
+        file_.fail("Piece Extent " + extent_string(e) + " is flat along axis " + std::to_string(a) +
+                   ": no cells there");
+      n[a] = cells_ ? std::max<std::uint64_t>(span, 1) : span + 1;
+    }
+    return n;
+  }
+
+  // Each piece's array into the volume. One piece over the whole extent (the
+  // usual file): its samples are the volume's; otherwise each piece is copied
+  // in and the coverage checked.
+  void read_pieces(Scalar_volume& v, const Grid& grid, Sample_type sample, const std::string& type_name)
+  {
+    const bool whole_piece = pieces_.size() == 1 && pieces_[0].extent == whole_;
+    std::vector<char> covered(whole_piece ? 0 : std::size_t(grid.points), 0);
+    std::vector<double> values;
+    for(std::size_t k = 0; k < pieces_.size(); ++k) {
+      const Ptree& a = *pieces_[k].array;
+      const std::string what =
+        "DataArray " + shown(name_) + (pieces_.size() > 1 ? " of Piece " + std::to_string(k) : "");
+      if(xml_attribute(a, "NumberOfComponents").value_or("1") != "1")
+        file_.fail(what + " has " + *xml_attribute(a, "NumberOfComponents") + " components (1 expected)");
+      if(xml_attribute(a, "type").value_or("") != type_name)
+        file_.fail(what + " is of type " + shown(xml_attribute(a, "type").value_or("")) + ", not " + type_name +
+                   " as in the first Piece");
+      const std::vector<std::uint64_t> n = counts(pieces_[k].extent);
+      for(std::size_t c = 0; c < 3; ++c) // inside the volume (checked for points by the extents already)
+        if(std::uint64_t(pieces_[k].extent[2 * c] - whole_[2 * c]) + n[c] > v.size[c])
+          file_.fail(what + ": its extent " + extent_string(pieces_[k].extent) + " reaches beyond the WholeExtent");
+      if(whole_piece)
+        values.swap(v.values);
+      values.resize(std::size_t(n[0] * n[1] * n[2]));
+      read_array(a, what, sample, values);
+      if(whole_piece) {
+        values.swap(v.values);
+        continue;
+      }
+      place_piece(v, pieces_[k].extent, n, values, covered);
+    }
+    for(std::size_t p = 0; p < covered.size(); ++p)
+      if(!covered[p])
+        file_.fail("the Pieces do not cover the WholeExtent " + shown(whole_text_) + ": sample " +
+                   std::to_string(p) + " is in none");
+  }
+
+  // The values of one DataArray: ascii, binary (base64) or appended.
+  void read_array(const Ptree& a, const std::string& what, Sample_type sample, std::vector<double>& values)
+  {
+    const std::string format = xml_attribute(a, "format").value_or("");
+    if(format == "ascii") {
+      const std::string& text = a.data();
+      const std::uint64_t found = count_words(text, white_space);
+      if(found != values.size())
+        file_.fail(what + ": " + std::to_string(found) + " values, " + std::to_string(values.size()) +
+                   " expected for its extent");
+      const std::size_t bad = decode_text_samples(file_, text, 0, values.size(), sample, values.data());
+      if(bad < values.size())
+        file_.fail(what + ": value " + std::to_string(bad) + " is NaN or infinite");
+      return;
+    }
+    std::optional<Vti_bytes> bytes;
+    if(format == "binary") {
+      const std::string& text = a.data();
+      bytes.emplace(decode_base64(file_, text.data(), text.data() + text.size(), what));
+    } else if(format == "appended") {
+      if(appended_start_ == 0)
+        file_.fail(what + " is appended but the file has no AppendedData");
+      const std::uint64_t offset = parse_u64(file_, xml_attribute(a, "offset").value_or(""), what + " offset");
+      const std::uint64_t section = appended_end_ - appended_start_;
+      if(offset >= section)
+        file_.fail(what + ": offset " + std::to_string(offset) + " is beyond the end of the file");
+      if(appended_base64_) {
+        // Up to the next array's offset (or the end of the section).
+        std::uint64_t next = section;
+        for(const std::uint64_t x : offsets_)
+          if(x > offset)
+            next = std::min(next, x);
+        std::vector<unsigned char> text;
+        file_.read_exact(appended_start_ + offset, next - offset, text, "appended data");
+        const char* t = reinterpret_cast<const char*>(text.data());
+        bytes.emplace(decode_base64(file_, t, t + text.size(), what));
+      } else
+        bytes.emplace(file_, appended_start_ + offset);
+    } else
+      file_.fail(what + ": format " + shown(format) + " is not supported (ascii, binary or appended)");
+    const std::vector<unsigned char> raw =
+      vti_samples(file_, *bytes, layout_, values.size() * sample_type_size(sample), what);
+    const std::size_t bad = decode_samples(raw.data(), values.size(), sample, layout_.order, values.data());
+    if(bad < values.size())
+      file_.fail(what + ": value " + std::to_string(bad) + " is NaN or infinite");
+  }
+
+  // The values of a piece of extent `e` into the whole extent (x fastest).
+  void place_piece(Scalar_volume& v, const std::array<std::int64_t, 6>& e, const std::vector<std::uint64_t>& n,
+                   const std::vector<double>& values, std::vector<char>& covered) const
+  {
+    std::size_t i = 0;
+    for(std::uint64_t z = 0; z < n[2]; ++z)
+      for(std::uint64_t y = 0; y < n[1]; ++y) {
+        const std::size_t row = v.index(std::uint64_t(e[0] - whole_[0]), std::uint64_t(e[2] - whole_[2]) + y,
+                                        std::uint64_t(e[4] - whole_[4]) + z);
+        std::copy(values.begin() + std::ptrdiff_t(i), values.begin() + std::ptrdiff_t(i + n[0]),
+                  v.values.begin() + std::ptrdiff_t(row));
+        if(!covered.empty())
+          std::fill(covered.begin() + std::ptrdiff_t(row), covered.begin() + std::ptrdiff_t(row + n[0]), 1);
+        i += std::size_t(n[0]);
+      }
+  }
+
+  // Point (i, j, k) of the extent is at Origin + Direction (Spacing *
+  // index); a cell sample at the centre of its cell.
+  Grid_frame frame() const
+  {
+    Grid_frame f;
+    f.origin = origin_;
+    for(std::size_t a = 0; a < 3; ++a) {
+      const bool flat = whole_[2 * a + 1] == whole_[2 * a];
+      const double start = double(whole_[2 * a]) + (cells_ && !flat ? 0.5 : 0.0);
+      for(std::size_t c = 0; c < 3; ++c) {
+        f.axes[a][c] = spacing_[a] * direction_[3 * c + a];
+        f.origin[c] += start * f.axes[a][c];
+      }
+    }
+    return f;
+  }
+
+  Input_file file_;
+  const Volume_read_options& options_;
+  Ptree tree_;
+  const Ptree* root_ = nullptr;
+  const Ptree* image_ = nullptr;
+  Vti_layout layout_;
+  std::uint64_t appended_start_ = 0, appended_end_ = 0;
+  bool appended_base64_ = false;
+  std::string whole_text_;
+  std::array<std::int64_t, 6> whole_{};
+  std::array<double, 3> spacing_{{1, 1, 1}}, origin_{{0, 0, 0}};
+  std::array<double, 9> direction_{{1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  std::vector<Piece> pieces_;
+  bool cells_ = false;
+  std::string name_;
+  std::vector<std::uint64_t> offsets_;
+};
+
+} // namespace io
 } // namespace internal
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -256,333 +488,7 @@ inline std::array<std::int64_t, 6> vti_extent(const Input_file& f, const std::st
 /// sizes that disagree with the extent, truncated or corrupt data, NaN or infinite values.
 inline Scalar_volume read_vti(const std::string& path, const Volume_read_options& options = {})
 {
-  using namespace internal::volume_io;
-  Input_file file(path);
-
-  // The XML: the file up to the opening tag of AppendedData, if any (its raw
-  // bytes follow a '_' and are not XML), closed again so that it parses.
-  std::string xml;
-  std::uint64_t appended_start = 0, appended_end = 0;
-  bool appended_base64 = false;
-  {
-    const std::string tag = "<AppendedData";
-    std::uint64_t found = file.size();
-    std::string prefix;
-    prefix.reserve(std::size_t(std::min<std::uint64_t>(file.size(), std::uint64_t(1) << 26)));
-    for(std::uint64_t at = 0; at < file.size() && found == file.size();) {
-      const std::string chunk = file.read_prefix(io_chunk_bytes, at);
-      prefix += chunk;
-      const std::size_t from = prefix.size() > chunk.size() + tag.size() ? prefix.size() - chunk.size() - tag.size() : 0;
-      const std::size_t p = prefix.find(tag, from);
-      if(p != std::string::npos)
-        found = p;
-      at += chunk.size();
-    }
-    if(found == file.size()) {
-      xml = std::move(prefix);
-    } else {
-      // The tag's '>' and the '_' after it may lie in the next chunk.
-      auto more = [&]() {
-        const std::string chunk = file.read_prefix(io_chunk_bytes, prefix.size());
-        prefix += chunk;
-        return !chunk.empty();
-      };
-      std::size_t close;
-      while((close = prefix.find('>', std::size_t(found))) == std::string::npos)
-        if(!more())
-          file.fail("the AppendedData tag is not closed");
-      if(prefix[close - 1] == '/') { // <AppendedData/>: no data
-        xml = prefix.substr(0, close + 1) + "</VTKFile>";
-      } else {
-        std::size_t underscore = close + 1;
-        for(;;) {
-          while(underscore < prefix.size() && std::isspace(static_cast<unsigned char>(prefix[underscore])))
-            ++underscore;
-          if(underscore < prefix.size() || !more())
-            break;
-        }
-        if(underscore >= prefix.size() || prefix[underscore] != '_')
-          file.fail("AppendedData: the data does not start with '_'");
-        appended_start = underscore + 1;
-        appended_end = file.size();
-        xml = prefix.substr(0, close + 1) + "</AppendedData></VTKFile>";
-      }
-    }
-  }
-  Ptree tree;
-  try {
-    // Read from the string itself: the parser copies it once into its own
-    // buffer, an istringstream would add a second copy.
-    struct View : std::streambuf
-    {
-      explicit View(std::string& s) { setg(&s[0], &s[0], &s[0] + s.size()); }
-    } view(xml);
-    std::istream in(&view);
-    boost::property_tree::read_xml(in, tree);
-  } catch(const boost::property_tree::xml_parser_error& e) {
-    file.fail("malformed XML: " + e.message() + " at line " + std::to_string(e.line()));
-  }
-  std::string().swap(xml);
-  const auto root = tree.get_child_optional("VTKFile");
-  if(!root)
-    file.fail("not a VTK XML file: no VTKFile element");
-  const std::string type = xml_attribute(*root, "type").value_or("");
-  if(type != "ImageData")
-    file.fail("VTKFile type " + shown(type) + " is not supported (ImageData expected)");
-  Vti_layout layout;
-  layout.order = host_is_little_endian() ? Byte_order::little : Byte_order::big; // as VTK without byte_order
-  if(const auto bo = xml_attribute(*root, "byte_order")) {
-    if(*bo == "BigEndian")
-      layout.order = Byte_order::big;
-    else if(*bo == "LittleEndian")
-      layout.order = Byte_order::little;
-    else
-      file.fail("byte_order " + shown(*bo) + " is not LittleEndian or BigEndian");
-  }
-  if(const auto ht = xml_attribute(*root, "header_type")) {
-    if(*ht == "UInt64")
-      layout.header_bytes = 8;
-    else if(*ht != "UInt32")
-      file.fail("header_type " + shown(*ht) + " is not UInt32 or UInt64");
-  }
-  if(const auto c = xml_attribute(*root, "compressor")) {
-    if(*c == "vtkZLibDataCompressor")
-      layout.compressed = true;
-    else if(!c->empty())
-      file.fail("compressor " + shown(*c) + " is not supported (vtkZLibDataCompressor or none); save the file "
-                                            "with zlib compression or without compression");
-  }
-  if(appended_start > 0) {
-    const auto section = root->get_child_optional("AppendedData");
-    if(!section)
-      file.fail("the AppendedData element is not inside VTKFile");
-    const std::string encoding = xml_attribute(*section, "encoding").value_or("");
-    appended_base64 = encoding == "base64";
-    if(!appended_base64 && encoding != "raw")
-      file.fail("AppendedData: encoding " + shown(encoding) + " is not supported (raw or base64)");
-  }
-  const auto image = root->get_child_optional("ImageData");
-  if(!image)
-    file.fail("no ImageData element");
-  const auto whole_text = xml_attribute(*image, "WholeExtent");
-  if(!whole_text)
-    file.fail("ImageData has no WholeExtent");
-  const std::array<std::int64_t, 6> whole = vti_extent(file, *whole_text, "WholeExtent");
-  std::array<double, 3> spacing{{1, 1, 1}}, origin{{0, 0, 0}};
-  if(const auto s = xml_attribute(*image, "Spacing")) {
-    const std::vector<double> v = parse_list(file, words(*s), 3, "Spacing", parse_finite);
-    std::copy(v.begin(), v.end(), spacing.begin());
-  }
-  if(const auto o = xml_attribute(*image, "Origin")) {
-    const std::vector<double> v = parse_list(file, words(*o), 3, "Origin", parse_finite);
-    std::copy(v.begin(), v.end(), origin.begin());
-  }
-  // Direction: a row-major 3x3 matrix whose column a is the direction of
-  // index axis a (VTK 9); point = Origin + Direction (Spacing * index).
-  std::array<double, 9> direction{{1, 0, 0, 0, 1, 0, 0, 0, 1}};
-  if(const auto d = xml_attribute(*image, "Direction")) {
-    const std::vector<double> v = parse_list(file, words(*d), 9, "Direction", parse_finite);
-    std::copy(v.begin(), v.end(), direction.begin());
-  }
-
-  // The pieces, and in each the array: the same kind (point or cell data)
-  // and name throughout, chosen in the first piece.
-  struct Piece
-  {
-    std::array<std::int64_t, 6> extent;
-    const Ptree* array;
-  };
-  std::vector<Piece> pieces;
-  bool cells = false;
-  std::string name;
-  for(const auto& child : *image) {
-    if(child.first != "Piece")
-      continue;
-    const Ptree& piece = child.second;
-    const auto extent_text = xml_attribute(piece, "Extent");
-    if(!extent_text)
-      file.fail("Piece " + std::to_string(pieces.size()) + " has no Extent");
-    const std::array<std::int64_t, 6> e = vti_extent(file, *extent_text, "Piece Extent");
-    for(int i = 0; i < 3; ++i)
-      if(e[std::size_t(2 * i)] < whole[std::size_t(2 * i)] || e[std::size_t(2 * i + 1)] > whole[std::size_t(2 * i + 1)])
-        file.fail("Piece Extent " + shown(*extent_text) + " is not inside the WholeExtent " + shown(*whole_text));
-    auto find_array = [&](const char* group, bool by_active) -> const Ptree* {
-      const auto g = piece.get_child_optional(group);
-      if(!g)
-        return nullptr;
-      const std::string active = by_active ? xml_attribute(*g, "Scalars").value_or("") : name;
-      for(const auto& a : *g) {
-        if(a.first != "DataArray")
-          continue;
-        const std::string n = xml_attribute(a.second, "Name").value_or("");
-        const std::string comps = xml_attribute(a.second, "NumberOfComponents").value_or("1");
-        if(!active.empty() ? n == active : comps == "1")
-          return &a.second;
-      }
-      if(!active.empty())
-        file.fail(std::string(group) + ": no DataArray named " + shown(active));
-      return nullptr;
-    };
-    const Ptree* array = nullptr;
-    if(pieces.empty()) {
-      array = find_array("PointData", true);
-      if(!array) {
-        array = find_array("CellData", true);
-        cells = array != nullptr;
-      }
-      if(!array)
-        file.fail("no one-component DataArray in the PointData or CellData of the first Piece");
-      name = xml_attribute(*array, "Name").value_or("");
-    } else {
-      array = find_array(cells ? "CellData" : "PointData", false);
-      if(!array)
-        file.fail("Piece " + std::to_string(pieces.size()) + " has no array " + shown(name));
-    }
-    pieces.push_back({e, array});
-  }
-  if(pieces.empty())
-    file.fail("ImageData has no Piece");
-  // The offsets of every appended array, where each one's base64 text ends.
-  std::vector<std::uint64_t> offsets;
-  for(const auto& child : *image)
-    if(child.first == "Piece")
-      for(const auto& group : child.second)
-        for(const auto& a : group.second)
-          if(a.first == "DataArray") {
-            std::uint64_t x = 0;
-            if(to_u64(xml_attribute(a.second, "offset").value_or(""), x))
-              offsets.push_back(x);
-          }
-
-  // Samples per axis: points, or cells (an axis along which the whole
-  // extent is flat keeps one; a piece flat along another axis has no cell).
-  auto counts = [&](const std::array<std::int64_t, 6>& e) {
-    std::vector<std::uint64_t> n(3);
-    for(int a = 0; a < 3; ++a) {
-      const std::uint64_t span = std::uint64_t(e[std::size_t(2 * a + 1)] - e[std::size_t(2 * a)]);
-      const bool flat_whole = whole[std::size_t(2 * a + 1)] == whole[std::size_t(2 * a)];
-      if(cells && span == 0 && !flat_whole)
-        file.fail("Piece Extent " + extent_string(e) + " is flat along axis " + std::to_string(a) +
-                  ": no cells there");
-      n[std::size_t(a)] = cells ? std::max<std::uint64_t>(span, 1) : span + 1;
-    }
-    return n;
-  };
-  const std::string type_name = xml_attribute(*pieces[0].array, "type").value_or("");
-  const std::optional<Sample_type> sample = vti_type(type_name);
-  if(!sample)
-    file.fail("DataArray " + shown(name) + ": type " + shown(type_name) + " is not supported");
-  const Grid grid = check_grid(file, counts(whole), *sample, options);
-  Scalar_volume v = make_volume(grid, *sample);
-  // One piece over the whole extent (the usual file): its samples are the
-  // volume's; otherwise each piece is copied in and the coverage checked.
-  const bool whole_piece = pieces.size() == 1 && pieces[0].extent == whole;
-  std::vector<char> covered(whole_piece ? 0 : std::size_t(grid.points), 0);
-
-  std::vector<double> values;
-  for(std::size_t k = 0; k < pieces.size(); ++k) {
-    const Ptree& a = *pieces[k].array;
-    const std::string what = "DataArray " + shown(name) + (pieces.size() > 1 ? " of Piece " + std::to_string(k) : "");
-    if(xml_attribute(a, "NumberOfComponents").value_or("1") != "1")
-      file.fail(what + " has " + *xml_attribute(a, "NumberOfComponents") + " components (1 expected)");
-    if(xml_attribute(a, "type").value_or("") != type_name)
-      file.fail(what + " is of type " + shown(xml_attribute(a, "type").value_or("")) + ", not " + type_name +
-                " as in the first Piece");
-    const std::vector<std::uint64_t> n = counts(pieces[k].extent);
-    const std::uint64_t points = n[0] * n[1] * n[2];
-    for(int a = 0; a < 3; ++a) // inside the volume (checked for points by the extents already)
-      if(std::uint64_t(pieces[k].extent[std::size_t(2 * a)] - whole[std::size_t(2 * a)]) + n[std::size_t(a)] >
-         v.size[std::size_t(a)])
-        file.fail(what + ": its extent " + extent_string(pieces[k].extent) + " reaches beyond the WholeExtent");
-    if(whole_piece)
-      values.swap(v.values);
-    values.resize(std::size_t(points));
-    const std::string format = xml_attribute(a, "format").value_or("");
-    if(format == "ascii") {
-      const std::string& text = a.data();
-      std::uint64_t found = 0;
-      for(std::size_t i = 0; i < text.size();) {
-        while(i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
-          ++i;
-        if(i < text.size())
-          ++found;
-        while(i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])))
-          ++i;
-      }
-      if(found != points)
-        file.fail(what + ": " + std::to_string(found) + " values, " + std::to_string(points) +
-                  " expected for its extent");
-      const std::size_t bad = decode_text_samples(file, text, 0, values.size(), *sample, values.data());
-      if(bad < values.size())
-        file.fail(what + ": value " + std::to_string(bad) + " is NaN or infinite");
-    } else {
-      std::optional<Vti_bytes> bytes;
-      if(format == "binary") {
-        const std::string& text = a.data();
-        bytes.emplace(decode_base64(file, text.data(), text.data() + text.size(), what));
-      } else if(format == "appended") {
-        if(appended_start == 0)
-          file.fail(what + " is appended but the file has no AppendedData");
-        const std::uint64_t offset = parse_u64(file, xml_attribute(a, "offset").value_or(""), what + " offset");
-        const std::uint64_t section = appended_end - appended_start;
-        if(offset >= section)
-          file.fail(what + ": offset " + std::to_string(offset) + " is beyond the end of the file");
-        if(appended_base64) {
-          // Up to the next array's offset (or the end of the section).
-          std::uint64_t next = section;
-          for(const std::uint64_t x : offsets)
-            if(x > offset)
-              next = std::min(next, x);
-          std::vector<unsigned char> text;
-          file.read_exact(appended_start + offset, next - offset, text, "appended data");
-          const char* t = reinterpret_cast<const char*>(text.data());
-          bytes.emplace(decode_base64(file, t, t + text.size(), what));
-        } else
-          bytes.emplace(file, appended_start + offset);
-      } else
-        file.fail(what + ": format " + shown(format) + " is not supported (ascii, binary or appended)");
-      const std::vector<unsigned char> raw =
-        vti_samples(file, *bytes, layout, points * sample_type_size(*sample), what);
-      const std::size_t bad = decode_samples(raw.data(), values.size(), *sample, layout.order, values.data());
-      if(bad < values.size())
-        file.fail(what + ": value " + std::to_string(bad) + " is NaN or infinite");
-    }
-    if(whole_piece) {
-      values.swap(v.values);
-      continue;
-    }
-    // Into the whole extent (x fastest).
-    const std::array<std::int64_t, 6>& e = pieces[k].extent;
-    std::size_t i = 0;
-    for(std::uint64_t z = 0; z < n[2]; ++z)
-      for(std::uint64_t y = 0; y < n[1]; ++y) {
-        const std::size_t row = v.index(std::uint64_t(e[0] - whole[0]), std::uint64_t(e[2] - whole[2]) + y,
-                                        std::uint64_t(e[4] - whole[4]) + z);
-        std::copy(values.begin() + std::ptrdiff_t(i), values.begin() + std::ptrdiff_t(i + n[0]),
-                  v.values.begin() + std::ptrdiff_t(row));
-        if(!covered.empty())
-          std::fill(covered.begin() + std::ptrdiff_t(row), covered.begin() + std::ptrdiff_t(row + n[0]), 1);
-        i += std::size_t(n[0]);
-      }
-  }
-  for(std::size_t p = 0; p < covered.size(); ++p)
-    if(!covered[p])
-      file.fail("the Pieces do not cover the WholeExtent " + shown(*whole_text) + ": sample " + std::to_string(p) +
-                " is in none");
-  // Point (i, j, k) of the extent is at Origin + Direction (Spacing *
-  // index); a cell sample at the centre of its cell.
-  std::array<std::array<double, 3>, 3> axes;
-  std::array<double, 3> first = origin;
-  for(std::size_t a = 0; a < 3; ++a) {
-    const bool flat = whole[2 * a + 1] == whole[2 * a];
-    const double start = double(whole[2 * a]) + (cells && !flat ? 0.5 : 0.0);
-    for(std::size_t c = 0; c < 3; ++c) {
-      axes[a][c] = spacing[a] * direction[3 * c + a];
-      first[c] += start * axes[a][c];
-    }
-  }
-  set_geometry(file, v, axes, first);
-  return v;
+  return internal::io::Vti_reader(path, options)();
 }
 
 } // namespace Topological_simplification

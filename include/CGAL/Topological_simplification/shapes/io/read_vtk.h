@@ -8,8 +8,14 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_VTK_H
 
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
-#include <CGAL/Topological_simplification/shapes/io/internal/volume_io_support.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/header_fields.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/input_file.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/text.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_grid.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_payload.h>
 
+#include <array>
+#include <cctype>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,10 +35,17 @@ namespace Topological_simplification {
 /// infinite values.
 inline Scalar_volume read_vtk(const std::string& path, const Volume_read_options& options = {})
 {
-  using namespace internal::volume_io;
-  Input_file file(path);
-  const std::string header = file.read_prefix(max_header_bytes);
-  Header_lines lines(file, header);
+  using namespace internal::io;
+  static const Type_spelling types[] = {
+    {"unsigned_char", Sample_type::uint8},  {"char", Sample_type::int8},
+    {"signed_char", Sample_type::int8},     {"unsigned_short", Sample_type::uint16},
+    {"short", Sample_type::int16},          {"unsigned_int", Sample_type::uint32},
+    {"int", Sample_type::int32},            {"vtktypeint64", Sample_type::int64},
+    {"vtktypeuint64", Sample_type::uint64}, {"float", Sample_type::float32},
+    {"double", Sample_type::float64}};
+  Text_header header(path);
+  Input_file& file = header.file;
+  Header_lines& lines = header.lines;
   std::string_view line;
   if(!lines.next(line) || lowercase(line).find("# vtk datafile") != 0)
     file.fail("not a legacy VTK file: it does not start with '# vtk DataFile'");
@@ -58,8 +71,9 @@ inline Scalar_volume read_vtk(const std::string& path, const Volume_read_options
   while(!type) {
     bool terminated = false;
     if(!lines.next(line, &terminated))
-      file.fail(header.size() < file.size() ? "header is longer than " + std::to_string(max_header_bytes) + " bytes"
-                                            : std::string("header is truncated: no POINT_DATA SCALARS"));
+      file.fail(header.text.size() < file.size()
+                  ? "header is longer than " + std::to_string(max_header_bytes) + " bytes"
+                  : std::string("header is truncated: no POINT_DATA SCALARS"));
     const std::vector<std::string_view> w = words(line);
     if(w.empty())
       continue;
@@ -87,19 +101,7 @@ inline Scalar_volume read_vtk(const std::string& path, const Volume_read_options
         file.fail("SCALARS line " + shown(line) + ": 'SCALARS name type [components]' expected");
       if(args.size() == 3 && parse_u64(file, args[2], "SCALARS components") != 1)
         file.fail("SCALARS with " + std::string(args[2]) + " components are not supported (1 expected)");
-      const std::string t = lowercase(args[1]);
-      if(t == "unsigned_char") type = Sample_type::uint8;
-      else if(t == "char" || t == "signed_char") type = Sample_type::int8;
-      else if(t == "unsigned_short") type = Sample_type::uint16;
-      else if(t == "short") type = Sample_type::int16;
-      else if(t == "unsigned_int") type = Sample_type::uint32;
-      else if(t == "int") type = Sample_type::int32;
-      else if(t == "vtktypeint64") type = Sample_type::int64;
-      else if(t == "vtktypeuint64") type = Sample_type::uint64;
-      else if(t == "float") type = Sample_type::float32;
-      else if(t == "double") type = Sample_type::float64;
-      else
-        file.fail("unsupported SCALARS type " + shown(args[1]));
+      type = known_type(file, spelled(lowercase(args[1]), types), args[1], "SCALARS type");
       if(!terminated)
         file.fail("header is truncated after the SCALARS line");
     } else
@@ -116,28 +118,20 @@ inline Scalar_volume read_vtk(const std::string& path, const Volume_read_options
   std::size_t offset = lines.offset();
   {
     std::size_t p = offset;
-    while(!binary && p < header.size() && std::isspace(static_cast<unsigned char>(header[p])))
+    const std::string& text = header.text;
+    while(!binary && p < text.size() && std::isspace(static_cast<unsigned char>(text[p])))
       ++p;
-    if(lowercase(std::string_view(header).substr(p, 12)) == "lookup_table") {
-      const std::size_t nl = header.find('\n', p);
+    if(lowercase(std::string_view(text).substr(p, 12)) == "lookup_table") {
+      const std::size_t nl = text.find('\n', p);
       if(nl == std::string::npos)
         file.fail("header is truncated after the LOOKUP_TABLE line");
       offset = nl + 1;
     }
   }
-  Scalar_volume v;
-  if(binary) {
-    v = read_samples(file, offset, grid, *type, Byte_order::big);
-  } else {
-    const std::uint64_t available = file.size() - offset;
-    if(available < 2 * grid.points - 1)
-      file.fail("data is truncated: " + std::to_string(grid.points) + " text values expected in " +
-                std::to_string(available) + " bytes");
-    const std::vector<unsigned char> bytes = file.read_exact(offset, available);
-    v = make_volume(grid, *type);
-    check_finite(file, v, decode_text_samples(file, std::string(bytes.begin(), bytes.end()), 0, v.values.size(), *type,
-                                              v.values.data()));
-  }
+  Volume_payload payload = raw_payload(*type, Byte_order::big, offset);
+  if(!binary)
+    payload.encoding = Payload_encoding::text;
+  Scalar_volume v = Payload_reader(file, payload).read(grid);
   set_geometry(file, v, spacing, origin);
   return v;
 }
