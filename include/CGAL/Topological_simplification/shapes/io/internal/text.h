@@ -137,6 +137,10 @@ inline std::string shown(std::string_view s)
 }
 
 } // namespace io
+
+// The tools choose between mesh and volume input with it.
+using io::lower_extension;
+
 } // namespace internal
 } // namespace Topological_simplification
 } // namespace CGAL
