@@ -1,33 +1,30 @@
 // Copyright (c) 2026 The Topological_simplification authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Exact self-intersection test of a triangle mesh with the semantics of
-// CGAL::Polygon_mesh_processing::self_intersections(): a degenerate
-// (collinear) face counts once and takes no further part; two faces that
-// share an edge intersect iff they are coplanar and fold onto each other;
-// two that share a vertex iff the edge of one opposite the shared vertex
-// meets the other; others iff the triangles meet.
+// The two self-intersection searches, both with the one triangle-pair
+// predicate of internal/triangle_pair_intersection.h (the semantics of
+// CGAL::Polygon_mesh_processing::self_intersections()):
 //
-// Faster than the global box intersection on contoured meshes: the face
-// boxes go into a uniform grid (a pair is tested in the one cell holding
-// the minimum corner of the intersection of its boxes, so once), and most
-// pairs are settled by a certificate of disjointness evaluated in double
-// precision with a proven error bound (a plane that strictly separates
-// the two triangles, or for an edge-sharing pair the fourth vertex on the
-// far side of the shared edge). Only what no certificate settles goes to
-// the exact predicates of the kernel. The certificates only ever conclude
-// "disjoint", and only when this is exactly true, so the count is that of
-// the exact predicates. A grid that would be unbalanced (very unequal face
-// sizes) falls back to PMP::self_intersections(). The grid cells are
-// tested by several threads on large meshes; the count is the same.
+// - count_self_intersections(), of a triangle mesh, for the mesh checks: a
+//   degenerate (collinear) face counts once and takes no further part.
+//   Faster than the global box intersection on contoured meshes: the face
+//   boxes go into a uniform grid (a pair is tested in the one cell holding
+//   the minimum corner of the intersection of its boxes, so once), tested by
+//   several threads on large meshes (the count is the same). A grid that
+//   would be unbalanced (very unequal face sizes) falls back to
+//   PMP::self_intersections().
+// - mark_intersecting_triangles(), of a triangle soup, for the constraints
+//   of the tetrahedralization: CGAL's box intersection, then the predicate.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SELF_INTERSECTIONS_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SELF_INTERSECTIONS_H
 
+#include <CGAL/Topological_simplification/shapes/internal/triangle_pair_intersection.h>
+
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/intersections.h>
+#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <array>
@@ -46,117 +43,6 @@
 namespace CGAL {
 namespace Topological_simplification {
 namespace internal {
-
-// Relative and absolute error margins of the double-precision evaluations
-// below: far above the proven bounds (a few units in the last place times
-// the sum of absolute values of the terms), and the absolute one above
-// anything underflow can lose.
-constexpr double certificate_relative_margin = 1e-12;
-constexpr double certificate_absolute_margin = 1e-280;
-
-using Vec3 = std::array<double, 3>;
-
-inline Vec3 sub3(const Vec3& a, const Vec3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
-inline double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline double abs_dot3(const Vec3& a, const Vec3& b)
-{
-  return std::abs(a[0] * b[0]) + std::abs(a[1] * b[1]) + std::abs(a[2] * b[2]);
-}
-inline Vec3 cross3(const Vec3& a, const Vec3& b)
-{
-  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
-}
-
-// Whether the plane through o with normal w (any double vector) certainly
-// has every point of A strictly on one side and every point of B strictly
-// on the other; A and B may contain o itself, which is exactly on it.
-template <std::size_t NA, std::size_t NB>
-bool certainly_separates(const Vec3& w, const Vec3& o, const std::array<const Vec3*, NA>& A,
-                         const std::array<const Vec3*, NB>& B, bool a_may_touch)
-{
-  double lo_a = HUGE_VAL, hi_a = -HUGE_VAL, lo_b = HUGE_VAL, hi_b = -HUGE_VAL;
-  auto eval = [&](const Vec3& x, double& lo, double& hi) {
-    const Vec3 d = sub3(x, o);
-    const double v = dot3(w, d), e = certificate_relative_margin * abs_dot3(w, d) + certificate_absolute_margin;
-    if(!std::isfinite(v) || !std::isfinite(e)) {
-      lo = -HUGE_VAL; // undecided
-      hi = HUGE_VAL;
-      return;
-    }
-    lo = std::min(lo, v - e);
-    hi = std::max(hi, v + e);
-  };
-  for(const Vec3* x : A)
-    eval(*x, lo_a, hi_a);
-  for(const Vec3* x : B)
-    eval(*x, lo_b, hi_b);
-  // a_may_touch: o is a common vertex, value exactly 0 on both sides.
-  if(a_may_touch)
-    return (lo_a > 0 && hi_b < 0) || (hi_a < 0 && lo_b > 0);
-  return hi_a < lo_b || hi_b < lo_a;
-}
-
-inline Vec3 unit_or_zero(const Vec3& v)
-{
-  const double n = std::sqrt(dot3(v, v));
-  return n > 0 && std::isfinite(n) ? Vec3{{v[0] / n, v[1] / n, v[2] / n}} : Vec3{{0, 0, 0}};
-}
-
-// Triangles p (p0 p1 p2) and q without a common vertex: whether some plane
-// certainly separates them (tried: the line of centroids, the two normals,
-// and the in-plane normals of the six edges, which separate coplanar ones).
-inline bool certainly_disjoint(const std::array<Vec3, 3>& p, const std::array<Vec3, 3>& q)
-{
-  const std::array<const Vec3*, 3> A{{&p[0], &p[1], &p[2]}}, B{{&q[0], &q[1], &q[2]}};
-  const Vec3& o = p[0];
-  Vec3 c;
-  for(int k = 0; k < 3; ++k)
-    c[std::size_t(k)] = (q[0][std::size_t(k)] + q[1][std::size_t(k)] + q[2][std::size_t(k)]) -
-                        (p[0][std::size_t(k)] + p[1][std::size_t(k)] + p[2][std::size_t(k)]);
-  if(certainly_separates(c, o, A, B, false))
-    return true;
-  const Vec3 np = cross3(sub3(p[1], p[0]), sub3(p[2], p[0])), nq = cross3(sub3(q[1], q[0]), sub3(q[2], q[0]));
-  if(certainly_separates(np, o, A, B, false) || certainly_separates(nq, o, A, B, false))
-    return true;
-  for(int i = 0; i < 3; ++i) {
-    if(certainly_separates(cross3(np, sub3(p[std::size_t((i + 1) % 3)], p[std::size_t(i)])), o, A, B, false))
-      return true;
-    if(certainly_separates(cross3(nq, sub3(q[std::size_t((i + 1) % 3)], q[std::size_t(i)])), o, A, B, false))
-      return true;
-  }
-  return false;
-}
-
-// Triangles (a, b, c) and (a, d, e) with only a in common: whether a plane
-// through a certainly has b, c strictly on one side and d, e on the other
-// (then the opposite edges miss the other triangle).
-inline bool certainly_only_vertex(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e)
-{
-  // First without normalizing: enough when the four edges have similar
-  // lengths (contoured meshes), and free of square roots.
-  const Vec3 w0{{b[0] + c[0] - d[0] - e[0], b[1] + c[1] - d[1] - e[1], b[2] + c[2] - d[2] - e[2]}};
-  if(certainly_separates(w0, a, std::array<const Vec3*, 2>{{&b, &c}}, std::array<const Vec3*, 2>{{&d, &e}}, true))
-    return true;
-  const Vec3 ub = unit_or_zero(sub3(b, a)), uc = unit_or_zero(sub3(c, a)), ud = unit_or_zero(sub3(d, a)),
-             ue = unit_or_zero(sub3(e, a));
-  const Vec3 w{{ub[0] + uc[0] - ud[0] - ue[0], ub[1] + uc[1] - ud[1] - ue[1], ub[2] + uc[2] - ud[2] - ue[2]}};
-  return certainly_separates(w, a, std::array<const Vec3*, 2>{{&b, &c}}, std::array<const Vec3*, 2>{{&d, &e}}, true);
-}
-
-// Triangles (p, q, r) and (q, p, s) sharing the edge pq: whether s is
-// certainly strictly on the other side of the line pq than r, in the sense
-// of the sign of D = (g.f)(e.e) - (g.e)(e.f), e = q-p, f = r-p, g = s-p
-// (the component of g along the in-plane normal (e x f) x e of pq, whose
-// product with f is |e x f|^2 > 0). Then the faces do not overlap, whether
-// or not they are coplanar.
-inline bool certainly_unfolded(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s)
-{
-  const Vec3 e = sub3(q, p), f = sub3(r, p), g = sub3(s, p);
-  const double d = dot3(g, f) * dot3(e, e) - dot3(g, e) * dot3(e, f);
-  const double m = abs_dot3(g, f) * dot3(e, e) + abs_dot3(g, e) * abs_dot3(e, f);
-  const double bound = certificate_relative_margin * m + certificate_absolute_margin;
-  return std::isfinite(d) && std::isfinite(bound) && d < -bound;
-}
 
 // Threads for the pair tests: one for small meshes, else the hardware's
 // (at most 8); TOPOSIMP_THREADS=N in the environment sets the number.
@@ -182,224 +68,218 @@ struct Self_intersection_statistics
   bool fallback = false;           // PMP::self_intersections() was used
 };
 
-// The number of degenerate faces plus intersecting face pairs (as
-// PMP::self_intersections() counts them); with stop_at_first, 0 or 1.
-// `threads`: how many test the pairs, 0 for self_intersection_threads().
+// The grid search of count_self_intersections(), in steps: the faces and
+// their boxes, the grid's size, its cells' members, the pairs of every cell.
 template <class Point>
-std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool stop_at_first,
-                                     Self_intersection_statistics* statistics = nullptr, std::size_t threads = 0)
+class Mesh_self_intersections
 {
-  namespace PMP = CGAL::Polygon_mesh_processing;
   using Mesh = CGAL::Surface_mesh<Point>;
-  using K = typename CGAL::Kernel_traits<Point>::Kernel;
   using F = typename Mesh::Face_index;
   using H = typename Mesh::Halfedge_index;
-  Self_intersection_statistics local;
-  Self_intersection_statistics& st = statistics ? *statistics : local;
+  using V = typename Mesh::Vertex_index;
 
-  // Faces in the order of PMP: the vertices of face f are target(h),
-  // target(next(h)), source(h) with h = halfedge(f).
   struct Face
   {
     std::uint32_t face;
     std::array<std::uint32_t, 3> v;
-    std::array<float, 6> box; // min x, y, z, max x, y, z, rounded outwards
+    std::array<float, 6> box;                // min x, y, z, max x, y, z, rounded outwards
     std::array<std::uint32_t, 3> first_cell; // grid cell of the box's minimum corner, per axis
   };
-  auto down = [](double x) {
-    float f = float(x);
-    return double(f) > x ? std::nextafter(f, -HUGE_VALF) : f;
-  };
-  auto up = [](double x) {
-    float f = float(x);
-    return double(f) < x ? std::nextafter(f, HUGE_VALF) : f;
-  };
-  std::vector<Face> faces;
-  faces.reserve(mesh.number_of_faces());
-  std::size_t found = 0;
-  for(F f : mesh.faces()) {
-    const H h = mesh.halfedge(f);
-    const std::array<std::uint32_t, 3> v{
-      {std::uint32_t(mesh.target(h)), std::uint32_t(mesh.target(mesh.next(h))), std::uint32_t(mesh.source(h))}};
-    const Point &a = mesh.point(typename Mesh::Vertex_index(v[0])), &b = mesh.point(typename Mesh::Vertex_index(v[1])),
-                &c = mesh.point(typename Mesh::Vertex_index(v[2]));
-    if(CGAL::collinear(a, b, c)) {
-      ++found;
-      ++st.degenerate_faces;
-      if(stop_at_first)
-        return 1;
-      continue;
-    }
-    const CGAL::Bbox_3 bb = a.bbox() + b.bbox() + c.bbox();
-    faces.push_back({std::uint32_t(f),
-                     v,
-                     {{down(bb.xmin()), down(bb.ymin()), down(bb.zmin()), up(bb.xmax()), up(bb.ymax()), up(bb.zmax())}},
-                     {{0, 0, 0}}});
-  }
-  const std::size_t n = faces.size();
-  if(n < 2)
-    return found;
-
-  auto fall_back = [&]() -> std::size_t {
-    st.fallback = true;
-    if(stop_at_first)
-      return std::size_t(PMP::does_self_intersect(mesh) ? 1 : 0);
-    std::vector<std::pair<F, F>> pairs;
-    PMP::self_intersections(mesh, std::back_inserter(pairs));
-    return pairs.size();
-  };
-
-  // Grid: cells about as wide as the mean face box, at most ~4 per face.
-  // The boxes are those of PMP rounded outwards to floats: a superset of
-  // its candidate pairs, which are tested with the same predicates.
-  std::array<double, 3> lo{{HUGE_VAL, HUGE_VAL, HUGE_VAL}}, hi{{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
-  double mean_extent = 0;
-  for(const Face& f : faces) {
-    double e = 0;
-    for(std::size_t k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], double(f.box[k]));
-      hi[k] = std::max(hi[k], double(f.box[k + 3]));
-      e = std::max(e, double(f.box[k + 3]) - double(f.box[k]));
-    }
-    mean_extent += e;
-  }
-  mean_extent /= double(n);
-  // The certificates need the coordinates as they are (double).
-  bool usable = std::is_same<typename K::FT, double>::value && std::isfinite(mean_extent);
-  for(std::size_t k = 0; k < 3; ++k)
-    usable = usable && std::isfinite(lo[k]) && std::isfinite(hi[k]);
-  if(!usable)
-    return fall_back(); // counts the degenerate faces too
-  double h = mean_extent > 0 ? mean_extent : 1;
-  std::array<std::uint64_t, 3> g;
-  for(;;) {
-    std::uint64_t total = 1;
-    for(std::size_t k = 0; k < 3; ++k) {
-      const double c = std::floor((hi[k] - lo[k]) / h) + 1;
-      g[k] = c < 1e6 ? std::uint64_t(c) : std::uint64_t(1000000);
-      total *= g[k];
-    }
-    if(total <= 4 * std::uint64_t(n) + 64)
-      break;
-    h *= 1.25;
-  }
-  const double inv_h = 1 / h;
-  // Monotone in x, so a box spans the cells from cell(min) to cell(max).
-  auto cell = [&](double x, std::size_t k) {
-    const double c = (x - lo[k]) * inv_h;
-    return c > 0 ? (c < double(g[k] - 1) ? std::uint64_t(c) : g[k] - 1) : std::uint64_t(0);
-  };
-  const std::uint64_t cells = g[0] * g[1] * g[2];
-  std::vector<std::uint32_t> start(std::size_t(cells) + 1, 0);
-  std::uint64_t entries = 0;
-  auto for_cells = [&](const Face& f, auto&& visit) {
-    const std::uint64_t i0 = cell(f.box[0], 0), i1 = cell(f.box[3], 0), j0 = cell(f.box[1], 1),
-                        j1 = cell(f.box[4], 1), k0 = cell(f.box[2], 2), k1 = cell(f.box[5], 2);
-    for(std::uint64_t k = k0; k <= k1; ++k)
-      for(std::uint64_t j = j0; j <= j1; ++j)
-        for(std::uint64_t i = i0; i <= i1; ++i)
-          visit(std::size_t(i + g[0] * (j + g[1] * k)));
-  };
-  for(Face& f : faces) {
-    for(std::size_t k = 0; k < 3; ++k)
-      f.first_cell[k] = std::uint32_t(cell(f.box[k], k));
-    const std::uint64_t span = (cell(f.box[3], 0) - cell(f.box[0], 0) + 1) * (cell(f.box[4], 1) - cell(f.box[1], 1) + 1) *
-                               (cell(f.box[5], 2) - cell(f.box[2], 2) + 1);
-    entries += span;
-    if(entries > 16 * std::uint64_t(n) + 65536)
-      return fall_back(); // faces of very unequal sizes (PMP counts the degenerate ones too)
-    for_cells(f, [&](std::size_t c) { ++start[c + 1]; });
-  }
-  std::uint64_t pairs_bound = 0;
-  for(std::size_t c = 0; c < cells; ++c) {
-    const std::uint64_t m = start[c + 1];
-    pairs_bound += m * (m - 1) / 2;
-    start[c + 1] += start[c];
-  }
-  if(pairs_bound > 64 * std::uint64_t(n) + 65536)
-    return fall_back(); // crowded cells
-  std::vector<std::uint32_t> members(static_cast<std::size_t>(entries));
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for(std::size_t i = 0; i < n; ++i)
-      for_cells(faces[i], [&](std::size_t c) { members[fill[c]++] = std::uint32_t(i); });
-  }
-
-  auto point = [&](std::uint32_t v) -> const Point& { return mesh.point(typename Mesh::Vertex_index(v)); };
-  auto vec = [&](std::uint32_t v) -> Vec3 {
-    const Point& p = point(v);
-    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-  };
-  typename K::Construct_triangle_3 triangle = K().construct_triangle_3_object();
-  typename K::Construct_segment_3 segment = K().construct_segment_3_object();
-  typename K::Do_intersect_3 do_intersect = K().do_intersect_3_object();
-
-  // The semantics of PMP (see the top of this header) for faces x, y.
-  auto intersect = [&](const Face& x, const Face& y, std::size_t& exact_pairs) -> bool {
-    const std::array<std::uint32_t, 3>& hv = x.v;
-    const std::array<std::uint32_t, 3>& gv = y.v;
-    int shared = 0;
-    for(int i = 0; i < 3; ++i)
-      for(int j = 0; j < 3; ++j)
-        shared += hv[std::size_t(i)] == gv[std::size_t(j)];
-    if(shared >= 2) {
-      // A common edge: the first halfedge of x whose opposite is in y.
-      H h = mesh.halfedge(F(x.face));
-      for(std::size_t i = 0; i < 3; ++i, h = mesh.next(h)) {
-        const H o = mesh.opposite(h);
-        if(mesh.face(o) != F(y.face))
-          continue;
-        // Edge (hv[i+2], hv[i]), opposite vertices hv[i+1] and s.
-        const std::uint32_t p = hv[(i + 2) % 3], q = hv[i], r = hv[(i + 1) % 3],
-                            s = std::uint32_t(mesh.target(mesh.next(o)));
-        if(certainly_unfolded(vec(p), vec(q), vec(r), vec(s)))
-          return false;
-        ++exact_pairs;
-        return CGAL::coplanar(point(q), point(r), point(p), point(s)) &&
-               CGAL::coplanar_orientation(point(p), point(q), point(r), point(s)) == CGAL::POSITIVE;
-      }
-    }
-    if(shared >= 1) {
-      std::size_t i = 0, j = 0;
-      for(i = 0; i < 3; ++i) {
-        for(j = 0; j < 3 && hv[i] != gv[j]; ++j) {
-        }
-        if(j < 3)
-          break;
-      }
-      const std::uint32_t b = hv[(i + 1) % 3], c = hv[(i + 2) % 3], d = gv[(j + 1) % 3], e = gv[(j + 2) % 3];
-      if(shared == 1 && certainly_only_vertex(vec(hv[i]), vec(b), vec(c), vec(d), vec(e)))
-        return false;
-      ++exact_pairs;
-      const auto t1 = triangle(point(hv[0]), point(hv[1]), point(hv[2]));
-      const auto t2 = triangle(point(gv[0]), point(gv[1]), point(gv[2]));
-      return do_intersect(t1, segment(point(d), point(e))) || do_intersect(t2, segment(point(b), point(c)));
-    }
-    if(certainly_disjoint({{vec(hv[0]), vec(hv[1]), vec(hv[2])}}, {{vec(gv[0]), vec(gv[1]), vec(gv[2])}}))
-      return false;
-    ++exact_pairs;
-    return do_intersect(triangle(point(hv[0]), point(hv[1]), point(hv[2])),
-                        triangle(point(gv[0]), point(gv[1]), point(gv[2])));
-  };
-
-  // The cells are independent: contiguous ranges of about equal work, one
-  // per thread, each with its own counters, so that the counts do not
-  // depend on the number of threads.
+  // What one thread found in its range of cells.
   struct Counts
   {
     std::size_t found = 0, candidates = 0, exact = 0;
     std::exception_ptr error;
   };
-  std::atomic<bool> stop{false};
-  auto run_cells = [&](std::size_t c_begin, std::size_t c_end, Counts& out) {
+
+public:
+  Mesh_self_intersections(const Mesh& mesh, bool stop_at_first, Self_intersection_statistics& statistics)
+    : mesh_(mesh), stop_at_first_(stop_at_first), st_(statistics)
+  {}
+
+  std::size_t operator()(std::size_t threads)
+  {
+    std::size_t found = 0;
+    if(!collect_faces(found))
+      return 1;
+    if(faces_.size() < 2)
+      return found;
+    if(!choose_grid() || !fill_grid())
+      return fall_back(); // counts the degenerate faces too
+    found += test_cells(threads == 0 ? self_intersection_threads(pairs_bound_) : threads);
+    if(stop_at_first_ && found > 0)
+      return 1;
+    return found;
+  }
+
+private:
+  // The non-degenerate faces in the order of PMP (the vertices of face f are
+  // target(h), target(next(h)), source(h) with h = halfedge(f)), their boxes
+  // those of PMP rounded outwards to floats: a superset of its candidate
+  // pairs. Counts the degenerate ones in `found`; false when stopping there.
+  bool collect_faces(std::size_t& found)
+  {
+    auto down = [](double x) {
+      float f = float(x);
+      return double(f) > x ? std::nextafter(f, -HUGE_VALF) : f;
+    };
+    auto up = [](double x) {
+      float f = float(x);
+      return double(f) < x ? std::nextafter(f, HUGE_VALF) : f;
+    };
+    faces_.reserve(mesh_.number_of_faces());
+    for(F f : mesh_.faces()) {
+      const H h = mesh_.halfedge(f);
+      const std::array<std::uint32_t, 3> v{
+        {std::uint32_t(mesh_.target(h)), std::uint32_t(mesh_.target(mesh_.next(h))), std::uint32_t(mesh_.source(h))}};
+      const Point &a = point(v[0]), &b = point(v[1]), &c = point(v[2]);
+      if(CGAL::collinear(a, b, c)) {
+        ++found;
+        ++st_.degenerate_faces;
+        if(stop_at_first_)
+          return false;
+        continue;
+      }
+      const CGAL::Bbox_3 bb = a.bbox() + b.bbox() + c.bbox();
+      faces_.push_back(
+        {std::uint32_t(f),
+         v,
+         {{down(bb.xmin()), down(bb.ymin()), down(bb.zmin()), up(bb.xmax()), up(bb.ymax()), up(bb.zmax())}},
+         {{0, 0, 0}}});
+    }
+    return true;
+  }
+
+  std::size_t fall_back()
+  {
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    st_.fallback = true;
+    if(stop_at_first_)
+      return std::size_t(PMP::does_self_intersect(mesh_) ? 1 : 0);
+    std::vector<std::pair<F, F>> pairs;
+    PMP::self_intersections(mesh_, std::back_inserter(pairs));
+    return pairs.size();
+  }
+
+  // Cells about as wide as the mean face box, at most ~4 per face; false
+  // where the certificates cannot be used (they need the coordinates as
+  // they are, double) or the boxes are not finite.
+  bool choose_grid()
+  {
+    using K = typename CGAL::Kernel_traits<Point>::Kernel;
+    std::array<double, 3> hi{{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
+    lo_ = {{HUGE_VAL, HUGE_VAL, HUGE_VAL}};
+    double mean_extent = 0;
+    for(const Face& f : faces_) {
+      double e = 0;
+      for(std::size_t k = 0; k < 3; ++k) {
+        lo_[k] = std::min(lo_[k], double(f.box[k]));
+        hi[k] = std::max(hi[k], double(f.box[k + 3]));
+        e = std::max(e, double(f.box[k + 3]) - double(f.box[k]));
+      }
+      mean_extent += e;
+    }
+    mean_extent /= double(faces_.size());
+    bool usable = std::is_same<typename K::FT, double>::value && std::isfinite(mean_extent);
+    for(std::size_t k = 0; k < 3; ++k)
+      usable = usable && std::isfinite(lo_[k]) && std::isfinite(hi[k]);
+    if(!usable)
+      return false;
+    double h = mean_extent > 0 ? mean_extent : 1;
+    for(;;) {
+      std::uint64_t total = 1;
+      for(std::size_t k = 0; k < 3; ++k) {
+        const double c = std::floor((hi[k] - lo_[k]) / h) + 1;
+        g_[k] = c < 1e6 ? std::uint64_t(c) : std::uint64_t(1000000);
+        total *= g_[k];
+      }
+      if(total <= 4 * std::uint64_t(faces_.size()) + 64)
+        break;
+      h *= 1.25;
+    }
+    inv_h_ = 1 / h;
+    cells_ = g_[0] * g_[1] * g_[2];
+    return true;
+  }
+
+  // Monotone in x, so a box spans the cells from cell(min) to cell(max).
+  std::uint64_t cell(double x, std::size_t k) const
+  {
+    const double c = (x - lo_[k]) * inv_h_;
+    return c > 0 ? (c < double(g_[k] - 1) ? std::uint64_t(c) : g_[k] - 1) : std::uint64_t(0);
+  }
+
+  template <class Visit>
+  void for_cells(const Face& f, Visit&& visit) const
+  {
+    const std::uint64_t i0 = cell(f.box[0], 0), i1 = cell(f.box[3], 0), j0 = cell(f.box[1], 1),
+                        j1 = cell(f.box[4], 1), k0 = cell(f.box[2], 2), k1 = cell(f.box[5], 2);
+    for(std::uint64_t k = k0; k <= k1; ++k)
+      for(std::uint64_t j = j0; j <= j1; ++j)
+        for(std::uint64_t i = i0; i <= i1; ++i)
+          visit(std::size_t(i + g_[0] * (j + g_[1] * k)));
+  }
+
+  // The members of every cell (CSR: start_, members_); false when the grid
+  // would be unbalanced: faces of very unequal sizes, or crowded cells.
+  bool fill_grid()
+  {
+    const std::size_t n = faces_.size();
+    start_.assign(std::size_t(cells_) + 1, 0);
+    std::uint64_t entries = 0;
+    for(Face& f : faces_) {
+      for(std::size_t k = 0; k < 3; ++k)
+        f.first_cell[k] = std::uint32_t(cell(f.box[k], k));
+      const std::uint64_t span = (cell(f.box[3], 0) - cell(f.box[0], 0) + 1) *
+                                 (cell(f.box[4], 1) - cell(f.box[1], 1) + 1) *
+                                 (cell(f.box[5], 2) - cell(f.box[2], 2) + 1);
+      entries += span;
+      if(entries > 16 * std::uint64_t(n) + 65536)
+        return false;
+      for_cells(f, [&](std::size_t c) { ++start_[c + 1]; });
+    }
+    pairs_bound_ = 0;
+    for(std::size_t c = 0; c < cells_; ++c) {
+      const std::uint64_t m = start_[c + 1];
+      pairs_bound_ += m * (m - 1) / 2;
+      start_[c + 1] += start_[c];
+    }
+    if(pairs_bound_ > 64 * std::uint64_t(n) + 65536)
+      return false;
+    members_.assign(static_cast<std::size_t>(entries), 0);
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for(std::size_t i = 0; i < n; ++i)
+      for_cells(faces_[i], [&](std::size_t c) { members_[fill[c]++] = std::uint32_t(i); });
+    return true;
+  }
+
+  const Point& point(std::uint32_t v) const { return mesh_.point(V(v)); }
+
+  // Faces that share two vertices share an edge when adjacent across it.
+  bool intersect(const Face& x, const Face& y, std::size_t& exact_pairs) const
+  {
+    auto adjacent = [&]() {
+      H h = mesh_.halfedge(F(x.face));
+      for(std::size_t i = 0; i < 3; ++i, h = mesh_.next(h))
+        if(mesh_.face(mesh_.opposite(h)) == F(y.face))
+          return true;
+      return false;
+    };
+    return triangles_meet_improperly(
+      x.v, y.v, [this](std::uint32_t v) -> const Point& { return point(v); }, adjacent, exact_pairs);
+  }
+
+  // The pairs of the cells [c_begin, c_end).
+  void run_cells(std::size_t c_begin, std::size_t c_end, Counts& out)
+  {
     try {
-      for(std::size_t c = c_begin; c < c_end && !stop.load(std::memory_order_relaxed); ++c) {
+      for(std::size_t c = c_begin; c < c_end && !stop_.load(std::memory_order_relaxed); ++c) {
         const std::array<std::uint32_t, 3> here{
-          {std::uint32_t(c % g[0]), std::uint32_t((c / g[0]) % g[1]), std::uint32_t(c / (g[0] * g[1]))}};
-        for(std::uint32_t a = start[c]; a < start[c + 1]; ++a) {
-          const Face& x = faces[members[a]];
-          for(std::uint32_t b = a + 1; b < start[c + 1]; ++b) {
-            const Face& y = faces[members[b]];
+          {std::uint32_t(c % g_[0]), std::uint32_t((c / g_[0]) % g_[1]), std::uint32_t(c / (g_[0] * g_[1]))}};
+        for(std::uint32_t a = start_[c]; a < start_[c + 1]; ++a) {
+          const Face& x = faces_[members_[a]];
+          for(std::uint32_t b = a + 1; b < start_[c + 1]; ++b) {
+            const Face& y = faces_[members_[b]];
             // Count the pair in the cell of the minimum corner of the common
             // box only: cell() is monotone, so that cell's index on an axis
             // is the larger of the two faces' first cells.
@@ -416,8 +296,8 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
             ++out.candidates;
             if(intersect(x, y, out.exact)) {
               ++out.found;
-              if(stop_at_first) {
-                stop = true;
+              if(stop_at_first_) {
+                stop_ = true;
                 return;
               }
             }
@@ -426,48 +306,113 @@ std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool
       }
     } catch(...) {
       out.error = std::current_exception();
-      stop = true;
+      stop_ = true;
     }
-  };
-  if(threads == 0)
-    threads = self_intersection_threads(pairs_bound);
-  std::vector<Counts> counts(threads);
-  if(threads == 1) {
-    run_cells(0, std::size_t(cells), counts[0]);
-  } else {
-    std::vector<std::size_t> bounds{0};
-    std::uint64_t work = 0;
-    for(std::size_t c = 0; c < cells && bounds.size() < threads; ++c) {
-      const std::uint64_t m = start[c + 1] - start[c];
-      work += m * (m - 1) / 2;
-      if(work * threads >= pairs_bound * bounds.size())
-        bounds.push_back(c + 1);
-    }
-    while(bounds.size() <= threads)
-      bounds.push_back(std::size_t(cells));
-    bounds.back() = std::size_t(cells);
-    std::vector<std::thread> pool;
-    for(std::size_t t = 1; t < threads; ++t) {
-      try {
-        pool.emplace_back(run_cells, bounds[t], bounds[t + 1], std::ref(counts[t]));
-      } catch(const std::system_error&) { // no thread to be had: this one does the range
-        run_cells(bounds[t], bounds[t + 1], counts[t]);
+  }
+
+  // The cells are independent: contiguous ranges of about equal work, one
+  // per thread, each with its own counters, so that the counts do not
+  // depend on the number of threads. Returns the pairs found.
+  std::size_t test_cells(std::size_t threads)
+  {
+    std::vector<Counts> counts(threads);
+    if(threads == 1) {
+      run_cells(0, std::size_t(cells_), counts[0]);
+    } else {
+      std::vector<std::size_t> bounds{0};
+      std::uint64_t work = 0;
+      for(std::size_t c = 0; c < cells_ && bounds.size() < threads; ++c) {
+        const std::uint64_t m = start_[c + 1] - start_[c];
+        work += m * (m - 1) / 2;
+        if(work * threads >= pairs_bound_ * bounds.size())
+          bounds.push_back(c + 1);
       }
+      while(bounds.size() <= threads)
+        bounds.push_back(std::size_t(cells_));
+      bounds.back() = std::size_t(cells_);
+      std::vector<std::thread> pool;
+      for(std::size_t t = 1; t < threads; ++t) {
+        try {
+          pool.emplace_back(&Mesh_self_intersections::run_cells, this, bounds[t], bounds[t + 1], std::ref(counts[t]));
+        } catch(const std::system_error&) { // no thread to be had: this one does the range
+          run_cells(bounds[t], bounds[t + 1], counts[t]);
+        }
+      }
+      run_cells(bounds[0], bounds[1], counts[0]);
+      for(auto& th : pool)
+        th.join();
     }
-    run_cells(bounds[0], bounds[1], counts[0]);
-    for(auto& th : pool)
-      th.join();
+    std::size_t found = 0;
+    for(const Counts& k : counts) {
+      if(k.error)
+        std::rethrow_exception(k.error);
+      found += k.found;
+      st_.candidate_pairs += k.candidates;
+      st_.exact_pairs += k.exact;
+    }
+    return found;
   }
-  for(const Counts& k : counts) {
-    if(k.error)
-      std::rethrow_exception(k.error);
-    found += k.found;
-    st.candidate_pairs += k.candidates;
-    st.exact_pairs += k.exact;
+
+  const Mesh& mesh_;
+  const bool stop_at_first_;
+  Self_intersection_statistics& st_;
+  std::vector<Face> faces_;
+  std::array<double, 3> lo_{{0, 0, 0}};
+  std::array<std::uint64_t, 3> g_{{1, 1, 1}};
+  double inv_h_ = 1;
+  std::uint64_t cells_ = 1;
+  std::vector<std::uint32_t> start_, members_; // the faces of cell c: members_[start_[c] .. start_[c + 1])
+  std::uint64_t pairs_bound_ = 0;              // pairs within cells, counted in every cell they share
+  std::atomic<bool> stop_{false};
+};
+
+// The number of degenerate faces plus intersecting face pairs (as
+// PMP::self_intersections() counts them); with stop_at_first, 0 or 1.
+// `threads`: how many test the pairs, 0 for self_intersection_threads().
+template <class Point>
+std::size_t count_self_intersections(const CGAL::Surface_mesh<Point>& mesh, bool stop_at_first,
+                                     Self_intersection_statistics* statistics = nullptr, std::size_t threads = 0)
+{
+  Self_intersection_statistics local;
+  return Mesh_self_intersections<Point>(mesh, stop_at_first, statistics ? *statistics : local)(threads);
+}
+
+// Marks the triangles of a soup (non-degenerate, vertex ids into `points`,
+// equal points welded) that meet another one other than in a shared edge or
+// vertex, and returns the number of such pairs: bounding boxes first, then
+// the predicate. A triangle repeated (same three vertices) counts as a pair,
+// of which only the later one is marked.
+template <class K>
+std::size_t mark_intersecting_triangles(const std::vector<typename K::Point_3>& points,
+                                        const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                        std::vector<char>& marked)
+{
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+  using Point = typename K::Point_3;
+  marked.assign(triangles.size(), 0);
+  std::vector<Box> boxes;
+  boxes.reserve(triangles.size());
+  for(std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto& T = triangles[t];
+    boxes.emplace_back(points[T[0]].bbox() + points[T[1]].bbox() + points[T[2]].bbox(), t);
   }
-  if(stop_at_first && found > 0)
-    return 1;
-  return found;
+  std::size_t pairs = 0, exact_tests = 0;
+  auto point = [&points](std::uint32_t v) -> const Point& { return points[v]; };
+  auto test = [&](const Box& A, const Box& B) {
+    std::size_t a = A.info(), b = B.info();
+    if(a > b)
+      std::swap(a, b);
+    const auto &S = triangles[a], &T = triangles[b];
+    if(!triangles_meet_improperly(S, T, point, []() { return true; }, exact_tests))
+      return;
+    ++pairs;
+    const bool repeated = std::is_permutation(S.begin(), S.end(), T.begin());
+    marked[b] = 1; // of a repeated triangle, one copy stays a constraint
+    if(!repeated)
+      marked[a] = 1;
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
+  return pairs;
 }
 
 } // namespace internal
