@@ -200,6 +200,140 @@ int crossing_parity(const Point& o, const Point& q, std::size_t shell, const Tre
   return parity;
 }
 
+// Edge-manifold: in a halfedge structure an edge has at most two faces, so a
+// non-manifold edge shows as several edges between the same vertices.
+// Vertex-manifold: the faces around every vertex form one umbrella.
+template <class Point>
+void check_manifoldness(const CGAL::Surface_mesh<Point>& mesh, Mesh_check_report& r)
+{
+  using Mesh = CGAL::Surface_mesh<Point>;
+  std::vector<std::uint32_t> targets;
+  for(typename Mesh::Vertex_index v : mesh.vertices()) {
+    targets.clear();
+    if(mesh.halfedge(v) == Mesh::null_halfedge())
+      continue;
+    for(auto h : CGAL::halfedges_around_source(v, mesh)) // every edge at v once
+      targets.push_back(std::uint32_t(mesh.target(h)));
+    std::sort(targets.begin(), targets.end());
+    for(std::size_t i = 1; i < targets.size(); ++i)
+      if(targets[i] == targets[i - 1] && std::uint32_t(v) < targets[i])
+        ++r.non_manifold_edges;
+  }
+  r.edge_manifold = r.non_manifold_edges == 0;
+  // PMP::non_manifold_vertices is linear (is_non_manifold_vertex is linear per call).
+  std::vector<typename Mesh::Halfedge_index> umbrellas;
+  CGAL::Polygon_mesh_processing::non_manifold_vertices(mesh, std::back_inserter(umbrellas));
+  std::vector<std::uint32_t> pinched;
+  for(auto h : umbrellas)
+    pinched.push_back(std::uint32_t(mesh.target(h)));
+  std::sort(pinched.begin(), pinched.end());
+  r.non_manifold_vertices = std::size_t(std::unique(pinched.begin(), pinched.end()) - pinched.begin());
+  r.vertex_manifold = r.non_manifold_vertices == 0;
+}
+
+// The shells (components through edges, `component` per face): their
+// counts, genera, signed volumes, and lowest vertices (`lowest`).
+template <class Point, class ComponentMap>
+void measure_shells(const CGAL::Surface_mesh<Point>& mesh, ComponentMap component, Mesh_check_report& r,
+                    std::vector<typename CGAL::Surface_mesh<Point>::Vertex_index>& lowest)
+{
+  using Mesh = CGAL::Surface_mesh<Point>;
+  using V = typename Mesh::Vertex_index;
+  using F = typename Mesh::Face_index;
+  r.components = r.faces ? std::size_t(CGAL::Polygon_mesh_processing::connected_components(mesh, component)) : 0;
+  r.shells.assign(r.components, Mesh_shell());
+  std::vector<std::size_t> vertex_component(std::size_t(mesh.num_vertices()) + 1, r.components);
+  lowest.assign(r.components, V());
+  for(F f : mesh.faces()) {
+    const std::size_t c = get(component, f);
+    ++r.shells[c].faces;
+    for(V v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      if(vertex_component[std::size_t(v)] == r.components) {
+        vertex_component[std::size_t(v)] = c;
+        ++r.shells[c].vertices;
+      }
+      // Outside the test above: shells that touch at a vertex each get one.
+      if(lowest[c] == V() || mesh.point(v) < mesh.point(lowest[c]))
+        lowest[c] = v;
+    }
+  }
+  for(auto e : mesh.edges()) {
+    auto h = mesh.halfedge(e);
+    F f = mesh.face(h);
+    if(f == Mesh::null_face())
+      f = mesh.face(mesh.opposite(h));
+    if(f != Mesh::null_face())
+      ++r.shells[get(component, f)].edges;
+  }
+  for(F f : mesh.faces()) {
+    auto h = mesh.halfedge(f);
+    const std::size_t c = get(component, f);
+    const Point& o = mesh.point(lowest[c]);
+    const Point& a = mesh.point(mesh.source(h));
+    const Point& b = mesh.point(mesh.target(h));
+    const Point& p = mesh.point(mesh.target(mesh.next(h)));
+    const auto u = a - o, v = b - o, w = p - o;
+    r.shells[c].signed_volume += CGAL::to_double(CGAL::scalar_product(u, CGAL::cross_product(v, w))) / 6.0;
+  }
+  for(auto& s : r.shells) {
+    s.euler_characteristic = (long long)s.vertices - (long long)s.edges + (long long)s.faces;
+    s.genus = (2 - s.euler_characteristic) / 2;
+  }
+}
+
+// Nesting parity of each shell, by segments from its lowest vertex to far
+// outside (see the top of this header).
+template <class Point, class ComponentMap>
+void find_nesting(const CGAL::Surface_mesh<Point>& mesh, const ComponentMap& component,
+                  const std::vector<typename CGAL::Surface_mesh<Point>::Vertex_index>& lowest, Mesh_check_report& r)
+{
+  using Mesh = CGAL::Surface_mesh<Point>;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<typename CGAL::Kernel_traits<Point>::Kernel, Primitive>>;
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  tree.build();
+  const auto box = tree.bbox();
+  const double span = (box.xmax() - box.xmin()) + (box.ymax() - box.ymin()) + (box.zmax() - box.zmin()) + 1.0;
+  static const double dirs[][3] = {{-1, 0.1234567, 0.0765432}, {-1, -0.0912345, 0.1543219},
+                                   {-1, 0.2718281, -0.1414213}, {-1, -0.3141592, -0.2236067},
+                                   {-1, 0.0577215, 0.4142135}, {-1, 0.6180339, -0.0301029}};
+  for(std::size_t c = 0; c < r.components; ++c) {
+    const Point& o = mesh.point(lowest[c]);
+    int parity = -1;
+    for(const auto& d : dirs) {
+      const Point q(o.x() + 2 * span * d[0], o.y() + 2 * span * d[1], o.z() + 2 * span * d[2]);
+      parity = crossing_parity(o, q, c, tree, mesh, component);
+      if(parity >= 0)
+        break;
+    }
+    if(parity < 0)
+      r.nesting_determined = false;
+    r.shells[c].outer = parity <= 0;
+  }
+}
+
+// Orientation and Betti numbers from the shells and the other checks.
+inline void set_orientation_and_betti_numbers(Mesh_check_report& r)
+{
+  for(const auto& s : r.shells)
+    if((s.outer && !(s.signed_volume > 0)) || (!s.outer && !(s.signed_volume < 0)))
+      ++r.misoriented_shells;
+  r.oriented_outward = r.misoriented_shells == 0 && r.closed;
+
+  r.betti_valid = r.triangle_mesh && r.closed && r.edge_manifold && r.vertex_manifold && r.self_intersection_free &&
+                  r.nesting_determined;
+  bool even = true;
+  for(const auto& s : r.shells)
+    even = even && (s.euler_characteristic % 2 == 0) && s.euler_characteristic <= 2;
+  r.betti_valid = r.betti_valid && even;
+  if(r.betti_valid) {
+    for(const auto& s : r.shells) {
+      ++r.betti[s.outer ? 0 : 2];
+      r.betti[1] += std::size_t(s.genus);
+    }
+  }
+}
+
 } // namespace internal
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -210,12 +344,6 @@ int crossing_parity(const Point& o, const Point& q, std::size_t shell, const Tre
 template <class Point>
 Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_check_options& options = Mesh_check_options())
 {
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  using Mesh = CGAL::Surface_mesh<Point>;
-  using K = typename CGAL::Kernel_traits<Point>::Kernel;
-  using V = typename Mesh::Vertex_index;
-  using F = typename Mesh::Face_index;
-
   Mesh_check_report r;
   r.vertices = std::size_t(mesh.number_of_vertices());
   r.edges = std::size_t(mesh.number_of_edges());
@@ -243,126 +371,20 @@ Mesh_check_report check_mesh(const CGAL::Surface_mesh<Point>& mesh, const Mesh_c
   };
   std::vector<std::size_t> component_ids(std::size_t(mesh.num_faces()) + 1, 0);
   auto component = CGAL::make_property_map(component_ids);
-  std::vector<V> lowest; // per shell, its lowest vertex
+  std::vector<typename CGAL::Surface_mesh<Point>::Vertex_index> lowest; // per shell, its lowest vertex
   auto other_checks = [&]() {
-    // Edge-manifold: in a halfedge structure an edge has at most two faces, so
-    // a non-manifold edge shows as several edges between the same vertices.
-    {
-      std::vector<std::uint32_t> targets;
-      for(V v : mesh.vertices()) {
-        targets.clear();
-        if(mesh.halfedge(v) == Mesh::null_halfedge())
-          continue;
-        for(auto h : CGAL::halfedges_around_source(v, mesh)) // every edge at v once
-          targets.push_back(std::uint32_t(mesh.target(h)));
-        std::sort(targets.begin(), targets.end());
-        for(std::size_t i = 1; i < targets.size(); ++i)
-          if(targets[i] == targets[i - 1] && std::uint32_t(v) < targets[i])
-            ++r.non_manifold_edges;
-      }
-      r.edge_manifold = r.non_manifold_edges == 0;
-    }
-    {
-      // PMP::non_manifold_vertices is linear (is_non_manifold_vertex is linear per call).
-      std::vector<typename Mesh::Halfedge_index> umbrellas;
-      PMP::non_manifold_vertices(mesh, std::back_inserter(umbrellas));
-      std::vector<std::uint32_t> pinched;
-      for(auto h : umbrellas)
-        pinched.push_back(std::uint32_t(mesh.target(h)));
-      std::sort(pinched.begin(), pinched.end());
-      r.non_manifold_vertices = std::size_t(std::unique(pinched.begin(), pinched.end()) - pinched.begin());
-    }
-    r.vertex_manifold = r.non_manifold_vertices == 0;
-
-    // Components (through edges) and their counts.
-    r.components = r.faces ? std::size_t(PMP::connected_components(mesh, component)) : 0;
-    r.shells.assign(r.components, Mesh_shell());
-    std::vector<std::size_t> vertex_component(std::size_t(mesh.num_vertices()) + 1, r.components);
-    lowest.assign(r.components, V());
-    for(F f : mesh.faces()) {
-      const std::size_t c = get(component, f);
-      ++r.shells[c].faces;
-      for(V v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-        if(vertex_component[std::size_t(v)] == r.components) {
-          vertex_component[std::size_t(v)] = c;
-          ++r.shells[c].vertices;
-        }
-        // Outside the test above: shells that touch at a vertex each get one.
-        if(lowest[c] == V() || mesh.point(v) < mesh.point(lowest[c]))
-          lowest[c] = v;
-      }
-    }
-    for(auto e : mesh.edges()) {
-      auto h = mesh.halfedge(e);
-      F f = mesh.face(h);
-      if(f == Mesh::null_face())
-        f = mesh.face(mesh.opposite(h));
-      if(f != Mesh::null_face())
-        ++r.shells[get(component, f)].edges;
-    }
-    for(F f : mesh.faces()) {
-      auto h = mesh.halfedge(f);
-      const std::size_t c = get(component, f);
-      const Point& o = mesh.point(lowest[c]);
-      const Point& a = mesh.point(mesh.source(h));
-      const Point& b = mesh.point(mesh.target(h));
-      const Point& p = mesh.point(mesh.target(mesh.next(h)));
-      const auto u = a - o, v = b - o, w = p - o;
-      r.shells[c].signed_volume += CGAL::to_double(CGAL::scalar_product(u, CGAL::cross_product(v, w))) / 6.0;
-    }
-    for(auto& s : r.shells) {
-      s.euler_characteristic = (long long)s.vertices - (long long)s.edges + (long long)s.faces;
-      s.genus = (2 - s.euler_characteristic) / 2;
-    }
+    internal::check_manifoldness(mesh, r);
+    internal::measure_shells(mesh, component, r, lowest);
   };
   internal::run_side_by_side(test_self_intersections && internal::use_second_thread(r.faces, 0, 100000),
                              other_checks, self_intersection_test);
 
-  // Nesting parity of each shell (a segment query cannot meet a degenerate face).
+  // A segment query cannot meet a degenerate face.
   if(r.components > 1 && degenerate_faces > 0)
     r.nesting_determined = false;
-  else if(r.components > 1) {
-    using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
-    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-    Tree tree(faces(mesh).first, faces(mesh).second, mesh);
-    tree.build();
-    const auto box = tree.bbox();
-    const double span = (box.xmax() - box.xmin()) + (box.ymax() - box.ymin()) + (box.zmax() - box.zmin()) + 1.0;
-    static const double dirs[][3] = {{-1, 0.1234567, 0.0765432}, {-1, -0.0912345, 0.1543219},
-                                     {-1, 0.2718281, -0.1414213}, {-1, -0.3141592, -0.2236067},
-                                     {-1, 0.0577215, 0.4142135}, {-1, 0.6180339, -0.0301029}};
-    for(std::size_t c = 0; c < r.components; ++c) {
-      const Point& o = mesh.point(lowest[c]);
-      int parity = -1;
-      for(const auto& d : dirs) {
-        const Point q(o.x() + 2 * span * d[0], o.y() + 2 * span * d[1], o.z() + 2 * span * d[2]);
-        parity = internal::crossing_parity(o, q, c, tree, mesh, component);
-        if(parity >= 0)
-          break;
-      }
-      if(parity < 0)
-        r.nesting_determined = false;
-      r.shells[c].outer = parity <= 0;
-    }
-  }
-
-  for(const auto& s : r.shells)
-    if((s.outer && !(s.signed_volume > 0)) || (!s.outer && !(s.signed_volume < 0)))
-      ++r.misoriented_shells;
-  r.oriented_outward = r.misoriented_shells == 0 && r.closed;
-
-  r.betti_valid = r.triangle_mesh && r.closed && r.edge_manifold && r.vertex_manifold && r.self_intersection_free &&
-                  r.nesting_determined;
-  bool even = true;
-  for(const auto& s : r.shells)
-    even = even && (s.euler_characteristic % 2 == 0) && s.euler_characteristic <= 2;
-  r.betti_valid = r.betti_valid && even;
-  if(r.betti_valid) {
-    for(const auto& s : r.shells) {
-      ++r.betti[s.outer ? 0 : 2];
-      r.betti[1] += std::size_t(s.genus);
-    }
-  }
+  else if(r.components > 1)
+    internal::find_nesting(mesh, component, lowest, r);
+  internal::set_orientation_and_betti_numbers(r);
   return r;
 }
 

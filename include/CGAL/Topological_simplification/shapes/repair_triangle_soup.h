@@ -169,6 +169,340 @@ inline double signed_volume6(const Triangle_soup& s, const std::vector<std::uint
   return v;
 }
 
+// Welds the vertices (exactly, or within the tolerance times the box
+// diagonal) and renumbers the faces' vertices to the survivors.
+inline void weld_vertices(Triangle_soup& soup, double weld_tolerance, Soup_repair_report& r)
+{
+  using Point = Triangle_soup::Point;
+  double tol = 0;
+  if(weld_tolerance > 0 && !soup.points.empty()) {
+    double lo[3], hi[3];
+    for(int a = 0; a < 3; ++a)
+      lo[a] = hi[a] = soup.points[0][a];
+    for(const Point& p : soup.points)
+      for(int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], p[a]);
+        hi[a] = std::max(hi[a], p[a]);
+      }
+    tol = weld_tolerance * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  }
+  const std::vector<std::uint32_t> rep = weld_map(soup.points, tol);
+  for(std::size_t i = 0; i < rep.size(); ++i)
+    r.vertices_welded += rep[i] != i;
+  for(Triangle_soup::Triangle& t : soup.triangles)
+    for(std::uint32_t& v : t)
+      v = rep[v];
+}
+
+// Removes the faces with a repeated index or of three collinear points.
+inline void remove_degenerate_faces(Triangle_soup& soup, Soup_repair_report& r)
+{
+  std::size_t k = 0;
+  for(const Triangle_soup::Triangle& t : soup.triangles) {
+    if(t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
+      ++r.repeated_index_faces_removed;
+      continue;
+    }
+    if(CGAL::collinear(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]])) {
+      ++r.zero_area_faces_removed;
+      continue;
+    }
+    soup.triangles[k++] = t;
+  }
+  soup.triangles.resize(k);
+}
+
+// Removes the faces with the vertex set of an earlier face.
+inline void remove_duplicate_faces(Triangle_soup& soup, Soup_repair_report& r)
+{
+  using Triangle = Triangle_soup::Triangle;
+  const std::size_t nf = soup.triangles.size();
+  std::vector<std::pair<Triangle, std::uint32_t>> keys(nf);
+  for(std::size_t f = 0; f < nf; ++f) {
+    Triangle t = soup.triangles[f];
+    std::sort(t.begin(), t.end());
+    keys[f] = {t, std::uint32_t(f)};
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<char> drop(nf, 0);
+  for(std::size_t k = 1; k < nf; ++k)
+    if(keys[k].first == keys[k - 1].first) {
+      drop[keys[k].second] = 1;
+      ++r.duplicate_faces_removed;
+    }
+  std::size_t k = 0;
+  for(std::size_t f = 0; f < nf; ++f)
+    if(!drop[f])
+      soup.triangles[k++] = soup.triangles[f];
+  soup.triangles.resize(k);
+}
+
+// Removes the vertices no face uses, keeping the order of the others.
+inline void remove_unused_vertices(Triangle_soup& soup, Soup_repair_report& r)
+{
+  std::vector<std::uint32_t> id(soup.points.size(), std::uint32_t(-1));
+  for(const Triangle_soup::Triangle& t : soup.triangles)
+    for(std::uint32_t v : t)
+      id[v] = 0;
+  std::uint32_t next = 0;
+  for(std::size_t v = 0; v < id.size(); ++v)
+    if(id[v] == 0) {
+      soup.points[next] = soup.points[v];
+      id[v] = next++;
+    } else
+      ++r.unused_vertices_removed;
+  soup.points.resize(next);
+  for(Triangle_soup::Triangle& t : soup.triangles)
+    for(std::uint32_t& v : t)
+      v = id[v];
+}
+
+// The faces joined across manifold edges (edges of exactly two faces), in
+// CSR form: the neighbours of f are adj[start[f] .. start[f + 1]), each
+// with whether both faces traverse the edge the same way (then one must be
+// flipped relative to the other).
+struct Face_adjacency
+{
+  std::vector<std::uint32_t> start;
+  std::vector<std::pair<std::uint32_t, char>> adj;
+  std::vector<char> open_face; // the face has an edge that is not manifold
+};
+
+// Edges as (min, max, face), sorted; a group of two is a manifold edge.
+inline Face_adjacency manifold_adjacency(const Triangle_soup& soup, Soup_repair_report& r)
+{
+  const std::size_t nf = soup.triangles.size();
+  struct Half
+  {
+    std::uint32_t a, b, f; // a < b
+    bool forward;          // the face traverses a -> b
+    bool operator<(const Half& o) const { return std::tie(a, b, f) < std::tie(o.a, o.b, o.f); }
+  };
+  std::vector<Half> halves;
+  halves.reserve(3 * nf);
+  for(std::size_t f = 0; f < nf; ++f)
+    for(int k = 0; k < 3; ++k) {
+      const std::uint32_t u = soup.triangles[f][std::size_t(k)], v = soup.triangles[f][std::size_t((k + 1) % 3)];
+      halves.push_back({std::min(u, v), std::max(u, v), std::uint32_t(f), u < v});
+    }
+  std::sort(halves.begin(), halves.end());
+  // Each group of equal edges [b, e) once.
+  auto for_each_edge = [&](auto&& visit) {
+    for(std::size_t b = 0; b < halves.size();) {
+      std::size_t e = b;
+      while(e < halves.size() && halves[e].a == halves[b].a && halves[e].b == halves[b].b)
+        ++e;
+      visit(b, e);
+      b = e;
+    }
+  };
+  Face_adjacency g;
+  std::vector<std::uint32_t> degree(nf + 1, 0);
+  g.open_face.assign(nf, 0);
+  for_each_edge([&](std::size_t b, std::size_t e) {
+    if(e - b == 2) {
+      ++degree[halves[b].f];
+      ++degree[halves[b + 1].f];
+    } else {
+      for(std::size_t k = b; k < e; ++k)
+        g.open_face[halves[k].f] = 1;
+      if(e - b == 1)
+        ++r.boundary_edges;
+      else
+        ++r.non_manifold_edges;
+    }
+  });
+  g.start.assign(nf + 1, 0);
+  for(std::size_t f = 0; f < nf; ++f)
+    g.start[f + 1] = g.start[f] + degree[f];
+  g.adj.resize(g.start[nf]);
+  std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
+  for_each_edge([&](std::size_t b, std::size_t e) {
+    if(e - b == 2) {
+      const Half &h = halves[b], &k = halves[b + 1];
+      const char same = h.forward == k.forward;
+      g.adj[fill[h.f]++] = {k.f, same};
+      g.adj[fill[k.f]++] = {h.f, same};
+    }
+  });
+  return g;
+}
+
+// The components of the faces across manifold edges, in the order of a
+// breadth-first search from the first face of each, and the flips that
+// orient each consistently where it can be.
+struct Soup_components
+{
+  std::vector<std::uint32_t> start; // the faces of component c: faces[start[c] .. start[c + 1])
+  std::vector<std::uint32_t> faces;
+  std::vector<char> closed, orientable; // per component
+  std::vector<char> flip;               // per face
+
+  std::size_t size() const { return closed.size(); }
+};
+
+inline Soup_components orient_components(const Face_adjacency& g)
+{
+  const std::size_t nf = g.open_face.size();
+  Soup_components cs;
+  std::vector<std::uint32_t> component(nf, std::uint32_t(-1));
+  cs.flip.assign(nf, 0);
+  std::vector<std::uint32_t> queue;
+  queue.reserve(nf);
+  cs.faces.reserve(nf);
+  for(std::size_t seed = 0; seed < nf; ++seed) {
+    if(component[seed] != std::uint32_t(-1))
+      continue;
+    const std::uint32_t c = std::uint32_t(cs.start.size());
+    cs.start.push_back(std::uint32_t(cs.faces.size()));
+    bool closed = true, orientable = true;
+    queue.clear();
+    queue.push_back(std::uint32_t(seed));
+    component[seed] = c;
+    for(std::size_t q = 0; q < queue.size(); ++q) {
+      const std::uint32_t f = queue[q];
+      cs.faces.push_back(f);
+      closed = closed && !g.open_face[f];
+      for(std::uint32_t k = g.start[f]; k < g.start[f + 1]; ++k) {
+        const std::uint32_t h = g.adj[k].first;
+        const char want = char(cs.flip[f] ^ g.adj[k].second);
+        if(component[h] == std::uint32_t(-1)) {
+          component[h] = c;
+          cs.flip[h] = want;
+          queue.push_back(h);
+        } else if(cs.flip[h] != want)
+          orientable = false;
+      }
+    }
+    cs.closed.push_back(closed);
+    cs.orientable.push_back(orientable);
+  }
+  cs.start.push_back(std::uint32_t(cs.faces.size()));
+  return cs;
+}
+
+// The bounding box of the vertices of component c.
+inline void component_box(const Triangle_soup& soup, const Soup_components& cs, std::size_t c, double lo[3],
+                          double hi[3])
+{
+  for(int a = 0; a < 3; ++a) {
+    lo[a] = 1e300;
+    hi[a] = -1e300;
+  }
+  for(std::uint32_t k = cs.start[c]; k < cs.start[c + 1]; ++k)
+    for(std::uint32_t v : soup.triangles[cs.faces[k]])
+      for(int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], soup.points[v][a]);
+        hi[a] = std::max(hi[a], soup.points[v][a]);
+      }
+}
+
+inline void reverse_faces(Triangle_soup& soup, const std::vector<std::uint32_t>::const_iterator begin,
+                          const std::vector<std::uint32_t>::const_iterator end)
+{
+  for(auto f = begin; f != end; ++f)
+    std::swap(soup.triangles[*f][1], soup.triangles[*f][2]);
+}
+
+// Open orientable components: positive signed volume about the centre of
+// their box (outward for a closed surface with holes; arbitrary but
+// harmless for a flat sheet).
+inline void orient_open_components(Triangle_soup& soup, const Soup_components& cs, Soup_repair_report& r)
+{
+  for(std::size_t c = 0; c < cs.size(); ++c) {
+    if(cs.closed[c] || !cs.orientable[c])
+      continue;
+    const auto begin = cs.faces.cbegin() + cs.start[c], end = cs.faces.cbegin() + cs.start[c + 1];
+    double lo[3], hi[3];
+    component_box(soup, cs, c, lo, hi);
+    double vol = 0;
+    for(auto f = begin; f != end; ++f) {
+      const Triangle_soup::Triangle& t = soup.triangles[*f];
+      double p[3][3];
+      for(int v = 0; v < 3; ++v)
+        for(int a = 0; a < 3; ++a)
+          p[v][a] = soup.points[t[std::size_t(v)]][a] - (lo[a] + hi[a]) / 2;
+      vol += p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) - p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
+             p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
+    }
+    if(vol < 0) {
+      reverse_faces(soup, begin, end);
+      ++r.components_reversed;
+    }
+  }
+}
+
+// A closed orientable component: its box, and a probe point (the centroid of
+// its largest face) for its nesting in the others.
+struct Soup_shell
+{
+  std::uint32_t c;
+  double lo[3], hi[3];
+  Triangle_soup::Point probe;
+};
+
+inline std::vector<Soup_shell> closed_shells(const Triangle_soup& soup, const Soup_components& cs)
+{
+  std::vector<Soup_shell> shells;
+  for(std::size_t c = 0; c < cs.size(); ++c) {
+    if(!cs.closed[c] || !cs.orientable[c])
+      continue;
+    Soup_shell s;
+    s.c = std::uint32_t(c);
+    component_box(soup, cs, c, s.lo, s.hi);
+    double best = -1;
+    for(std::uint32_t k = cs.start[c]; k < cs.start[c + 1]; ++k) {
+      const Triangle_soup::Triangle& t = soup.triangles[cs.faces[k]];
+      const double area2 = CGAL::squared_area(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]]);
+      if(area2 > best) {
+        best = area2;
+        s.probe = CGAL::centroid(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]]);
+      }
+    }
+    shells.push_back(s);
+  }
+  return shells;
+}
+
+// Closed orientable components: the nesting depth by the winding numbers of
+// the others (only those whose box contains the probe), then outward for an
+// even depth and inward (a void) for an odd one.
+inline void orient_closed_shells(Triangle_soup& soup, const Soup_components& cs, Soup_repair_report& r)
+{
+  const std::vector<Soup_shell> shells = closed_shells(soup, cs);
+  for(const Soup_shell& s : shells) {
+    std::size_t depth = 0;
+    for(const Soup_shell& o : shells) {
+      if(o.c == s.c)
+        continue;
+      bool in_box = true;
+      for(int a = 0; a < 3; ++a)
+        in_box = in_box && s.probe[a] >= o.lo[a] && s.probe[a] <= o.hi[a];
+      if(!in_box)
+        continue;
+      double w = 0;
+      for(std::uint32_t k = cs.start[o.c]; k < cs.start[o.c + 1]; ++k) {
+        const Triangle_soup::Triangle& t = soup.triangles[cs.faces[k]];
+        double p[3][3];
+        for(int v = 0; v < 3; ++v)
+          for(int a = 0; a < 3; ++a)
+            p[v][a] = soup.points[t[std::size_t(v)]][a] - s.probe[a];
+        w += triangle_solid_angle(p[0], p[1], p[2]);
+      }
+      depth += std::abs(w) > 2 * 3.14159265358979323846; // |winding number| > 1/2
+    }
+    const bool inner = depth % 2 == 1;
+    r.inner_shells += inner;
+    std::vector<std::uint32_t> faces(cs.faces.begin() + cs.start[s.c], cs.faces.begin() + cs.start[s.c + 1]);
+    const double v = signed_volume6(soup, faces);
+    if((v < 0 && !inner) || (v > 0 && inner)) {
+      reverse_faces(soup, faces.cbegin(), faces.cend());
+      ++r.components_reversed;
+    }
+  }
+}
+
 } // namespace internal
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -185,299 +519,35 @@ inline double signed_volume6(const Triangle_soup& s, const std::vector<std::uint
 /// \throws Invalid_input when an index is out of range or the tolerance is negative or not finite.
 inline Soup_repair_report repair_triangle_soup(Triangle_soup& soup, const Soup_repair_options& options = {})
 {
-  using Point = Triangle_soup::Point;
-  using Triangle = Triangle_soup::Triangle;
   Soup_repair_report r;
   if(!(options.weld_tolerance >= 0) || !std::isfinite(options.weld_tolerance))
     throw Invalid_input("repair_triangle_soup: weld_tolerance must be finite and non-negative");
-  for(const Triangle& t : soup.triangles)
+  for(const Triangle_soup::Triangle& t : soup.triangles)
     for(std::uint32_t v : t)
       if(v >= soup.points.size())
         throw Invalid_input("repair_triangle_soup: vertex index " + std::to_string(v) + " out of range (" +
                             std::to_string(soup.points.size()) + " points)");
-  // Welding.
-  double tol = 0;
-  if(options.weld_tolerance > 0 && !soup.points.empty()) {
-    double lo[3], hi[3];
-    for(int a = 0; a < 3; ++a)
-      lo[a] = hi[a] = soup.points[0][a];
-    for(const Point& p : soup.points)
-      for(int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], p[a]);
-        hi[a] = std::max(hi[a], p[a]);
-      }
-    tol = options.weld_tolerance * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                             (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  }
-  const std::vector<std::uint32_t> rep = internal::weld_map(soup.points, tol);
-  for(std::size_t i = 0; i < rep.size(); ++i)
-    r.vertices_welded += rep[i] != i;
-  for(Triangle& t : soup.triangles)
-    for(std::uint32_t& v : t)
-      v = rep[v];
-
-  // Degenerate faces.
-  {
-    std::size_t k = 0;
-    for(const Triangle& t : soup.triangles) {
-      if(t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
-        ++r.repeated_index_faces_removed;
-        continue;
-      }
-      if(CGAL::collinear(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]])) {
-        ++r.zero_area_faces_removed;
-        continue;
-      }
-      soup.triangles[k++] = t;
-    }
-    soup.triangles.resize(k);
-  }
-  // Duplicate faces (same vertex set): keep the first.
-  {
-    const std::size_t nf = soup.triangles.size();
-    std::vector<std::pair<Triangle, std::uint32_t>> keys(nf);
-    for(std::size_t f = 0; f < nf; ++f) {
-      Triangle t = soup.triangles[f];
-      std::sort(t.begin(), t.end());
-      keys[f] = {t, std::uint32_t(f)};
-    }
-    std::sort(keys.begin(), keys.end());
-    std::vector<char> drop(nf, 0);
-    for(std::size_t k = 1; k < nf; ++k)
-      if(keys[k].first == keys[k - 1].first) {
-        drop[keys[k].second] = 1;
-        ++r.duplicate_faces_removed;
-      }
-    std::size_t k = 0;
-    for(std::size_t f = 0; f < nf; ++f)
-      if(!drop[f])
-        soup.triangles[k++] = soup.triangles[f];
-    soup.triangles.resize(k);
-  }
-  // Unused vertices.
-  {
-    std::vector<std::uint32_t> id(soup.points.size(), std::uint32_t(-1));
-    for(const Triangle& t : soup.triangles)
-      for(std::uint32_t v : t)
-        id[v] = 0;
-    std::uint32_t next = 0;
-    for(std::size_t v = 0; v < id.size(); ++v)
-      if(id[v] == 0) {
-        soup.points[next] = soup.points[v];
-        id[v] = next++;
-      } else
-        ++r.unused_vertices_removed;
-    soup.points.resize(next);
-    for(Triangle& t : soup.triangles)
-      for(std::uint32_t& v : t)
-        v = id[v];
-  }
-
-  // Edges: (min, max, face * 3 + corner), sorted; a group of two is a
-  // manifold edge, and joins its faces.
-  const std::size_t nf = soup.triangles.size();
-  struct Half
-  {
-    std::uint32_t a, b, f; // a < b
-    bool forward;          // the face traverses a -> b
-    bool operator<(const Half& o) const { return std::tie(a, b, f) < std::tie(o.a, o.b, o.f); }
-  };
-  std::vector<Half> halves;
-  halves.reserve(3 * nf);
-  for(std::size_t f = 0; f < nf; ++f)
-    for(int k = 0; k < 3; ++k) {
-      const std::uint32_t u = soup.triangles[f][std::size_t(k)], v = soup.triangles[f][std::size_t((k + 1) % 3)];
-      halves.push_back({std::min(u, v), std::max(u, v), std::uint32_t(f), u < v});
-    }
-  std::sort(halves.begin(), halves.end());
-  // Adjacency in CSR form: neighbour and whether both faces traverse the edge
-  // the same way (then one must be flipped relative to the other).
-  std::vector<std::uint32_t> degree(nf + 1, 0);
-  std::vector<char> open_face(nf, 0);
-  for(std::size_t b = 0; b < halves.size();) {
-    std::size_t e = b;
-    while(e < halves.size() && halves[e].a == halves[b].a && halves[e].b == halves[b].b)
-      ++e;
-    if(e - b == 2) {
-      ++degree[halves[b].f];
-      ++degree[halves[b + 1].f];
-    } else {
-      for(std::size_t k = b; k < e; ++k)
-        open_face[halves[k].f] = 1;
-      if(e - b == 1)
-        ++r.boundary_edges;
-      else
-        ++r.non_manifold_edges;
-    }
-    b = e;
-  }
-  std::vector<std::uint32_t> start(nf + 1, 0);
-  for(std::size_t f = 0; f < nf; ++f)
-    start[f + 1] = start[f] + degree[f];
-  std::vector<std::pair<std::uint32_t, char>> adj(start[nf]);
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for(std::size_t b = 0; b < halves.size();) {
-      std::size_t e = b;
-      while(e < halves.size() && halves[e].a == halves[b].a && halves[e].b == halves[b].b)
-        ++e;
-      if(e - b == 2) {
-        const Half &h = halves[b], &g = halves[b + 1];
-        const char same = h.forward == g.forward;
-        adj[fill[h.f]++] = {g.f, same};
-        adj[fill[g.f]++] = {h.f, same};
-      }
-      b = e;
-    }
-  }
-  // Breadth-first search: components, consistent orientation.
-  std::vector<std::uint32_t> component(nf, std::uint32_t(-1));
-  std::vector<char> flip(nf, 0);
-  std::vector<std::uint32_t> queue;
-  queue.reserve(nf);
-  std::vector<std::uint32_t> comp_start; // faces of component c: comp_faces[comp_start[c] .. comp_start[c+1])
-  std::vector<std::uint32_t> comp_faces;
-  comp_faces.reserve(nf);
-  std::vector<char> comp_closed, comp_orientable;
-  for(std::size_t seed = 0; seed < nf; ++seed) {
-    if(component[seed] != std::uint32_t(-1))
-      continue;
-    const std::uint32_t c = std::uint32_t(comp_start.size());
-    comp_start.push_back(std::uint32_t(comp_faces.size()));
-    bool closed = true, orientable = true;
-    queue.clear();
-    queue.push_back(std::uint32_t(seed));
-    component[seed] = c;
-    for(std::size_t q = 0; q < queue.size(); ++q) {
-      const std::uint32_t f = queue[q];
-      comp_faces.push_back(f);
-      closed = closed && !open_face[f];
-      for(std::uint32_t k = start[f]; k < start[f + 1]; ++k) {
-        const std::uint32_t g = adj[k].first;
-        const char want = char(flip[f] ^ adj[k].second);
-        if(component[g] == std::uint32_t(-1)) {
-          component[g] = c;
-          flip[g] = want;
-          queue.push_back(g);
-        } else if(flip[g] != want)
-          orientable = false;
-      }
-    }
-    comp_closed.push_back(closed);
-    comp_orientable.push_back(orientable);
-  }
-  comp_start.push_back(std::uint32_t(comp_faces.size()));
-  const std::size_t nc = comp_closed.size();
-  r.components = nc;
-  for(std::size_t c = 0; c < nc; ++c) {
-    r.closed_components += comp_closed[c] && comp_orientable[c];
-    r.non_orientable_components += !comp_orientable[c];
+  internal::weld_vertices(soup, options.weld_tolerance, r);
+  internal::remove_degenerate_faces(soup, r);
+  internal::remove_duplicate_faces(soup, r);
+  internal::remove_unused_vertices(soup, r);
+  const internal::Soup_components cs = internal::orient_components(internal::manifold_adjacency(soup, r));
+  r.components = cs.size();
+  for(std::size_t c = 0; c < cs.size(); ++c) {
+    r.closed_components += cs.closed[c] && cs.orientable[c];
+    r.non_orientable_components += !cs.orientable[c];
   }
   if(!options.orient)
     return r;
-  for(std::size_t f = 0; f < nf; ++f)
-    if(flip[f]) {
+  for(std::size_t f = 0; f < cs.flip.size(); ++f)
+    if(cs.flip[f]) {
       std::swap(soup.triangles[f][1], soup.triangles[f][2]);
       ++r.faces_flipped_for_consistency;
     }
   if(!options.outward)
     return r;
-
-  // Closed orientable components: nesting depth by the winding numbers of
-  // the others (only those whose box contains the probe), then the sign.
-  struct Shell
-  {
-    std::uint32_t c;
-    double lo[3], hi[3];
-    Point probe;
-  };
-  std::vector<Shell> shells;
-  for(std::size_t c = 0; c < nc; ++c) {
-    if(!comp_closed[c] || !comp_orientable[c])
-      continue;
-    Shell s;
-    s.c = std::uint32_t(c);
-    for(int a = 0; a < 3; ++a) {
-      s.lo[a] = 1e300;
-      s.hi[a] = -1e300;
-    }
-    double best = -1;
-    for(std::uint32_t k = comp_start[c]; k < comp_start[c + 1]; ++k) {
-      const Triangle& t = soup.triangles[comp_faces[k]];
-      for(std::uint32_t v : t)
-        for(int a = 0; a < 3; ++a) {
-          s.lo[a] = std::min(s.lo[a], soup.points[v][a]);
-          s.hi[a] = std::max(s.hi[a], soup.points[v][a]);
-        }
-      const double area2 =
-          CGAL::squared_area(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]]);
-      if(area2 > best) {
-        best = area2;
-        s.probe = CGAL::centroid(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]]);
-      }
-    }
-    shells.push_back(s);
-  }
-  // Open orientable components: positive signed volume about the centre of
-  // their box (outward for a closed surface with holes; arbitrary but
-  // harmless for a flat sheet).
-  for(std::size_t c = 0; c < nc; ++c) {
-    if(comp_closed[c] || !comp_orientable[c])
-      continue;
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for(std::uint32_t k = comp_start[c]; k < comp_start[c + 1]; ++k)
-      for(std::uint32_t v : soup.triangles[comp_faces[k]])
-        for(int a = 0; a < 3; ++a) {
-          lo[a] = std::min(lo[a], soup.points[v][a]);
-          hi[a] = std::max(hi[a], soup.points[v][a]);
-        }
-    double vol = 0;
-    for(std::uint32_t k = comp_start[c]; k < comp_start[c + 1]; ++k) {
-      const Triangle& t = soup.triangles[comp_faces[k]];
-      double p[3][3];
-      for(int v = 0; v < 3; ++v)
-        for(int a = 0; a < 3; ++a)
-          p[v][a] = soup.points[t[std::size_t(v)]][a] - (lo[a] + hi[a]) / 2;
-      vol += p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) - p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
-             p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0]);
-    }
-    if(vol < 0) {
-      for(std::uint32_t k = comp_start[c]; k < comp_start[c + 1]; ++k)
-        std::swap(soup.triangles[comp_faces[k]][1], soup.triangles[comp_faces[k]][2]);
-      ++r.components_reversed;
-    }
-  }
-  for(const Shell& s : shells) {
-    std::size_t depth = 0;
-    for(const Shell& o : shells) {
-      if(o.c == s.c)
-        continue;
-      bool in_box = true;
-      for(int a = 0; a < 3; ++a)
-        in_box = in_box && s.probe[a] >= o.lo[a] && s.probe[a] <= o.hi[a];
-      if(!in_box)
-        continue;
-      double w = 0;
-      for(std::uint32_t k = comp_start[o.c]; k < comp_start[o.c + 1]; ++k) {
-        const Triangle& t = soup.triangles[comp_faces[k]];
-        double p[3][3];
-        for(int v = 0; v < 3; ++v)
-          for(int a = 0; a < 3; ++a)
-            p[v][a] = soup.points[t[std::size_t(v)]][a] - s.probe[a];
-        w += internal::triangle_solid_angle(p[0], p[1], p[2]);
-      }
-      depth += std::abs(w) > 2 * 3.14159265358979323846; // |winding number| > 1/2
-    }
-    const bool inner = depth % 2 == 1;
-    r.inner_shells += inner;
-    std::vector<std::uint32_t> faces(comp_faces.begin() + comp_start[s.c], comp_faces.begin() + comp_start[s.c + 1]);
-    const double v = internal::signed_volume6(soup, faces);
-    if((v < 0 && !inner) || (v > 0 && inner)) {
-      for(std::uint32_t f : faces)
-        std::swap(soup.triangles[f][1], soup.triangles[f][2]);
-      ++r.components_reversed;
-    }
-  }
+  internal::orient_open_components(soup, cs, r);
+  internal::orient_closed_shells(soup, cs, r);
   return r;
 }
 

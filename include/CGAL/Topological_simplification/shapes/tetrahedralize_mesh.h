@@ -64,6 +64,7 @@
 #include <CGAL/Topological_simplification/shapes/internal/steiner_points.h>
 #include <CGAL/Topological_simplification/shapes/internal/surface_distance.h>
 #include <CGAL/Topological_simplification/shapes/internal/tetgen_process.h>
+#include <CGAL/Topological_simplification/shapes/internal/tetrahedron_sides.h>
 #include <CGAL/Topological_simplification/shapes/io/Triangle_soup.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
