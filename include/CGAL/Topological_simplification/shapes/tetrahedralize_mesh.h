@@ -111,7 +111,7 @@ public:
     choose_constraints();
     stats_.seconds_self_intersections = lap();
     tetrahedralize();
-    lap();
+    lap(); // the runs timed themselves (run())
     take_vertices();
     stats_.seconds_transfer += lap();
     compute_values();

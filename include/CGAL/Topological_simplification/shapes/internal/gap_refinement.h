@@ -470,7 +470,8 @@ private:
   const std::size_t nv0_; // the vertices before the refinement
   std::vector<std::vector<std::uint32_t>> around_; // the tetrahedra at every vertex
   std::vector<std::pair<std::uint32_t, std::uint32_t>> surface_edges_; // sorted, with sides_
-  std::vector<std::uint32_t> triangles_at_, triangle_list_; // the surface triangles at v: triangle_list_[triangles_at_[v] ..]
+  // The surface triangles at v: triangle_list_[triangles_at_[v] .. triangles_at_[v + 1]).
+  std::vector<std::uint32_t> triangles_at_, triangle_list_;
   Sort_workspace sort_workspace_;
 };
 

@@ -158,7 +158,8 @@ inline bool face_neighbours(std::size_t nv, const std::vector<std::uint32_t>& te
     sort_tuples(faces, 4 * nt, 3, nv, order, ws);
   }
   auto face = [&](std::uint32_t slot) {
-    return Vertex_triple{{faces[3 * std::size_t(slot)], faces[3 * std::size_t(slot) + 1], faces[3 * std::size_t(slot) + 2]}};
+    const std::size_t i = 3 * std::size_t(slot);
+    return Vertex_triple{{faces[i], faces[i + 1], faces[i + 2]}};
   };
   neighbour.assign(4 * nt, no_tetrahedron);
   adjacent.assign(4 * nt, no_tetrahedron);
