@@ -466,6 +466,8 @@ private:
     const bool surface_all = to_tetgen_ids(input_.triangles, vertex_of, surface);
     const bool dropped_all = to_tetgen_ids(triangles_, vertex_of, dropped);
     std::set_difference(dropped.begin(), dropped.end(), surface.begin(), surface.end(), std::back_inserter(rest));
+    dropped.swap(rest);
+    std::vector<Vertex_triple>().swap(rest);
     if(!surface_all || !dropped_all)
       return {};
     // Only vertices clearly off the surface vote (values are +-distance - delta).
@@ -477,7 +479,7 @@ private:
     }
     Region_summary regions;
     std::vector<signed char> tet_side =
-      tetrahedron_sides(vertices_, mesh_.tetrahedra, surface, rest, vertex_side, inside_, regions, who_);
+      tetrahedron_sides(vertices_, mesh_.tetrahedra, surface, dropped, vertex_side, inside_, regions, who_);
     stats_.gap_regions = regions.regions;
     stats_.gap_unknown_regions = regions.unknown_regions;
     stats_.gap_blocked_tetrahedra = regions.blocked_tetrahedra;

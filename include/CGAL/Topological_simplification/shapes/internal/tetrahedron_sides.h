@@ -247,47 +247,60 @@ std::vector<char> blocked_tetrahedra(const std::vector<Point>& vertices, const s
   return blocked;
 }
 
-// The region of every tetrahedron not blocked (no_tetrahedron for the
-// blocked ones), numbered in the order of their first tetrahedron: a
-// union-find across the faces off the surface.
-inline std::vector<std::uint32_t> regions_of(const std::vector<std::uint32_t>& neighbour,
-                                             const std::vector<char>& blocked, std::size_t& regions)
+// Union-find over the tetrahedra not blocked, across the faces off the
+// surface; the smaller root wins.
+class Region_union_find
 {
-  const std::size_t nt = blocked.size();
-  std::vector<std::uint32_t> parent(nt);
-  std::iota(parent.begin(), parent.end(), std::uint32_t(0));
-  auto find = [&parent](std::uint32_t x) {
-    while(parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
+public:
+  Region_union_find(const std::vector<std::uint32_t>& neighbour, const std::vector<char>& blocked)
+    : parent_(blocked.size())
+  {
+    std::iota(parent_.begin(), parent_.end(), std::uint32_t(0));
+    for(std::size_t t = 0; t < blocked.size(); ++t) {
+      if(blocked[t])
+        continue;
+      for(std::size_t q = 0; q < 4; ++q) {
+        const std::uint32_t u = neighbour[4 * t + q];
+        if(u == no_tetrahedron || blocked[u])
+          continue;
+        const std::uint32_t a = find(std::uint32_t(t)), b = find(u);
+        if(a != b)
+          parent_[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+
+  // The region of every tetrahedron not blocked (no_tetrahedron for the
+  // blocked ones), numbered in the order of their first tetrahedron.
+  std::vector<std::uint32_t> regions(const std::vector<char>& blocked, std::size_t& regions)
+  {
+    const std::size_t nt = blocked.size();
+    std::vector<std::uint32_t> region(nt, no_tetrahedron);
+    std::vector<std::uint32_t> region_id(nt, no_tetrahedron);
+    regions = 0;
+    for(std::size_t t = 0; t < nt; ++t) {
+      if(blocked[t])
+        continue;
+      const std::uint32_t r = find(std::uint32_t(t));
+      if(region_id[r] == no_tetrahedron)
+        region_id[r] = std::uint32_t(regions++);
+      region[t] = region_id[r];
+    }
+    return region;
+  }
+
+private:
+  std::uint32_t find(std::uint32_t x)
+  {
+    while(parent_[x] != x) {
+      parent_[x] = parent_[parent_[x]];
+      x = parent_[x];
     }
     return x;
-  };
-  for(std::size_t t = 0; t < nt; ++t) {
-    if(blocked[t])
-      continue;
-    for(std::size_t q = 0; q < 4; ++q) {
-      const std::uint32_t u = neighbour[4 * t + q];
-      if(u == no_tetrahedron || blocked[u])
-        continue;
-      const std::uint32_t a = find(std::uint32_t(t)), b = find(u);
-      if(a != b)
-        parent[std::max(a, b)] = std::min(a, b);
-    }
   }
-  std::vector<std::uint32_t> region(nt, no_tetrahedron);
-  std::vector<std::uint32_t> region_id(nt, no_tetrahedron);
-  regions = 0;
-  for(std::size_t t = 0; t < nt; ++t) {
-    if(blocked[t])
-      continue;
-    const std::uint32_t r = find(std::uint32_t(t));
-    if(region_id[r] == no_tetrahedron)
-      region_id[r] = std::uint32_t(regions++);
-    region[t] = region_id[r];
-  }
-  return region;
-}
+
+  std::vector<std::uint32_t> parent_;
+};
 
 // The side of every region: the votes of its vertices off the surface when
 // they agree (bit 0: inside seen, bit 1: outside seen); without a vote, the
@@ -373,8 +386,12 @@ std::vector<signed char> tetrahedron_sides(const std::vector<Point>& vertices, c
   const std::vector<char> blocked = blocked_tetrahedra(vertices, tets, dropped, adjacent);
   std::vector<std::uint32_t>().swap(adjacent);
   std::size_t regions = 0;
-  const std::vector<std::uint32_t> region = regions_of(neighbour, blocked, regions);
-  std::vector<std::uint32_t>().swap(neighbour);
+  std::vector<std::uint32_t> region;
+  {
+    Region_union_find joined(neighbour, blocked);
+    std::vector<std::uint32_t>().swap(neighbour);
+    region = joined.regions(blocked, regions);
+  }
   const std::vector<signed char> region_side =
     sides_of_regions(vertices, tets, region, regions, vertex_side, inside, summary, who);
   summary.regions = regions;
