@@ -102,12 +102,14 @@ Mesh simplify_and_contour(const Complex& K, const std::vector<double>& field, co
 // A model of EmbeddedCellComplex that forwards the concept's members only,
 // with facets and vertices reported in reverse order: the contouring may
 // rely on nothing else.
+using Explicit_complex = TS::Simplicial_complex<Point>;
+
 class Reversed_complex
 {
 public:
-  using Cell = TS::Simplicial_complex<Point>::Cell;
-  using Point = ::Point;
-  explicit Reversed_complex(const TS::Simplicial_complex<Point>& K) : K_(K) {}
+  using Cell = Explicit_complex::Cell;
+  using Point = Explicit_complex::Point;
+  explicit Reversed_complex(const Explicit_complex& K) : K_(K) {}
   int dimension() const { return K_.dimension(); }
   Cell number_of_cells() const { return K_.number_of_cells(); }
   Cell number_of_vertices() const { return K_.number_of_vertices(); }
@@ -141,7 +143,7 @@ private:
       f(cells[--n]);
   }
 
-  const TS::Simplicial_complex<Point>& K_;
+  const Explicit_complex& K_;
 };
 
 } // namespace
