@@ -325,7 +325,7 @@ int main(int argc, char** argv)
                                    {"torus.off", TS::Mesh_complex::cubical, 0}};
   for(const auto& m : meshes) {
     const std::string path = data + "/meshes/closed/" + m.file;
-    if(!std::filesystem::exists(path))
+    if(!std::filesystem::exists(path) || (m.complex == TS::Mesh_complex::tetrahedral && !TS::has_tetrahedral_mesh_route()))
       continue;
     TS::Mesh_simplification_options opt;
     opt.complex = m.complex;

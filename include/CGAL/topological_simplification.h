@@ -2,6 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Umbrella header: the public API of the Topological_simplification package.
+// It compiles without TetGen; tetrahedralize_mesh() (the tetrahedral route
+// for meshes) is included when the build links TetGen, which the target
+// CGAL::Topological_simplification says by defining
+// CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_H
@@ -43,7 +47,10 @@
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
-#include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
+#include <CGAL/Topological_simplification/shapes/Tetrahedral_shape.h>
+#ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN
+#include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h> // the tetrahedral route: needs TetGen
+#endif
 #include <CGAL/Topological_simplification/shapes/contour_simplicial_shape.h>
 #include <CGAL/Topological_simplification/shapes/simplify_simplicial_shape.h>
 #include <CGAL/Topological_simplification/shapes/simplify_mesh.h>

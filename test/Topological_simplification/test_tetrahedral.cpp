@@ -23,6 +23,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/mesh_oracles.h"
 #include "support/soup_fixtures.h"
 #include "support/z2_homology.h"
 
@@ -141,33 +142,6 @@ double tetrahedra_volume(const TS::Tetrahedral_shape& s)
   return v;
 }
 
-// Euler characteristic of a mesh counted here, and its connected components.
-std::pair<long long, std::size_t> euler_and_components(const Mesh& m)
-{
-  std::vector<std::size_t> parent(m.number_of_vertices());
-  for(std::size_t i = 0; i < parent.size(); ++i)
-    parent[i] = i;
-  std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
-    return parent[x] == x ? x : parent[x] = find(parent[x]);
-  };
-  std::set<std::pair<std::size_t, std::size_t>> edges;
-  for(auto f : m.faces()) {
-    std::vector<std::size_t> v;
-    for(auto u : CGAL::vertices_around_face(m.halfedge(f), m))
-      v.push_back(std::size_t(u));
-    for(std::size_t i = 0; i < v.size(); ++i) {
-      const std::size_t a = v[i], b = v[(i + 1) % v.size()];
-      edges.insert({std::min(a, b), std::max(a, b)});
-      parent[find(a)] = find(b);
-    }
-  }
-  std::set<std::size_t> roots;
-  for(auto u : m.vertices())
-    roots.insert(find(std::size_t(u)));
-  const long long chi = (long long)m.number_of_vertices() - (long long)edges.size() + (long long)m.number_of_faces();
-  return {chi, roots.size()};
-}
-
 void check_timers(const TS::Tetrahedralization_statistics& st)
 {
   const double parts[] = {st.seconds_prepare, st.seconds_steiner,  st.seconds_self_intersections, st.seconds_tetgen,
@@ -228,9 +202,9 @@ void check_shape(const TS::Triangle_soup& soup, std::array<std::size_t, 3> betti
   CHECK(r.success());
   CHECK(cs.rejected_faces == 0);
   CHECK(r.cut_cells + r.filled_cells > 0);
-  const auto ec = euler_and_components(r.mesh);
-  CHECK(ec.second == 1);
-  CHECK(ec.first == 2);
+  const auto ec = toposimp_test::euler_and_components(r.mesh);
+  CHECK(ec.components == 1);
+  CHECK(ec.euler == 2);
   // Labels: some face shows the change.
   auto label = r.mesh.property_map<Mesh::Face_index, std::uint8_t>("f:label");
   REQUIRE(label.second);
@@ -664,8 +638,8 @@ TEST_CASE("Tetrahedral: Marching Tetrahedra with refinement on random Delaunay c
       CHECK(report.betti_valid);
       CHECK(report.betti == expected);
       // Independently: V - E + F = 2 (b0 - b1 + b2) for the boundary of the solid.
-      const auto ec = euler_and_components(mesh);
-      CHECK(ec.first == 2 * ((long long)betti[0] - (long long)betti[1] + (long long)betti[2]));
+      const auto ec = toposimp_test::euler_and_components(mesh);
+      CHECK(ec.euler == 2 * ((long long)betti[0] - (long long)betti[1] + (long long)betti[2]));
     }
     ++cases;
   }

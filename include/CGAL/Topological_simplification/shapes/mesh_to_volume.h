@@ -21,6 +21,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_MESH_TO_VOLUME_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/internal/phase_clock.h>
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/Triangle_soup.h>
@@ -34,7 +35,6 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -92,7 +92,6 @@ class Signed_distance_grid
   using Iterator = std::vector<Triangle>::const_iterator;
   using Primitive = CGAL::AABB_triangle_primitive<K, Iterator>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
-  using Clock = std::chrono::steady_clock;
 
 public:
   Signed_distance_grid(const Triangle_soup& soup, const Fast_winding_number& winding,
@@ -105,10 +104,9 @@ public:
     check_options();
     collect_triangles(rep);
     make_grid(rep);
-    auto t0 = Clock::now();
+    Phase_clock clock;
     winding_signs(rep);
-    rep.seconds_winding = std::chrono::duration<double>(Clock::now() - t0).count();
-    t0 = Clock::now();
+    rep.seconds_winding = clock.lap();
     mark_band();
     exact_distances(rep);
     if(!everywhere_)
@@ -118,7 +116,7 @@ public:
     for(std::size_t v = 0; v < vol_.values.size(); ++v)
       if(inside_[v])
         vol_.values[v] = -std::max(vol_.values[v], tiny);
-    rep.seconds_distance = std::chrono::duration<double>(Clock::now() - t0).count();
+    rep.seconds_distance = clock.lap();
     return std::move(vol_);
   }
 
@@ -341,9 +339,9 @@ inline Scalar_volume signed_distance_volume(const Triangle_soup& soup, const Fas
 inline Scalar_volume signed_distance_volume(const Triangle_soup& soup, const Signed_distance_options& options,
                                             Signed_distance_report* report)
 {
-  const auto t0 = std::chrono::steady_clock::now();
+  const internal::Phase_clock clock;
   const Fast_winding_number W(soup, options.beta);
-  const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double build = clock.seconds();
   Signed_distance_report rep;
   Scalar_volume vol = signed_distance_volume(soup, W, options, &rep);
   rep.seconds_winding += build;

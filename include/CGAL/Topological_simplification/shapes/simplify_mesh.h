@@ -20,8 +20,11 @@
 #include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/simplify_simplicial_shape.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
-#include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
+#include <CGAL/Topological_simplification/shapes/Tetrahedral_shape.h>
 #include <CGAL/Topological_simplification/shapes/winding_number.h>
+#ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN
+#include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
+#endif
 
 #include <array>
 #include <cmath>
@@ -131,10 +134,14 @@ struct Mesh_simplification_result
 
 namespace internal {
 
-// The options against their ranges; the resolution with its default applied.
+// The options against their ranges and this build; the resolution with its
+// default applied.
 inline double checked_mesh_resolution(const Triangle_soup& soup, const Mesh_simplification_options& options)
 {
   const std::string who = "simplify_mesh: ";
+  if(options.complex == Mesh_complex::tetrahedral && !has_tetrahedral_mesh_route())
+    throw Invalid_input(who + "the tetrahedral complex needs TetGen, and this program was built without TetGen; "
+                              "use the cubical complex (Mesh_complex::cubical, --complex cubical)");
   const double resolution = options.resolution == 0 ? default_mesh_resolution(options.complex) : options.resolution;
   if(!std::isfinite(resolution) || resolution < 0)
     throw Invalid_input(who + "the resolution must be a finite number >= 0 (0: the default)");
@@ -153,6 +160,7 @@ inline double checked_mesh_resolution(const Triangle_soup& soup, const Mesh_simp
 // The solid's values are negative inside: iso 0, below.
 inline Level_set solid_level_set() { return Level_set{0, Inside::below}; }
 
+#ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN
 // The tetrahedral route: TetGen's tetrahedralization of the enlarged box,
 // with the winding number as inside test, then the tetrahedral pipeline.
 inline void simplify_mesh_on_tetrahedra(const Triangle_soup& repaired, const Fast_winding_number& winding,
@@ -177,6 +185,7 @@ inline void simplify_mesh_on_tetrahedra(const Triangle_soup& repaired, const Fas
                                                                    : "Delaunay fallback (" + st.fallback_reason + ")"));
   r.simplification = simplify_tetrahedral_shape(shape.complex, shape.values, solid_level_set(), options.simplification);
 }
+#endif
 
 // The cubical route: a signed distance grid, then the volume pipeline.
 inline void simplify_mesh_on_grid(const Triangle_soup& repaired, const Fast_winding_number& winding,
@@ -210,7 +219,9 @@ inline void simplify_mesh_on_grid(const Triangle_soup& repaired, const Fast_wind
 /// \param soup any triangle soup (open, non-manifold, self-intersecting, badly oriented)
 /// \param options complex, resolution, winding number accuracy and the options of each step
 /// \throws Invalid_input when the soup is empty or has no triangle of non-zero
-///         area, an option is out of range, or both tetrahedralizations fail.
+///         area, an option is out of range, both tetrahedralizations fail, or
+///         the tetrahedral complex is asked of a build without TetGen
+///         (`has_tetrahedral_mesh_route()`).
 inline Mesh_simplification_result simplify_mesh(const Triangle_soup& soup, const Mesh_simplification_options& options)
 {
   Mesh_simplification_result r;
@@ -229,10 +240,12 @@ inline Mesh_simplification_result simplify_mesh(const Triangle_soup& soup, const
   log.end_phase("winding number",
                 std::to_string(r.winding_nodes) + " nodes, beta " + std::to_string(options.beta).substr(0, 4));
 
-  if(options.complex == Mesh_complex::tetrahedral)
-    internal::simplify_mesh_on_tetrahedra(repaired, winding, options, r, log);
-  else
+  if(options.complex == Mesh_complex::cubical)
     internal::simplify_mesh_on_grid(repaired, winding, options, r, log);
+#ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN
+  else
+    internal::simplify_mesh_on_tetrahedra(repaired, winding, options, r, log);
+#endif
   for(const auto& p : r.simplification.phases)
     r.phases.push_back(p);
   return r;

@@ -58,6 +58,7 @@
 
 #include <CGAL/Topological_simplification/complexes/Simplicial_complex.h>
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/internal/phase_clock.h>
 #include <CGAL/Topological_simplification/shapes/Tetrahedral_shape.h>
 #include <CGAL/Topological_simplification/shapes/internal/gap_refinement.h>
 #include <CGAL/Topological_simplification/shapes/internal/self_intersections.h>
@@ -70,7 +71,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <iterator>
@@ -92,7 +92,6 @@ class Mesh_tetrahedralizer
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Point = Triangle_soup::Point;
-  using Clock = std::chrono::steady_clock;
 
 public:
   Mesh_tetrahedralizer(const Triangle_soup& soup, InsideTest& inside, const Tetrahedralization_options& options)
@@ -104,20 +103,20 @@ public:
     check_options();
     enlarge_box();
     keep_triangles(weld_points());
-    stats_.seconds_prepare = lap();
+    stats_.seconds_prepare = clock_.lap();
     add_input_points();
     set_sizes_or_steiner_points();
-    stats_.seconds_steiner = lap();
+    stats_.seconds_steiner = clock_.lap();
     choose_constraints();
-    stats_.seconds_self_intersections = lap();
+    stats_.seconds_self_intersections = clock_.lap();
     tetrahedralize();
-    lap(); // the runs timed themselves (run())
+    clock_.lap(); // the runs timed themselves (run())
     take_vertices();
-    stats_.seconds_transfer += lap();
+    stats_.seconds_transfer += clock_.lap();
     compute_values();
     if(options_.refine_gaps)
       refine();
-    stats_.seconds_gaps = lap();
+    stats_.seconds_gaps = clock_.lap();
     return make_shape();
   }
 
@@ -314,7 +313,7 @@ private:
   {
     if(!input_inside_.empty())
       return;
-    const auto t0 = Clock::now();
+    const Phase_clock asking;
     std::vector<Point> asked;
     input_inside_.assign(known_.size(), not_asked);
     for(std::size_t i = 0; i < known_.size(); ++i)
@@ -324,20 +323,19 @@ private:
     for(std::size_t i = 0, j = 0; i < known_.size(); ++i)
       if(known_[i] > 0)
         input_inside_[i] = answers[j++] ? 1 : 0;
-    stats_.seconds_inside += std::chrono::duration<double>(Clock::now() - t0).count();
+    stats_.seconds_inside += asking.seconds();
   }
 
   // One TetGen run into `mesh_`; an empty string on success, else why not.
   std::string run(const std::string& switches)
   {
-    const auto t0 = Clock::now();
+    const Phase_clock running;
     const double inside_before = stats_.seconds_inside;
     mesh_.tetgen_seconds = 0;
     const std::string e =
       run_tetgen(input_, switches, mesh_, options_.tetgen_time_limit, [this]() { inside_of_input_points(); });
     ++stats_.tetgen_runs;
-    const double all =
-      std::chrono::duration<double>(Clock::now() - t0).count() - (stats_.seconds_inside - inside_before);
+    const double all = running.seconds() - (stats_.seconds_inside - inside_before);
     stats_.seconds_tetgen += mesh_.tetgen_seconds;
     stats_.seconds_transfer += std::max(0.0, all - mesh_.tetgen_seconds);
     return e;
@@ -520,18 +518,9 @@ private:
                           ", expected 1)");
     stats_.vertices = std::size_t(complex.number_of_vertices());
     stats_.tetrahedra = std::size_t(complex.number_of_cells(3));
-    stats_.seconds_complex = lap();
-    stats_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    stats_.seconds_complex = clock_.lap();
+    stats_.seconds = clock_.total_seconds();
     return Tetrahedral_shape(std::move(complex), std::move(values_), std::move(stats_));
-  }
-
-  // Ends the current phase: returns its seconds, and the next one begins.
-  double lap()
-  {
-    const Clock::time_point now = Clock::now();
-    const double s = std::chrono::duration<double>(now - phase_start_).count();
-    phase_start_ = now;
-    return s;
   }
 
   static constexpr char not_asked = 2; // in input_inside_: an input point on the surface
@@ -541,11 +530,7 @@ private:
   InsideTest& inside_;
   const Tetrahedralization_options& options_;
   const std::string who_ = "tetrahedralize_mesh: ";
-  // The phases' clock. (internal::Phase_clock once shape_pipeline.h's
-  // class template of that name is renamed: the two cannot meet in one
-  // translation unit.)
-  const Clock::time_point start_ = Clock::now();
-  Clock::time_point phase_start_ = start_;
+  Phase_clock clock_; // the sub-phases of Tetrahedralization_statistics
   Tetrahedralization_statistics stats_;
   double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0}; // the enlarged box
   double box_longest_ = 0;                        // its longest side

@@ -18,6 +18,7 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_TETGEN_PROCESS_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_TETGEN_PROCESS_H
 
+#include <CGAL/Topological_simplification/internal/phase_clock.h>
 #include <CGAL/Topological_simplification/shapes/io/Triangle_soup.h>
 
 #include <tetgen.h>
@@ -201,11 +202,11 @@ inline std::string run_tetgen_here(const Tetgen_input& input, const std::string&
   set_point_sizes(in, input.sizes, far_size);
   if(switches.find('p') != std::string::npos)
     set_plc_facets(in, input);
-  const auto t0 = std::chrono::steady_clock::now();
+  const Phase_clock tetgen;
   const std::string error = call_tetgen(in, switches, input.sizes, far_size, out);
   if(!error.empty())
     return error;
-  result.tetgen_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.tetgen_seconds = tetgen.seconds();
   return read_tetgen_output(in, out, result);
 }
 
