@@ -405,13 +405,13 @@ private:
         off_id_.push_back(std::uint32_t(v));
       }
     }
-    stats_.seconds_distances = lap();
+    stats_.seconds_distances = clock_.lap();
     if(!added.empty()) {
       const std::vector<char> answers = ask_inside(inside_, added, who_);
       for(std::size_t i = 0; i < added.size(); ++i)
         in_[added_at[i]] = answers[i] ? 1 : 0;
     }
-    stats_.seconds_inside += lap();
+    stats_.seconds_inside += clock_.lap();
     double edge_sum = 0;
     static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
     const std::vector<std::uint32_t>& tets = mesh_.tetrahedra;
@@ -426,7 +426,7 @@ private:
         values_[off_id_[i]] = -values_[off_id_[i]];
     for(double& x : values_)
       x -= stats_.delta;
-    stats_.seconds_distances += lap();
+    stats_.seconds_distances += clock_.lap();
   }
 
   // The soup's triangles in TetGen's vertex ids (sorted, unique), given the
