@@ -73,6 +73,7 @@ Mesh simplify_and_contour(const Complex& K, const std::vector<double>& field, co
   const auto F = TS::make_lower_star_filtration(K, field);
   const auto s = TS::simplify(K, F, TS::Target::betti_numbers(target));
   REQUIRE(s.maximal);
+  REQUIRE(s.target_betti == target); // the input has the features the target keeps (none clamped)
   const auto& G = s.filtration;
   const std::vector<std::size_t> oracle =
     toposimp_test::betti_by_components_and_euler(K, [&](typename Complex::Cell c) { return G.is_negative(c); });
@@ -179,11 +180,14 @@ TEST_CASE("Step 3: a Delaunay_triangulation_3 gives a verified mesh", "[contouri
 
 TEST_CASE("Step 3: a plain and a regular Triangulation_3 give verified meshes", "[contouring][simplicial]")
 {
-  const std::vector<Point> pts = random_points(3000, 5);
+  const std::vector<Point> pts = random_points(8000, 5);
   using T3 = CGAL::Triangulation_3<Kernel>;
   const T3 t(pts.begin(), pts.end());
   const TS::Triangulation_3_complex<T3> K(t);
-  simplify_and_contour(K, torus_field(K), {1, 1, 0});
+  // Its long edges across the ring's hole (a triangulation by insertion is
+  // not Delaunay) fill the hole in the lower-star shape: only (1, 0, 0) is a
+  // target for sure.
+  simplify_and_contour(K, torus_field(K), {1, 0, 0});
 
   using RT = CGAL::Regular_triangulation_3<Kernel>;
   std::vector<RT::Weighted_point> weighted;
