@@ -122,23 +122,10 @@ public:
   const Point& origin() const { return origin_; }
 
   /// Khalimsky coordinates of a cell.
-  Coordinates coordinates(Cell c) const
-  {
-    Coordinates x;
-    for(int i = 0; i < D - 1; ++i)
-      khalimsky_divisors_[i].divide(c, c, x[i]);
-    x[D - 1] = c;
-    return x;
-  }
+  Coordinates coordinates(Cell c) const { return split(c, khalimsky_divisors_); }
 
   /// The cell at Khalimsky coordinates `x` (each `x[i] < 2 n_i - 1`).
-  Cell cell(const Coordinates& x) const
-  {
-    Cell c = 0;
-    for(int i = 0; i < D; ++i)
-      c += x[i] * strides_[i];
-    return c;
-  }
+  Cell cell(const Coordinates& x) const { return linear_index(x, strides_); }
 
   /// The number of odd Khalimsky coordinates of `c`.
   int cell_dimension(Cell c) const
@@ -205,23 +192,10 @@ public:
   }
 
   /// Integer coordinates `(i_1, ..., i_D)` of a vertex id.
-  Coordinates vertex_coordinates(Cell v) const
-  {
-    Coordinates p;
-    for(int i = 0; i < D - 1; ++i)
-      vertex_divisors_[i].divide(v, v, p[i]);
-    p[D - 1] = v;
-    return p;
-  }
+  Coordinates vertex_coordinates(Cell v) const { return split(v, vertex_divisors_); }
 
   /// The vertex id of integer vertex coordinates.
-  Cell vertex(const Coordinates& p) const
-  {
-    Cell v = 0;
-    for(int i = 0; i < D; ++i)
-      v += p[i] * vertex_strides_[i];
-    return v;
-  }
+  Cell vertex(const Coordinates& p) const { return linear_index(p, vertex_strides_); }
 
   /// The cell id of the 0-cell of vertex `v`.
   Cell vertex_cell(Cell v) const
@@ -264,6 +238,24 @@ public:
   }
 
 private:
+  // The digits of the linear index `c` in the mixed radix of `divisors`
+  // (first axis fastest), and the linear index of digits `x`.
+  static Coordinates split(Cell c, const std::array<internal::Fast_divisor, D>& divisors)
+  {
+    Coordinates x;
+    for(int i = 0; i < D - 1; ++i)
+      divisors[i].divide(c, c, x[i]);
+    x[D - 1] = c;
+    return x;
+  }
+  static Cell linear_index(const Coordinates& x, const Coordinates& strides)
+  {
+    Cell c = 0;
+    for(int i = 0; i < D; ++i)
+      c += x[i] * strides[i];
+    return c;
+  }
+
   Coordinates vertex_counts_, khalimsky_sizes_, strides_, vertex_strides_;
   std::array<internal::Fast_divisor, D> khalimsky_divisors_, vertex_divisors_;
   Point spacing_, origin_;

@@ -196,35 +196,28 @@ private:
   Index last_ = none();
 };
 
-struct Homology_direction
+// The two directions of the reduction: the boundary matrix (a column lists
+// its facets) and the anti-transposed one (a column lists its co-facets).
+template <bool Cohomology>
+struct Reduction_direction
 {
-  static constexpr bool cohomology = false;
+  static constexpr bool cohomology = Cohomology;
   template <class Complex, class F>
   static void for_each_entry(const Complex& K, typename Complex::Cell c, F&& f)
   {
-    K.for_each_facet(c, f);
+    if constexpr(Cohomology)
+      K.for_each_cofacet(c, f);
+    else
+      K.for_each_facet(c, f);
   }
   template <class Complex, class F>
   static void for_each_opposite(const Complex& K, typename Complex::Cell c, F&& f)
   {
-    K.for_each_cofacet(c, f);
+    Reduction_direction<!Cohomology>::for_each_entry(K, c, f);
   }
 };
-
-struct Cohomology_direction
-{
-  static constexpr bool cohomology = true;
-  template <class Complex, class F>
-  static void for_each_entry(const Complex& K, typename Complex::Cell c, F&& f)
-  {
-    K.for_each_cofacet(c, f);
-  }
-  template <class Complex, class F>
-  static void for_each_opposite(const Complex& K, typename Complex::Cell c, F&& f)
-  {
-    K.for_each_facet(c, f);
-  }
-};
+using Homology_direction = Reduction_direction<false>;
+using Cohomology_direction = Reduction_direction<true>;
 
 // The reduction engine for one direction. Keys are matrix positions in that
 // direction; cells are the complex's ids (stored as Index). Working columns

@@ -147,19 +147,33 @@ private:
   std::uint64_t top_count_ = 0;
 };
 
+// The nodes of the first two ends of the link `c` in `ends`: its facets
+// (vertices) for an edge, its co-facets (top cells) for an (n-1)-cell with
+// `Dual`. Returns the number of its ends.
+template <bool Dual, class Complex, class Index>
+int link_end_nodes(const Complex& K, const Union_find_nodes<Complex, Index>& nodes, typename Complex::Cell c,
+                   Index ends[2])
+{
+  int m = 0;
+  auto end = [&](typename Complex::Cell x) {
+    if(m < 2)
+      ends[m] = Dual ? nodes.top_node(x) : nodes.vertex_node(x);
+    ++m;
+  };
+  if constexpr(Dual)
+    K.for_each_cofacet(c, end);
+  else
+    K.for_each_facet(c, end);
+  return m;
+}
+
 // The nodes of the two vertices of edge `e` in `ends`; returns the number of
 // its facets (2 for an edge; the nodes of the first two are kept).
 template <class Complex, class Index>
 int edge_end_nodes(const Complex& K, const Union_find_nodes<Complex, Index>& nodes, typename Complex::Cell e,
                    Index ends[2])
 {
-  int m = 0;
-  K.for_each_facet(e, [&](typename Complex::Cell v) {
-    if(m < 2)
-      ends[m] = nodes.vertex_node(v);
-    ++m;
-  });
-  return m;
+  return link_end_nodes<false>(K, nodes, e, ends);
 }
 
 // Dually, the nodes of the top cells on both sides of the (n-1)-cell `s`,
@@ -169,13 +183,7 @@ int dual_edge_end_nodes(const Complex& K, const Union_find_nodes<Complex, Index>
                         Index outside, Index ends[2])
 {
   ends[0] = ends[1] = outside;
-  int m = 0;
-  K.for_each_cofacet(s, [&](typename Complex::Cell t) {
-    if(m < 2)
-      ends[m] = nodes.top_node(t);
-    ++m;
-  });
-  return m;
+  return link_end_nodes<true>(K, nodes, s, ends);
 }
 
 } // namespace internal

@@ -44,44 +44,50 @@ namespace CGAL {
 namespace Topological_simplification {
 namespace internal {
 
-// The shape complex: negative cells; a simple pair is {facet, cell}.
-// Priorities are positions [0, split), the highest collapsed first.
-struct Shape_side
+// The two sides of a collapse. The shape complex (`Background` false):
+// negative cells; a simple pair is {facet, cell}; priorities are positions
+// [0, split), the highest collapsed first. The background: positive cells
+// with facets and co-facets swapped (the dual complex, read without building
+// it); priorities are reversed positions, so the lowest positive position is
+// collapsed first.
+template <bool Background>
+struct Collapse_side
 {
+  static constexpr int side = Background ? 1 : 0;
   template <class Complex, class F>
-  static void up(const Complex& K, typename Complex::Cell c, F&& f) { K.for_each_cofacet(c, f); }
+  static void up(const Complex& K, typename Complex::Cell c, F&& f)
+  {
+    if constexpr(Background)
+      K.for_each_facet(c, f);
+    else
+      K.for_each_cofacet(c, f);
+  }
   template <class Complex, class F>
-  static void down(const Complex& K, typename Complex::Cell c, F&& f) { K.for_each_facet(c, f); }
+  static void down(const Complex& K, typename Complex::Cell c, F&& f)
+  {
+    Collapse_side<!Background>::up(K, c, f);
+  }
   template <class Index>
-  static bool contains(const Filtration<Index>& F, std::size_t c) { return F.is_negative(c); }
-  static constexpr int side = 0;
+  static bool contains(const Filtration<Index>& F, std::size_t c) { return F.is_negative(c) != Background; }
   template <class Index>
-  static std::size_t number_of_cells(const Filtration<Index>& F) { return F.number_of_negative_cells(); }
+  static std::size_t number_of_cells(const Filtration<Index>& F)
+  {
+    return Background ? F.size() - F.number_of_negative_cells() : F.number_of_negative_cells();
+  }
   template <class Index>
-  static std::size_t priority(const Filtration<Index>& F, std::size_t c) { return F.position(c); }
+  static std::size_t priority(const Filtration<Index>& F, std::size_t c)
+  {
+    return Background ? F.size() - 1 - F.position(c) : F.position(c);
+  }
+  // The cell of priority `priority` (the inverse of priority()).
   template <class Index>
-  static std::size_t cell(const Filtration<Index>& F, std::size_t priority) { return F.cell(priority); }
+  static std::size_t cell(const Filtration<Index>& F, std::size_t priority)
+  {
+    return F.cell(Background ? F.size() - 1 - priority : priority);
+  }
 };
-
-// The background: positive cells with facets and co-facets swapped (the dual
-// complex, read without building it). Priorities are reversed positions, so
-// the lowest positive position is collapsed first.
-struct Background_side
-{
-  template <class Complex, class F>
-  static void up(const Complex& K, typename Complex::Cell c, F&& f) { K.for_each_facet(c, f); }
-  template <class Complex, class F>
-  static void down(const Complex& K, typename Complex::Cell c, F&& f) { K.for_each_cofacet(c, f); }
-  template <class Index>
-  static bool contains(const Filtration<Index>& F, std::size_t c) { return !F.is_negative(c); }
-  static constexpr int side = 1;
-  template <class Index>
-  static std::size_t number_of_cells(const Filtration<Index>& F) { return F.size() - F.number_of_negative_cells(); }
-  template <class Index>
-  static std::size_t priority(const Filtration<Index>& F, std::size_t c) { return F.size() - 1 - F.position(c); }
-  template <class Index>
-  static std::size_t cell(const Filtration<Index>& F, std::size_t priority) { return F.cell(F.size() - 1 - priority); }
-};
+using Shape_side = Collapse_side<false>;
+using Background_side = Collapse_side<true>;
 
 // The state word of a cell: 32 bits in general; one byte on cubical grids
 // of dimension <= 3, where a cell has at most 6 facets and 6 co-facets, so
