@@ -69,9 +69,7 @@ struct Simplification_parameters
   /// Sets the maximum number of iterations of Algorithm 1 (at least 1).
   Simplification_parameters maximum_number_of_iterations(std::size_t k) const
   {
-    Simplification_parameters p = *this;
-    p.max_iterations = k;
-    return p;
+    return with(&Simplification_parameters::max_iterations, k);
   }
   /// Sets the per-iteration visitor.
   template <class V>
@@ -98,9 +96,7 @@ struct Simplification_parameters
   /// Whether to validate the input filtration against the complex first.
   Simplification_parameters validate_input_filtration(bool b) const
   {
-    Simplification_parameters p = *this;
-    p.validate_input = b;
-    return p;
+    return with(&Simplification_parameters::validate_input, b);
   }
   /// How Algorithm 1 learns that no minor pair is left after a migration.
   /// By default (false), on complexes of dimension 1 to 3 it counts the
@@ -110,9 +106,7 @@ struct Simplification_parameters
   /// does. Both end with the same filtration.
   Simplification_parameters final_persistence_check(bool b) const
   {
-    Simplification_parameters p = *this;
-    p.final_persistence = b;
-    return p;
+    return with(&Simplification_parameters::final_persistence, b);
   }
   /// How many threads the phases that have a second one use (persistence:
   /// apparent pairs and dimension 0 beside dimension n-1, co-generators
@@ -122,9 +116,7 @@ struct Simplification_parameters
   /// the same, bit for bit, whatever the number.
   Simplification_parameters number_of_threads(std::size_t k) const
   {
-    Simplification_parameters p = *this;
-    p.threads = k;
-    return p;
+    return with(&Simplification_parameters::threads, k);
   }
   /// Where the skeletons of the iterations after the first are collapsed.
   /// After a migration only the few minor pairs that the selection could
@@ -139,8 +131,16 @@ struct Simplification_parameters
   /// and fills, and so the result, may differ from those of `never`.
   Simplification_parameters partial_skeletons(Partial_skeletons mode) const
   {
+    return with(&Simplification_parameters::partial, mode);
+  }
+
+private:
+  // A copy with `member` set to `value`.
+  template <class T>
+  Simplification_parameters with(T Simplification_parameters::*member, T value) const
+  {
     Simplification_parameters p = *this;
-    p.partial = mode;
+    p.*member = value;
     return p;
   }
 };

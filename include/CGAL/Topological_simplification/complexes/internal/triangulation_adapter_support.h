@@ -106,6 +106,12 @@ struct Triangulation_adapter_input
       add_top(v, w, handle(it));
     }
   }
+  // The same for iterators that are handles.
+  template <class Iterator>
+  void add_tops(Iterator begin, Iterator end, std::size_t n, std::size_t w)
+  {
+    add_tops(begin, end, n, w, [](Iterator it) { return TopHandle(it); });
+  }
   // One top simplex of vertices v[0..w), with its handle.
   void add_top(const VertexHandle* v, std::size_t w, TopHandle h)
   {
@@ -114,8 +120,22 @@ struct Triangulation_adapter_input
   }
   // One top simplex without a handle (a degenerate triangulation's faces).
   void add_top(const VertexHandle* v, std::size_t w) { append_sorted_tuple(index, v, w, by_dimension.back()); }
-  // The single vertex of a 0-dimensional triangulation.
-  void add_single_vertex() { by_dimension.back().push_back(0); }
+  // The top simplices of a 2D or 3D triangulation `tr` of dimension 1 (its
+  // finite edges, whose two vertices `ends(edge, v)` writes) or 0 (its
+  // single vertex).
+  template <class Tr, class Ends>
+  void add_edges_or_vertex(const Tr& tr, Ends ends)
+  {
+    if(tr.dimension() == 0) {
+      by_dimension.back().push_back(0);
+      return;
+    }
+    VertexHandle v[2];
+    for(auto it = tr.finite_edges_begin(); it != tr.finite_edges_end(); ++it) {
+      ends(*it, v);
+      add_top(v, 2);
+    }
+  }
 };
 
 } // namespace internal

@@ -24,6 +24,7 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_INTERNAL_COLUMN_REDUCTION_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_INTERNAL_COLUMN_REDUCTION_H
 
+#include <CGAL/Topological_simplification/internal/incidence.h>
 #include <CGAL/Topological_simplification/internal/lookahead.h>
 
 #include <algorithm>
@@ -205,15 +206,12 @@ struct Reduction_direction
   template <class Complex, class F>
   static void for_each_entry(const Complex& K, typename Complex::Cell c, F&& f)
   {
-    if constexpr(Cohomology)
-      K.for_each_cofacet(c, f);
-    else
-      K.for_each_facet(c, f);
+    for_each_incident<Cohomology>(K, c, f);
   }
   template <class Complex, class F>
   static void for_each_opposite(const Complex& K, typename Complex::Cell c, F&& f)
   {
-    Reduction_direction<!Cohomology>::for_each_entry(K, c, f);
+    for_each_incident<!Cohomology>(K, c, f);
   }
 };
 using Homology_direction = Reduction_direction<false>;

@@ -10,6 +10,7 @@
 
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/complexes/internal/fast_division.h>
+#include <CGAL/Topological_simplification/internal/incidence.h>
 #include <CGAL/Topological_simplification/internal/lookahead.h>
 #include <CGAL/Topological_simplification/persistence/internal/huge_pages.h>
 
@@ -160,10 +161,7 @@ int link_end_nodes(const Complex& K, const Union_find_nodes<Complex, Index>& nod
       ends[m] = Dual ? nodes.top_node(x) : nodes.vertex_node(x);
     ++m;
   };
-  if constexpr(Dual)
-    K.for_each_cofacet(c, end);
-  else
-    K.for_each_facet(c, end);
+  for_each_incident<Dual>(K, c, end);
   return m;
 }
 

@@ -28,6 +28,7 @@
 
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/internal/incidence.h>
 #include <CGAL/Topological_simplification/internal/lookahead.h>
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 
@@ -55,18 +56,9 @@ struct Collapse_side
 {
   static constexpr int side = Background ? 1 : 0;
   template <class Complex, class F>
-  static void up(const Complex& K, typename Complex::Cell c, F&& f)
-  {
-    if constexpr(Background)
-      K.for_each_facet(c, f);
-    else
-      K.for_each_cofacet(c, f);
-  }
+  static void up(const Complex& K, typename Complex::Cell c, F&& f) { for_each_incident<!Background>(K, c, f); }
   template <class Complex, class F>
-  static void down(const Complex& K, typename Complex::Cell c, F&& f)
-  {
-    Collapse_side<!Background>::up(K, c, f);
-  }
+  static void down(const Complex& K, typename Complex::Cell c, F&& f) { for_each_incident<Background>(K, c, f); }
   template <class Index>
   static bool contains(const Filtration<Index>& F, std::size_t c) { return F.is_negative(c) != Background; }
   template <class Index>
