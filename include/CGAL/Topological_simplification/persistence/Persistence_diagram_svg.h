@@ -111,6 +111,246 @@ inline std::string tick_label(double v, double step)
   return b;
 }
 
+inline bool is_usable(const Diagram_point& p)
+{
+  return p.dimension >= 0 && std::isfinite(p.birth) && !std::isnan(p.death) && p.death != -HUGE_VAL;
+}
+
+// What the picture shows: the dimensions present, their point counts, the
+// value range (padded), and the points left out.
+struct Diagram_summary
+{
+  std::vector<int> dims;
+  std::vector<std::size_t> finite_count, essential_count;
+  double lo = 0, hi = 0;
+  std::size_t drawable = 0, omitted = 0;
+
+  explicit Diagram_summary(const std::vector<Diagram_point>& points)
+  {
+    for(const Diagram_point& p : points) {
+      if(!is_usable(p)) {
+        ++omitted;
+        continue;
+      }
+      ++drawable;
+      lo = std::min(lo, p.birth);
+      hi = std::max(hi, p.birth);
+      if(std::isfinite(p.death)) {
+        lo = std::min(lo, p.death);
+        hi = std::max(hi, p.death);
+      }
+      if(std::find(dims.begin(), dims.end(), p.dimension) == dims.end())
+        dims.push_back(p.dimension);
+    }
+    std::sort(dims.begin(), dims.end());
+    finite_count.assign(dims.size(), 0);
+    essential_count.assign(dims.size(), 0);
+    for(const Diagram_point& p : points)
+      if(is_usable(p))
+        ++(std::isfinite(p.death) ? finite_count : essential_count)[slot(p.dimension)];
+    lo = std::max(lo, -1e300); // keeps hi - lo finite
+    hi = std::min(hi, 1e300);
+    if(!(hi > lo)) {
+      lo -= 1;
+      hi += 1;
+    }
+    const double pad = 0.04 * (hi - lo);
+    lo -= pad;
+    hi += pad;
+  }
+  std::size_t slot(int d) const { return std::size_t(std::lower_bound(dims.begin(), dims.end(), d) - dims.begin()); }
+};
+
+// Writes the picture, part by part. Layout: title, ∞ strip, square plot,
+// legend on the right.
+class Diagram_writer
+{
+public:
+  Diagram_writer(std::ostream& out, const std::vector<Diagram_point>& points, const Diagram_svg_options& options)
+    : out_(out), points_(points), options_(options), summary_(points),
+      binned_(summary_.drawable > options.point_budget), W_(std::max(240, options.width)),
+      H_(std::max(240, options.height)), top_title_(options.title.empty() ? 12 : 40),
+      S_(std::max(80.0, std::min(W_ - left_ - legend_w_ - 16, H_ - top_title_ - strip_ - 14 - bottom_))),
+      top_(top_title_ + 14 + strip_), inf_y_(top_ - strip_ + 6)
+  {}
+
+  void write()
+  {
+    header();
+    regions();
+    grid();
+    frame();
+    if(!binned_)
+      circles();
+    else
+      density_squares();
+    if(summary_.drawable == 0)
+      out_ << "<text x=\"" << num(left_ + S_ / 2) << "\" y=\"" << num(top_ + S_ / 2) << "\" text-anchor=\"middle\" "
+           << "fill=\"#888\">no points</text>\n";
+    legend();
+  }
+
+private:
+  double X(double b) const { return left_ + (std::min(std::max(b, summary_.lo), summary_.hi) - summary_.lo) / range() * S_; }
+  double Y(double d) const
+  {
+    return std::isfinite(d) ? top_ + S_ - (std::min(std::max(d, summary_.lo), summary_.hi) - summary_.lo) / range() * S_
+                            : inf_y_;
+  }
+  double range() const { return summary_.hi - summary_.lo; }
+
+  void header()
+  {
+    out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+         << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W_ << "\" height=\"" << H_ << "\" viewBox=\"0 0 "
+         << W_ << ' ' << H_ << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n"
+         << "<desc>Persistence diagram: " << summary_.drawable << " points" << (binned_ ? ", density-binned" : "")
+         << "</desc>\n"
+         << "<rect x=\"0\" y=\"0\" width=\"" << W_ << "\" height=\"" << H_ << "\" fill=\"white\"/>\n";
+    if(!options_.title.empty())
+      out_ << "<text x=\"" << num(left_ + S_ / 2) << "\" y=\"26\" text-anchor=\"middle\" font-size=\"16\" "
+           << "font-weight=\"bold\">" << escape(options_.title) << "</text>\n";
+  }
+
+  // Below the diagonal (never populated) in grey; the active quadrant shaded.
+  void regions()
+  {
+    const double x0 = X(0), y0 = Y(0);
+    out_ << "<polygon points=\"" << num(left_) << ',' << num(top_ + S_) << ' ' << num(left_ + S_) << ','
+         << num(top_ + S_) << ' ' << num(left_ + S_) << ',' << num(top_) << "\" fill=\"#f3f3f3\"/>\n";
+    out_ << "<rect x=\"" << num(left_) << "\" y=\"" << num(inf_y_ - 10) << "\" width=\"" << num(x0 - left_)
+         << "\" height=\"" << num(y0 - inf_y_ + 10) << "\" fill=\"#fff5d6\"/>\n";
+    out_ << "<text x=\"" << num(left_ + 6) << "\" y=\"" << num(top_ + 14)
+         << "\" font-size=\"10\" fill=\"#a07800\">active: birth &lt; 0 &lt; death</text>\n";
+  }
+
+  // Grid, ticks, axis labels.
+  void grid()
+  {
+    double step = 1;
+    const std::vector<double> tv = ticks(summary_.lo, summary_.hi, step);
+    out_ << "<g stroke=\"#e0e0e0\" stroke-width=\"1\">\n";
+    for(double t : tv)
+      out_ << "<line x1=\"" << num(X(t)) << "\" y1=\"" << num(top_) << "\" x2=\"" << num(X(t)) << "\" y2=\""
+           << num(top_ + S_) << "\"/><line x1=\"" << num(left_) << "\" y1=\"" << num(Y(t)) << "\" x2=\""
+           << num(left_ + S_) << "\" y2=\"" << num(Y(t)) << "\"/>\n";
+    out_ << "</g>\n<g fill=\"#333\" font-size=\"11\">\n";
+    for(double t : tv)
+      out_ << "<text x=\"" << num(X(t)) << "\" y=\"" << num(top_ + S_ + 16) << "\" text-anchor=\"middle\">"
+           << tick_label(t, step) << "</text><text x=\"" << num(left_ - 6) << "\" y=\"" << num(Y(t) + 4)
+           << "\" text-anchor=\"end\">" << tick_label(t, step) << "</text>\n";
+    out_ << "</g>\n";
+    out_ << "<text x=\"" << num(left_ + S_ / 2) << "\" y=\"" << num(top_ + S_ + 40) << "\" text-anchor=\"middle\" "
+         << "font-size=\"13\">" << escape(options_.x_label) << "</text>\n"
+         << "<text x=\"" << num(18) << "\" y=\"" << num(top_ + S_ / 2) << "\" text-anchor=\"middle\" font-size=\"13\" "
+         << "transform=\"rotate(-90 18 " << num(top_ + S_ / 2) << ")\">" << escape(options_.y_label) << "</text>\n";
+  }
+
+  // Frame, diagonal, zero lines, ∞ line.
+  void frame()
+  {
+    const double x0 = X(0), y0 = Y(0);
+    out_ << "<rect x=\"" << num(left_) << "\" y=\"" << num(top_) << "\" width=\"" << num(S_) << "\" height=\""
+         << num(S_) << "\" fill=\"none\" stroke=\"#555\"/>\n"
+         << "<line x1=\"" << num(left_) << "\" y1=\"" << num(top_ + S_) << "\" x2=\"" << num(left_ + S_) << "\" y2=\""
+         << num(top_) << "\" stroke=\"#777\" stroke-width=\"1.2\"/>\n"
+         << "<g stroke=\"#a07800\" stroke-width=\"1\" stroke-dasharray=\"5 3\">"
+         << "<line x1=\"" << num(x0) << "\" y1=\"" << num(inf_y_ - 10) << "\" x2=\"" << num(x0) << "\" y2=\""
+         << num(top_ + S_) << "\"/><line x1=\"" << num(left_) << "\" y1=\"" << num(y0) << "\" x2=\""
+         << num(left_ + S_) << "\" y2=\"" << num(y0) << "\"/></g>\n"
+         << "<line x1=\"" << num(left_) << "\" y1=\"" << num(inf_y_) << "\" x2=\"" << num(left_ + S_) << "\" y2=\""
+         << num(inf_y_) << "\" stroke=\"#555\" stroke-dasharray=\"2 2\"/>\n"
+         << "<text x=\"" << num(left_ - 6) << "\" y=\"" << num(inf_y_ + 5) << "\" text-anchor=\"end\" font-size=\"15\">"
+         << "&#8734;</text>\n";
+  }
+
+  void circles()
+  {
+    for(const int dim : summary_.dims) {
+      out_ << "<g fill=\"" << colour(std::size_t(dim)) << "\" fill-opacity=\"0.75\" stroke=\"white\" "
+           << "stroke-width=\"0.4\">\n";
+      for(const Diagram_point& p : points_)
+        if(is_usable(p) && p.dimension == dim)
+          out_ << "<circle cx=\"" << num(X(p.birth)) << "\" cy=\"" << num(Y(p.death)) << "\" r=\""
+               << num(options_.point_radius, "%.2g") << "\"/>\n";
+      out_ << "</g>\n";
+    }
+  }
+
+  // Squares per dimension; the number of squares stays within the budget.
+  // With k dimensions each square is split into k vertical stripes, one per
+  // dimension, so that colours never mix.
+  void density_squares()
+  {
+    const std::vector<int>& dims = summary_.dims;
+    const double per_dim = double(std::max<std::size_t>(options_.point_budget, 100)) / double(dims.size());
+    const int n = std::max(10, std::min(options_.bins, int(std::sqrt(per_dim))));
+    const double cell = S_ / n;
+    std::vector<std::uint64_t> count(std::size_t(n) * std::size_t(n + 1));
+    for(std::size_t s = 0; s < dims.size(); ++s) {
+      std::fill(count.begin(), count.end(), 0);
+      for(const Diagram_point& p : points_)
+        if(is_usable(p) && p.dimension == dims[s]) {
+          const int i = std::min(n - 1, int((X(p.birth) - left_) / cell));
+          const int j = std::isfinite(p.death) ? std::min(n - 1, int((top_ + S_ - Y(p.death)) / cell)) : n;
+          ++count[std::size_t(j) * std::size_t(n) + std::size_t(std::max(0, i))];
+        }
+      const double lmax = std::log1p(double(*std::max_element(count.begin(), count.end())));
+      out_ << "<g fill=\"" << colour(std::size_t(dims[s])) << "\">\n";
+      for(int j = 0; j <= n; ++j)
+        for(int i = 0; i < n; ++i) {
+          const std::uint64_t c = count[std::size_t(j) * std::size_t(n) + std::size_t(i)];
+          if(c == 0)
+            continue;
+          const double y = j < n ? top_ + S_ - (j + 1) * cell : inf_y_ - std::min(cell, 10.0) / 2;
+          const double k = double(dims.size());
+          out_ << "<rect x=\"" << num(left_ + (i + s / k) * cell, "%.2f") << "\" y=\"" << num(y) << "\" width=\""
+               << num(cell / k + 0.05, "%.2f") << "\" height=\"" << num(j < n ? cell + 0.05 : std::min(cell, 10.0), "%.2f")
+               << "\" fill-opacity=\"" << num(0.2 + 0.8 * std::log1p(double(c)) / lmax, "%.2f") << "\"/>\n";
+        }
+      out_ << "</g>\n";
+    }
+  }
+
+  void legend()
+  {
+    const double lx = left_ + S_ + 22;
+    double ly = top_ + 4;
+    out_ << "<g font-size=\"12\">\n";
+    for(std::size_t s = 0; s < summary_.dims.size(); ++s, ly += 36) {
+      const char* c = colour(std::size_t(summary_.dims[s]));
+      if(binned_)
+        out_ << "<rect x=\"" << num(lx - 5) << "\" y=\"" << num(ly - 5) << "\" width=\"10\" height=\"10\" fill=\"" << c
+             << "\"/>";
+      else
+        out_ << "<circle cx=\"" << num(lx) << "\" cy=\"" << num(ly) << "\" r=\"5\" fill=\"" << c << "\"/>";
+      out_ << "<text x=\"" << num(lx + 12) << "\" y=\"" << num(ly + 4) << "\" font-weight=\"bold\">H"
+           << summary_.dims[s] << "</text><text x=\"" << num(lx + 12) << "\" y=\"" << num(ly + 19)
+           << "\" font-size=\"10\" fill=\"#444\">" << summary_.finite_count[s] << " finite, "
+           << summary_.essential_count[s] << " essential</text>\n";
+    }
+    if(binned_) {
+      out_ << "<text x=\"" << num(lx - 5) << "\" y=\"" << num(ly + 4) << "\" font-size=\"10\" fill=\"#444\">"
+           << "density: opacity ~ log(count)</text>\n";
+      ly += 16;
+    }
+    if(summary_.omitted > 0)
+      out_ << "<text x=\"" << num(lx - 5) << "\" y=\"" << num(ly + 4) << "\" font-size=\"10\" fill=\"#a00\">"
+           << summary_.omitted << " invalid points omitted</text>\n";
+    out_ << "</g>\n</svg>\n";
+  }
+
+  static constexpr double left_ = 72, legend_w_ = 170, bottom_ = 52;
+  static constexpr double strip_ = 26; // between the ∞ line and the top of the plot
+
+  std::ostream& out_;
+  const std::vector<Diagram_point>& points_;
+  const Diagram_svg_options& options_;
+  const Diagram_summary summary_;
+  const bool binned_;
+  const double W_, H_, top_title_, S_, top_, inf_y_;
+};
+
 } // namespace diagram_svg
 } // namespace internal
 
@@ -126,184 +366,7 @@ inline std::string tick_label(double v, double step)
 inline void write_persistence_diagram_svg(std::ostream& out, const std::vector<Diagram_point>& points,
                                           const Diagram_svg_options& options = {})
 {
-  using namespace internal::diagram_svg;
-  // Dimensions present, counts, value range.
-  std::vector<int> dims;
-  double lo = 0, hi = 0;
-  std::size_t drawable = 0, omitted = 0;
-  auto usable = [](const Diagram_point& p) {
-    return p.dimension >= 0 && std::isfinite(p.birth) && !std::isnan(p.death) && p.death != -HUGE_VAL;
-  };
-  for(const Diagram_point& p : points) {
-    if(!usable(p)) {
-      ++omitted;
-      continue;
-    }
-    ++drawable;
-    lo = std::min(lo, p.birth);
-    hi = std::max(hi, p.birth);
-    if(std::isfinite(p.death)) {
-      lo = std::min(lo, p.death);
-      hi = std::max(hi, p.death);
-    }
-    if(std::find(dims.begin(), dims.end(), p.dimension) == dims.end())
-      dims.push_back(p.dimension);
-  }
-  std::sort(dims.begin(), dims.end());
-  std::vector<std::size_t> finite_count(dims.size(), 0), essential_count(dims.size(), 0);
-  auto slot = [&](int d) { return std::size_t(std::lower_bound(dims.begin(), dims.end(), d) - dims.begin()); };
-  for(const Diagram_point& p : points)
-    if(usable(p))
-      ++(std::isfinite(p.death) ? finite_count : essential_count)[slot(p.dimension)];
-  lo = std::max(lo, -1e300); // keeps hi - lo finite
-  hi = std::min(hi, 1e300);
-  if(!(hi > lo)) {
-    lo -= 1;
-    hi += 1;
-  }
-  {
-    const double pad = 0.04 * (hi - lo);
-    lo -= pad;
-    hi += pad;
-  }
-  const bool binned = drawable > options.point_budget;
-
-  // Layout: title, ∞ strip, square plot, legend on the right.
-  const double W = std::max(240, options.width), H = std::max(240, options.height);
-  const double top_title = options.title.empty() ? 12 : 40;
-  const double left = 72, legend_w = 170, bottom = 52;
-  const double strip = 26; // between the ∞ line and the top of the plot
-  const double S = std::max(80.0, std::min(W - left - legend_w - 16, H - top_title - strip - 14 - bottom));
-  const double top = top_title + 14 + strip, inf_y = top - strip + 6;
-  auto X = [&](double b) { return left + (std::min(std::max(b, lo), hi) - lo) / (hi - lo) * S; };
-  auto Y = [&](double d) {
-    return std::isfinite(d) ? top + S - (std::min(std::max(d, lo), hi) - lo) / (hi - lo) * S : inf_y;
-  };
-
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
-      << ' ' << H << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n"
-      << "<desc>Persistence diagram: " << drawable << " points" << (binned ? ", density-binned" : "") << "</desc>\n"
-      << "<rect x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H << "\" fill=\"white\"/>\n";
-  if(!options.title.empty())
-    out << "<text x=\"" << num(left + S / 2) << "\" y=\"26\" text-anchor=\"middle\" font-size=\"16\" "
-        << "font-weight=\"bold\">" << escape(options.title) << "</text>\n";
-
-  // Regions: below the diagonal (never populated) in grey; the active quadrant shaded.
-  const double x0 = X(0), y0 = Y(0);
-  out << "<polygon points=\"" << num(left) << ',' << num(top + S) << ' ' << num(left + S) << ',' << num(top + S) << ' '
-      << num(left + S) << ',' << num(top) << "\" fill=\"#f3f3f3\"/>\n";
-  out << "<rect x=\"" << num(left) << "\" y=\"" << num(inf_y - 10) << "\" width=\"" << num(x0 - left) << "\" height=\""
-      << num(y0 - inf_y + 10) << "\" fill=\"#fff5d6\"/>\n";
-  out << "<text x=\"" << num(left + 6) << "\" y=\"" << num(top + 14)
-      << "\" font-size=\"10\" fill=\"#a07800\">active: birth &lt; 0 &lt; death</text>\n";
-
-  // Grid, ticks, labels.
-  double step = 1;
-  const std::vector<double> tv = ticks(lo, hi, step);
-  out << "<g stroke=\"#e0e0e0\" stroke-width=\"1\">\n";
-  for(double t : tv)
-    out << "<line x1=\"" << num(X(t)) << "\" y1=\"" << num(top) << "\" x2=\"" << num(X(t)) << "\" y2=\"" << num(top + S)
-        << "\"/><line x1=\"" << num(left) << "\" y1=\"" << num(Y(t)) << "\" x2=\"" << num(left + S) << "\" y2=\""
-        << num(Y(t)) << "\"/>\n";
-  out << "</g>\n<g fill=\"#333\" font-size=\"11\">\n";
-  for(double t : tv)
-    out << "<text x=\"" << num(X(t)) << "\" y=\"" << num(top + S + 16) << "\" text-anchor=\"middle\">"
-        << tick_label(t, step) << "</text><text x=\"" << num(left - 6) << "\" y=\"" << num(Y(t) + 4)
-        << "\" text-anchor=\"end\">" << tick_label(t, step) << "</text>\n";
-  out << "</g>\n";
-  out << "<text x=\"" << num(left + S / 2) << "\" y=\"" << num(top + S + 40) << "\" text-anchor=\"middle\" "
-      << "font-size=\"13\">" << escape(options.x_label) << "</text>\n"
-      << "<text x=\"" << num(18) << "\" y=\"" << num(top + S / 2) << "\" text-anchor=\"middle\" font-size=\"13\" "
-      << "transform=\"rotate(-90 18 " << num(top + S / 2) << ")\">" << escape(options.y_label) << "</text>\n";
-
-  // Frame, diagonal, zero lines, ∞ line.
-  out << "<rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\"" << num(S) << "\" height=\"" << num(S)
-      << "\" fill=\"none\" stroke=\"#555\"/>\n"
-      << "<line x1=\"" << num(left) << "\" y1=\"" << num(top + S) << "\" x2=\"" << num(left + S) << "\" y2=\""
-      << num(top) << "\" stroke=\"#777\" stroke-width=\"1.2\"/>\n"
-      << "<g stroke=\"#a07800\" stroke-width=\"1\" stroke-dasharray=\"5 3\">"
-      << "<line x1=\"" << num(x0) << "\" y1=\"" << num(inf_y - 10) << "\" x2=\"" << num(x0) << "\" y2=\"" << num(top + S)
-      << "\"/><line x1=\"" << num(left) << "\" y1=\"" << num(y0) << "\" x2=\"" << num(left + S) << "\" y2=\"" << num(y0)
-      << "\"/></g>\n"
-      << "<line x1=\"" << num(left) << "\" y1=\"" << num(inf_y) << "\" x2=\"" << num(left + S) << "\" y2=\""
-      << num(inf_y) << "\" stroke=\"#555\" stroke-dasharray=\"2 2\"/>\n"
-      << "<text x=\"" << num(left - 6) << "\" y=\"" << num(inf_y + 5) << "\" text-anchor=\"end\" font-size=\"15\">"
-      << "&#8734;</text>\n";
-
-  // The points.
-  if(!binned) {
-    for(std::size_t s = 0; s < dims.size(); ++s) {
-      out << "<g fill=\"" << colour(std::size_t(dims[s])) << "\" fill-opacity=\"0.75\" stroke=\"white\" "
-          << "stroke-width=\"0.4\">\n";
-      for(const Diagram_point& p : points)
-        if(usable(p) && p.dimension == dims[s])
-          out << "<circle cx=\"" << num(X(p.birth)) << "\" cy=\"" << num(Y(p.death)) << "\" r=\""
-              << num(options.point_radius, "%.2g") << "\"/>\n";
-      out << "</g>\n";
-    }
-  } else {
-    // Squares per dimension; the number of squares stays within the budget. With k
-    // dimensions each square is split into k vertical stripes, one per dimension, so
-    // that colours never mix.
-    const double per_dim = double(std::max<std::size_t>(options.point_budget, 100)) / double(dims.size());
-    const int n = std::max(10, std::min(options.bins, int(std::sqrt(per_dim))));
-    const double cell = S / n;
-    std::vector<std::uint64_t> count(std::size_t(n) * std::size_t(n + 1));
-    for(std::size_t s = 0; s < dims.size(); ++s) {
-      std::fill(count.begin(), count.end(), 0);
-      for(const Diagram_point& p : points)
-        if(usable(p) && p.dimension == dims[s]) {
-          const int i = std::min(n - 1, int((X(p.birth) - left) / cell));
-          const int j = std::isfinite(p.death) ? std::min(n - 1, int((top + S - Y(p.death)) / cell)) : n;
-          ++count[std::size_t(j) * std::size_t(n) + std::size_t(std::max(0, i))];
-        }
-      const double lmax = std::log1p(double(*std::max_element(count.begin(), count.end())));
-      out << "<g fill=\"" << colour(std::size_t(dims[s])) << "\">\n";
-      for(int j = 0; j <= n; ++j)
-        for(int i = 0; i < n; ++i) {
-          const std::uint64_t c = count[std::size_t(j) * std::size_t(n) + std::size_t(i)];
-          if(c == 0)
-            continue;
-          const double y = j < n ? top + S - (j + 1) * cell : inf_y - std::min(cell, 10.0) / 2;
-          const double k = double(dims.size());
-          out << "<rect x=\"" << num(left + (i + s / k) * cell, "%.2f") << "\" y=\"" << num(y) << "\" width=\""
-              << num(cell / k + 0.05, "%.2f")
-              << "\" height=\"" << num(j < n ? cell + 0.05 : std::min(cell, 10.0), "%.2f") << "\" fill-opacity=\""
-              << num(0.2 + 0.8 * std::log1p(double(c)) / lmax, "%.2f") << "\"/>\n";
-        }
-      out << "</g>\n";
-    }
-  }
-
-  if(drawable == 0)
-    out << "<text x=\"" << num(left + S / 2) << "\" y=\"" << num(top + S / 2) << "\" text-anchor=\"middle\" "
-        << "fill=\"#888\">no points</text>\n";
-
-  // Legend.
-  const double lx = left + S + 22;
-  double ly = top + 4;
-  out << "<g font-size=\"12\">\n";
-  for(std::size_t s = 0; s < dims.size(); ++s, ly += 36) {
-    if(binned)
-      out << "<rect x=\"" << num(lx - 5) << "\" y=\"" << num(ly - 5) << "\" width=\"10\" height=\"10\" fill=\""
-          << colour(std::size_t(dims[s])) << "\"/>";
-    else
-      out << "<circle cx=\"" << num(lx) << "\" cy=\"" << num(ly) << "\" r=\"5\" fill=\"" << colour(std::size_t(dims[s]))
-          << "\"/>";
-    out << "<text x=\"" << num(lx + 12) << "\" y=\"" << num(ly + 4) << "\" font-weight=\"bold\">H" << dims[s]
-        << "</text><text x=\"" << num(lx + 12) << "\" y=\"" << num(ly + 19) << "\" font-size=\"10\" fill=\"#444\">"
-        << finite_count[s] << " finite, " << essential_count[s] << " essential</text>\n";
-  }
-  if(binned) {
-    out << "<text x=\"" << num(lx - 5) << "\" y=\"" << num(ly + 4) << "\" font-size=\"10\" fill=\"#444\">"
-        << "density: opacity ~ log(count)</text>\n";
-    ly += 16;
-  }
-  if(omitted > 0)
-    out << "<text x=\"" << num(lx - 5) << "\" y=\"" << num(ly + 4) << "\" font-size=\"10\" fill=\"#a00\">" << omitted
-        << " invalid points omitted</text>\n";
-  out << "</g>\n</svg>\n";
+  internal::diagram_svg::Diagram_writer(out, points, options).write();
 }
 
 } // namespace Topological_simplification

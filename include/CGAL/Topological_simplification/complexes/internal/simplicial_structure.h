@@ -66,6 +66,7 @@ inline std::vector<std::uint32_t> radix_sort_tuples(const std::vector<std::uint3
 // Scratch arrays reused across dimensions (fresh pages are costly).
 struct Sort_workspace
 {
+  std::vector<std::uint32_t> candidates, permutation; // the tuples of one dimension, their sorted order
   std::vector<std::uint64_t> key64, key64_tmp;
 #ifdef __SIZEOF_INT128__
   std::vector<unsigned __int128> key128, key128_tmp;
@@ -234,123 +235,11 @@ public:
     cofacets_.assign(D + 1, {});
     counts_.assign(D + 1, 0);
     input_ids.assign(D + 1, {});
-
-    std::vector<std::uint32_t> cand, perm;
     Sort_workspace ws;
-    for(std::size_t k = D; k >= 1; --k) {
-      const std::size_t w = k + 1;
-      const std::size_t a = k < input.size() ? input[k].size() / w : 0;
-      const std::size_t b = k < D ? std::size_t(counts_[k + 1]) * (k + 2) : 0;
-      const std::size_t m = a + b;
-      if(m >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
-        throw Invalid_input(who + ": more than 2^32 - 1 candidate " + std::to_string(k) +
-                            "-simplices; the complex is too large");
-      cand.resize(m * w);
-      if(a)
-        std::copy(input[k].begin(), input[k].end(), cand.begin());
-      if(b) { // facets of the (k+1)-simplices, slot (s, i) omits vertex i
-        const std::vector<std::uint32_t>& up = vertices_[k + 1];
-        std::uint32_t* out = cand.data() + a * w;
-        for(std::size_t s = 0; s < std::size_t(counts_[k + 1]); ++s) {
-          const std::uint32_t* v = up.data() + s * (k + 2);
-          for(std::size_t i = 0; i < k + 2; ++i)
-            for(std::size_t c = 0; c < k + 2; ++c)
-              if(c != i)
-                *out++ = v[c];
-        }
-      }
-      std::vector<std::uint32_t>& V = vertices_[k];
-      sort_tuples(cand, m, w, nv, perm, ws);
-      std::size_t groups = 0;
-      for(std::size_t j = 0; j < m; ++j)
-        groups += ws.first[j];
-      V.resize(groups * w);
-      input_ids[k].resize(a);
-      if(b)
-        facets_[k + 1].resize(b);
-      std::uint32_t id = 0;
-      for(std::size_t j = 0; j < m; ++j) {
-        const std::uint32_t p = perm[j];
-        if(ws.first[j]) {
-          const std::uint32_t* t = cand.data() + std::size_t(p) * w;
-          std::uint32_t* out = V.data() + std::size_t(id) * w;
-          for(std::size_t c = 0; c < w; ++c)
-            out[c] = t[c];
-          ++id;
-        }
-        if(p < a)
-          input_ids[k][p] = id - 1;
-        else
-          facets_[k + 1][p - a] = id - 1;
-      }
-      counts_[k] = id;
-    }
-    // Dimension 0: vertex ids are local ids; all must be used.
-    {
-      std::vector<unsigned char> used(nv, 0);
-      if(!input.empty())
-        for(std::uint32_t v : input[0])
-          used[v] = 1;
-      if(D >= 1)
-        for(std::uint32_t v : vertices_[1])
-          used[v] = 1;
-      for(std::size_t v = 0; v < nv; ++v)
-        if(!used[v])
-          throw Invalid_input(who + ": vertex " + std::to_string(v) + " is in no simplex (vertex ids must be 0.." +
-                              std::to_string(nv - 1) + ", each used)");
-      counts_[0] = nv;
-      vertices_[0].resize(nv);
-      for(std::size_t v = 0; v < nv; ++v)
-        vertices_[0][v] = std::uint32_t(v);
-      if(!input.empty())
-        input_ids[0].assign(input[0].begin(), input[0].end());
-      if(D >= 1) { // facet i of an edge omits its vertex i
-        const std::vector<std::uint32_t>& e = vertices_[1];
-        facets_[1].resize(e.size());
-        for(std::size_t j = 0; j < e.size(); j += 2) {
-          facets_[1][j] = e[j + 1];
-          facets_[1][j + 1] = e[j];
-        }
-      }
-    }
-    // Co-facets: transpose of the facets of the dimension above, one
-    // dimension at a time; on large complexes the dimensions are shared out
-    // between two threads (each writes its own arrays only).
-    auto transpose = [&](std::size_t k) {
-      std::vector<std::uint32_t>& start = cofacet_start_[k];
-      start.assign(std::size_t(counts_[k]) + 1, 0);
-      const std::vector<std::uint32_t>& f = facets_[k + 1];
-      for(std::uint32_t x : f)
-        ++start[std::size_t(x) + 1];
-      for(std::size_t i = 1; i < start.size(); ++i)
-        start[i] += start[i - 1];
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      std::vector<std::uint32_t>& co = cofacets_[k];
-      co.resize(f.size());
-      const std::size_t w = k + 2;
-      for(std::size_t j = 0; j < f.size(); ++j)
-        co[fill[f[j]]++] = std::uint32_t(j / w);
-    };
-    std::size_t entries = 0;
-    for(std::size_t k = 0; k < D; ++k) {
-      if(facets_[k + 1].size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
-        throw Invalid_input(who + ": too many co-facets of " + std::to_string(k) + "-simplices");
-      entries += facets_[k + 1].size();
-    }
-    // The largest dimension on one side, the others on the other.
-    std::size_t largest = 0;
-    for(std::size_t k = 1; k < D; ++k)
-      if(facets_[k + 1].size() > facets_[largest + 1].size())
-        largest = k;
-    if(D >= 1)
-      run_side_by_side(
-        D >= 2 && use_second_thread(entries), [&]() { transpose(largest); },
-        [&]() {
-          for(std::size_t k = 0; k < D; ++k)
-            if(k != largest)
-              transpose(k);
-        });
-    cofacet_start_[D].assign(std::size_t(counts_[D]) + 1, 0);
+    for(std::size_t k = D; k >= 1; --k)
+      build_dimension(k, input, nv, input_ids[k], ws, who);
+    build_vertices(input, nv, input_ids[0], who);
+    build_cofacets(who);
     offsets_.assign(D + 2, 0);
     for(std::size_t k = 0; k <= D; ++k)
       offsets_[k + 1] = offsets_[k] + counts_[k];
@@ -450,6 +339,139 @@ public:
   }
 
 private:
+  // The k-simplices (k >= 1): the input ones and the facets of the
+  // (k+1)-simplices, sorted and merged; fills the facets of dimension k+1.
+  void build_dimension(std::size_t k, const std::vector<std::vector<std::uint32_t>>& input, std::size_t nv,
+                       std::vector<std::uint32_t>& ids, Sort_workspace& ws, const std::string& who)
+  {
+    const std::size_t D = std::size_t(dimension_), w = k + 1;
+    const std::size_t a = k < input.size() ? input[k].size() / w : 0;
+    const std::size_t b = k < D ? std::size_t(counts_[k + 1]) * (k + 2) : 0;
+    const std::size_t m = a + b;
+    if(m >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+      throw Invalid_input(who + ": more than 2^32 - 1 candidate " + std::to_string(k) +
+                          "-simplices; the complex is too large");
+    std::vector<std::uint32_t>& cand = ws.candidates;
+    cand.resize(m * w);
+    if(a)
+      std::copy(input[k].begin(), input[k].end(), cand.begin());
+    if(b) { // facets of the (k+1)-simplices, slot (s, i) omits vertex i
+      const std::vector<std::uint32_t>& up = vertices_[k + 1];
+      std::uint32_t* out = cand.data() + a * w;
+      for(std::size_t s = 0; s < std::size_t(counts_[k + 1]); ++s) {
+        const std::uint32_t* v = up.data() + s * (k + 2);
+        for(std::size_t i = 0; i < k + 2; ++i)
+          for(std::size_t c = 0; c < k + 2; ++c)
+            if(c != i)
+              *out++ = v[c];
+      }
+    }
+    std::vector<std::uint32_t>& V = vertices_[k];
+    std::vector<std::uint32_t>& perm = ws.permutation;
+    sort_tuples(cand, m, w, nv, perm, ws);
+    std::size_t groups = 0;
+    for(std::size_t j = 0; j < m; ++j)
+      groups += ws.first[j];
+    V.resize(groups * w);
+    ids.resize(a);
+    if(b)
+      facets_[k + 1].resize(b);
+    std::uint32_t id = 0;
+    for(std::size_t j = 0; j < m; ++j) {
+      const std::uint32_t p = perm[j];
+      if(ws.first[j]) {
+        const std::uint32_t* t = cand.data() + std::size_t(p) * w;
+        std::uint32_t* out = V.data() + std::size_t(id) * w;
+        for(std::size_t c = 0; c < w; ++c)
+          out[c] = t[c];
+        ++id;
+      }
+      if(p < a)
+        ids[p] = id - 1;
+      else
+        facets_[k + 1][p - a] = id - 1;
+    }
+    counts_[k] = id;
+  }
+
+  // Dimension 0: vertex ids are local ids; all must be used.
+  void build_vertices(const std::vector<std::vector<std::uint32_t>>& input, std::size_t nv,
+                      std::vector<std::uint32_t>& ids, const std::string& who)
+  {
+    const std::size_t D = std::size_t(dimension_);
+    std::vector<unsigned char> used(nv, 0);
+    if(!input.empty())
+      for(std::uint32_t v : input[0])
+        used[v] = 1;
+    if(D >= 1)
+      for(std::uint32_t v : vertices_[1])
+        used[v] = 1;
+    for(std::size_t v = 0; v < nv; ++v)
+      if(!used[v])
+        throw Invalid_input(who + ": vertex " + std::to_string(v) + " is in no simplex (vertex ids must be 0.." +
+                            std::to_string(nv - 1) + ", each used)");
+    counts_[0] = nv;
+    vertices_[0].resize(nv);
+    for(std::size_t v = 0; v < nv; ++v)
+      vertices_[0][v] = std::uint32_t(v);
+    if(!input.empty())
+      ids.assign(input[0].begin(), input[0].end());
+    if(D >= 1) { // facet i of an edge omits its vertex i
+      const std::vector<std::uint32_t>& e = vertices_[1];
+      facets_[1].resize(e.size());
+      for(std::size_t j = 0; j < e.size(); j += 2) {
+        facets_[1][j] = e[j + 1];
+        facets_[1][j + 1] = e[j];
+      }
+    }
+  }
+
+  // The co-facets of the k-simplices: the transpose of the facets of the
+  // (k+1)-simplices.
+  void transpose(std::size_t k)
+  {
+    std::vector<std::uint32_t>& start = cofacet_start_[k];
+    start.assign(std::size_t(counts_[k]) + 1, 0);
+    const std::vector<std::uint32_t>& f = facets_[k + 1];
+    for(std::uint32_t x : f)
+      ++start[std::size_t(x) + 1];
+    for(std::size_t i = 1; i < start.size(); ++i)
+      start[i] += start[i - 1];
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    std::vector<std::uint32_t>& co = cofacets_[k];
+    co.resize(f.size());
+    const std::size_t w = k + 2;
+    for(std::size_t j = 0; j < f.size(); ++j)
+      co[fill[f[j]]++] = std::uint32_t(j / w);
+  }
+
+  // Co-facets of every dimension; on large complexes the dimensions are
+  // shared out between two threads (each writes its own arrays only): the
+  // largest dimension on one side, the others on the other.
+  void build_cofacets(const std::string& who)
+  {
+    const std::size_t D = std::size_t(dimension_);
+    std::size_t entries = 0;
+    for(std::size_t k = 0; k < D; ++k) {
+      if(facets_[k + 1].size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+        throw Invalid_input(who + ": too many co-facets of " + std::to_string(k) + "-simplices");
+      entries += facets_[k + 1].size();
+    }
+    std::size_t largest = 0;
+    for(std::size_t k = 1; k < D; ++k)
+      if(facets_[k + 1].size() > facets_[largest + 1].size())
+        largest = k;
+    if(D >= 1)
+      run_side_by_side(
+        D >= 2 && use_second_thread(entries), [&]() { transpose(largest); },
+        [&]() {
+          for(std::size_t k = 0; k < D; ++k)
+            if(k != largest)
+              transpose(k);
+        });
+    cofacet_start_[D].assign(std::size_t(counts_[D]) + 1, 0);
+  }
+
   int dimension_ = -1;
   std::vector<std::vector<std::uint32_t>> vertices_, facets_, cofacet_start_, cofacets_;
   std::vector<Cell> counts_, offsets_;
