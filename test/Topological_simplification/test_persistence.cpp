@@ -164,9 +164,10 @@ void check_persistence(const Complex& K, const TS::Filtration<std::uint32_t>& F,
     TS::Persistence_options o;
     o.threads = threads;
     std::atomic<int> calls[3] = {{0}, {0}, {0}};
+    TS::internal::Persistence_hooks hooks;
     for(auto& c : calls)
-      o.beside_phase_1.push_back([&c]() { ++c; });
-    const auto other = TS::compute_persistence(K, F, o);
+      hooks.beside_phase_1.push_back([&c]() { ++c; });
+    const TS::Persistence<Complex, std::uint32_t> other(K, F, o, hooks);
     for(const auto& c : calls)
       REQUIRE(c == 1);
     REQUIRE(other.pairs() == per.pairs());
@@ -191,8 +192,9 @@ void check_persistence(const Complex& K, const TS::Filtration<std::uint32_t>& F,
       continue;
     TS::Persistence_options o;
     o.all_pairs = false;
-    o.dimension_0 = dimension_0;
-    const auto act = TS::compute_persistence(K, F, o);
+    TS::internal::Persistence_hooks hooks;
+    hooks.dimension_0 = dimension_0;
+    const TS::Persistence<Complex, std::uint32_t> act(K, F, o, hooks);
     stats.without_dimension_0 += dimension_0 ? 0 : 1;
     std::vector<TS::Persistence_pair<std::uint32_t>> expect;
     std::vector<std::size_t> slot(per.pairs().size(), std::size_t(-1));
@@ -490,9 +492,10 @@ TEST_CASE("persistence: options and errors", "[persistence]")
   const TS::Cubical_complex<2> other({5, 5});
   REQUIRE_THROWS_AS(TS::compute_persistence(other, F), TS::Invalid_input);
   // Skipping dimension 0 needs the list of active pairs only.
-  TS::Persistence_options skip;
+  TS::internal::Persistence_hooks skip;
   skip.dimension_0 = false;
-  REQUIRE_THROWS_WITH(TS::compute_persistence(K, F, skip), Catch::Contains("all_pairs = false"));
+  REQUIRE_THROWS_WITH((TS::Persistence<TS::Cubical_complex<2>, std::uint32_t>(K, F, {}, skip)),
+                      Catch::Contains("all_pairs = false"));
 }
 
 namespace {

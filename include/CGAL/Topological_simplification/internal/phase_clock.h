@@ -26,6 +26,8 @@ public:
   double seconds() const { return since(phase_start_); }
   // Seconds since the clock was made.
   double total_seconds() const { return since(start_); }
+  // Begins a new phase now, without counting the time since the last one.
+  void restart() { phase_start_ = Clock::now(); }
   // Ends the current phase: returns its seconds, and the next one begins.
   double lap()
   {

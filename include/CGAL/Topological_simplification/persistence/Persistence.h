@@ -28,22 +28,8 @@
 //    next to its parent; large cell-indexed arrays are advised for huge
 //    pages (their accesses follow the filtration order, random in space).
 //
-// Generators (canonical: the column of d after exhaustive reduction) and
-// co-generators (the column of b after exhaustive reduction of the
-// anti-transposed matrix) are computed only for active pairs:
-//  - dim 0: generator {a, b}, a the root of the older component at d;
-//    co-generator = the edges leaving S, where S is the component of b in
-//    the graph of death edges whose vertex is younger than b;
-//  - dim n-1: dually, generator = the (n-1)-cells with exactly one
-//    co-facet in S, S the component of d among top cells joined by birth
-//    (n-1)-cells whose partner is older than d; co-generator {d, r}, r the
-//    older root at the merge (omitted when it is the outside node);
-//  - middle dimensions: exhaustive reduction of the column of d, starting
-//    from its stored column of the twist pass and, for co-generators, a
-//    lazy exhaustive reduction of the anti-transposed column of b that
-//    computes, on demand, only the columns it needs (a needed column is
-//    apparent exactly when the twist pass did not store its partner's).
-// All are checked against a dense exhaustive reduction in the tests.
+// Generators and co-generators of the active pairs are computed from what
+// the pair computation leaves, in internal/generators.h.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_H
@@ -52,20 +38,20 @@
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/internal/lookahead.h>
+#include <CGAL/Topological_simplification/internal/phase_clock.h>
 #include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/persistence/Persistence_pair.h>
 #include <CGAL/Topological_simplification/persistence/internal/apparent_pairs.h>
 #include <CGAL/Topological_simplification/persistence/internal/column_reduction.h>
+#include <CGAL/Topological_simplification/persistence/internal/generators.h>
 #include <CGAL/Topological_simplification/persistence/internal/huge_pages.h>
 #include <CGAL/Topological_simplification/persistence/internal/union_find.h>
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -93,22 +79,33 @@ struct Persistence_options
   /// zero- and low-persistence pairs of the whole complex (12 bytes per pair
   /// with 32-bit indices, about 6 per cell).
   bool all_pairs = true;
-  /// When false (with `all_pairs` false, on a contractible complex), the
-  /// union-find of dimension 0 is skipped and its only active pair is taken
-  /// to be the essential class of the cell at position 0 (when negative):
-  /// right exactly when the shape has at most one component. For callers
-  /// who know that, such as Algorithm 1 after an iteration that took every
-  /// minor 0-pair (Proposition 5.1), with an exact check at the end.
+};
+
+namespace internal {
+
+/// \cond SKIP_IN_MANUAL
+// What only simplify() asks of a persistence computation.
+struct Persistence_hooks
+{
+  // When false (with all_pairs false, on a contractible complex), the
+  // union-find of dimension 0 is skipped and its only active pair is taken
+  // to be the essential class of the cell at position 0 (when negative):
+  // right exactly when the shape has at most one component. For callers
+  // who know that, such as Algorithm 1 after an iteration that took every
+  // minor 0-pair (Proposition 5.1), with an exact check at the end.
   bool dimension_0 = true;
-  /// Jobs of the caller's that need nothing of this computation (Algorithm
-  /// 1 sets up the two sides of its skeletons there): each runs once during
-  /// phase 1, taken in order by whichever of its two threads has finished
-  /// its share and the jobs it took before, so that they fill the wait for
-  /// the slower thread; with one thread, all after the first share. Jobs
-  /// may run at the same time as each other: they must not write the
-  /// complex or the filtration, nor what another job reads or writes.
+  // Jobs of the caller's that need nothing of this computation (Algorithm
+  // 1 sets up the two sides of its skeletons there): each runs once during
+  // phase 1, taken in order by whichever of its two threads has finished
+  // its share and the jobs it took before, so that they fill the wait for
+  // the slower thread; with one thread, all after the first share. Jobs
+  // may run at the same time as each other: they must not write the
+  // complex or the filtration, nor what another job reads or writes.
   std::vector<std::function<void()>> beside_phase_1{};
 };
+/// \endcond
+
+} // namespace internal
 
 /// \ingroup PkgTopologicalSimplificationPersistence
 /// Phase timings (seconds) and memory of a `Persistence` computation.
@@ -187,21 +184,26 @@ public:
   /// the generators and co-generators of its active pairs. `K` and `F` must
   /// outlive this object.
   Persistence(const Complex& K, const Filtration<Index>& F, const Persistence_options& options = {})
-    : K_(K), F_(F), options_(options)
-  {
-    check_cell_complex<Complex>();
-    compute();
-  }
+    : Persistence(K, F, options, internal::Persistence_hooks(), nullptr)
+  {}
 
   /// The same, with the working arrays borrowed from `workspace` (see
   /// `Persistence_workspace`) and handed back to it at the end.
   Persistence(const Complex& K, const Filtration<Index>& F, const Persistence_options& options,
               Persistence_workspace<Index>& workspace)
-    : K_(K), F_(F), options_(options), workspace_(&workspace)
+    : Persistence(K, F, options, internal::Persistence_hooks(), &workspace)
+  {}
+
+  /// \cond SKIP_IN_MANUAL
+  // With what only simplify() needs (see internal::Persistence_hooks).
+  Persistence(const Complex& K, const Filtration<Index>& F, const Persistence_options& options,
+              const internal::Persistence_hooks& hooks, Persistence_workspace<Index>* workspace = nullptr)
+    : K_(K), F_(F), options_(options), dimension_0_(hooks.dimension_0), workspace_(workspace)
   {
     check_cell_complex<Complex>();
-    compute();
+    compute(hooks);
   }
+  /// \endcond
 
   /// All pairs (zero-persistence ones too) and essential classes, sorted by
   /// birth cell id; only the active ones when `Persistence_options::all_pairs`
@@ -244,13 +246,13 @@ public:
   /// of shape cells whose youngest cell is the birth cell, sorted by
   /// filtration position.
   /// \throws Invalid_input when the pair is not active or generators were not requested.
-  Cell_span generator(std::size_t i) const { return span(i, generators_, gen_offsets_, options_.generators, "generator"); }
+  Cell_span generator(std::size_t i) const { return span(i, generators_, options_.generators, "generator"); }
   /// The canonical co-generator of the active pair `pairs()[i]`: a cocycle
   /// of positive cells whose oldest cell is the death cell, sorted by
   /// filtration position (empty for an essential class).
   Cell_span cogenerator(std::size_t i) const
   {
-    return span(i, cogenerators_, cogen_offsets_, options_.cogenerators, "co-generator");
+    return span(i, cogenerators_, options_.cogenerators, "co-generator");
   }
   /// Whether dimensions 0 and n-1 went through union-find.
   bool used_union_find_dimension_0() const { return uf0_; }
@@ -262,11 +264,7 @@ public:
   std::size_t memory_bytes() const { return stats_.result_bytes; }
 
 private:
-  using Clock = std::chrono::steady_clock;
-  static double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-  Cell_span span(std::size_t i, const std::vector<Index>& cells, const std::vector<std::size_t>& offsets,
-                 bool requested, const char* what) const
+  Cell_span span(std::size_t i, const internal::Cell_lists<Index>& lists, bool requested, const char* what) const
   {
     if(!requested)
       throw Invalid_input(std::string("persistence: ") + what + "s were not requested (Persistence_options)");
@@ -274,12 +272,13 @@ private:
       throw Invalid_input(std::string("persistence: pair index ") + std::to_string(i) + " out of range");
     const auto it = std::lower_bound(active_sorted_.begin(), active_sorted_.end(), i);
     if(it == active_sorted_.end() || *it != i)
-      throw Invalid_input(std::string("persistence: pair ") + std::to_string(i) + " is not active; only active pairs have a " + what);
+      throw Invalid_input(std::string("persistence: pair ") + std::to_string(i) +
+                          " is not active; only active pairs have a " + what);
     const std::size_t slot = std::size_t(it - active_sorted_.begin());
-    if(&offsets == &gen_offsets_ && std::binary_search(unsupported_gen_.begin(), unsupported_gen_.end(), slot))
+    if(&lists == &generators_ && std::binary_search(unsupported_gen_.begin(), unsupported_gen_.end(), slot))
       throw Invalid_input(std::string("persistence: no ") + what + " for the essential class of pair " +
                           std::to_string(i) + " in dimension > 0 (the complex is not contractible)");
-    return Cell_span(cells.data() + offsets[slot], offsets[slot + 1] - offsets[slot]);
+    return lists.list(slot);
   }
 
   // Dimension per position (read only once set, by every phase).
@@ -293,17 +292,50 @@ private:
     return (w >> (p & 63)) & 1u;
   }
   Index pos(Index c) const { return position_[c]; }
+  bool use_two_threads() const { return internal::use_second_thread(std::uint64_t(N_), options_.threads); }
 
   void note_memory(std::size_t extra)
   {
     std::size_t b = dim_at_position_.capacity() + partner_.capacity() * sizeof(Index) + extra;
     stats_.peak_bytes = std::max(stats_.peak_bytes, b);
   }
-
-  void compute()
+  std::size_t result_arrays_bytes() const
   {
-    const auto t_all = Clock::now();
-    auto t = Clock::now();
+    std::size_t b = generators_.memory_bytes() + cogenerators_.memory_bytes() +
+                    active_sorted_.capacity() * sizeof(std::size_t);
+    for(const auto& a : active_)
+      b += a.capacity() * sizeof(std::size_t);
+    return b;
+  }
+
+  // The phases, each timed by one clock: set-up, phase 1 (union-find and
+  // apparent pairs), phase 2 (twist reduction), pairs, generators; then the
+  // working arrays go back.
+  void compute(const internal::Persistence_hooks& hooks)
+  {
+    internal::Phase_clock clock;
+    set_up();
+    stats_.setup_seconds = clock.lap();
+    note_memory(0);
+    std::vector<std::uint64_t> apparent_at; // positions of the deaths of apparent pairs
+    phase_1(hooks, apparent_at);
+    clock.restart(); // phase 1 is timed on its threads
+    reduce_middle_dimensions(apparent_at);
+    stats_.reduction_seconds = clock.lap();
+    build_pairs();
+    stats_.pairs_seconds = clock.lap();
+    note_memory(reducers_.memory_bytes() + pairs_.capacity() * sizeof(Pair));
+    if(options_.generators || options_.cogenerators)
+      compute_generators();
+    stats_.generators_seconds = clock.lap();
+    note_memory(reducers_.memory_bytes() + pairs_.capacity() * sizeof(Pair) + result_arrays_bytes());
+    hand_back();
+    stats_.total_seconds = clock.total_seconds();
+  }
+
+  // Checks the sizes; the dimension per position; the partners, none yet.
+  void set_up()
+  {
     const std::size_t n_cells = F_.size();
     if(std::uint64_t(K_.number_of_cells()) != std::uint64_t(n_cells))
       throw Invalid_input("persistence: the filtration has " + std::to_string(n_cells) + " cells but the complex has " +
@@ -325,44 +357,40 @@ private:
     // first touch instead.
     internal::assign_with_huge_pages(partner_, n_cells, none());
     active_.assign(std::size_t(std::max(n_, 0)) + 1, {});
-    stats_.setup_seconds = since(t);
-    note_memory(0);
+  }
 
-    // Phase 1, on two threads: the top dimension by union-find on one; on
-    // the other the apparent pairs of the middle dimensions (found in cell
-    // id order, local reads) and then dimension 0. Each writes the partners
-    // of its own cells only (positive (n-1)-cells and top cells; negative
-    // middle cells of apparent pairs and their facets; vertices and the
-    // edges that join two components) and its own marks, and none reads a
-    // partner. The caller's jobs (Persistence_options::beside_phase_1) go
-    // to whichever thread is free. Phase 2: the twist reduction of the
-    // middle dimensions, from high to low (the births of each pass clear
-    // columns of the next), skipping the columns paired in phase 1.
+  // Phase 1, on two threads: the top dimension by union-find on one; on
+  // the other the apparent pairs of the middle dimensions (found in cell
+  // id order, local reads) and then dimension 0. Each writes the partners
+  // of its own cells only (positive (n-1)-cells and top cells; negative
+  // middle cells of apparent pairs and their facets; vertices and the
+  // edges that join two components) and its own marks, and none reads a
+  // partner. The caller's jobs (Persistence_hooks::beside_phase_1) go to
+  // whichever thread is free.
+  void phase_1(const internal::Persistence_hooks& hooks, std::vector<std::uint64_t>& apparent_at)
+  {
     const int reduce_to = options_.use_union_find ? 1 : 0;
     const bool with_top = n_ >= 2 && options_.use_union_find;
-    if(!options_.dimension_0 && (options_.all_pairs || !options_.use_union_find || n_ < 2))
+    if(!dimension_0_ && (options_.all_pairs || !options_.use_union_find || n_ < 2))
       throw Invalid_input("persistence: dimension 0 can be skipped only with all_pairs = false, union-find, "
                           "and a complex of dimension 2 or more");
-    const bool with_uf0 = options_.use_union_find && n_ >= 1 && options_.dimension_0;
-    std::vector<std::uint64_t> apparent_at; // positions of the deaths of apparent pairs
+    const bool with_uf0 = options_.use_union_find && n_ >= 1 && dimension_0_;
     std::vector<std::pair<Index, Index>> uf0_roots;
     std::size_t uf0_bytes = 0;
     double top_seconds = 0, uf0_seconds = 0;
-    auto bitmap_bytes = [&]() { return (apparent_at.capacity() + cleared_at_.capacity()) * sizeof(std::uint64_t); };
     auto below_top = [&](int highest_column_dimension) {
-      auto t0 = Clock::now();
+      internal::Phase_clock clock;
       stats_.apparent_pairs = mark_apparent_pairs(reduce_to + 1, highest_column_dimension, apparent_at);
-      stats_.apparent_seconds = since(t0);
+      stats_.apparent_seconds = clock.lap();
       if(with_uf0) {
-        t0 = Clock::now();
         uf0_roots.clear();
         uf0_bytes = dimension_0_union_find(uf0_roots);
-        uf0_seconds = since(t0);
+        uf0_seconds = clock.lap();
       }
     };
     std::atomic<std::size_t> next_caller_job{0};
     auto caller_work = [&]() {
-      const auto& jobs = options_.beside_phase_1;
+      const auto& jobs = hooks.beside_phase_1;
       for(std::size_t j; (j = next_caller_job.fetch_add(1)) < jobs.size();)
         if(jobs[j])
           jobs[j]();
@@ -371,9 +399,9 @@ private:
       with_top && use_two_threads(),
       [&]() {
         if(with_top) {
-          const auto t0 = Clock::now();
+          const internal::Phase_clock clock;
           uf_top_ = top_dimension_union_find();
-          top_seconds = since(t0);
+          top_seconds = clock.seconds();
         }
         caller_work();
       },
@@ -388,73 +416,30 @@ private:
       below_top(n_);
     }
     stats_.union_find_seconds = top_seconds + uf0_seconds;
-    note_memory(uf0_bytes + bitmap_bytes());
+    note_memory(uf0_bytes + (apparent_at.capacity() + cleared_at_.capacity()) * sizeof(std::uint64_t));
     if(with_uf0) {
       root_at_merge_.insert(root_at_merge_.end(), uf0_roots.begin(), uf0_roots.end());
       uf0_ = true;
     }
+  }
 
+  // Phase 2: the twist reduction of the middle dimensions, from high to low
+  // (the births of each pass clear columns of the next), skipping the
+  // columns paired in phase 1, which read as another dimension.
+  void reduce_middle_dimensions(std::vector<std::uint64_t>& apparent_at)
+  {
+    const int reduce_to = options_.use_union_find ? 1 : 0;
     const int reduce_from = uf_top_ ? n_ - 2 : n_ - 1;
-    t = Clock::now();
     for(int k = reduce_from; k >= reduce_to; --k) {
-      reducers_.emplace_back(new Reducer(K_, order_, position_, partner_));
-      reducer_dim_.push_back(k);
-      // Columns paired in phase 1 read as another dimension.
-      reducers_.back()->reduce_dimension(k + 1, [&](Index p) {
+      reducers_.add(k, K_, order_, position_, partner_).reduce_dimension(k + 1, [&](Index p) {
         return paired_in_phase_1(apparent_at, p) ? -1 : int(dim_at_position_[p]);
       });
-      note_memory(reducers_memory() + bitmap_bytes());
+      note_memory(reducers_.memory_bytes() + (apparent_at.capacity() + cleared_at_.capacity()) * sizeof(std::uint64_t));
     }
-    stats_.reduction_seconds = since(t);
     std::vector<std::uint64_t>().swap(apparent_at);
     std::vector<std::uint64_t>().swap(cleared_at_);
-    for(const auto& r : reducers_) {
-      stats_.stored_columns += r->stored_columns();
-      stats_.stored_entries += r->stored_entries();
-    }
-
-    t = Clock::now();
-    build_pairs();
-    stats_.pairs_seconds = since(t);
-    note_memory(reducers_memory() + pairs_.capacity() * sizeof(Pair));
-
-    t = Clock::now();
-    if(options_.generators || options_.cogenerators)
-      compute_generators();
-    stats_.generators_seconds = since(t);
-    stats_.stored_columns += cogenerator_columns_;
-    stats_.stored_entries += cogenerator_entries_;
-    note_memory(reducers_memory() + pairs_.capacity() * sizeof(Pair) + result_arrays_bytes());
-
-    for(auto& r : reducers_)
-      r->release();
-    reducers_.clear();
-    if(workspace_) {
-      workspace_->partners_.swap(partner_);
-      workspace_->dimensions_.swap(dim_at_position_);
-    }
-    std::vector<Index>().swap(partner_);
-    std::vector<std::uint8_t>().swap(dim_at_position_);
-    root_at_merge_.clear();
-    root_at_merge_.shrink_to_fit();
-    stats_.result_bytes = pairs_.capacity() * sizeof(Pair) + result_arrays_bytes();
-    stats_.total_seconds = since(t_all);
-  }
-
-  std::size_t result_arrays_bytes() const
-  {
-    std::size_t b = (generators_.capacity() + cogenerators_.capacity()) * sizeof(Index) +
-                    (gen_offsets_.capacity() + cogen_offsets_.capacity() + active_sorted_.capacity()) * sizeof(std::size_t);
-    for(const auto& a : active_)
-      b += a.capacity() * sizeof(std::size_t);
-    return b;
-  }
-  std::size_t reducers_memory() const
-  {
-    std::size_t b = 0;
-    for(const auto& r : reducers_)
-      b += r->memory_bytes();
-    return b;
+    stats_.stored_columns += reducers_.stored_columns();
+    stats_.stored_entries += reducers_.stored_entries();
   }
 
   // What a union-find step of `cell`, between the nodes `ends`, reads first.
@@ -470,7 +455,7 @@ private:
   // keep the position of their oldest vertex. The (death edge, older root)
   // of the active pairs go to `roots`; returns the bytes of its union-find.
   // Writes no member but the partners of vertices and of death edges (see
-  // compute()).
+  // phase_1()).
   std::size_t dimension_0_union_find(std::vector<std::pair<Index, Index>>& roots)
   {
     const internal::Union_find_nodes<Complex, Index> nodes(K_);
@@ -538,15 +523,10 @@ private:
     });
   }
 
-  bool use_two_threads() const
-  {
-    return internal::use_second_thread(std::uint64_t(N_), options_.threads);
-  }
-
   // Dimension n-1 by duality. Runs first; returns false when some
-  // (n-1)-cell has more than two co-facets (partners then need a reset). Roots
-  // keep the position of their youngest top cell (the oldest in the
-  // reversed order); the outside node is older than all.
+  // (n-1)-cell has more than two co-facets (partners then need a reset, see
+  // phase_1()). Roots keep the position of their youngest top cell (the
+  // oldest in the reversed order); the outside node is older than all.
   bool top_dimension_union_find()
   {
     const internal::Union_find_nodes<Complex, Index> nodes(K_);
@@ -580,7 +560,7 @@ private:
           e.p = q;
           e.s = order_[q];
           e.m = internal::dual_edge_end_nodes(K_, nodes, Cell(e.s), outside, e.ends);
-          if(e.m > 2) { // not a pseudo-manifold: reduction instead (compute() resets what was written)
+          if(e.m > 2) { // not a pseudo-manifold: reduction instead (phase_1() resets what was written)
             manifold = false;
             return false;
           }
@@ -612,7 +592,7 @@ private:
   void build_pairs()
   {
     const std::size_t split = F_.number_of_negative_cells();
-    const bool all = options_.all_pairs, skip_0 = !options_.dimension_0;
+    const bool all = options_.all_pairs, skip_0 = !dimension_0_;
     const Index first = N_ > 0 ? order_[0] : none();
     // Whether cell c, of partner d, is the birth of a listed pair. An active
     // birth is negative, and a positive partner comes after it. Without
@@ -661,103 +641,6 @@ private:
       });
   }
 
-  // --- generators ---------------------------------------------------------
-
-  using Reducer = internal::Column_reducer<Complex, Index, internal::Homology_direction>;
-  using Coreducer = internal::Column_reducer<Complex, Index, internal::Cohomology_direction>;
-
-  Reducer* reducer_for(int k)
-  {
-    for(std::size_t i = 0; i < reducers_.size(); ++i)
-      if(reducer_dim_[i] == k)
-        return reducers_[i].get();
-    return nullptr;
-  }
-
-  Index merge_root(Index key_cell) const
-  {
-    const auto it = std::lower_bound(root_at_merge_.begin(), root_at_merge_.end(), std::make_pair(key_cell, Index(0)));
-    return it != root_at_merge_.end() && it->first == key_cell ? it->second : none();
-  }
-
-  // The marks and the list of a breadth-first search over components; one
-  // per thread.
-  struct Component_scratch
-  {
-    std::vector<std::uint64_t> visited;
-    std::vector<Index> component;
-    explicit Component_scratch(std::size_t n) : visited((n + 64) / 64, 0) {}
-    void mark(Index c) { visited[c >> 6] |= std::uint64_t(1) << (c & 63); }
-    bool marked(Index c) const { return (visited[c >> 6] >> (c & 63)) & 1u; }
-    void unmark_all()
-    {
-      for(Index c : component)
-        visited[c >> 6] &= ~(std::uint64_t(1) << (c & 63));
-    }
-  };
-
-  // S = component of `start` over the links accepted by `crosses(link)`;
-  // then the links with exactly one end in S (the boundary of S, with
-  // `Links` = co-facets for dimension 0, facets for the dual).
-  template <bool Dual, class Crosses>
-  void boundary_of_component(Index start, Crosses crosses, Component_scratch& scratch, std::vector<Index>& out) const
-  {
-    std::vector<Index>& S = scratch.component;
-    S.clear();
-    S.push_back(start);
-    scratch.mark(start);
-    auto for_each_link = [&](Index x, auto&& f) {
-      if(Dual)
-        K_.for_each_facet(Cell(x), [&](Cell l) { f(Index(l)); });
-      else
-        K_.for_each_cofacet(Cell(x), [&](Cell l) { f(Index(l)); });
-    };
-    auto other_end = [&](Index link, Index x) {
-      Index y = none();
-      auto g = [&](Cell z) {
-        if(Index(z) != x)
-          y = Index(z);
-      };
-      if(Dual)
-        K_.for_each_cofacet(Cell(link), g);
-      else
-        K_.for_each_facet(Cell(link), g);
-      return y; // none(): the outside node
-    };
-    for(std::size_t i = 0; i < S.size(); ++i) {
-      const Index x = S[i];
-      for_each_link(x, [&](Index l) {
-        if(!crosses(l))
-          return;
-        const Index y = other_end(l, x);
-        if(y != none() && !scratch.marked(y)) {
-          scratch.mark(y);
-          S.push_back(y);
-        }
-      });
-    }
-    out.clear();
-    for(const Index x : S)
-      for_each_link(x, [&](Index l) {
-        const Index y = other_end(l, x);
-        if(y == none() || !scratch.marked(y))
-          out.push_back(l);
-      });
-    scratch.unmark_all();
-  }
-
-  void sort_by_position(std::vector<Index>& cells) const
-  {
-    std::sort(cells.begin(), cells.end(), [&](Index a, Index b) { return pos(a) < pos(b); });
-  }
-
-  // Kind of an active pair for the timings: dimension 0 by union-find, top
-  // dimension by union-find, middle.
-  int generator_kind(const Pair& pr) const
-  {
-    return (pr.dimension == 0 && uf0_) ? 0 : (uf_top_ && pr.dimension == n_ - 1) ? 1 : 2;
-  }
-
   // Generators and co-generators are independent computations that only
   // read the pairs and the twist passes' stored columns (the homology
   // reducers need no new column: every column they lack is apparent), so
@@ -765,123 +648,51 @@ private:
   void compute_generators()
   {
     std::sort(root_at_merge_.begin(), root_at_merge_.end());
+    const internal::Generators<Complex, Index> G(K_, F_, partner_, reducers_, root_at_merge_, uf0_, uf_top_);
     double gen_seconds[3] = {0, 0, 0}, cogen_seconds[3] = {0, 0, 0};
-    std::size_t cogen_bytes = 0;
+    internal::Coreduction_statistics coreduction;
     internal::run_side_by_side(
       options_.generators && options_.cogenerators && use_two_threads(),
       [&]() {
         if(options_.generators)
-          generator_lists(gen_seconds);
+          G.generators(pairs_, active_sorted_, generators_, unsupported_gen_, gen_seconds);
       },
       [&]() {
         if(options_.cogenerators)
-          cogenerator_lists(cogen_seconds, cogen_bytes);
+          G.cogenerators(pairs_, active_sorted_, cogenerators_, cogen_seconds, coreduction);
       });
     for(int kind = 0; kind < 3; ++kind) {
       stats_.generator_seconds_by_kind[kind] += gen_seconds[kind];
       stats_.generator_seconds_by_kind[kind == 2 ? 3 : kind] += cogen_seconds[kind];
     }
-    note_memory(reducers_memory() + cogen_bytes + pairs_.capacity() * sizeof(Pair) + result_arrays_bytes() +
-                2 * ((std::size_t(N_) + 64) / 64) * sizeof(std::uint64_t));
-    if(!options_.generators)
-      gen_offsets_.clear();
-    if(!options_.cogenerators)
-      cogen_offsets_.clear();
-    generators_.shrink_to_fit();
-    cogenerators_.shrink_to_fit();
+    note_memory(reducers_.memory_bytes() + coreduction.peak_bytes + pairs_.capacity() * sizeof(Pair) +
+                result_arrays_bytes() + 2 * ((std::size_t(N_) + 64) / 64) * sizeof(std::uint64_t));
+    generators_.cells.shrink_to_fit();
+    cogenerators_.cells.shrink_to_fit();
+    stats_.stored_columns += coreduction.columns;
+    stats_.stored_entries += coreduction.entries;
   }
 
-  // One list of cells per active pair, in slot order, each sorted by
-  // position: `compute(slot, pair, kind, cells)` fills `cells`.
-  template <class Compute>
-  void active_pair_lists(std::vector<Index>& out, std::vector<std::size_t>& offsets, double* seconds, Compute&& compute)
+  // The working arrays go back to the workspace (or are freed); what is
+  // left is the result.
+  void hand_back()
   {
-    std::vector<Index> cells;
-    offsets.assign(1, 0);
-    for(std::size_t slot = 0; slot < active_sorted_.size(); ++slot) {
-      const Pair& pr = pairs_[active_sorted_[slot]];
-      const int kind = generator_kind(pr);
-      const auto t0 = Clock::now();
-      cells.clear();
-      compute(slot, pr, kind, cells);
-      sort_by_position(cells);
-      out.insert(out.end(), cells.begin(), cells.end());
-      offsets.push_back(out.size());
-      seconds[kind] += since(t0);
+    reducers_.clear();
+    if(workspace_) {
+      workspace_->partners_.swap(partner_);
+      workspace_->dimensions_.swap(dim_at_position_);
     }
-  }
-
-  void generator_lists(double* seconds)
-  {
-    Component_scratch scratch(N_);
-    active_pair_lists(generators_, gen_offsets_, seconds, [&](std::size_t slot, const Pair& pr, int kind, std::vector<Index>& cells) {
-      if(pr.is_essential()) {
-        if(pr.dimension == 0)
-          cells.push_back(pr.birth);
-        else
-          unsupported_gen_.push_back(slot);
-      } else if(kind == 0) {
-        cells.push_back(merge_root(pr.death));
-        cells.push_back(pr.birth);
-      } else if(kind == 1) {
-        const Index pd = pos(pr.death);
-        boundary_of_component<true>(
-          pr.death,
-          [&](Index s) {
-            const Index q = partner_[s];
-            return q != none() && pos(q) > pos(s) && pos(q) < pd;
-          },
-          scratch, cells);
-      } else
-        reducer_for(pr.dimension)->exhaustive(pr.death, cells);
-    });
-  }
-
-  void cogenerator_lists(double* seconds, std::size_t& coreducer_bytes)
-  {
-    Component_scratch scratch(N_);
-    std::unique_ptr<Coreducer> coreducer;
-    active_pair_lists(cogenerators_, cogen_offsets_, seconds, [&](std::size_t, const Pair& pr, int kind, std::vector<Index>& cells) {
-      if(pr.is_essential()) {
-        // no death, no positive cells: empty
-      } else if(kind == 0) {
-        const Index pb = pos(pr.birth);
-        boundary_of_component<false>(
-          pr.birth,
-          [&](Index e) {
-            const Index q = partner_[e];
-            return q != none() && pos(q) < pos(e) && pos(q) > pb;
-          },
-          scratch, cells);
-      } else if(kind == 1) {
-        cells.push_back(pr.death);
-        const Index r = merge_root(pr.birth);
-        if(r != none())
-          cells.push_back(r);
-      } else {
-        if(!coreducer) {
-          coreducer.reset(new Coreducer(K_, order_, position_, partner_));
-          coreducer->set_lazy();
-          // The columns it needs are those of middle-dimension pairs, all
-          // found by the twist passes.
-          std::vector<const std::vector<std::uint64_t>*> stored;
-          for(const auto& r : reducers_)
-            stored.push_back(&r->stored_bitmap());
-          coreducer->set_apparent_oracle(std::move(stored));
-        }
-        coreducer->exhaustive(pr.birth, cells);
-        coreducer_bytes = std::max(coreducer_bytes, coreducer->memory_bytes());
-      }
-    });
-    if(coreducer) {
-      cogenerator_columns_ = coreducer->stored_columns();
-      cogenerator_entries_ = coreducer->stored_entries();
-    }
+    std::vector<Index>().swap(partner_);
+    std::vector<std::uint8_t>().swap(dim_at_position_);
+    root_at_merge_.clear();
+    root_at_merge_.shrink_to_fit();
+    stats_.result_bytes = pairs_.capacity() * sizeof(Pair) + result_arrays_bytes();
   }
 
   const Complex& K_;
   const Filtration<Index>& F_;
   Persistence_options options_;
+  bool dimension_0_ = true; // see internal::Persistence_hooks
   const std::vector<Index>& order_ = F_.order();
   const std::vector<Index>& position_ = F_.positions();
   Index N_ = 0;
@@ -892,16 +703,13 @@ private:
   std::vector<std::uint8_t> dim_at_position_;
   std::vector<std::uint64_t> cleared_at_; // positions of the (n-1)-cells paired by the top dimension
   std::vector<Index> partner_;
-  std::vector<std::unique_ptr<Reducer>> reducers_;
-  std::vector<int> reducer_dim_;
+  internal::Middle_dimension_reducers<Complex, Index> reducers_;
   std::vector<std::pair<Index, Index>> root_at_merge_; // (death edge or birth (n-1)-cell, older root)
-  std::size_t cogenerator_columns_ = 0, cogenerator_entries_ = 0; // of the lazy co-generator reduction
 
   std::vector<Pair> pairs_;
   std::vector<std::vector<std::size_t>> active_;
   std::vector<std::size_t> active_sorted_;
-  std::vector<Index> generators_, cogenerators_;
-  std::vector<std::size_t> gen_offsets_, cogen_offsets_;
+  internal::Cell_lists<Index> generators_, cogenerators_;
   std::vector<std::size_t> unsupported_gen_;
   Persistence_statistics stats_;
 };

@@ -191,13 +191,13 @@ public:
   }
 
 private:
-  double X(double b) const { return left_ + (std::min(std::max(b, summary_.lo), summary_.hi) - summary_.lo) / range() * S_; }
-  double Y(double d) const
+  // Pixel coordinates of a birth and of a death (the ∞ line for +infinity).
+  double X(double b) const { return left_ + scaled(b); }
+  double Y(double d) const { return std::isfinite(d) ? top_ + S_ - scaled(d) : inf_y_; }
+  double scaled(double v) const
   {
-    return std::isfinite(d) ? top_ + S_ - (std::min(std::max(d, summary_.lo), summary_.hi) - summary_.lo) / range() * S_
-                            : inf_y_;
+    return (std::min(std::max(v, summary_.lo), summary_.hi) - summary_.lo) / (summary_.hi - summary_.lo) * S_;
   }
-  double range() const { return summary_.hi - summary_.lo; }
 
   void header()
   {
@@ -305,8 +305,8 @@ private:
           const double y = j < n ? top_ + S_ - (j + 1) * cell : inf_y_ - std::min(cell, 10.0) / 2;
           const double k = double(dims.size());
           out_ << "<rect x=\"" << num(left_ + (i + s / k) * cell, "%.2f") << "\" y=\"" << num(y) << "\" width=\""
-               << num(cell / k + 0.05, "%.2f") << "\" height=\"" << num(j < n ? cell + 0.05 : std::min(cell, 10.0), "%.2f")
-               << "\" fill-opacity=\"" << num(0.2 + 0.8 * std::log1p(double(c)) / lmax, "%.2f") << "\"/>\n";
+               << num(cell / k + 0.05, "%.2f") << "\" height=\""
+               << num(j < n ? cell + 0.05 : std::min(cell, 10.0), "%.2f") << "\" fill-opacity=\"" << num(0.2 + 0.8 * std::log1p(double(c)) / lmax, "%.2f") << "\"/>\n";
         }
       out_ << "</g>\n";
     }

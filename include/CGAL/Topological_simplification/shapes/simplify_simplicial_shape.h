@@ -41,7 +41,7 @@ void simplify_tetrahedral_impl(const Simplicial_complex<KPoint>& K, const std::v
                                const Volume_simplification_options& opt, const Measure& measure,
                                Volume_simplification_result& r, Simplicial_contouring_statistics& cstats)
 {
-  Phase_clock<Volume_simplification_options, Volume_simplification_result> phase(opt, r);
+  Phase_report<Volume_simplification_options, Volume_simplification_result> phase(opt, r);
   // Steps 1 to 3; the tetrahedron counts go into the cube counters.
   run_shape_pipeline<Index>(K, values, opt, measure, r, phase,
                      [&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,

@@ -146,7 +146,7 @@ template <class Index, class Measure>
 void simplify_volume_impl(const Scalar_volume& volume, const Volume_simplification_options& opt, const Measure& measure,
                           Volume_simplification_result& r)
 {
-  Phase_clock<Volume_simplification_options, Volume_simplification_result> phase(opt, r);
+  Phase_report<Volume_simplification_options, Volume_simplification_result> phase(opt, r);
   // Step 1: the padded grid.
   std::array<std::uint64_t, 3> n;
   const std::vector<double> values = padded_values<Index>(volume, opt.iso, opt.inside, n);

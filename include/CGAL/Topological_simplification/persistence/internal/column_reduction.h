@@ -31,6 +31,7 @@
 #include <cassert>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -565,6 +566,65 @@ private:
   bool assume_apparent_on_miss_ = false; // set by reduce_dimension: all non-apparent columns are stored
   bool use_oracle_ = false;
   std::vector<const std::vector<std::uint64_t>*> other_stored_;
+};
+
+// The twist passes of the middle dimensions, one homology reducer per
+// dimension k of its pairs (it reduces the columns of dimension k + 1),
+// kept after the pairs are known for the exhaustive reductions of the
+// generators.
+template <class Complex, class Index>
+class Middle_dimension_reducers
+{
+public:
+  using Reducer = Column_reducer<Complex, Index, Homology_direction>;
+
+  // A new reducer for the pairs of dimension k.
+  Reducer& add(int k, const Complex& K, const std::vector<Index>& order, const std::vector<Index>& position,
+               std::vector<Index>& partner)
+  {
+    reducers_.emplace_back(new Reducer(K, order, position, partner));
+    dimensions_.push_back(k);
+    return *reducers_.back();
+  }
+  // The reducer of the pairs of dimension k, or nullptr.
+  Reducer* for_dimension(int k) const
+  {
+    for(std::size_t i = 0; i < reducers_.size(); ++i)
+      if(dimensions_[i] == k)
+        return reducers_[i].get();
+    return nullptr;
+  }
+  // Which columns each pass stored (see Column_reducer::set_apparent_oracle()).
+  std::vector<const std::vector<std::uint64_t>*> stored_bitmaps() const
+  {
+    std::vector<const std::vector<std::uint64_t>*> stored;
+    for(const auto& r : reducers_)
+      stored.push_back(&r->stored_bitmap());
+    return stored;
+  }
+  std::size_t stored_columns() const { return sum([](const Reducer& r) { return r.stored_columns(); }); }
+  std::size_t stored_entries() const { return sum([](const Reducer& r) { return r.stored_entries(); }); }
+  std::size_t memory_bytes() const { return sum([](const Reducer& r) { return r.memory_bytes(); }); }
+  void clear()
+  {
+    for(auto& r : reducers_)
+      r->release();
+    reducers_.clear();
+    dimensions_.clear();
+  }
+
+private:
+  template <class F>
+  std::size_t sum(F f) const
+  {
+    std::size_t s = 0;
+    for(const auto& r : reducers_)
+      s += f(*r);
+    return s;
+  }
+
+  std::vector<std::unique_ptr<Reducer>> reducers_;
+  std::vector<int> dimensions_;
 };
 
 } // namespace internal

@@ -16,6 +16,7 @@
 
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
+#include <CGAL/Topological_simplification/internal/phase_clock.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
@@ -36,25 +37,25 @@ namespace internal {
 // Wall-clock phases: each call closes the phase that started at the previous
 // one, records it and reports "name: detail (s)".
 template <class Options, class Result>
-class Phase_clock
+class Phase_report
 {
 public:
-  Phase_clock(const Options& opt, Result& r) : opt_(opt), r_(r), t0_(std::chrono::steady_clock::now()) {}
+  Phase_report(const Options& opt, Result& r) : opt_(opt), r_(r) {}
   void operator()(const std::string& name, const std::string& detail)
   {
-    const double s = seconds_since(t0_);
+    const double s = clock_.seconds();
     r_.phases.push_back({name, s});
     if(opt_.progress) {
       const std::string t = std::to_string(s);
       opt_.progress(name + ": " + detail + " (" + t.substr(0, t.find('.') + 3) + " s)");
     }
-    t0_ = std::chrono::steady_clock::now();
+    clock_.restart();
   }
 
 private:
   const Options& opt_;
   Result& r_;
-  std::chrono::steady_clock::time_point t0_;
+  Phase_clock clock_;
 };
 
 inline std::string betti_text(const std::vector<std::size_t>& b)
@@ -84,7 +85,7 @@ void with_measure(Kind kind, Run run)
 // "contouring" phase; f is value - iso (or iso - value), negative inside.
 template <class Index, class Complex, class Options, class Result, class Measure, class Contour>
 void run_shape_pipeline(const Complex& K, const std::vector<double>& values, const Options& opt, const Measure& measure,
-                        Result& r, Phase_clock<Options, Result>& phase, Contour contour)
+                        Result& r, Phase_report<Options, Result>& phase, Contour contour)
 {
   r.cells = K.number_of_cells();
   Filtration<Index> F = make_lower_star_filtration<Index>(K, values, opt.iso, opt.inside);
