@@ -181,11 +181,16 @@ private:
       clock.restart();
       cells.clear();
       compute(slot, pr, k, cells);
-      std::sort(cells.begin(), cells.end(), [&](Index a, Index b) { return pos(a) < pos(b); });
+      sort_by_position(cells);
       out.cells.insert(out.cells.end(), cells.begin(), cells.end());
       out.offsets.push_back(out.cells.size());
       seconds[k] += clock.lap();
     }
+  }
+
+  void sort_by_position(std::vector<Index>& cells) const
+  {
+    std::sort(cells.begin(), cells.end(), [&](Index a, Index b) { return pos(a) < pos(b); });
   }
 
   Index merge_root(Index key_cell) const
