@@ -51,6 +51,10 @@ target_link_libraries(Topological_simplification INTERFACE
   CGAL::CGAL Boost::headers Eigen3::Eigen ZLIB::ZLIB TetGen::TetGen Threads::Threads)
 set_target_properties(Topological_simplification PROPERTIES EXPORT_NAME Topological_simplification)
 
+# TIFF stacks are read and written through libtiff (shapes/io/read_tiff.h, write_volume()).
+find_package(TIFF REQUIRED)
+target_link_libraries(Topological_simplification INTERFACE TIFF::TIFF)
+
 # --- install: headers, target, package config --------------------------------
 include(CMakePackageConfigHelpers)
 set(TOPOSIMP_CONFIG_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Topological_simplification")

@@ -8,6 +8,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_SCALAR_VOLUME_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/shapes/io/Nifti_metadata.h>
 
 #include <array>
 #include <cstddef>
@@ -46,6 +47,9 @@ struct Scalar_volume
   std::array<double, 9> direction{{1, 0, 0, 0, 1, 0, 0, 0, 1}};
   std::vector<double> values;                       ///< x fastest, then y, then z
   std::string source_type;                          ///< sample type in the file: "uint8", "int16", "float32", ...
+  /// The NIfTI header fields of a volume read from NIfTI (codes, quaternion, sform, units,
+  /// intent, description, scaling), written back by the NIfTI writer; other formats ignore it.
+  std::optional<Nifti_metadata> nifti;
 
   /// `size[0] * size[1] * size[2]`.
   std::uint64_t number_of_voxels() const { return size[0] * size[1] * size[2]; }
@@ -153,7 +157,7 @@ inline std::optional<Sample_type> sample_type_from_name(const std::string& name)
 struct Volume_read_options
 {
   /// Force a format instead of choosing by extension and magic bytes: "", "nrrd",
-  /// "metaimage", "npy", "mrc", "vtk", "vti", "slc" or "raw".
+  /// "metaimage", "npy", "mrc", "vtk", "vti", "nifti", "tiff", "slc" or "raw".
   std::string format;
   /// RAW: points along x, y, z (all > 0; z = 1 for a single slice). Required.
   std::array<std::uint64_t, 3> raw_dims{{0, 0, 0}};

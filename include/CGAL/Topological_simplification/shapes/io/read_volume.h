@@ -11,10 +11,12 @@
 #include <CGAL/Topological_simplification/shapes/io/internal/text.h>
 #include <CGAL/Topological_simplification/shapes/io/read_metaimage.h>
 #include <CGAL/Topological_simplification/shapes/io/read_mrc.h>
+#include <CGAL/Topological_simplification/shapes/io/read_nifti.h>
 #include <CGAL/Topological_simplification/shapes/io/read_npy.h>
 #include <CGAL/Topological_simplification/shapes/io/read_nrrd.h>
 #include <CGAL/Topological_simplification/shapes/io/read_raw.h>
 #include <CGAL/Topological_simplification/shapes/io/read_slc.h>
+#include <CGAL/Topological_simplification/shapes/io/read_tiff.h>
 #include <CGAL/Topological_simplification/shapes/io/read_vti.h>
 #include <CGAL/Topological_simplification/shapes/io/read_vtk.h>
 
@@ -27,10 +29,11 @@ namespace Topological_simplification {
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Reads a scalar volume, choosing the reader by `options.format`, else by extension:
 /// `.nrrd`/`.nhdr` NRRD, `.mha`/`.mhd` MetaImage, `.npy` NumPy, `.mrc`/`.map`/`.ccp4`/`.mrcs`
-/// MRC/CCP4, `.vtk` legacy VTK, `.vti` VTK XML image data, `.slc` VolVis SLC, `.raw` RAW
+/// MRC/CCP4, `.vtk` legacy VTK, `.vti` VTK XML image data, `.nii`/`.nii.gz`/`.hdr`/`.img`
+/// (and `.hdr.gz`, `.img.gz`) NIfTI, `.tif`/`.tiff` TIFF, `.slc` VolVis SLC, `.raw` RAW
 /// (which needs `options.raw_dims` and `options.raw_type`), else by magic bytes (NRRD, NumPy,
-/// VTK, VTK XML, SLC, MRC); a file of another extension is read as RAW when `options.raw_type`
-/// is set.
+/// VTK, VTK XML, SLC, MRC, NIfTI, TIFF); a file of another extension is read as RAW when
+/// `options.raw_type` is set.
 ///
 /// Every header field is validated before anything is allocated.
 /// \throws Volume_read_error (an `Invalid_input`) with a one-line message naming the file and
@@ -42,8 +45,12 @@ inline Scalar_volume read_volume(const std::string& path, const Volume_read_opti
   try {
     std::string format = lowercase(options.format);
     if(format.empty()) {
-      const std::string ext = lower_extension(path);
-      if(ext == ".nrrd" || ext == ".nhdr")
+      const std::string ext = lower_extension(path), nifti_ext = nifti_stem(path).second;
+      if(nifti_ext == ".nii" || nifti_ext == ".hdr" || nifti_ext == ".img")
+        format = "nifti";
+      else if(ext == ".tif" || ext == ".tiff")
+        format = "tiff";
+      else if(ext == ".nrrd" || ext == ".nhdr")
         format = "nrrd";
       else if(ext == ".mha" || ext == ".mhd")
         format = "metaimage";
@@ -74,9 +81,16 @@ inline Scalar_volume read_volume(const std::string& path, const Volume_read_opti
           format = "slc";
         else if(head.size() == 1024 && head.compare(208, 3, "MAP") == 0)
           format = "mrc";
+        else if(head.size() >= 348 && (head.compare(344, 4, std::string("n+1\0", 4)) == 0 ||
+                                       head.compare(4, 4, std::string("n+2\0", 4)) == 0))
+          format = "nifti";
+        else if(head.compare(0, 4, "II*\0") == 0 || head.compare(0, 4, "MM\0*") == 0 ||
+                head.compare(0, 4, "II+\0") == 0 || head.compare(0, 4, "MM\0+") == 0)
+          format = "tiff";
         else
           file.fail("unknown volume format (extension " + shown(ext) +
-                    "); known: .nrrd .nhdr .mha .mhd .npy .mrc .map .ccp4 .vtk .vti .slc .raw");
+                    "); known: .nrrd .nhdr .mha .mhd .npy .mrc .map .ccp4 .vtk .vti .nii .nii.gz .hdr .img .tif "
+                    ".tiff .slc .raw");
       }
     }
     if(format == "nrrd")
@@ -91,12 +105,16 @@ inline Scalar_volume read_volume(const std::string& path, const Volume_read_opti
       return read_vtk(path, options);
     if(format == "vti")
       return read_vti(path, options);
+    if(format == "nifti" || format == "nii")
+      return read_nifti(path, options);
+    if(format == "tiff" || format == "tif")
+      return read_tiff(path, options);
     if(format == "slc")
       return read_slc(path, options);
     if(format == "raw")
       return read_raw(path, options);
     throw Volume_read_error(path, "unknown format option " + shown(options.format) +
-                                    " (nrrd, metaimage, npy, mrc, vtk, vti, slc or raw expected)");
+                                    " (nrrd, metaimage, npy, mrc, vtk, vti, nifti, tiff, slc or raw expected)");
   } catch(const std::bad_alloc&) {
     throw Volume_read_error(path, "not enough memory to read the volume");
   } catch(const std::length_error&) {

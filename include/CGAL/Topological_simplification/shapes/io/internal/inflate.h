@@ -42,10 +42,11 @@ inline std::uint64_t checked_inflated_size(const Input_file& f, std::size_t in_l
 // joined), drops its first `skip` bytes and hands the next `expected` bytes to
 // `sink(data, n)` in pieces of io_chunk_bytes (the last one shorter). Output is
 // bounded by `expected`: a stream that would give more is an error, not an
-// allocation, and so is a stream that gives less or fails its check sum.
+// allocation (unless `longer_allowed`: the rest is then not inflated), and so
+// is a stream that gives less or fails its check sum.
 template <class Sink>
 void inflate_stream(const Input_file& f, const unsigned char* in, std::size_t in_len, std::uint64_t skip,
-                    std::uint64_t expected, Sink&& sink)
+                    std::uint64_t expected, Sink&& sink, bool longer_allowed = false)
 {
   const std::uint64_t total = checked_inflated_size(f, in_len, skip, expected);
   z_stream s;
@@ -108,7 +109,7 @@ void inflate_stream(const Input_file& f, const unsigned char* in, std::size_t in
   // Anything beyond the declared size means the header and the data disagree;
   // the check sum at the end of the stream is verified on the way.
   unsigned char probe[1];
-  for(int round = 0; !ended && round < 64; ++round) {
+  for(int round = 0; !ended && !longer_allowed && round < 64; ++round) {
     feed();
     s.next_out = probe;
     s.avail_out = 1;

@@ -136,6 +136,23 @@ inline std::string shown(std::string_view s)
   return r + "'";
 }
 
+// `s` with its control characters shown as '?', for a one-line message.
+inline std::string one_line(std::string s)
+{
+  for(char& c : s)
+    if(static_cast<unsigned char>(c) < 32 || c == 127)
+      c = '?';
+  return s;
+}
+
+// A number as the shortest text that reads back as the same double.
+inline std::string number_text(double x)
+{
+  char b[32];
+  const auto r = std::to_chars(b, b + sizeof b, x);
+  return std::string(b, r.ptr);
+}
+
 } // namespace io
 
 // The tools choose between mesh and volume input with it.

@@ -49,6 +49,8 @@ struct Volume_payload
   bool at_end = false; // raw: the samples are the last bytes of the file
   // zlib: the compressed size the header declares, checked against the file only.
   std::optional<std::uint64_t> compressed_bytes;
+  // zlib: the stream may go on after the samples (NIfTI allows it, as raw files do).
+  bool longer_allowed = false;
 };
 
 // Samples stored as they are at `offset` of the header's own file.
@@ -144,7 +146,7 @@ private:
     checked_inflated_size(file, z.size(), p_.skip, grid.bytes);
     Scalar_volume v = make_volume(grid, p_.type);
     Sample_sink sink{v, p_.type, p_.order};
-    inflate_stream(file, z.data(), z.size(), p_.skip, grid.bytes, sink);
+    inflate_stream(file, z.data(), z.size(), p_.skip, grid.bytes, sink, p_.longer_allowed);
     check_finite(file, v, sink.bad);
     return v;
   }

@@ -1,0 +1,108 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// write_volume(): one entry point for every volume format written.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_WRITE_VOLUME_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_WRITE_VOLUME_H
+
+#include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/Volume_write_options.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/nifti_header.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/sample_encoding.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/text.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/write_metaimage.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/write_mrc.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/write_nifti.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/write_npy.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/write_nrrd.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/write_tiff.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/write_vti.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/write_vtk.h>
+
+#include <new>
+#include <stdexcept>
+#include <string>
+
+namespace CGAL {
+namespace Topological_simplification {
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Writes a scalar volume in the format of `options.format`, else of the extension:
+/// `.nrrd` (data attached) and `.nhdr` (data in `.raw` or `.raw.gz` beside it) NRRD,
+/// `.mha` (LOCAL) and `.mhd` (data in `.raw` or `.zraw`) MetaImage, `.npy` NumPy,
+/// `.mrc`/`.map`/`.ccp4`/`.mrcs` MRC2014, `.vti` VTK XML image data, `.vtk` legacy VTK,
+/// `.nii`, `.nii.gz`, `.hdr`/`.img` and `.hdr.gz` NIfTI, `.tif`/`.tiff` TIFF. Samples are
+/// little-endian (legacy VTK big-endian, TIFF in the host's order), of the type
+/// `options.type` or the default rule of `Volume_write_options::type`.
+///
+/// What each format holds: NRRD, MetaImage, VTK XML and NIfTI the origin, spacing and direction
+/// (NIfTI-1 in float32); MRC and legacy VTK the origin and spacing (MRC in float32); TIFF the
+/// spacing (x and y as float32 resolutions, z in an ImageJ description); NumPy none. NIfTI,
+/// NumPy and TIFF keep a 2D volume 2D, the others write it as one slice. NIfTI writes the
+/// volume's `nifti` metadata back (see `Nifti_metadata`), with the voxels in the file's
+/// original order. The returned report says what was dropped. Each file read back with
+/// `read_volume()` gives the same values, and the same geometry where the format holds it.
+///
+/// \throws Volume_write_error naming the file for an unknown extension, a volume that is not
+/// consistent (sizes, non-finite values, spacing, direction), values the sample type cannot
+/// hold, options the format has not, or a failed write; a partly written file is removed.
+inline Volume_write_report write_volume(const std::string& path, const Scalar_volume& volume,
+                                        const Volume_write_options& options = {})
+{
+  using namespace internal::io;
+  try {
+    std::string format = lowercase(options.format);
+    if(format.empty()) {
+      const std::string ext = nifti_stem(path).second, last = lower_extension(path);
+      if(last == ".nrrd" || last == ".nhdr")
+        format = "nrrd";
+      else if(last == ".mha" || last == ".mhd")
+        format = "metaimage";
+      else if(last == ".npy")
+        format = "npy";
+      else if(last == ".mrc" || last == ".map" || last == ".ccp4" || last == ".mrcs")
+        format = "mrc";
+      else if(last == ".vti")
+        format = "vti";
+      else if(last == ".vtk")
+        format = "vtk";
+      else if(ext == ".nii" || ext == ".hdr" || ext == ".img")
+        format = "nifti";
+      else if(last == ".tif" || last == ".tiff")
+        format = "tiff";
+      else
+        throw Volume_write_error(path, "unknown volume format (extension " + shown(last) +
+                                         "); known: .nrrd .nhdr .mha .mhd .npy .mrc .map .vti .vtk .nii .nii.gz "
+                                         ".hdr .hdr.gz .tif .tiff");
+    }
+    check_volume_to_write(path, volume);
+    if(format == "nrrd")
+      return write_nrrd(path, volume, options);
+    if(format == "metaimage" || format == "mha" || format == "mhd")
+      return write_metaimage(path, volume, options);
+    if(format == "npy")
+      return write_npy(path, volume, options);
+    if(format == "mrc" || format == "ccp4")
+      return write_mrc(path, volume, options);
+    if(format == "vti")
+      return write_vti(path, volume, options);
+    if(format == "vtk")
+      return write_vtk(path, volume, options);
+    if(format == "nifti" || format == "nii")
+      return write_nifti(path, volume, options);
+    if(format == "tiff" || format == "tif")
+      return write_tiff(path, volume, options);
+    throw Volume_write_error(path, "unknown format option " + shown(options.format) +
+                                     " (nrrd, metaimage, npy, mrc, vti, vtk, nifti or tiff expected)");
+  } catch(const std::bad_alloc&) {
+    throw Volume_write_error(path, "not enough memory to write the volume");
+  } catch(const std::length_error&) {
+    throw Volume_write_error(path, "the volume is too large for this machine");
+  }
+}
+
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_WRITE_VOLUME_H
