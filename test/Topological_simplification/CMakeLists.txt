@@ -19,7 +19,10 @@ add_executable(toposimp_tests
   test_simplify_mesh.cpp
   test_simplicial_complexes.cpp
   test_tetrahedral.cpp
-  test_volume_io.cpp)
+  test_volume_io.cpp
+  test_volume_formats.cpp
+  test_volume_oracles.cpp
+  test_volume_writers.cpp)
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
 # -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.
 target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra -Wno-maybe-uninitialized)

@@ -91,7 +91,7 @@ private:
       TIFFSetField(t, TIFFTAG_PAGENUMBER, std::uint16_t(std::min<std::uint64_t>(k, 65535)),
                    std::uint16_t(std::min<std::uint64_t>(v_.size[2], 65535)));
     }
-    if(k == 0 && v_.size[2] > 1) {
+    if(k == 0) {
       const std::string d = "ImageJ=1.11a\nimages=" + std::to_string(v_.size[2]) +
                             "\nslices=" + std::to_string(v_.size[2]) + "\nspacing=" + number_text(v_.spacing[2]) +
                             "\nloop=false\n";
