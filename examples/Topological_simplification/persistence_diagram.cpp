@@ -157,7 +157,8 @@ int main(int argc, char** argv)
 {
   Options opt;
   CLI::App app{"The persistence diagram of the lower-star filtration of a 2D or 3D scalar field: NumPy (.npy), "
-               "NRRD, MetaImage, MRC/CCP4, legacy VTK, VTK XML image data (.vti), VolVis SLC, or RAW (.raw with "
+               "NRRD, MetaImage, MRC/CCP4, legacy VTK, VTK XML image data (.vti), NIfTI (.nii/.nii.gz/.hdr/.img), "
+               "TIFF (.tif/.tiff), VolVis SLC, or RAW (.raw with "
                "--raw-dims and --raw-type)."};
   app.add_option("INPUT", opt.input, "input field")->required();
   app.add_option("--iso", opt.iso, "iso value (default 0)");

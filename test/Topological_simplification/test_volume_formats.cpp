@@ -443,3 +443,29 @@ TEST_CASE("TIFF: bad inputs", "[io][tiff]")
   check_read_error(in_dir(dir, "missing.tif"), "missing.tif");
   damage(dir, "damaged.tif", good, 200);
 }
+
+TEST_CASE("read_volume: NIfTI and TIFF by magic bytes and by the format option", "[io][nifti][tiff]")
+{
+  const std::string dir = fixtures::scratch_dir("formats_magic");
+  const std::vector<double> values = fixtures::pattern(Kind::int16, 24);
+  const std::string data = fixtures::encode(Kind::int16, values, false);
+  fixtures::Nifti_fixture one, two;
+  two.version = 2;
+  CHECK(wrong_values(TS::read_volume(written(dir, "a.dat", one.file(data))), values) == 0);
+  CHECK(wrong_values(TS::read_volume(written(dir, "b.dat", two.file(data))), values) == 0);
+  const std::string tiff = fixtures::tiff_file({fixtures::tiff_page(Kind::int16, 4, 6, values, 2)});
+  CHECK(wrong_values(TS::read_volume(written(dir, "c.dat", tiff)), values) == 0);
+  TS::Volume_read_options o;
+  o.format = "tiff";
+  CHECK(TS::read_volume(written(dir, "d.nrrd", tiff), o).size == std::array<std::uint64_t, 3>{{4, 6, 1}});
+  o.format = "nifti";
+  CHECK(TS::read_volume(written(dir, "e.raw", one.file(data)), o).size == std::array<std::uint64_t, 3>{{4, 3, 2}});
+  // Upper-case pairs find their other file in the same case.
+  fixtures::Nifti_fixture pair;
+  pair.magic = std::string("ni1\0", 4);
+  pair.vox_offset = 0;
+  written(dir, "UP.HDR", pair.header());
+  written(dir, "UP.IMG", data);
+  CHECK(wrong_values(TS::read_volume(in_dir(dir, "UP.HDR")), values) == 0);
+  CHECK(wrong_values(TS::read_volume(in_dir(dir, "UP.IMG")), values) == 0);
+}

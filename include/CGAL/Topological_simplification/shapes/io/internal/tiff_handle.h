@@ -27,10 +27,11 @@ namespace Topological_simplification {
 namespace internal {
 namespace io {
 
-// libtiff's first error about one file, "module: message".
+// libtiff's first error about one file, "module: message" (no module when
+// it is the file's name, which the package's message gives already).
 struct Tiff_messages
 {
-  std::string error;
+  std::string path, error;
 
   void add(const char* module, const char* format, va_list ap)
   {
@@ -38,7 +39,7 @@ struct Tiff_messages
       return;
     char text[512];
     std::vsnprintf(text, sizeof text, format, ap);
-    error = (module && *module ? std::string(module) + ": " : std::string()) + text;
+    error = (module && *module && path != module ? std::string(module) + ": " : std::string()) + text;
   }
 };
 
@@ -69,6 +70,7 @@ class Tiff_handle
 public:
   Tiff_handle(const std::string& path, const char* mode)
   {
+    messages_.path = path;
 #ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_TIFF_HANDLE_MESSAGES
     TIFFOpenOptions* o = TIFFOpenOptionsAlloc();
     TIFFOpenOptionsSetErrorHandlerExtR(o, tiff_error_to_messages, &messages_);
