@@ -252,6 +252,30 @@ bool same_scaling(const json& a, const json& b)
   return (std::isnan(x) || x == 0) ? (std::isnan(y) || y == 0) : x == y;
 }
 
+// Volumes the package writes for an oracle to read, and the dump arguments naming them.
+struct Written_files
+{
+  std::string dir, dump;
+  std::vector<std::pair<std::string, TS::Scalar_volume>> files;
+
+  void add(const std::string& name, const TS::Scalar_volume& v, const TS::Volume_write_options& o = {})
+  {
+    TS::write_volume(dir + "/" + name, v, o);
+    dump += " " + dir + "/" + name + " " + dir + "/o_" + name;
+    files.emplace_back(name, v);
+  }
+};
+
+TS::Scalar_volume flat_volume(fixtures::Kind k)
+{
+  TS::Scalar_volume flat;
+  flat.dimension = 2;
+  flat.size = {{7, 3, 1}};
+  flat.values = fixtures::pattern(k, 21);
+  flat.source_type = fixtures::kind_name(k);
+  return flat;
+}
+
 } // namespace
 
 TEST_CASE("oracle nibabel: NIfTI files it writes read as it reads them", "[io][nifti][oracle]")
@@ -309,9 +333,8 @@ TEST_CASE("oracle nibabel: NIfTI files it writes read as it reads them", "[io][n
 
 TEST_CASE("oracle nibabel: NIfTI files the package writes", "[io][nifti][oracle]")
 {
-  const std::string dir = fixtures::scratch_dir("oracle_nibabel_ours");
-  std::string dump;
-  std::vector<std::pair<std::string, TS::Scalar_volume>> written;
+  Written_files written{fixtures::scratch_dir("oracle_nibabel_ours"), "", {}};
+  const std::string& dir = written.dir;
   const double c = std::cos(0.4), s = std::sin(0.4);
   for(fixtures::Kind k : {fixtures::Kind::int8, fixtures::Kind::uint8, fixtures::Kind::int16, fixtures::Kind::uint16,
                           fixtures::Kind::int32, fixtures::Kind::uint32, fixtures::Kind::int64, fixtures::Kind::uint64,
@@ -324,23 +347,13 @@ TEST_CASE("oracle nibabel: NIfTI files the package writes", "[io][nifti][oracle]
       v.spacing = {{0.5, 1.5, 2.25}};
       v.origin = {{-3, 4.5, 1}};
       v.direction = {{c, 0, s, 0, 1, 0, -s, 0, c}};
-      const std::string name = std::string("ours_") + fixtures::kind_name(k) + ext;
       TS::Volume_write_options o;
       o.nifti_version = std::string(ext) == ".nii.gz" ? 2 : 1;
-      TS::write_volume(dir + "/" + name, v, o);
-      dump += " " + dir + "/" + name + " " + dir + "/o_" + name;
-      written.emplace_back(name, v);
+      written.add(std::string("ours_") + fixtures::kind_name(k) + ext, v, o);
     }
-  TS::Scalar_volume flat;
-  flat.dimension = 2;
-  flat.size = {{7, 3, 1}};
-  flat.values = fixtures::pattern(fixtures::Kind::float32, 21);
-  flat.source_type = "float32";
-  TS::write_volume(dir + "/flat.nii", flat);
-  dump += " " + dir + "/flat.nii " + dir + "/o_flat.nii";
-  written.emplace_back("flat.nii", flat);
-  run_oracle(dir, "dump-nifti" + dump);
-  for(const auto& [name, v] : written) {
+  written.add("flat.nii", flat_volume(fixtures::Kind::float32));
+  run_oracle(dir, "dump-nifti" + written.dump);
+  for(const auto& [name, v] : written.files) {
     INFO(name);
     const json j = read_json(dir + "/o_" + name + ".json");
     // Our frame in doubles against the one NIfTI-1 stores in float32.
@@ -391,9 +404,8 @@ TEST_CASE("oracle tifffile: TIFF files it writes read as it reads them", "[io][t
 
 TEST_CASE("oracle tifffile: TIFF files the package writes", "[io][tiff][oracle]")
 {
-  const std::string dir = fixtures::scratch_dir("oracle_tifffile_ours");
-  std::string dump;
-  std::vector<std::pair<std::string, TS::Scalar_volume>> written;
+  Written_files written{fixtures::scratch_dir("oracle_tifffile_ours"), "", {}};
+  const std::string& dir = written.dir;
   for(fixtures::Kind k : {fixtures::Kind::int8, fixtures::Kind::uint8, fixtures::Kind::int16, fixtures::Kind::uint16,
                           fixtures::Kind::int32, fixtures::Kind::uint32, fixtures::Kind::int64, fixtures::Kind::uint64,
                           fixtures::Kind::float32, fixtures::Kind::float64})
@@ -403,23 +415,13 @@ TEST_CASE("oracle tifffile: TIFF files the package writes", "[io][tiff][oracle]"
       v.values = fixtures::pattern(k, 6300);
       v.source_type = fixtures::kind_name(k);
       v.spacing = {{0.25, 0.5, 3.5}};
-      const std::string name = std::string("ours_") + fixtures::kind_name(k) + (c == TS::Volume_compression::none ? "" : "_z") + ".tif";
       TS::Volume_write_options o;
       o.compression = c;
-      TS::write_volume(dir + "/" + name, v, o);
-      dump += " " + dir + "/" + name + " " + dir + "/o_" + name;
-      written.emplace_back(name, v);
+      written.add(std::string("ours_") + fixtures::kind_name(k) + (c == TS::Volume_compression::none ? "" : "_z") + ".tif", v, o);
     }
-  TS::Scalar_volume flat;
-  flat.dimension = 2;
-  flat.size = {{7, 3, 1}};
-  flat.values = fixtures::pattern(fixtures::Kind::uint16, 21);
-  flat.source_type = "uint16";
-  TS::write_volume(dir + "/flat.tif", flat);
-  dump += " " + dir + "/flat.tif " + dir + "/o_flat.tif";
-  written.emplace_back("flat.tif", flat);
-  run_oracle(dir, "dump-tiff" + dump);
-  for(const auto& [name, v] : written) {
+  written.add("flat.tif", flat_volume(fixtures::Kind::uint16));
+  run_oracle(dir, "dump-tiff" + written.dump);
+  for(const auto& [name, v] : written.files) {
     INFO(name);
     const TS::Scalar_volume file = TS::read_volume(dir + "/o_" + name + ".npy");
     REQUIRE(file.size == v.size);

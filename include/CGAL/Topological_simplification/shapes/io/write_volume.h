@@ -77,22 +77,35 @@ inline Volume_write_report write_volume(const std::string& path, const Scalar_vo
                                          ".hdr .hdr.gz .tif .tiff");
     }
     check_volume_to_write(path, volume);
-    if(format == "nrrd")
-      return write_nrrd(path, volume, options);
-    if(format == "metaimage" || format == "mha" || format == "mhd")
-      return write_metaimage(path, volume, options);
-    if(format == "npy")
-      return write_npy(path, volume, options);
-    if(format == "mrc" || format == "ccp4")
-      return write_mrc(path, volume, options);
-    if(format == "vti")
-      return write_vti(path, volume, options);
-    if(format == "vtk")
-      return write_vtk(path, volume, options);
-    if(format == "nifti" || format == "nii")
-      return write_nifti(path, volume, options);
-    if(format == "tiff" || format == "tif")
-      return write_tiff(path, volume, options);
+    // Each format: its writer and what it holds (origin, spacing, direction, 2D, NIfTI metadata).
+    struct Writer
+    {
+      const char* format;
+      Volume_write_report (*write)(const std::string&, const Scalar_volume&, const Volume_write_options&);
+      Format_holds holds;
+    };
+    static const Writer writers[] = {{"nrrd", write_nrrd, {}},
+                                     {"metaimage", write_metaimage, {}},
+                                     {"npy", write_npy, {false, false, false, true, false}},
+                                     {"mrc", write_mrc, {true, true, false, false, false}},
+                                     {"vti", write_vti, {}},
+                                     {"vtk", write_vtk, {true, true, false, false, false}},
+                                     {"nifti", write_nifti, {true, true, true, true, true}},
+                                     {"tiff", write_tiff, {false, true, false, true, false}}};
+    if(format == "mha" || format == "mhd")
+      format = "metaimage";
+    else if(format == "ccp4")
+      format = "mrc";
+    else if(format == "nii")
+      format = "nifti";
+    else if(format == "tif")
+      format = "tiff";
+    for(const Writer& w : writers)
+      if(format == w.format) {
+        Volume_write_report r = w.write(path, volume, options);
+        note_lost(r, volume, w.holds);
+        return r;
+      }
     throw Volume_write_error(path, "unknown format option " + shown(options.format) +
                                      " (nrrd, metaimage, npy, mrc, vti, vtk, nifti or tiff expected)");
   } catch(const std::bad_alloc&) {

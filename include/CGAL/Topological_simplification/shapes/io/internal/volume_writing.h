@@ -88,12 +88,32 @@ inline std::string file_name(const std::string& path) { return std::filesystem::
 // Whether to compress: LZW is TIFF's, other formats deflate instead.
 inline bool compressed(const Volume_write_options& o) { return o.compression != Volume_compression::none; }
 
-// What a format that holds only some of the geometry drops from `v`.
+// A header and then the samples `payload(file)` writes: after the header in
+// its file, or in the detached file `data` when that is another file.
+template <class Payload>
+void write_header_and_samples(Volume_write_report& r, const std::string& path, const std::string& header,
+                              const std::string& data, Payload&& payload)
+{
+  Output_file out(path);
+  out.write(header);
+  r.files.push_back(path);
+  if(data != path) {
+    Output_file samples(data);
+    payload(samples);
+    samples.close();
+    r.files.push_back(data);
+  } else
+    payload(out);
+  out.close();
+}
+
+// What a format holds of a volume besides its values.
 struct Format_holds
 {
   bool origin = true, spacing = true, direction = true, two_d = false, nifti = false;
 };
 
+// The report's list of what `holds` drops from `v`.
 inline void note_lost(Volume_write_report& r, const Scalar_volume& v, const Format_holds& holds)
 {
   if(!holds.origin && v.origin != std::array<double, 3>{{0, 0, 0}})

@@ -46,23 +46,12 @@ inline Volume_write_report write_metaimage(const std::string& path, const Scalar
        "\nElementSpacing = " + numbers_text(v.spacing.data(), 3) + "\nDimSize = " + std::to_string(v.size[0]) + " " +
        std::to_string(v.size[1]) + " " + std::to_string(v.size[2]) + "\nElementType = " + names[int(l.type)] +
        "\nElementDataFile = " + (detached ? file_name(data) : std::string("LOCAL")) + "\n";
-  Output_file header(path);
-  header.write(h);
-  r.files.push_back(path);
-  std::optional<Output_file> detached_file;
-  if(detached) {
-    detached_file.emplace(data);
-    r.files.push_back(data);
-  }
-  Output_file& samples = detached ? *detached_file : header;
-  if(zlib)
-    samples.write(z.data(), z.size());
-  else
-    write_payload(samples, v, l, false);
-  if(detached)
-    detached_file->close();
-  header.close();
-  note_lost(r, v, Format_holds{});
+  write_header_and_samples(r, path, h, data, [&](Output_file& f) {
+    if(zlib)
+      f.write(z.data(), z.size());
+    else
+      write_payload(f, v, l, false);
+  });
   return r;
 }
 

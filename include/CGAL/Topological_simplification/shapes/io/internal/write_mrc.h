@@ -76,14 +76,8 @@ inline Volume_write_report write_mrc(const std::string& path, const Scalar_volum
   word(55, 1);
   const char label[] = "Written by Topological_simplification";
   std::memcpy(h + 224, label, sizeof(label) - 1);
-  Output_file out(path);
-  out.write(h, sizeof h);
-  write_payload(out, v, l, false);
-  out.close();
-  r.files.push_back(path);
-  Format_holds holds;
-  holds.direction = false;
-  note_lost(r, v, holds);
+  write_header_and_samples(r, path, std::string(reinterpret_cast<const char*>(h), sizeof h), path,
+                           [&](Output_file& f) { write_payload(f, v, l, false); });
   return r;
 }
 

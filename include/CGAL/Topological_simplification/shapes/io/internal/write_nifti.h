@@ -193,9 +193,6 @@ inline Volume_write_report write_nifti(const std::string& path, const Scalar_vol
     r.files.push_back(data_path);
   }
   out.close();
-  Format_holds holds;
-  holds.two_d = holds.nifti = true;
-  note_lost(r, v, holds);
   return r;
 }
 

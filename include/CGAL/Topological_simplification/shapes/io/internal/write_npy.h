@@ -45,15 +45,7 @@ inline Volume_write_report write_npy(const std::string& path, const Scalar_volum
   unsigned char length[4];
   store_in_order(length, std::uint32_t(dict.size()), false);
   head.append(reinterpret_cast<const char*>(length), v2 ? 4 : 2);
-  Output_file out(path);
-  out.write(head + dict);
-  write_payload(out, v, l, false);
-  out.close();
-  r.files.push_back(path);
-  Format_holds holds;
-  holds.origin = holds.spacing = holds.direction = false;
-  holds.two_d = true;
-  note_lost(r, v, holds);
+  write_header_and_samples(r, path, head + dict, path, [&](Output_file& f) { write_payload(f, v, l, false); });
   return r;
 }
 

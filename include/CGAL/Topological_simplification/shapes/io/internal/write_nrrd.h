@@ -45,18 +45,7 @@ inline Volume_write_report write_nrrd(const std::string& path, const Scalar_volu
   if(detached)
     h += "data file: " + file_name(data) + "\n";
   h += "\n";
-  Output_file header(path);
-  header.write(h);
-  r.files.push_back(path);
-  if(detached) {
-    Output_file samples(data);
-    write_payload(samples, v, l, gzip, true);
-    samples.close();
-    r.files.push_back(data);
-  } else
-    write_payload(header, v, l, gzip, true);
-  header.close();
-  note_lost(r, v, Format_holds{});
+  write_header_and_samples(r, path, h, data, [&](Output_file& f) { write_payload(f, v, l, gzip, true); });
   return r;
 }
 

@@ -142,10 +142,6 @@ inline Volume_write_report write_tiff(const std::string& path, const Scalar_volu
                                                                                    : COMPRESSION_NONE;
   Tiff_writer(path, v, l, compression)();
   r.files.push_back(path);
-  Format_holds holds;
-  holds.origin = holds.direction = false;
-  holds.two_d = true;
-  note_lost(r, v, holds);
   return r;
 }
 

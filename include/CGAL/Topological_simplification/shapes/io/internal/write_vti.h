@@ -72,21 +72,18 @@ inline Volume_write_report write_vti(const std::string& path, const Scalar_volum
                   "        <DataArray type=\"" + names[int(l.type)] +
                   "\" Name=\"values\" format=\"appended\" offset=\"0\"/>\n      </PointData>\n    </Piece>\n"
                   "  </ImageData>\n  <AppendedData encoding=\"raw\">\n   _";
-  Output_file out(path);
-  out.write(x);
-  if(zlib) {
-    const std::vector<unsigned char> b = vti_blocks(path, v, l);
-    out.write(b.data(), b.size());
-  } else {
-    unsigned char count[8];
-    store_in_order(count, std::uint64_t(v.number_of_voxels() * sample_type_size(l.type)), false);
-    out.write(count, 8);
-    write_payload(out, v, l, false);
-  }
-  out.write("\n  </AppendedData>\n</VTKFile>\n");
-  out.close();
-  r.files.push_back(path);
-  note_lost(r, v, Format_holds{});
+  write_header_and_samples(r, path, x, path, [&](Output_file& f) {
+    if(zlib) {
+      const std::vector<unsigned char> b = vti_blocks(path, v, l);
+      f.write(b.data(), b.size());
+    } else {
+      unsigned char count[8];
+      store_in_order(count, std::uint64_t(v.number_of_voxels() * sample_type_size(l.type)), false);
+      f.write(count, 8);
+      write_payload(f, v, l, false);
+    }
+    f.write("\n  </AppendedData>\n</VTKFile>\n");
+  });
   return r;
 }
 

@@ -21,25 +21,18 @@ inline Volume_write_report write_vtk(const std::string& path, const Scalar_volum
   Volume_write_report r;
   static const char* names[] = {"char", "unsigned_char", "short", "unsigned_short", "int", "unsigned_int",
                                 "vtktypeint64", "vtktypeuint64", "", "float", "double"};
-  const Sample_layout l{choose_sample_type(path, v, o,
-                                           all_but_float16(),
-                                           "legacy VTK"),
-                        Byte_order::big};
+  const Sample_layout l{choose_sample_type(path, v, o, all_but_float16(), "legacy VTK"), Byte_order::big};
   r.type = l.type;
-  const std::string dims = std::to_string(v.size[0]) + " " + std::to_string(v.size[1]) + " " + std::to_string(v.size[2]);
-  Output_file out(path);
-  out.write("# vtk DataFile Version 3.0\nWritten by Topological_simplification\nBINARY\nDATASET STRUCTURED_POINTS\n"
-            "DIMENSIONS " + dims + "\nSPACING " + number_text(v.spacing[0]) + " " + number_text(v.spacing[1]) + " " +
-            number_text(v.spacing[2]) + "\nORIGIN " + number_text(v.origin[0]) + " " + number_text(v.origin[1]) + " " +
-            number_text(v.origin[2]) + "\nPOINT_DATA " + std::to_string(v.number_of_voxels()) + "\nSCALARS values " +
-            names[int(l.type)] + " 1\nLOOKUP_TABLE default\n");
-  write_payload(out, v, l, false);
-  out.write("\n");
-  out.close();
-  r.files.push_back(path);
-  Format_holds holds;
-  holds.direction = false;
-  note_lost(r, v, holds);
+  const std::string header =
+    "# vtk DataFile Version 3.0\nWritten by Topological_simplification\nBINARY\nDATASET STRUCTURED_POINTS\n"
+    "DIMENSIONS " + std::to_string(v.size[0]) + " " + std::to_string(v.size[1]) + " " + std::to_string(v.size[2]) +
+    "\nSPACING " + numbers_text(v.spacing.data(), 3) + "\nORIGIN " + numbers_text(v.origin.data(), 3) +
+    "\nPOINT_DATA " + std::to_string(v.number_of_voxels()) + "\nSCALARS values " + names[int(l.type)] +
+    " 1\nLOOKUP_TABLE default\n";
+  write_header_and_samples(r, path, header, path, [&](Output_file& f) {
+    write_payload(f, v, l, false);
+    f.write("\n");
+  });
   return r;
 }
 
