@@ -26,6 +26,20 @@
 namespace CGAL {
 namespace Topological_simplification {
 
+namespace internal {
+namespace io {
+
+// The first bytes of a TIFF file: little- or big-endian, classic or BigTIFF.
+inline bool is_tiff_magic(const std::string& head)
+{
+  const std::string m = head.substr(0, 4);
+  return m == std::string("II*\0", 4) || m == std::string("MM\0*", 4) || m == std::string("II+\0", 4) ||
+         m == std::string("MM\0+", 4);
+}
+
+} // namespace io
+} // namespace internal
+
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Reads a scalar volume, choosing the reader by `options.format`, else by extension:
 /// `.nrrd`/`.nhdr` NRRD, `.mha`/`.mhd` MetaImage, `.npy` NumPy, `.mrc`/`.map`/`.ccp4`/`.mrcs`
@@ -84,8 +98,7 @@ inline Scalar_volume read_volume(const std::string& path, const Volume_read_opti
         else if(head.size() >= 348 && (head.compare(344, 4, std::string("n+1\0", 4)) == 0 ||
                                        head.compare(4, 4, std::string("n+2\0", 4)) == 0))
           format = "nifti";
-        else if(head.compare(0, 4, "II*\0") == 0 || head.compare(0, 4, "MM\0*") == 0 ||
-                head.compare(0, 4, "II+\0") == 0 || head.compare(0, 4, "MM\0+") == 0)
+        else if(is_tiff_magic(head))
           format = "tiff";
         else
           file.fail("unknown volume format (extension " + shown(ext) +
