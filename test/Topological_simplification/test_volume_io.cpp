@@ -1249,7 +1249,7 @@ TEST_CASE("RAW: bad inputs and missing options", "[io]")
   fixtures::write_file(join(dir, "n.raw"), std::string(96, '\0') + std::string("\0\0\xc0\x7f", 4));
   check_error(join(dir, "n.raw"), "(4,4,0) is NaN", o);
   check_error(join(dir, "missing.raw"), "file not found", o);
-  o.format = "tiff";
+  o.format = "jpeg"; // (tiff is a format now)
   check_error(join(dir, "n.raw"), "unknown format option", o);
   CHECK_FALSE(TS::sample_type_from_name("uint12"));
   // Options from their command-line spellings.
