@@ -19,7 +19,10 @@ set(toposimp_test_sources
   test_simplify_mesh.cpp
   test_simplicial_complexes.cpp
   test_triangulation_meshes.cpp
-  test_volume_io.cpp)
+  test_volume_formats.cpp
+  test_volume_io.cpp
+  test_volume_oracles.cpp
+  test_volume_writers.cpp)
 if(TOPOSIMP_HAS_TETGEN)
   list(APPEND toposimp_test_sources test_tetrahedral.cpp) # the tetrahedral mesh route
 endif()
