@@ -11,6 +11,7 @@
 
 #include <CGAL/Topological_simplification/huge_page_allocation.h> // this program's operator new: large arrays on huge pages
 #include <CGAL/Topological_simplification/persistence/Persistence_diagram_svg.h>
+#include <CGAL/Topological_simplification/shapes/io/file_formats.h>
 #include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
@@ -292,8 +293,7 @@ void complete_and_check(Options& opt, bool demo)
     throw TS::Invalid_input("say what to keep: --target B0,B1,B2, --keep-persistence T or --keep-percent P "
                             "(or --analyze)");
   if(!opt.output.empty()) {
-    const std::string ext = TS::internal::lower_extension(opt.output);
-    if(ext != ".ply" && ext != ".off" && ext != ".obj" && ext != ".stl")
+    if(TS::mesh_format_of(opt.output).empty())
       throw TS::Invalid_input("-o " + opt.output + ": unknown mesh extension (use .ply, .off, .obj or .stl)");
   }
   if(!std::isfinite(opt.iso))
@@ -443,8 +443,7 @@ Run run_pipeline(const Options& opt, const CLI::App& app, const Say& say)
   TS::Volume_read_options ropt; // checked first, whatever the input
   if(!opt.raw_dims.empty() || !opt.raw_type.empty())
     ropt = TS::raw_read_options(opt.raw_dims, opt.raw_type, opt.raw_endian);
-  const std::string ext = run.demo ? std::string() : TS::internal::lower_extension(opt.input);
-  run.mesh_input = ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
+  run.mesh_input = !run.demo && !TS::mesh_format_of(opt.input).empty();
   if(run.mesh_input)
     run_on_mesh(opt, app, sopt, say, run);
   else

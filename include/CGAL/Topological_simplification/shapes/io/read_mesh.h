@@ -18,6 +18,7 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_MESH_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_READ_MESH_H
 
+#include <CGAL/Topological_simplification/shapes/io/file_formats.h>
 #include <CGAL/Topological_simplification/shapes/io/Mesh_read_report.h>
 #include <CGAL/Topological_simplification/shapes/io/Triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/text.h>
@@ -49,10 +50,12 @@ namespace Topological_simplification {
 /// coordinate, or a file without faces.
 inline Triangle_soup read_mesh(const std::string& path, Mesh_read_report* report = nullptr)
 {
-  const std::string dotted = internal::io::lower_extension(path);
-  const std::string ext = dotted.empty() ? dotted : dotted.substr(1);
-  if(ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
-    throw Mesh_read_error(path, "unknown mesh extension \"" + ext + "\" (expected .off, .obj, .ply or .stl)");
+  const std::string ext = mesh_format_of(path);
+  if(ext.empty()) {
+    const std::string dotted = internal::io::lower_extension(path);
+    throw Mesh_read_error(path, "unknown mesh extension \"" + (dotted.empty() ? dotted : dotted.substr(1)) +
+                                  "\" (expected .off, .obj, .ply or .stl)");
+  }
   std::ifstream f(path, std::ios::binary);
   if(!f)
     throw Mesh_read_error(path, "cannot open the file");

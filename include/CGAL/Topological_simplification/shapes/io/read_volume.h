@@ -9,6 +9,7 @@
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/input_file.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/text.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_formats.h>
 #include <CGAL/Topological_simplification/shapes/io/read_metaimage.h>
 #include <CGAL/Topological_simplification/shapes/io/read_mrc.h>
 #include <CGAL/Topological_simplification/shapes/io/read_nifti.h>
@@ -20,8 +21,8 @@
 #include <CGAL/Topological_simplification/shapes/io/read_vti.h>
 #include <CGAL/Topological_simplification/shapes/io/read_vtk.h>
 
-#include <new>
 #include <string>
+#include <utility>
 
 namespace CGAL {
 namespace Topological_simplification {
@@ -35,6 +36,35 @@ inline bool is_tiff_magic(const std::string& head)
   const std::string m = head.substr(0, 4);
   return m == std::string("II*\0", 4) || m == std::string("MM\0*", 4) || m == std::string("II+\0", 4) ||
          m == std::string("MM\0+", 4);
+}
+
+// The format of a file whose extension names none, by its first bytes.
+// \throws Volume_read_error when they match no format.
+inline std::string volume_format_of_content(const std::string& path)
+{
+  Input_file file(path);
+  const std::string head = file.read_prefix(1024);
+  if(head.compare(0, 7, "NRRD000") == 0)
+    return "nrrd";
+  if(head.compare(0, 6, "\x93NUMPY") == 0)
+    return "npy";
+  if(lowercase(head.substr(0, 14)) == "# vtk datafile")
+    return "vtk";
+  if(head.find("<VTKFile") != std::string::npos && head.find("\"ImageData\"") != std::string::npos)
+    return "vti";
+  if(head.compare(0, 6, "11111\n") == 0 || head.compare(0, 7, "11111\r\n") == 0)
+    return "slc";
+  if(head.size() == 1024 && head.compare(208, 3, "MAP") == 0)
+    return "mrc";
+  if(head.size() >= 348 &&
+     (head.compare(344, 4, std::string("n+1\0", 4)) == 0 || head.compare(4, 4, std::string("n+2\0", 4)) == 0))
+    return "nifti";
+  if(is_tiff_magic(head))
+    return "tiff";
+  file.fail("unknown volume format (extension " + shown(lower_extension(path)) +
+            "); known: .nrrd .nhdr .mha .mhd .npy .mrc .map .ccp4 .vtk .vti .nii .nii.gz .hdr .img .tif "
+            ".tiff .slc .raw");
+  return "";
 }
 
 } // namespace io
@@ -56,83 +86,24 @@ inline bool is_tiff_magic(const std::string& head)
 inline Scalar_volume read_volume(const std::string& path, const Volume_read_options& options = {})
 {
   using namespace internal::io;
-  try {
-    std::string format = lowercase(options.format);
+  return naming_memory_errors<Volume_read_error>(path, "read the volume", [&]() {
+    std::string format = volume_format_name(options.format);
     if(format.empty()) {
-      const std::string ext = lower_extension(path), nifti_ext = nifti_stem(path).second;
-      if(nifti_ext == ".nii" || nifti_ext == ".hdr" || nifti_ext == ".img")
-        format = "nifti";
-      else if(ext == ".tif" || ext == ".tiff")
-        format = "tiff";
-      else if(ext == ".nrrd" || ext == ".nhdr")
-        format = "nrrd";
-      else if(ext == ".mha" || ext == ".mhd")
-        format = "metaimage";
-      else if(ext == ".npy")
-        format = "npy";
-      else if(ext == ".mrc" || ext == ".map" || ext == ".ccp4" || ext == ".mrcs")
-        format = "mrc";
-      else if(ext == ".vtk")
-        format = "vtk";
-      else if(ext == ".vti")
-        format = "vti";
-      else if(ext == ".slc")
-        format = "slc";
-      else if(ext == ".raw" || options.raw_type)
-        format = "raw";
-      else {
-        Input_file file(path);
-        const std::string head = file.read_prefix(1024);
-        if(head.compare(0, 7, "NRRD000") == 0)
-          format = "nrrd";
-        else if(head.compare(0, 6, "\x93NUMPY") == 0)
-          format = "npy";
-        else if(lowercase(head.substr(0, 14)) == "# vtk datafile")
-          format = "vtk";
-        else if(head.find("<VTKFile") != std::string::npos && head.find("\"ImageData\"") != std::string::npos)
-          format = "vti";
-        else if(head.compare(0, 6, "11111\n") == 0 || head.compare(0, 7, "11111\r\n") == 0)
-          format = "slc";
-        else if(head.size() == 1024 && head.compare(208, 3, "MAP") == 0)
-          format = "mrc";
-        else if(head.size() >= 348 && (head.compare(344, 4, std::string("n+1\0", 4)) == 0 ||
-                                       head.compare(4, 4, std::string("n+2\0", 4)) == 0))
-          format = "nifti";
-        else if(is_tiff_magic(head))
-          format = "tiff";
-        else
-          file.fail("unknown volume format (extension " + shown(ext) +
-                    "); known: .nrrd .nhdr .mha .mhd .npy .mrc .map .ccp4 .vtk .vti .nii .nii.gz .hdr .img .tif "
-                    ".tiff .slc .raw");
-      }
+      format = volume_format_of_extension(path);
+      if(format.empty())
+        format = options.raw_type ? "raw" : volume_format_of_content(path);
     }
-    if(format == "nrrd")
-      return read_nrrd(path, options);
-    if(format == "metaimage" || format == "mha" || format == "mhd")
-      return read_metaimage(path, options);
-    if(format == "npy")
-      return read_npy(path, options);
-    if(format == "mrc" || format == "ccp4")
-      return read_mrc(path, options);
-    if(format == "vtk")
-      return read_vtk(path, options);
-    if(format == "vti")
-      return read_vti(path, options);
-    if(format == "nifti" || format == "nii")
-      return read_nifti(path, options);
-    if(format == "tiff" || format == "tif")
-      return read_tiff(path, options);
-    if(format == "slc")
-      return read_slc(path, options);
-    if(format == "raw")
-      return read_raw(path, options);
+    using Reader = Scalar_volume (*)(const std::string&, const Volume_read_options&);
+    static const std::pair<const char*, Reader> readers[] = {
+      {"nrrd", read_nrrd}, {"metaimage", read_metaimage}, {"npy", read_npy},     {"mrc", read_mrc},
+      {"vtk", read_vtk},   {"vti", read_vti},             {"nifti", read_nifti}, {"tiff", read_tiff},
+      {"slc", read_slc},   {"raw", read_raw}};
+    for(const auto& r : readers)
+      if(format == r.first)
+        return r.second(path, options);
     throw Volume_read_error(path, "unknown format option " + shown(options.format) +
                                     " (nrrd, metaimage, npy, mrc, vtk, vti, nifti, tiff, slc or raw expected)");
-  } catch(const std::bad_alloc&) {
-    throw Volume_read_error(path, "not enough memory to read the volume");
-  } catch(const std::length_error&) {
-    throw Volume_read_error(path, "the volume is too large for this machine");
-  }
+  });
 }
 
 } // namespace Topological_simplification

@@ -19,6 +19,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_WRITE_MESH_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/shapes/io/file_formats.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/bytes.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/text.h>
 
@@ -239,7 +240,7 @@ void write_mesh(const std::string& path, const CGAL::Surface_mesh<Point>& mesh,
 {
   using namespace internal::io;
   const std::string ext = lower_extension(path);
-  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+  if(mesh_format_of(path).empty())
     throw Invalid_input("write_mesh: unknown extension '" + ext + "' of '" + path +
                         "'; use .off, .obj, .ply or .stl");
   const Mesh_to_write m = mesh_to_write(path, mesh);

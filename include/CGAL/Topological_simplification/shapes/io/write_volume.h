@@ -11,6 +11,7 @@
 #include <CGAL/Topological_simplification/shapes/io/internal/nifti_header.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/sample_encoding.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/text.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/volume_formats.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/write_metaimage.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/write_mrc.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/write_nifti.h>
@@ -20,8 +21,6 @@
 #include <CGAL/Topological_simplification/shapes/io/internal/write_vti.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/write_vtk.h>
 
-#include <new>
-#include <stdexcept>
 #include <string>
 
 namespace CGAL {
@@ -51,28 +50,12 @@ inline Volume_write_report write_volume(const std::string& path, const Scalar_vo
                                         const Volume_write_options& options = {})
 {
   using namespace internal::io;
-  try {
-    std::string format = lowercase(options.format);
+  return naming_memory_errors<Volume_write_error>(path, "write the volume", [&]() {
+    std::string format = volume_format_name(options.format);
     if(format.empty()) {
-      const std::string ext = nifti_stem(path).second, last = lower_extension(path);
-      if(last == ".nrrd" || last == ".nhdr")
-        format = "nrrd";
-      else if(last == ".mha" || last == ".mhd")
-        format = "metaimage";
-      else if(last == ".npy")
-        format = "npy";
-      else if(last == ".mrc" || last == ".map" || last == ".ccp4" || last == ".mrcs")
-        format = "mrc";
-      else if(last == ".vti")
-        format = "vti";
-      else if(last == ".vtk")
-        format = "vtk";
-      else if(ext == ".nii" || ext == ".hdr" || ext == ".img")
-        format = "nifti";
-      else if(last == ".tif" || last == ".tiff")
-        format = "tiff";
-      else
-        throw Volume_write_error(path, "unknown volume format (extension " + shown(last) +
+      format = volume_format_of_extension(path);
+      if(format.empty() || format == "slc" || format == "raw") // read, not written
+        throw Volume_write_error(path, "unknown volume format (extension " + shown(lower_extension(path)) +
                                          "); known: .nrrd .nhdr .mha .mhd .npy .mrc .map .vti .vtk .nii .nii.gz "
                                          ".hdr .hdr.gz .tif .tiff");
     }
@@ -92,14 +75,6 @@ inline Volume_write_report write_volume(const std::string& path, const Scalar_vo
                                      {"vtk", write_vtk, {true, true, false, false, false}},
                                      {"nifti", write_nifti, {true, true, true, true, true}},
                                      {"tiff", write_tiff, {false, true, false, true, false}}};
-    if(format == "mha" || format == "mhd")
-      format = "metaimage";
-    else if(format == "ccp4")
-      format = "mrc";
-    else if(format == "nii")
-      format = "nifti";
-    else if(format == "tif")
-      format = "tiff";
     for(const Writer& w : writers)
       if(format == w.format) {
         Volume_write_report r = w.write(path, volume, options);
@@ -108,11 +83,7 @@ inline Volume_write_report write_volume(const std::string& path, const Scalar_vo
       }
     throw Volume_write_error(path, "unknown format option " + shown(options.format) +
                                      " (nrrd, metaimage, npy, mrc, vti, vtk, nifti or tiff expected)");
-  } catch(const std::bad_alloc&) {
-    throw Volume_write_error(path, "not enough memory to write the volume");
-  } catch(const std::length_error&) {
-    throw Volume_write_error(path, "the volume is too large for this machine");
-  }
+  });
 }
 
 } // namespace Topological_simplification

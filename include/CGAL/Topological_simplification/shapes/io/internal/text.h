@@ -155,9 +155,6 @@ inline std::string number_text(double x)
 
 } // namespace io
 
-// The tools choose between mesh and volume input with it.
-using io::lower_extension;
-
 } // namespace internal
 } // namespace Topological_simplification
 } // namespace CGAL
