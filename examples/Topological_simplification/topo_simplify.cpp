@@ -298,6 +298,9 @@ void complete_and_check(Options& opt, bool demo)
   }
   if(!std::isfinite(opt.iso))
     throw TS::Invalid_input("--iso: the iso value must be a finite number");
+  if(opt.complex == "tetrahedral" && !TS::has_tetrahedral_mesh_route())
+    throw TS::Invalid_input("--complex tetrahedral: this topo_simplify was built without TetGen; use --complex "
+                            "cubical");
   for(const std::string* f : {&opt.output, &opt.report, &opt.diagram, &opt.pairs})
     check_writable(*f);
 }

@@ -969,6 +969,6 @@ TEST_CASE("topo_simplify: the default mesh complex, with and without TetGen", "[
     INFO(r.err);
     CHECK(r.exit_code == 2);
     CHECK(count_lines(r.err) == 1);
-    CHECK_THAT(r.err, Catch::Contains("torus.off") && Catch::Contains("TetGen"));
+    CHECK_THAT(r.err, Catch::Contains("--complex tetrahedral") && Catch::Contains("TetGen"));
   }
 }
