@@ -12,6 +12,14 @@
 // to a third of the time of a mesh or volume run. It changes nothing where
 // the kernel refuses (THP "never") or outside Linux, and it is what glibc's
 // `GLIBC_TUNABLES=glibc.malloc.hugetlb=1` does for the whole process.
+//
+// With glibc it also fixes malloc's mmap threshold at the same 4 MiB: by
+// default glibc raises that threshold after the first large free (up to 32
+// MiB), and arrays below it then come from the arena of the thread that
+// asks, where they stay resident after they are freed. The phases that run
+// on two threads allocate such arrays on both, so the peak resident memory
+// depended on which thread allocated what (all of Step 2 at 192^3: 1.26 to
+// 1.31 GB by default, 1.21 GB with the fixed threshold, in the same time).
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_HUGE_PAGE_ALLOCATION_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_HUGE_PAGE_ALLOCATION_H
@@ -23,6 +31,9 @@
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#endif
+#if defined(__GLIBC__)
+#include <malloc.h>
 #endif
 
 namespace CGAL {
@@ -56,6 +67,12 @@ inline void* allocate_with_huge_pages(std::size_t n) noexcept
 #endif
   return p;
 }
+
+#if defined(__GLIBC__)
+// Large arrays from mmap, returned to the system when freed (see the top of
+// this header); set before main() runs.
+inline const bool large_arrays_mapped = mallopt(M_MMAP_THRESHOLD, int(huge_allocation_threshold)) == 1;
+#endif
 
 inline void* allocate_or_throw(std::size_t n)
 {
