@@ -12,6 +12,7 @@
 
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 #include <CGAL/Topological_simplification/shapes/Contouring_options.h>
+#include <CGAL/Topological_simplification/shapes/Simplified_voxels.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 #include <CGAL/Topological_simplification/simplification/Simplification_result.h>
 #include <CGAL/Topological_simplification/simplification/Target.h>
@@ -62,6 +63,9 @@ struct Shape_simplification_options
   std::size_t max_iterations = 1000;          ///< of Algorithm 1
   bool simplify = true;                       ///< false: only the input's persistence (analysis)
   bool contour = true;                        ///< extract and check the mesh
+  /// `simplify_volume()` only: also give the simplified shape as voxels
+  /// (`Volume_simplification_result::voxels`), counted and checked.
+  bool voxels = false;
   /// Called with a line of progress at the end of each phase.
   std::function<void(const std::string&)> progress;
 };
@@ -115,6 +119,15 @@ struct Shape_simplification_result
 struct Volume_simplification_result : Shape_simplification_result
 {
   std::array<std::uint64_t, 3> grid{{0, 0, 0}}; ///< vertices per axis of the padded grid
+  /// The simplified shape as voxels, when `Shape_simplification_options::voxels` asked for it.
+  Simplified_voxels voxels;
+
+  /// `Shape_simplification_result::success()`, and the voxels, when computed,
+  /// have the Betti numbers of the simplified shape.
+  bool success() const
+  {
+    return Shape_simplification_result::success() && (voxels.grid == Simplified_voxels::Grid::none || voxels.matches);
+  }
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes

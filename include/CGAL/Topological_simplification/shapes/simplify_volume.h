@@ -15,6 +15,7 @@
 #include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
 #include <CGAL/Topological_simplification/shapes/internal/shape_pipeline.h>
+#include <CGAL/Topological_simplification/shapes/internal/voxels_of_shape.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -90,6 +91,13 @@ void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_se
       to_world_frame(volume, out.mesh);
     return std::to_string(out.contouring.vertices) + " vertices, " + std::to_string(out.contouring.faces) + " faces" +
            (rotated ? ", mapped to the volume's frame" : "");
+  },
+  [&](const Simplification_result<Index>& s) {
+    if(!opt.voxels)
+      return;
+    r.voxels = Voxels_of_shape<Index>(K, values, level_set, s, r.betti)();
+    log.end_phase("voxels", r.voxels.attempts.back() + ", " + std::to_string(r.voxels.voxels_cut) + " voxels cut, " +
+                              std::to_string(r.voxels.voxels_filled) + " filled");
   });
 }
 

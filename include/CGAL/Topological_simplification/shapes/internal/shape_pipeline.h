@@ -97,6 +97,8 @@ void with_index_type(std::uint64_t cells, Run run)
 // `contour(filtration, contouring_options, f, result)` extracts the mesh
 // into result.mesh, fills result.contouring and returns the detail of the
 // "contouring" phase; f is value - iso (or iso - value), negative inside.
+// `after_step_2(simplification_result)`, when given, sees Step 2's result
+// before Step 3 (the volume pipeline makes its voxels from it).
 template <class Index, class Complex, class Measure>
 class Shape_pipeline
 {
@@ -109,8 +111,8 @@ public:
     : K_(K), values_(values), level_set_(level_set), opt_(options), measure_(measure), r_(r), log_(log)
   {}
 
-  template <class Contour>
-  void operator()(Contour&& contour)
+  template <class Contour, class After_step_2 = Ignore>
+  void operator()(Contour&& contour, After_step_2 after_step_2 = After_step_2())
   {
     Filtration<Index> F = filtration();
     if(!opt_.simplify) {
@@ -118,6 +120,7 @@ public:
       return;
     }
     const Simplification_result<Index> s = simplification(std::move(F));
+    after_step_2(s);
     if(!opt_.contour)
       return;
     contouring(s, contour);

@@ -1,0 +1,93 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The simplified shape of a volume as voxels, what simplify_volume() gives
+// in its result when asked (`Shape_simplification_options::voxels`), and
+// the volume to write of it.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_SIMPLIFIED_VOXELS_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_SIMPLIFIED_VOXELS_H
+
+#include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_simplification {
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The simplified shape of a volume as voxels (`Volume_simplification_result::voxels`).
+struct Simplified_voxels
+{
+  /// How the voxels were obtained.
+  enum class Grid
+  {
+    none,   ///< not computed
+    input,  ///< on the input grid, with the input's frame
+    doubled ///< one voxel per cell of the padded grid's complex, spacing halved (see `origin_offset`)
+  };
+  Grid grid = Grid::none;                        ///< which grid
+  std::array<std::uint64_t, 3> size{{0, 0, 0}};  ///< voxels per axis
+  /// The position of voxel (0,0,0) in input voxel units: 0 on the input grid
+  /// and on a doubled grid that holds the input's voxels, -1 when the
+  /// doubled grid also holds the padding (a fill went beyond the border).
+  double origin_offset = 0;
+  std::vector<std::uint8_t> inside;              ///< 1 in the simplified shape, x fastest
+  /// Per voxel: 0 unchanged, 1 cut (left the shape), 2 filled (joined it).
+  std::vector<std::uint8_t> changes;
+  std::size_t voxels_cut = 0;                    ///< voxels with change 1
+  std::size_t voxels_filled = 0;                 ///< voxels with change 2
+  /// Cells that the input-grid voxels of the simplified shape would hold
+  /// beyond it (with all their vertices in it), before any voxel was removed.
+  std::size_t extra_cells = 0;
+  std::size_t voxels_removed = 0;                ///< voxels removed to drop extra cells (steps 2 and 3)
+  std::array<std::size_t, 3> betti{{0, 0, 0}};   ///< counted from `inside` (`voxel_betti_numbers()`)
+  bool matches = false;                          ///< `betti` equals the simplified shape's
+  /// The attempts, in order, e.g. "input grid: 12 extra cells", "removed 5 voxels: (1, 1, 0)".
+  std::vector<std::string> attempts;
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The volume to write for `voxels` of a run on `input`: its values
+/// (`inside`, or `changes` when `changes` is true) as uint8 samples in the
+/// input's frame. On the input grid that is the input's origin, spacing,
+/// direction and NIfTI metadata (without its value scaling); on the doubled
+/// grid the spacing is halved, the origin moves by `origin_offset` input
+/// voxels and the NIfTI metadata is dropped (its matrices are the input
+/// grid's), so the writer derives qform and sform from the frame.
+inline Scalar_volume simplified_voxel_volume(const Scalar_volume& input, const Simplified_voxels& voxels,
+                                             bool changes = false)
+{
+  Scalar_volume out;
+  out.dimension = 3;
+  out.size = voxels.size;
+  out.direction = input.direction;
+  out.spacing = input.spacing;
+  out.origin = input.origin;
+  const bool doubled = voxels.grid == Simplified_voxels::Grid::doubled;
+  if(doubled) {
+    std::array<double, 3> shift;
+    for(int a = 0; a < 3; ++a) {
+      shift[std::size_t(a)] = voxels.origin_offset * input.spacing[std::size_t(a)];
+      out.spacing[std::size_t(a)] = input.spacing[std::size_t(a)] / 2;
+    }
+    for(int r = 0; r < 3; ++r)
+      for(int c = 0; c < 3; ++c)
+        out.origin[std::size_t(r)] += input.direction[std::size_t(3 * r + c)] * shift[std::size_t(c)];
+  } else if(input.nifti) {
+    out.nifti = input.nifti;
+    out.nifti->scl_slope = out.nifti->scl_inter = 0;
+  }
+  const std::vector<std::uint8_t>& v = changes ? voxels.changes : voxels.inside;
+  out.values.assign(v.begin(), v.end());
+  out.source_type = "uint8";
+  return out;
+}
+
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_SIMPLIFIED_VOXELS_H

@@ -1,0 +1,187 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The simplified shape as voxels: voxel_betti_numbers() against the cell
+// complex oracle of support/betti_oracles.h (components and Euler
+// characteristic of the cells), in both conventions; and simplify_volume()
+// with `voxels`, whose written voxels are counted again by that oracle.
+
+#include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+#include <CGAL/Topological_simplification/shapes/voxel_topology.h>
+
+#include "support/betti_oracles.h"
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace TS = CGAL::Topological_simplification;
+
+namespace {
+
+using Size = std::array<std::uint64_t, 3>;
+
+// The oracle: the voxels' complex on a grid padded by a layer of
+// background. With 6-connectivity the voxels are the vertices of the grid
+// and a cell is in when all its vertices are; with 26 the voxels are the
+// cubes of the grid of their corners and a cell is in when one of the
+// cubes around it is.
+std::vector<std::size_t> oracle_betti(const std::vector<std::uint8_t>& in, const Size& n, int connectivity)
+{
+  auto voxel = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+    if(i < 0 || j < 0 || k < 0 || i >= std::int64_t(n[0]) || j >= std::int64_t(n[1]) || k >= std::int64_t(n[2]))
+      return false;
+    return in[std::size_t(i + std::int64_t(n[0]) * (j + std::int64_t(n[1]) * k))] != 0;
+  };
+  const std::uint64_t extra = connectivity == 6 ? 2 : 3; // padding, and the corners' one more
+  const TS::Cubical_complex<3> K(TS::Cubical_complex<3>::Coordinates{{n[0] + extra, n[1] + extra, n[2] + extra}});
+  return toposimp_test::betti_by_components_and_euler(K, [&](std::uint64_t c) {
+    const auto x = K.coordinates(c);
+    if(connectivity == 6) {
+      bool all = true;
+      K.for_each_vertex(c, [&](std::uint64_t v) {
+        const auto p = K.vertex_coordinates(v);
+        all = all && voxel(std::int64_t(p[0]) - 1, std::int64_t(p[1]) - 1, std::int64_t(p[2]) - 1);
+      });
+      return all;
+    }
+    // Cube (a, b, c) of the corner grid spans Khalimsky 2a..2a+2; it is the
+    // voxel (a-1, b-1, c-1). The cubes around x: for an even coordinate
+    // both sides, for an odd one the cube it lies in.
+    for(int dz = -1; dz <= 1; dz += 2)
+      for(int dy = -1; dy <= 1; dy += 2)
+        for(int dx = -1; dx <= 1; dx += 2) {
+          const int d[3] = {dx, dy, dz};
+          std::int64_t q[3];
+          for(int a = 0; a < 3; ++a)
+            q[a] = (std::int64_t(x[std::size_t(a)]) + ((x[std::size_t(a)] & 1) ? 0 : d[a])) / 2;
+          if(voxel(q[0] - 1, q[1] - 1, q[2] - 1))
+            return true;
+        }
+    return false;
+  });
+}
+
+std::vector<std::uint8_t> random_mask(const Size& n, double p, std::mt19937& rng)
+{
+  std::bernoulli_distribution b(p);
+  std::vector<std::uint8_t> m(std::size_t(n[0] * n[1] * n[2]));
+  for(auto& x : m)
+    x = b(rng) ? 1 : 0;
+  return m;
+}
+
+std::vector<std::size_t> as_vector(const std::array<std::size_t, 3>& b) { return {b[0], b[1], b[2]}; }
+
+} // namespace
+
+TEST_CASE("voxel_betti_numbers equals the cell complex oracle, 6- and 26-connectivity", "[voxels]")
+{
+  std::mt19937 rng(2027);
+  for(int round = 0; round < 120; ++round) {
+    const Size n{{std::uint64_t(1 + rng() % 6), std::uint64_t(1 + rng() % 6), std::uint64_t(1 + rng() % 5)}};
+    const double p = 0.2 + 0.6 * double(rng() % 100) / 100.0;
+    const auto m = random_mask(n, p, rng);
+    for(int connectivity : {6, 26}) {
+      INFO("round " << round << ", " << n[0] << "x" << n[1] << "x" << n[2] << ", connectivity " << connectivity);
+      CHECK(as_vector(TS::voxel_betti_numbers(m, n, connectivity)) == oracle_betti(m, n, connectivity));
+    }
+  }
+}
+
+TEST_CASE("voxel_betti_numbers of known shapes and bad input", "[voxels]")
+{
+  // A 3x3x3 block with its centre removed: one void (6), or with a ring of
+  // four voxels in a plane: a handle under 6 but not 26 when diagonal.
+  const Size n{{3, 3, 3}};
+  std::vector<std::uint8_t> shell(27, 1);
+  shell[13] = 0;
+  CHECK(as_vector(TS::voxel_betti_numbers(shell, n, 6)) == std::vector<std::size_t>{1, 0, 1});
+  CHECK(as_vector(TS::voxel_betti_numbers(shell, n, 26)) == std::vector<std::size_t>{1, 0, 1});
+  std::vector<std::uint8_t> diamond(27, 0);
+  for(int v : {1, 3, 5, 7}) // the four edge-midpoints of the bottom slice
+    diamond[std::size_t(v)] = 1;
+  CHECK(as_vector(TS::voxel_betti_numbers(diamond, n, 6)) == std::vector<std::size_t>{4, 0, 0});
+  CHECK(as_vector(TS::voxel_betti_numbers(diamond, n, 26)) == std::vector<std::size_t>{1, 1, 0});
+  CHECK_THROWS_AS(TS::voxel_betti_numbers(shell, n, 18), TS::Invalid_input);
+  CHECK_THROWS_AS(TS::voxel_betti_numbers(shell, Size{{3, 3, 2}}, 6), TS::Invalid_input);
+}
+
+namespace {
+
+// A noisy solid torus as a field (negative inside), n^3 voxels.
+TS::Scalar_volume noisy_torus(std::uint64_t n, std::uint32_t seed, double noise)
+{
+  TS::Scalar_volume v;
+  v.size = {{n, n, n}};
+  v.values.resize(std::size_t(n * n * n));
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, noise);
+  const double c = 0.5 * double(n - 1), R = 0.3 * double(n), r = 0.12 * double(n);
+  std::size_t i = 0;
+  for(std::uint64_t z = 0; z < n; ++z)
+    for(std::uint64_t y = 0; y < n; ++y)
+      for(std::uint64_t x = 0; x < n; ++x, ++i) {
+        const double dx = double(x) - c, dy = double(y) - c, dz = double(z) - c;
+        const double q = std::sqrt(dx * dx + dy * dy) - R;
+        v.values[i] = std::sqrt(q * q + dz * dz) - r + g(rng);
+      }
+  return v;
+}
+
+// What simplify_volume() gives as voxels is counted again by the oracle,
+// and its changes are exactly the differences to the input mask.
+void check_voxels(const TS::Scalar_volume& v, const TS::Level_set& ls, const TS::Target& target)
+{
+  TS::Shape_simplification_options opt;
+  opt.target = target;
+  opt.voxels = true;
+  opt.contour = false;
+  const TS::Volume_simplification_result r = TS::simplify_volume(v, ls, opt);
+  REQUIRE(r.maximal);
+  const TS::Simplified_voxels& w = r.voxels;
+  INFO(w.attempts.back());
+  REQUIRE(w.grid != TS::Simplified_voxels::Grid::none);
+  CHECK(w.matches);
+  CHECK(as_vector(w.betti) == r.betti);
+  CHECK(oracle_betti(w.inside, w.size, 6) == r.betti);
+  if(w.grid == TS::Simplified_voxels::Grid::input) {
+    std::size_t cut = 0, filled = 0;
+    for(std::size_t i = 0; i < w.inside.size(); ++i) {
+      const bool before = ls.inside == TS::Inside::below ? v.values[i] < ls.iso : v.values[i] > ls.iso;
+      const int expected = before == (w.inside[i] != 0) ? 0 : (before ? 1 : 2);
+      REQUIRE(int(w.changes[i]) == expected);
+      cut += expected == 1;
+      filled += expected == 2;
+    }
+    CHECK(cut == w.voxels_cut);
+    CHECK(filled == w.voxels_filled);
+  }
+}
+
+} // namespace
+
+TEST_CASE("simplify_volume gives voxels with the achieved Betti numbers", "[voxels]")
+{
+  for(std::uint32_t seed = 1; seed <= 6; ++seed) {
+    INFO("seed " << seed);
+    const TS::Scalar_volume v = noisy_torus(24, seed, 0.9);
+    check_voxels(v, TS::Level_set{}, TS::Target::betti_numbers({1, 1, 0}));
+    check_voxels(v, TS::Level_set{}, TS::Target::betti_numbers({1, 0, 0}));
+  }
+  // Random fields to (1, 0, 0), both sides inside.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for(int round = 0; round < 8; ++round) {
+    TS::Scalar_volume v;
+    v.size = {{10, 9, 8}};
+    v.values.resize(720);
+    for(double& x : v.values)
+      x = g(rng);
+    check_voxels(v, TS::Level_set{0.3, round % 2 ? TS::Inside::above : TS::Inside::below}, TS::Target::betti_numbers({1, 0, 0}));
+  }
+}
