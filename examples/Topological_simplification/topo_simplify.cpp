@@ -15,6 +15,7 @@
 #include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
+#include <CGAL/Topological_simplification/shapes/io/write_volume.h>
 #include <CGAL/Topological_simplification/shapes/mesh_to_volume.h>
 #include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/simplify_mesh.h>
@@ -80,7 +81,19 @@ const char* const examples =
 
 struct Options
 {
-  std::string input, output, report, diagram, pairs, target, measure = "time", inside = "below";
+  std::string input, report, diagram, pairs, target, measure = "time", inside = "below";
+  std::vector<std::string> outputs;       // -o, each a mesh or a volume by its extension
+  std::string changes;                    // --changes: volume of what changed (0, 1 cut, 2 filled)
+  std::vector<std::string> mesh_outputs() const { return outputs_of(true); }
+  std::vector<std::string> volume_outputs() const { return outputs_of(false); }
+  std::vector<std::string> outputs_of(bool mesh) const
+  {
+    std::vector<std::string> out;
+    for(const auto& o : outputs)
+      if(TS::mesh_format_of(o).empty() != mesh)
+        out.push_back(o);
+    return out;
+  }
   std::string raw_dims, raw_type, raw_endian = "little", complex = TS::to_string(TS::default_mesh_complex());
   std::uint64_t resolution = 0;
   double iso = 0, keep_persistence = -1, keep_percent = -1;
@@ -218,6 +231,7 @@ struct Run
   TS::Target target;
   TS::Scalar_volume volume;                       // the input volume (its size and type for the report)
   TS::Shape_simplification_result result;
+  TS::Simplified_voxels voxels;                   // the simplified shape as voxels (volume outputs)
   json mesh_input_json;                           // what reading and meshing a mesh input did
   std::vector<TS::Pipeline_phase> mesh_phases;    // the phases of simplify_mesh() before the pipeline's
   double read_seconds = 0, write_seconds = 0;
@@ -227,7 +241,10 @@ struct Run
 int parse_command_line(int argc, char** argv, Options& opt, CLI::App& app)
 {
   app.add_option("INPUT", opt.input, "input volume (omit to run the built-in demo)");
-  app.add_option("-o,--output", opt.output, "output mesh: .ply (binary, with cut/fill colours), .off, .obj or .stl");
+  app.add_option("-o,--output", opt.outputs,
+                 "output, by extension, may be repeated: a mesh (.ply with cut/fill colours, .off, .obj, .stl) "
+                 "or the simplified mask as a volume (.nrrd .nhdr .mha .mhd .nii .nii.gz .npy .mrc .vti .vtk .tif)");
+  app.add_option("--changes", opt.changes, "volume of what changed: 0 unchanged, 1 cut, 2 filled (volume inputs)");
   auto* target = app.add_option("--target", opt.target, "Betti numbers to keep, B0,B1,B2 ('*' keeps all of one)");
   auto* persistence = app.add_option("--keep-persistence", opt.keep_persistence,
                                      "keep the features of persistence >= T in every dimension")
@@ -274,34 +291,50 @@ int parse_command_line(int argc, char** argv, Options& opt, CLI::App& app)
   return -1;
 }
 
+bool writable_volume(const std::string& path)
+{
+  const std::string f = TS::volume_format_of(path);
+  return !f.empty() && f != "slc" && f != "raw";
+}
+
 // The demo's default outputs and target; the checks of the options that
 // need no input read, and of the output paths (before any work).
 void complete_and_check(Options& opt, bool demo)
 {
   if(demo) {
-    if(opt.output.empty() && !opt.analyze)
-      opt.output = "topo_simplify_demo.ply";
+    if(opt.outputs.empty() && !opt.analyze)
+      opt.outputs.push_back("topo_simplify_demo.ply");
     if(opt.report.empty())
       opt.report = "topo_simplify_demo_report.json";
     if(opt.diagram.empty())
       opt.diagram = "topo_simplify_demo_diagram.svg";
     if(opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0)
       opt.target = "1,1,0";
-  } else if(!opt.analyze && opt.output.empty())
+  } else if(!opt.analyze && opt.outputs.empty() && opt.changes.empty())
     throw TS::Invalid_input("-o OUTPUT is needed (or --analyze)");
   if(!opt.analyze && opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0)
     throw TS::Invalid_input("say what to keep: --target B0,B1,B2, --keep-persistence T or --keep-percent P "
                             "(or --analyze)");
-  if(!opt.output.empty()) {
-    if(TS::mesh_format_of(opt.output).empty())
-      throw TS::Invalid_input("-o " + opt.output + ": unknown mesh extension (use .ply, .off, .obj or .stl)");
-  }
+  for(const std::string& o : opt.outputs)
+    if(TS::mesh_format_of(o).empty() && !writable_volume(o))
+      throw TS::Invalid_input("-o " + o + ": unknown extension (a mesh: .ply, .off, .obj, .stl; a volume: .nrrd, "
+                              ".nhdr, .mha, .mhd, .nii, .nii.gz, .npy, .mrc, .vti, .vtk, .tif)");
+  if(!opt.changes.empty() && !writable_volume(opt.changes))
+    throw TS::Invalid_input("--changes " + opt.changes + ": not a volume extension that can be written (.nrrd, .nhdr, "
+                            ".mha, .mhd, .nii, .nii.gz, .npy, .mrc, .vti, .vtk, .tif)");
+  const bool mesh_input = !demo && !TS::mesh_format_of(opt.input).empty();
+  if(mesh_input && (!opt.volume_outputs().empty() || !opt.changes.empty()))
+    throw TS::Invalid_input("volume outputs (-o VOLUME, --changes) need a volume input; " + opt.input + " is a mesh");
+  if(opt.analyze && (!opt.volume_outputs().empty() || !opt.changes.empty()))
+    throw TS::Invalid_input("--analyze writes no volume (-o VOLUME, --changes)");
   if(!std::isfinite(opt.iso))
     throw TS::Invalid_input("--iso: the iso value must be a finite number");
   if(opt.complex == "tetrahedral" && !TS::has_tetrahedral_mesh_route())
     throw TS::Invalid_input("--complex tetrahedral: this topo_simplify was built without TetGen; use --complex "
                             "cubical");
-  for(const std::string* f : {&opt.output, &opt.report, &opt.diagram, &opt.pairs})
+  for(const std::string& f : opt.outputs)
+    check_writable(f);
+  for(const std::string* f : {&opt.changes, &opt.report, &opt.diagram, &opt.pairs})
     check_writable(*f);
 }
 
@@ -428,7 +461,11 @@ void run_on_volume(const Options& opt, const CLI::App& app, const TS::Volume_rea
       std::to_string(v.size[0]) + "x" + std::to_string(v.size[1]) + "x" + std::to_string(v.size[2]) + " " +
       v.source_type);
   const TS::Level_set level_set{opt.iso, opt.inside == "above" ? TS::Inside::above : TS::Inside::below};
-  run.result = TS::simplify_volume(v, level_set, sopt);
+  TS::Shape_simplification_options vopt = sopt;
+  vopt.voxels = !opt.volume_outputs().empty() || !opt.changes.empty();
+  TS::Volume_simplification_result vr = TS::simplify_volume(v, level_set, vopt);
+  run.voxels = std::move(vr.voxels);
+  run.result = std::move(vr);
 }
 
 // Reads the input and runs the pipeline of its kind.
@@ -488,17 +525,26 @@ void write_diagram_svg(const std::string& path, const std::string& title, const 
 std::vector<std::string> write_outputs(const Options& opt, Run& run)
 {
   const Stopwatch write;
-  if(!opt.analyze && !opt.output.empty())
-    TS::write_mesh(opt.output, run.result.mesh);
+  std::vector<std::string> written;
+  if(!opt.analyze)
+    for(const std::string& o : opt.mesh_outputs()) {
+      TS::write_mesh(o, run.result.mesh);
+      written.push_back(o);
+    }
+  for(const std::string& o : opt.volume_outputs())
+    for(const std::string& f : TS::write_volume(o, TS::simplified_voxel_volume(run.volume, run.voxels)).files)
+      written.push_back(f);
+  if(!opt.changes.empty())
+    for(const std::string& f : TS::write_volume(opt.changes, TS::simplified_voxel_volume(run.volume, run.voxels, true)).files)
+      written.push_back(f);
   if(!opt.pairs.empty())
     write_pairs_csv(opt.pairs, run.result);
   if(!opt.diagram.empty())
     write_diagram_svg(opt.diagram,
                       "Persistence diagram of " + (run.demo ? std::string("the demo volume") : opt.input), run.result);
   run.write_seconds = write.seconds();
-  std::vector<std::string> written;
-  for(const std::string* f : {&opt.output, &opt.report, &opt.diagram, &opt.pairs})
-    if(!f->empty() && !(f == &opt.output && opt.analyze))
+  for(const std::string* f : {&opt.report, &opt.diagram, &opt.pairs})
+    if(!f->empty())
       written.push_back(*f);
   return written;
 }
@@ -549,14 +595,34 @@ json iteration_reports_json(const TS::Shape_simplification_result& r)
 }
 
 // What failed, in the words of the report and of the summary.
-std::vector<std::string> failures_of(const Options& opt, const TS::Shape_simplification_result& r)
+std::vector<std::string> failures_of(const Options& opt, const Run& run)
 {
+  const TS::Shape_simplification_result& r = run.result;
   std::vector<std::string> failures;
   if(!r.maximal)
     failures.push_back("target not reached: " + r.reason);
   if(!opt.analyze && !r.mesh_matches)
     failures.push_back("mesh check failed: " + r.mesh_report.to_string());
+  if(run.voxels.grid != TS::Simplified_voxels::Grid::none && !run.voxels.matches)
+    failures.push_back("volume check failed: the written voxels have other Betti numbers (" + run.voxels.attempts.back() +
+                       ")");
   return failures;
+}
+
+json volume_output_json(const Options& opt, const Run& run)
+{
+  const TS::Simplified_voxels& w = run.voxels;
+  return {{"files", opt.volume_outputs()},
+          {"changes_file", opt.changes},
+          {"grid", w.grid == TS::Simplified_voxels::Grid::input ? "input" : "doubled"},
+          {"size", w.size},
+          {"betti", w.betti},
+          {"betti_match_shape", w.matches},
+          {"voxels_cut", w.voxels_cut},
+          {"voxels_filled", w.voxels_filled},
+          {"extra_cells", w.extra_cells},
+          {"voxels_removed", w.voxels_removed},
+          {"attempts", w.attempts}};
 }
 
 json make_report(const Options& opt, const Run& run, const std::vector<std::string>& failures, double total_seconds)
@@ -589,7 +655,7 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
   report["iteration_reports"] = iteration_reports_json(r);
   if(!opt.analyze) {
     const auto& m = r.mesh_report;
-    report["mesh"] = {{"file", opt.output},
+    report["mesh"] = {{"files", opt.mesh_outputs()},
                       {"vertices", m.vertices},
                       {"faces", m.faces},
                       {"closed", m.closed},
@@ -601,6 +667,8 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
                       {"betti_match_shape", r.mesh_matches},
                       {"refined_cells", r.contouring.refined_cells}};
   }
+  if(run.voxels.grid != TS::Simplified_voxels::Grid::none)
+    report["volume"] = volume_output_json(opt, run);
   json timings = {{"read", run.read_seconds}};
   for(const auto& ph : run.mesh_phases)
     timings[ph.name] = ph.seconds;
@@ -638,6 +706,12 @@ void print_summary(const Options& opt, const Run& run, const std::vector<std::st
               << b({r.mesh_report.betti[0], r.mesh_report.betti[1], r.mesh_report.betti[2]})
               << (r.mesh_matches ? ", verified" : ", CHECK FAILED");
   std::cerr << "\n";
+  const TS::Simplified_voxels& w = run.voxels;
+  if(w.grid != TS::Simplified_voxels::Grid::none)
+    std::cerr << "voxels: " << (w.grid == TS::Simplified_voxels::Grid::input ? "input grid" : "DOUBLED grid") << " "
+              << w.size[0] << "x" << w.size[1] << "x" << w.size[2] << ", " << w.voxels_cut << " cut, " << w.voxels_filled
+              << " filled, Betti numbers " << b({w.betti[0], w.betti[1], w.betti[2]})
+              << (w.matches ? ", verified" : ", CHECK FAILED") << "\n";
   for(const auto& w : r.warnings)
     std::cerr << "warning: " << w << "\n";
   for(const auto& f : failures)
@@ -672,7 +746,7 @@ int main(int argc, char** argv)
     const std::vector<std::string> written = write_outputs(opt, run);
     if(opt.analyze)
       print_persistence_summary(run.result);
-    const std::vector<std::string> failures = failures_of(opt, run.result);
+    const std::vector<std::string> failures = failures_of(opt, run);
     if(!opt.report.empty())
       write_report(opt.report, make_report(opt, run, failures, total.seconds()));
     if(!opt.quiet) {

@@ -49,6 +49,8 @@
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+#include <CGAL/Topological_simplification/shapes/Simplified_voxels.h>
+#include <CGAL/Topological_simplification/shapes/voxel_topology.h>
 #include <CGAL/Topological_simplification/shapes/Tetrahedral_shape.h>
 #ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN
 #include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h> // the tetrahedral route: needs TetGen
