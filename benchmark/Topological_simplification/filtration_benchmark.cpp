@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Lower-star filtrations of smooth random float fields on N^3 grids: the
-// package's counting sort against a comparison sort of all cells, in the
-// same run. Each case runs in its own process so its peak RSS is its own.
+// package's counting sort against a comparison sort of all cells, and the
+// top-cell filtration (26-connectivity) of the same field as N^3 voxels on
+// the grid of their (N+1)^3 corners, in the same run. Each case runs in its
+// own process so its peak RSS is its own.
 //
 //   filtration_benchmark [N ...]            default: 128 192 256
 //   filtration_benchmark --no-compare [N ...]
@@ -38,18 +40,21 @@ int main(int argc, char** argv)
   std::printf("%-6s %-12s %-18s %9s %9s %11s %9s %12s\n", "N", "cells", "method", "time s", "us/cell",
               "peak RSS MB", "B/cell", "filt. B/cell");
   for(std::uint64_t n : sizes) {
-    for(int method = 0; method < (compare ? 2 : 1); ++method) {
+    for(int method : compare ? std::vector<int>{0, 1, 2} : std::vector<int>{0, 2}) {
       const std::string row = run_isolated([&]() {
-        const TS::Cubical_complex<3> grid({n, n, n});
+        const std::uint64_t corners = method == 2 ? n + 1 : n;
+        const TS::Cubical_complex<3> grid({corners, corners, corners});
         const std::vector<float> field = smooth_random_field(n, 8.0, 42);
         const auto t0 = std::chrono::steady_clock::now();
-        const auto f = method == 0 ? TS::make_lower_star_filtration(grid, field)
-                                   : TS::internal::make_lower_star_filtration_by_comparison_sort(grid, field);
+        const auto f = method == 0   ? TS::make_lower_star_filtration(grid, field)
+                       : method == 1 ? TS::internal::make_lower_star_filtration_by_comparison_sort(grid, field)
+                                     : TS::make_top_cell_filtration(grid, field);
         const double s = seconds_since(t0);
         const double cells = double(grid.number_of_cells());
         char buf[512];
         std::snprintf(buf, sizeof buf, "%-6llu %-12.0f %-18s %9.2f %9.4f %11.0f %9.1f %12.1f",
-                      (unsigned long long)n, cells, method == 0 ? "counting sort" : "comparison sort", s,
+                      (unsigned long long)n, cells,
+                      method == 0 ? "counting sort" : (method == 1 ? "comparison sort" : "top-cell (26)"), s,
                       1e6 * s / cells, peak_rss_bytes() / 1e6, peak_rss_bytes() / cells,
                       double(f.memory_bytes()) / cells);
         return std::string(buf);

@@ -9,6 +9,7 @@ target_link_libraries(toposimp_catch_main PUBLIC Catch2::Catch2)
 
 set(toposimp_test_sources
   test_complexes.cpp
+  test_connectivity.cpp
   test_contouring.cpp
   test_filtration.cpp
   test_mesh_input.cpp

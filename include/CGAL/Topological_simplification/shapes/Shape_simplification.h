@@ -40,16 +40,38 @@ enum class Measure_kind
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
+/// The connectivity of the inside voxels of a volume; the background takes
+/// the other one.
+enum class Connectivity
+{
+  /// Voxels are the vertices of the grid, a cell is in the shape when all its
+  /// vertices are inside (the lower-star filtration, or V-construction): the
+  /// inside voxels are 6-connected (face neighbours), the background
+  /// 26-connected.
+  six,
+  /// Voxels are closed cubes of the grid of voxel corners, a cell is in the
+  /// shape when one of the cubes containing it is inside (the top-cell
+  /// filtration, or T-construction): the inside voxels are 26-connected
+  /// (face, edge and corner neighbours), the background 6-connected.
+  twenty_six
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
 /// Where the shape is in a scalar field given per vertex: the side `inside`
 /// of the level `iso`. Its filtration is the lower-star filtration of
 /// `value - iso` (or `iso - value`), so the shape's cells are those whose
 /// vertices are all inside; on a grid, that is the topology of the inside
-/// voxels with 6-connectivity. Taken only by the pipelines of a field
-/// (`simplify_volume()`, `simplify_tetrahedral_shape()`).
+/// voxels with 6-connectivity. `simplify_volume()` and
+/// `voxel_betti_numbers()` also take 26-connectivity (`connectivity`), the
+/// top-cell filtration of closed voxel cubes. Taken only by the pipelines
+/// of a field (`simplify_volume()`, `simplify_tetrahedral_shape()`).
 struct Level_set
 {
   double iso = 0;                ///< the level
   Inside inside = Inside::below; ///< which side of `iso` is the shape
+  /// Of the inside voxels, for volumes; `simplify_tetrahedral_shape()`
+  /// refuses `twenty_six`, a notion of grids.
+  Connectivity connectivity = Connectivity::six;
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes

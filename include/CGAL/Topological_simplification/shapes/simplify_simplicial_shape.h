@@ -62,8 +62,9 @@ void simplify_tetrahedral_impl(const Complex& K, const std::vector<double>& valu
 /// \param options target, measure, iterations, analysis only, contouring, progress
 /// \param contouring_statistics when not null, receives the detailed counts of the contouring
 /// \throws Invalid_input when `K` is not 3D, the number of values is not
-///         the number of vertices, a value or the iso value is not finite, or
-///         `K` is not a triangulated 3-ball as the contouring requires.
+///         the number of vertices, a value or the iso value is not finite,
+///         `level_set.connectivity` is not `six`, or `K` is not a
+///         triangulated 3-ball as the contouring requires.
 template <class Complex>
 Shape_simplification_result simplify_tetrahedral_shape(const Complex& K, const std::vector<double>& values,
                                                        const Level_set& level_set,
@@ -82,6 +83,9 @@ Shape_simplification_result simplify_tetrahedral_shape(const Complex& K, const s
       throw Invalid_input(who + "the value of vertex " + std::to_string(v) + " is not finite");
   if(!std::isfinite(level_set.iso))
     throw Invalid_input(who + "the iso value is not finite");
+  if(level_set.connectivity != Connectivity::six)
+    throw Invalid_input(who + "Level_set::connectivity: twenty_six is a notion of voxel grids; a tetrahedral "
+                              "shape is the lower-star one of its vertex values (six)");
   Shape_simplification_result r;
   Simplicial_contouring_statistics cstats;
   internal::with_index_type(std::uint64_t(K.number_of_cells()), [&](auto index_tag) {

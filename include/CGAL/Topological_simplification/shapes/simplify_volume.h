@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The whole pipeline for a scalar volume: Step 1 (pad the grid with one
-// layer of outside, lower-star filtration of value - iso or iso - value),
+// layer of outside, lower-star filtration of value - iso or iso - value, or
+// the top-cell one for 26-connectivity),
 // Step 2 (Algorithm 1 towards a target) and Step 3 (contouring the
 // simplified shape complex into a closed manifold mesh), then the checks of
 // the mesh, whose solid must have the Betti numbers of the shape complex.
@@ -15,6 +16,7 @@
 #include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
 #include <CGAL/Topological_simplification/shapes/internal/shape_pipeline.h>
+#include <CGAL/Topological_simplification/shapes/internal/volume_grid.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -30,25 +32,6 @@ namespace CGAL {
 namespace Topological_simplification {
 
 namespace internal {
-
-// The volume padded by one layer of vertices strictly outside the shape.
-inline std::vector<double> padded_values(const Scalar_volume& v, double iso, Inside inside, std::array<std::uint64_t, 3>& n)
-{
-  for(int a = 0; a < 3; ++a)
-    n[std::size_t(a)] = v.size[std::size_t(a)] + 2;
-  double lo = iso, hi = iso;
-  for(double x : v.values) {
-    lo = std::min(lo, x);
-    hi = std::max(hi, x);
-  }
-  const double outside = inside == Inside::below ? hi + 1 : lo - 1;
-  std::vector<double> out(std::size_t(n[0] * n[1] * n[2]), outside);
-  for(std::uint64_t k = 0; k < v.size[2]; ++k)
-    for(std::uint64_t j = 0; j < v.size[1]; ++j)
-      for(std::uint64_t i = 0; i < v.size[0]; ++i)
-        out[std::size_t((i + 1) + n[0] * ((j + 1) + n[1] * (k + 1)))] = v.value(i, j, k);
-  return out;
-}
 
 // The mesh, contoured in the grid's index frame, moved to the volume's
 // world frame (Scalar_volume::world_point()); a left-handed frame would
@@ -73,18 +56,18 @@ void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_se
 {
   Phase_log log(r.phases, opt.progress);
   // Step 1: the padded grid.
-  std::array<std::uint64_t, 3> n;
-  const std::vector<double> values = padded_values(volume, level_set.iso, level_set.inside, n);
-  const Cubical_complex<3> K(n, volume.spacing,
-                             {volume.origin[0] - volume.spacing[0], volume.origin[1] - volume.spacing[1],
-                              volume.origin[2] - volume.spacing[2]});
-  r.grid = n;
+  const Volume_grid grid = volume_grid(volume, level_set);
+  const Cubical_complex<3>& K = grid.K;
+  r.grid = K.vertex_counts();
   // Steps 1 (filtration), 2 and 3: contoured in the index frame, where the
-  // topology is the same, then moved to the volume's world frame.
-  Shape_pipeline<Index, Cubical_complex<3>, Measure> pipeline(K, values, level_set, opt, measure, r, log);
+  // topology is the same, then moved to the volume's world frame. With
+  // 26-connectivity, f is per voxel and the contouring interpolates the
+  // corners' times.
+  const bool cubes = level_set.connectivity == Connectivity::twenty_six;
+  Shape_pipeline<Index, Cubical_complex<3>, Measure> pipeline(K, grid.values, level_set, opt, measure, r, log);
   pipeline([&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
                Shape_simplification_result& out) {
-    out.contouring = contour_cubical_shape(K, G, f, out.mesh, copt);
+    out.contouring = contour_cubical_shape(K, G, cubes ? corner_times(K, f) : f, out.mesh, copt);
     const bool rotated = !volume.has_identity_direction();
     if(rotated)
       to_world_frame(volume, out.mesh);
@@ -97,8 +80,12 @@ void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_se
 
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Simplifies the topology of the shape `level_set` selects in `volume`
-/// (3D): Step 1 pads the grid with one layer of outside and builds the
-/// lower-star filtration of `value - iso` (or `iso - value`), Step 2 runs
+/// (3D): Step 1 pads the volume with one layer of outside voxels and builds
+/// the filtration of `value - iso` (or `iso - value`): with
+/// `Connectivity::six` the lower-star one on the grid of the samples, with
+/// `Connectivity::twenty_six` the top-cell one on the grid of the voxel
+/// corners, each voxel the cube of side `spacing` centred on its sample
+/// point (`make_top_cell_filtration()`). Step 2 runs
 /// Algorithm 1 towards `options.target`, Step 3 extracts a closed manifold
 /// mesh of the result (`contour_cubical_shape()`), which is checked
 /// (`check_mesh()`) and given in the volume's world frame (`origin`,
@@ -124,10 +111,7 @@ inline Volume_simplification_result simplify_volume(const Scalar_volume& volume,
     throw Invalid_input("simplify_volume: the volume's direction matrix is singular (its columns are the unit "
                         "vectors of the index axes)");
   Volume_simplification_result r;
-  std::uint64_t cells = 1;
-  for(int a = 0; a < 3; ++a)
-    cells *= 2 * (volume.size[std::size_t(a)] + 2) - 1;
-  internal::with_index_type(cells, [&](auto index_tag) {
+  internal::with_index_type(internal::volume_grid_cells(volume, level_set.connectivity), [&](auto index_tag) {
     using Index = decltype(index_tag);
     internal::with_measure(options.measure, [&](const auto& measure) {
       internal::simplify_volume_impl<Index>(volume, level_set, options, measure, r);

@@ -19,6 +19,7 @@
 #include <CGAL/Topological_simplification/internal/phase_clock.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
+#include <CGAL/Topological_simplification/shapes/internal/level_set_filtration.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 #include <CGAL/Topological_simplification/simplification/geometric_measures.h>
 #include <CGAL/Topological_simplification/simplification/simplify.h>
@@ -125,11 +126,11 @@ public:
   }
 
 private:
-  // Step 1: the lower-star filtration of the values.
+  // Step 1: the filtration of the values (lower-star, or top-cell for 26-connectivity).
   Filtration<Index> filtration()
   {
     r_.cells = K_.number_of_cells();
-    Filtration<Index> F = make_lower_star_filtration<Index>(K_, values_, level_set_.iso, level_set_.inside);
+    Filtration<Index> F = level_set_filtration<Index>(K_, values_, level_set_);
     log_.end_phase("filtration", std::to_string(r_.cells) + " cells, " + std::to_string(F.number_of_negative_cells()) +
                                    " in the shape");
     return F;

@@ -1,0 +1,107 @@
+// Copyright (c) 2026 The Topological_simplification authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The grid that Step 1 builds for a volume, in the volume's index frame
+// (origin + index * spacing), padded so that the shape never touches its
+// border: one layer of outside voxels around the volume. With
+// 6-connectivity the voxels are the grid's vertices; with 26-connectivity
+// they are its cubes, each spanning its sample point +- spacing / 2, so the
+// grid's vertices are the voxel corners.
+
+#ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_VOLUME_GRID_H
+#define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_VOLUME_GRID_H
+
+#include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
+#include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
+#include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
+#include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Topological_simplification {
+namespace internal {
+
+// The volume padded by one layer of voxels strictly outside the shape.
+inline std::vector<double> padded_values(const Scalar_volume& v, double iso, Inside inside, std::array<std::uint64_t, 3>& n)
+{
+  for(int a = 0; a < 3; ++a)
+    n[std::size_t(a)] = v.size[std::size_t(a)] + 2;
+  double lo = iso, hi = iso;
+  for(double x : v.values) {
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  const double outside = inside == Inside::below ? hi + 1 : lo - 1;
+  std::vector<double> out(std::size_t(n[0] * n[1] * n[2]), outside);
+  for(std::uint64_t k = 0; k < v.size[2]; ++k)
+    for(std::uint64_t j = 0; j < v.size[1]; ++j)
+      for(std::uint64_t i = 0; i < v.size[0]; ++i)
+        out[std::size_t((i + 1) + n[0] * ((j + 1) + n[1] * (k + 1)))] = v.value(i, j, k);
+  return out;
+}
+
+// Vertices per axis of the padded grid.
+inline std::array<std::uint64_t, 3> volume_grid_size(const Scalar_volume& v, Connectivity connectivity)
+{
+  const std::uint64_t extra = connectivity == Connectivity::six ? 2 : 3;
+  return {{v.size[0] + extra, v.size[1] + extra, v.size[2] + extra}};
+}
+
+inline std::uint64_t volume_grid_cells(const Scalar_volume& v, Connectivity connectivity)
+{
+  std::uint64_t cells = 1;
+  for(std::uint64_t n : volume_grid_size(v, connectivity))
+    cells *= 2 * n - 1;
+  return cells;
+}
+
+// The padded grid and its values: per vertex (six) or per cube (twenty_six).
+struct Volume_grid
+{
+  Cubical_complex<3> K;
+  std::vector<double> values;
+};
+
+inline Volume_grid volume_grid(const Scalar_volume& v, const Level_set& level_set)
+{
+  std::array<std::uint64_t, 3> voxels;
+  std::vector<double> values = padded_values(v, level_set.iso, level_set.inside, voxels);
+  // The first vertex is one spacing before the first sample point (a padding
+  // voxel), or half a spacing before the padding voxel's centre.
+  const double back = level_set.connectivity == Connectivity::six ? 1.0 : 1.5;
+  const Cubical_complex<3> K(volume_grid_size(v, level_set.connectivity), v.spacing,
+                             {v.origin[0] - back * v.spacing[0], v.origin[1] - back * v.spacing[1],
+                              v.origin[2] - back * v.spacing[2]});
+  return Volume_grid{K, std::move(values)};
+}
+
+// For 26-connectivity, the values that the contouring interpolates at the
+// voxel corners: the corner's time in the top-cell filtration, the smallest
+// f of the voxels around it (`f` per padded voxel).
+inline std::vector<double> corner_times(const Cubical_complex<3>& K, const std::vector<double>& f)
+{
+  const auto& n = K.vertex_counts(); // corners; voxels are n - 1 per axis
+  const std::uint64_t vx = n[0] - 1, vy = n[1] - 1;
+  std::vector<double> t(std::size_t(K.number_of_vertices()));
+  for(std::uint64_t k = 0; k < n[2]; ++k)
+    for(std::uint64_t j = 0; j < n[1]; ++j)
+      for(std::uint64_t i = 0; i < n[0]; ++i) {
+        double m = std::numeric_limits<double>::infinity();
+        for(std::uint64_t z = (k ? k - 1 : 0); z <= k && z + 1 < n[2]; ++z)
+          for(std::uint64_t y = (j ? j - 1 : 0); y <= j && y + 1 < n[1]; ++y)
+            for(std::uint64_t x = (i ? i - 1 : 0); x <= i && x + 1 < n[0]; ++x)
+              m = std::min(m, f[std::size_t(x + vx * (y + vy * z))]);
+        t[std::size_t(i + n[0] * (j + n[1] * k))] = m;
+      }
+  return t;
+}
+
+} // namespace internal
+} // namespace Topological_simplification
+} // namespace CGAL
+
+#endif // CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_VOLUME_GRID_H
