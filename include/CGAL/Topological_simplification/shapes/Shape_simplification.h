@@ -136,7 +136,9 @@ struct Shape_simplification_result
 /// the grid it ran on.
 struct Volume_simplification_result : Shape_simplification_result
 {
-  std::array<std::uint64_t, 3> grid{{0, 0, 0}}; ///< vertices per axis of the padded grid
+  /// Vertices per axis of the padded grid: the volume's size + 2 (the
+  /// samples, 6-connectivity) or + 3 (the voxel corners, 26-connectivity).
+  std::array<std::uint64_t, 3> grid{{0, 0, 0}};
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes

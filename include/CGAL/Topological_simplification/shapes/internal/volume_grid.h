@@ -81,7 +81,13 @@ inline Volume_grid volume_grid(const Scalar_volume& v, const Level_set& level_se
 
 // For 26-connectivity, the values that the contouring interpolates at the
 // voxel corners: the corner's time in the top-cell filtration, the smallest
-// f of the voxels around it (`f` per padded voxel).
+// f of the voxels around it (`f` per padded voxel). Its sign is the corner's
+// side, so crossings need no special case, and it is the filtration's own
+// function: for a field linear along an edge the crossing is the iso-surface
+// moved out by half a spacing (min over the two voxels beside a corner), the
+// solid holds the closed cube of every inside voxel, and an unchanged
+// region's mesh is the usual smooth interpolated surface. Cut or filled
+// corners (side and sign differ) get halfway crossings, as with 6.
 inline std::vector<double> corner_times(const Cubical_complex<3>& K, const std::vector<double>& f)
 {
   const auto& n = K.vertex_counts(); // corners; voxels are n - 1 per axis
