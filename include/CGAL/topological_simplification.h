@@ -22,6 +22,7 @@
 
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
+#include <CGAL/Topological_simplification/filtration/signed_distance.h>
 
 #include <CGAL/Topological_simplification/persistence/Persistence_pair.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
@@ -49,6 +50,7 @@
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+#include <CGAL/Topological_simplification/shapes/mask_filtration.h>
 #include <CGAL/Topological_simplification/shapes/Tetrahedral_shape.h>
 #ifdef CGAL_TOPOLOGICAL_SIMPLIFICATION_LINKED_WITH_TETGEN
 #include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h> // the tetrahedral route: needs TetGen

@@ -11,6 +11,7 @@ set(toposimp_test_sources
   test_complexes.cpp
   test_contouring.cpp
   test_filtration.cpp
+  test_mask_distance.cpp
   test_mesh_input.cpp
   test_persistence.cpp
   test_selection.cpp
