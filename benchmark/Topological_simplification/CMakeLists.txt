@@ -31,3 +31,7 @@ endif()
 add_executable(result_checksum result_checksum.cpp)
 target_link_libraries(result_checksum PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
 target_compile_definitions(result_checksum PRIVATE TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# Binary masks: the distance transform's time, and the noisy-torus mask on its three filtrations.
+add_executable(mask_distance_benchmark mask_distance_benchmark.cpp)
+target_link_libraries(mask_distance_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)

@@ -6,8 +6,8 @@
 // the other side, on a grid padded with a shell of outside), the mask itself
 // voxel for voxel, and the pipeline's Betti numbers of the mask. The point of
 // it: a noisy 0/1 torus mask is repaired with far fewer changed cells on its
-// distance field than on its two values. Hidden [.benchmark] cases time the
-// transform at 256^3 and give the 96^3 numbers.
+// distance field than on its two values (the 96^3 numbers and the timing of
+// the transform: benchmark/.../mask_distance_benchmark.cpp).
 
 #include <CGAL/Topological_simplification/filtration/signed_distance.h>
 #include <CGAL/Topological_simplification/shapes/mask_filtration.h>
@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <iostream>

@@ -126,31 +126,41 @@ public:
   }
 
 private:
-  // One pass along `axis`: every line through the buffer, the two halves of
-  // the lines on two threads (lines are disjoint).
+  // One pass along `axis`. Lines along an axis of stride > 1 go in blocks
+  // of up to `block` neighbours, copied to contiguous scratch, so that each
+  // step along the axis reads a run of memory instead of one double; the
+  // blocks are disjoint, so the two halves of them go on two threads.
   void pass(std::size_t axis, std::vector<double>& f) const
   {
     const std::size_t n = size_[axis];
     std::size_t stride = 1;
     for(std::size_t a = 0; a < axis; ++a)
       stride *= size_[a];
-    const std::size_t lines = voxels_ / n;
-    for_two_halves(two_, lines, [&](std::size_t begin, std::size_t end) {
+    const std::size_t block = std::min<std::size_t>(stride, 16);
+    const std::size_t per_slab = (stride + block - 1) / block, slabs = voxels_ / (n * stride);
+    for_two_halves(two_, slabs * per_slab, [&](std::size_t begin, std::size_t end) {
       Parabola_envelope envelope(n);
-      std::vector<double> to_outside(n), to_inside(n), out_outside(n), out_inside(n);
-      std::vector<unsigned char> in(n);
-      for(std::size_t line = begin; line < end; ++line) {
-        const std::size_t base = line % stride + (line / stride) * stride * n;
-        for(std::size_t x = 0; x < n; ++x) {
-          const std::size_t v = base + x * stride;
-          in[x] = inside_[v] ? 1 : 0;
-          to_outside[x] = in[x] ? f[v] : 0.0;
-          to_inside[x] = in[x] ? 0.0 : f[v];
-        }
-        envelope(n, spacing_[axis], true, to_outside.data(), out_outside.data()); // beyond the border is outside
-        envelope(n, spacing_[axis], false, to_inside.data(), out_inside.data());
+      std::vector<double> to_outside(n * block), to_inside(n * block), out_outside(n), out_inside(n);
+      std::vector<unsigned char> in(n * block);
+      for(std::size_t b = begin; b < end; ++b) {
+        const std::size_t low = (b % per_slab) * block, width = std::min(block, stride - low);
+        const std::size_t base = (b / per_slab) * stride * n + low;
         for(std::size_t x = 0; x < n; ++x)
-          f[base + x * stride] = in[x] ? out_outside[x] : out_inside[x];
+          for(std::size_t l = 0; l < width; ++l) {
+            const std::size_t v = base + x * stride + l, s = l * n + x;
+            in[s] = inside_[v] ? 1 : 0;
+            to_outside[s] = in[s] ? f[v] : 0.0;
+            to_inside[s] = in[s] ? 0.0 : f[v];
+          }
+        for(std::size_t l = 0; l < width; ++l) {
+          envelope(n, spacing_[axis], true, &to_outside[l * n], out_outside.data()); // beyond the border: outside
+          envelope(n, spacing_[axis], false, &to_inside[l * n], out_inside.data());
+          for(std::size_t x = 0; x < n; ++x)
+            to_outside[l * n + x] = in[l * n + x] ? out_outside[x] : out_inside[x];
+        }
+        for(std::size_t x = 0; x < n; ++x)
+          for(std::size_t l = 0; l < width; ++l)
+            f[base + x * stride + l] = to_outside[l * n + x];
       }
     });
   }
