@@ -4,8 +4,8 @@
 // The threaded paths on one input large enough to take them: the counting
 // sort of the lower-star filtration, persistence (dimension 0 beside the
 // middle reduction), the two skeleton collapses, the two compactions of a
-// migration (through simplify()),
-// the mesh checks (self-intersections beside the others), the
+// migration (through simplify()), the lines of the signed distance
+// transform, the mesh checks (self-intersections beside the others), the
 // self-intersection test's ranges of grid cells, and on the tetrahedral path
 // the halves of the winding-number batches, of the octree's and the gap
 // samples' distance queries and the co-facet transposes of the complex.
@@ -17,6 +17,7 @@
 
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
+#include <CGAL/Topological_simplification/filtration/signed_distance.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/shapes/internal/self_intersections.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
@@ -96,6 +97,19 @@ bool same_persistence(const P& a, const P& b, int n)
   return true;
 }
 
+// The signed distance of the volume's shape: the lines of each pass in two halves.
+void check_signed_distance(const TS::Scalar_volume& volume, std::size_t N)
+{
+  std::vector<std::uint8_t> mask(volume.values.size());
+  for(std::size_t v = 0; v < mask.size(); ++v)
+    mask[v] = volume.values[v] < 0 ? 1 : 0;
+  const std::array<std::size_t, 3> size{{N, N, N}};
+  const std::array<double, 3> spacing{{1.0, 0.7, 1.3}};
+  const auto one = TS::signed_distance_to_mask<3>(mask, size, spacing, 1);
+  expect(one == TS::signed_distance_to_mask<3>(mask, size, spacing, 2),
+         "signed distance of a mask: one and two threads give the same values");
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -160,6 +174,8 @@ int main(int argc, char** argv)
                 background_region.size(), parallel.number_of_removed_pairs());
     expect(same_partial, "partial skeletons: both sides on two threads equal one thread");
   }
+
+  check_signed_distance(volume, N);
 
   // The whole pipeline (default threads) and its mesh's self-intersection test.
   TS::Shape_simplification_options options;
