@@ -243,8 +243,8 @@ void check_distance_grid(const std::string& where, std::uint64_t mask_size, cons
 /// lower-star filtration (`Level_set{0, Inside::below}`) is the order of the
 /// distances. The half spacing puts the level 0 halfway between neighbouring
 /// inside and outside centres, so that `|value|` is, on the medial axis of
-/// a slab of `k` voxels along the axis of spacing `h`, half its thickness
-/// `k h / 2`; a speck of one voxel has `|value| = h/2`.
+/// a slab of an odd number `k` of voxels across the axis of spacing `h`,
+/// half its thickness, `k h / 2`; a speck of one voxel has `|value| = h/2`.
 ///
 /// Voxels beyond the grid count as outside: a shape that touches the border
 /// is as thin there as its distance to it, as it would be in a padded
