@@ -16,6 +16,7 @@
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
 #include <CGAL/Topological_simplification/shapes/io/write_volume.h>
+#include <CGAL/Topological_simplification/shapes/mask_filtration.h>
 #include <CGAL/Topological_simplification/shapes/mesh_to_volume.h>
 #include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/simplify_mesh.h>
@@ -84,6 +85,9 @@ struct Options
   std::string input, report, diagram, pairs, target, measure = "time", inside = "below";
   std::vector<std::string> outputs;       // -o, each a mesh or a volume by its extension
   std::string changes;                    // --changes: volume of what changed (0, 1 cut, 2 filled)
+  std::string filtration = "auto";        // --filtration: auto, values or distance
+  std::string label;                      // --label: the label of a label map that is the shape
+  int connectivity = 6;                   // --connectivity of the foreground
   std::vector<std::string> mesh_outputs() const { return outputs_of(true); }
   std::vector<std::string> volume_outputs() const { return outputs_of(false); }
   std::vector<std::string> outputs_of(bool mesh) const
@@ -232,6 +236,8 @@ struct Run
   TS::Scalar_volume volume;                       // the input volume (its size and type for the report)
   TS::Shape_simplification_result result;
   TS::Simplified_voxels voxels;                   // the simplified shape as voxels (volume outputs)
+  json filtration;                                // which filtration the volume's shape got, and why
+  double distance_seconds = 0;
   json mesh_input_json;                           // what reading and meshing a mesh input did
   std::vector<TS::Pipeline_phase> mesh_phases;    // the phases of simplify_mesh() before the pipeline's
   double read_seconds = 0, write_seconds = 0;
@@ -257,6 +263,15 @@ int parse_command_line(int argc, char** argv, Options& opt, CLI::App& app)
   app.add_option("--iso", opt.iso, "iso value (default 0)");
   app.add_option("--inside", opt.inside, "the shape is below or above the iso value (default below)")
     ->check(CLI::IsMember({"below", "above"}));
+  app.add_option("--connectivity", opt.connectivity,
+                 "of the shape's voxels: 6 (face neighbours, default) or 26 (voxels as closed cubes); the "
+                 "background takes the other")
+    ->check(CLI::IsMember({6, 26}));
+  app.add_option("--label", opt.label, "the shape is the voxels of this label of a label map (integer volume)");
+  app.add_option("--filtration", opt.filtration,
+                 "what ranks the features: values (the volume's own), distance (signed distance to the shape's "
+                 "voxels, in world units) or auto (default: distance for a two-valued mask or a --label, else values)")
+    ->check(CLI::IsMember({"auto", "values", "distance"}));
   app.add_option("--measure", opt.measure, "cost of cuts and fills: time (default), size, prefer-cut, prefer-fill")
     ->check(CLI::IsMember({"time", "size", "prefer-cut", "prefer-fill"}));
   app.add_option("--max-iterations", opt.max_iterations, "iterations of the simplification (default 1000)")
@@ -329,6 +344,16 @@ void complete_and_check(Options& opt, bool demo)
     throw TS::Invalid_input("--analyze writes no volume (-o VOLUME, --changes)");
   if(!std::isfinite(opt.iso))
     throw TS::Invalid_input("--iso: the iso value must be a finite number");
+  if(!opt.label.empty()) {
+    std::size_t end = 0;
+    try {
+      (void)std::stoll(opt.label, &end);
+    } catch(const std::exception&) {
+      end = 0;
+    }
+    if(end == 0 || end != opt.label.size())
+      throw TS::Invalid_input("--label " + opt.label + ": not an integer label");
+  }
   if(opt.complex == "tetrahedral" && !TS::has_tetrahedral_mesh_route())
     throw TS::Invalid_input("--complex tetrahedral: this topo_simplify was built without TetGen; use --complex "
                             "cubical");
@@ -443,6 +468,58 @@ void run_on_mesh(const Options& opt, const CLI::App& app, const TS::Shape_simpli
   run.mesh_phases.resize(run.mesh_phases.size() - run.result.phases.size());
 }
 
+// The field that Step 2 runs on and its level set: the volume's own values,
+// or the signed distance to the voxels of the shape (a two-valued mask, or
+// one label), so that features are ranked by thickness.
+struct Volume_shape
+{
+  TS::Scalar_volume distance;     // when the distance filtration is used
+  const TS::Scalar_volume* field; // the volume or `distance`
+  TS::Level_set level_set;
+};
+
+Volume_shape shape_of(const Options& opt, const CLI::App& app, const TS::Scalar_volume& v, Run& run, const Say& say)
+{
+  Volume_shape shape;
+  shape.field = &v;
+  const TS::Connectivity c = opt.connectivity == 26 ? TS::Connectivity::twenty_six : TS::Connectivity::six;
+  shape.level_set = {opt.iso, opt.inside == "above" ? TS::Inside::above : TS::Inside::below, c};
+  double low = 0, high = 0;
+  std::string why;
+  bool distance = opt.filtration == "distance";
+  if(!opt.label.empty()) {
+    if(app.count("--iso") || app.count("--inside"))
+      throw TS::Invalid_input("--label selects the voxels equal to the label; --iso and --inside do not apply");
+    if(opt.filtration == "values")
+      throw TS::Invalid_input("--label " + opt.label + " --filtration values: a label's voxels have no values to rank "
+                              "features by; use --filtration distance (the default)");
+    distance = true;
+    why = "--label " + opt.label;
+  } else if(opt.filtration != "values" && TS::is_two_valued(v, low, high)) {
+    distance = true;
+    why = opt.filtration == "auto" ? "two-valued input" : "--filtration distance";
+    if(!app.count("--iso") && !app.count("--inside")) { // a mask: its higher value is the shape
+      shape.level_set.iso = 0.5 * (low + high);
+      shape.level_set.inside = TS::Inside::above;
+      why += ", the shape is the voxels of value " + json(high).dump();
+    }
+  } else {
+    why = opt.filtration == "auto" ? "default" : "--filtration " + opt.filtration;
+  }
+  run.filtration = {{"kind", distance ? "signed distance" : "values"}, {"why", why}};
+  if(!distance)
+    return shape;
+  const Stopwatch edt;
+  shape.distance = opt.label.empty() ? TS::mask_distance_field(v, shape.level_set)
+                                     : TS::label_distance_field(v, std::stoll(opt.label));
+  shape.field = &shape.distance;
+  shape.level_set.iso = 0;
+  shape.level_set.inside = TS::Inside::below;
+  run.distance_seconds = edt.seconds();
+  say("filtration: signed distance to the shape's voxels (" + why + ")");
+  return shape;
+}
+
 // A volume input (or the demo): read, then simplify_volume().
 void run_on_volume(const Options& opt, const CLI::App& app, const TS::Volume_read_options& ropt,
                    const TS::Shape_simplification_options& sopt, const Say& say, Run& run)
@@ -460,10 +537,10 @@ void run_on_volume(const Options& opt, const CLI::App& app, const TS::Volume_rea
       (run.demo ? std::string("built-in demo volume (a noisy solid torus with voids and specks)") : opt.input) + ", " +
       std::to_string(v.size[0]) + "x" + std::to_string(v.size[1]) + "x" + std::to_string(v.size[2]) + " " +
       v.source_type);
-  const TS::Level_set level_set{opt.iso, opt.inside == "above" ? TS::Inside::above : TS::Inside::below};
+  const Volume_shape shape = shape_of(opt, app, v, run, say);
   TS::Shape_simplification_options vopt = sopt;
   vopt.voxels = !opt.volume_outputs().empty() || !opt.changes.empty();
-  TS::Volume_simplification_result vr = TS::simplify_volume(v, level_set, vopt);
+  TS::Volume_simplification_result vr = TS::simplify_volume(*shape.field, shape.level_set, vopt);
   run.voxels = std::move(vr.voxels);
   run.result = std::move(vr);
 }
@@ -531,9 +608,13 @@ std::vector<std::string> write_outputs(const Options& opt, Run& run)
       TS::write_mesh(o, run.result.mesh);
       written.push_back(o);
     }
-  for(const std::string& o : opt.volume_outputs())
-    for(const std::string& f : TS::write_volume(o, TS::simplified_voxel_volume(run.volume, run.voxels)).files)
+  const bool label_map = !opt.label.empty() && run.voxels.grid == TS::Simplified_voxels::Grid::input;
+  for(const std::string& o : opt.volume_outputs()) {
+    const TS::Scalar_volume out = label_map ? TS::simplified_label_volume(run.volume, run.voxels, std::stod(opt.label))
+                                            : TS::simplified_voxel_volume(run.volume, run.voxels);
+    for(const std::string& f : TS::write_volume(o, out).files)
       written.push_back(f);
+  }
   if(!opt.changes.empty())
     for(const std::string& f : TS::write_volume(opt.changes, TS::simplified_voxel_volume(run.volume, run.voxels, true)).files)
       written.push_back(f);
@@ -634,8 +715,16 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
                      {"type", run.volume.source_type},
                      {"iso", opt.iso},
                      {"inside", opt.inside},
+                     {"connectivity", opt.connectivity},
                      {"cells", r.cells},
                      {"betti", json(r.input_betti)}};
+  if(!opt.label.empty()) {
+    report["input"]["label"] = std::stoll(opt.label);
+    report["input"].erase("iso");
+    report["input"].erase("inside");
+  }
+  if(!run.filtration.is_null())
+    report["filtration"] = run.filtration;
   if(run.mesh_input) {
     report["mesh_input"] = run.mesh_input_json;
     if(run.mesh_input_json["complex"] == "tetrahedral") {
@@ -670,6 +759,8 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
   if(run.voxels.grid != TS::Simplified_voxels::Grid::none)
     report["volume"] = volume_output_json(opt, run);
   json timings = {{"read", run.read_seconds}};
+  if(run.distance_seconds > 0)
+    timings["distance"] = run.distance_seconds;
   for(const auto& ph : run.mesh_phases)
     timings[ph.name] = ph.seconds;
   for(const auto& ph : r.phases)

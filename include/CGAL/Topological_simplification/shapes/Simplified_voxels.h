@@ -8,6 +8,7 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_SIMPLIFIED_VOXELS_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_SIMPLIFIED_VOXELS_H
 
+#include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 
 #include <array>
@@ -84,6 +85,23 @@ inline Scalar_volume simplified_voxel_volume(const Scalar_volume& input, const S
   const std::vector<std::uint8_t>& v = changes ? voxels.changes : voxels.inside;
   out.values.assign(v.begin(), v.end());
   out.source_type = "uint8";
+  return out;
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The label map to write when the shape was the voxels of `label` in
+/// `labels` and `voxels` are on the input grid: the input's values and frame,
+/// with the cut voxels set to 0 (background) and the filled ones to `label`.
+/// \throws Invalid_input when `voxels` are not on the grid of `labels`.
+inline Scalar_volume simplified_label_volume(const Scalar_volume& labels, const Simplified_voxels& voxels, double label)
+{
+  if(voxels.grid != Simplified_voxels::Grid::input || voxels.size != labels.size ||
+     voxels.changes.size() != labels.values.size())
+    throw Invalid_input("simplified_label_volume: the voxels are not on the label map's grid");
+  Scalar_volume out = labels;
+  for(std::size_t v = 0; v < out.values.size(); ++v)
+    if(voxels.changes[v] != 0)
+      out.values[v] = voxels.changes[v] == 1 ? 0.0 : label;
   return out;
 }
 
