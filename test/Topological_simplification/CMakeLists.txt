@@ -108,4 +108,10 @@ if(TOPOSIMP_BUILD_EXAMPLES)
                        PROPERTIES LABELS data)
   catch_discover_tests(toposimp_program_tests TEST_SPEC "[data][slow]" TEST_PREFIX "programs slow: "
                        PROPERTIES LABELS heavy)
+  # Segmentations through the tool, every output read back and counted by
+  # nibabel, tifffile and scipy (Debian's Python, which has them).
+  add_test(NAME "programs: segmentations, checked by nibabel, tifffile and scipy"
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/segmentation_oracle.py"
+                   "$<TARGET_FILE:topo_simplify>" "${CMAKE_CURRENT_BINARY_DIR}/segmentation_oracle")
+  set_tests_properties("programs: segmentations, checked by nibabel, tifffile and scipy" PROPERTIES LABELS programs)
 endif()
