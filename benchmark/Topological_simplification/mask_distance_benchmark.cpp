@@ -6,7 +6,7 @@
 // (a torus' signed distance plus value noise, thresholded to 0/1; also with
 // 1 % of the voxels flipped) simplified to (1, 1, 0) on its smooth field,
 // on the 0/1 mask and on the mask's distance field: the cells each run
-// changes.
+// changes, and the voxels of the written mask that differ from the input.
 //
 //   mask_distance_benchmark [N [M]]   default: 256 96
 
@@ -60,11 +60,14 @@ void run(const char* what, const TS::Scalar_volume& v, const TS::Level_set& leve
 {
   TS::Shape_simplification_options o;
   o.target = TS::Target::betti_numbers({1, 1, 0});
+  o.voxels = true;
   const auto t0 = std::chrono::steady_clock::now();
   const auto r = TS::simplify_volume(v, level, o);
   const auto& b = r.input_betti;
-  std::printf("  %-28s input (%zu, %zu, %zu)  changed %8zu cells (cut %7zu, filled %7zu)  %s  %.2f s\n", what, b[0],
-              b[1], b[2], r.cut_cells + r.filled_cells, r.cut_cells, r.filled_cells,
+  std::printf("  %-28s input (%zu, %zu, %zu)  changed %8zu cells (cut %7zu, filled %7zu), %8zu voxels on the %s grid"
+              "  %s  %.2f s\n", what, b[0], b[1], b[2], r.cut_cells + r.filled_cells, r.cut_cells, r.filled_cells,
+              r.voxels.voxels_cut + r.voxels.voxels_filled,
+              r.voxels.grid == TS::Simplified_voxels::Grid::input ? "input" : "DOUBLED",
               r.success() ? "verified" : "NOT verified", seconds_since(t0));
 }
 

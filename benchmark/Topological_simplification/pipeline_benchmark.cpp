@@ -13,6 +13,7 @@
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/write_volume.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -36,6 +37,7 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     const double t_read = seconds_since(t0);
     TS::Shape_simplification_options opt;
     opt.target = TS::Target::betti_numbers({1, 0, 0});
+    opt.voxels = true; // the volume output too: its phase and its writing are timed apart
     const auto r = TS::simplify_volume(volume, TS::Level_set{iso, inside}, opt);
     const auto t1 = std::chrono::steady_clock::now();
     // TOPOSIMP_BENCH_KEEP=dir keeps every case's mesh (to compare two builds).
@@ -45,7 +47,15 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     const std::string out = keep ? std::string(keep) + "/" + file + ".ply"
                                  : std::string(std::filesystem::temp_directory_path() / "toposimp_pipeline_benchmark.ply");
     TS::write_mesh(out, r.mesh);
-    const double t_write = seconds_since(t1), total = seconds_since(t0), cpu = cpu_seconds() - cpu0;
+    const double t_write = seconds_since(t1);
+    const auto t2 = std::chrono::steady_clock::now();
+    TS::write_volume(std::string(std::filesystem::temp_directory_path() / "toposimp_pipeline_benchmark.nii.gz"),
+                     TS::simplified_voxel_volume(volume, r.voxels));
+    const double t_write_volume = seconds_since(t2), total = seconds_since(t0), cpu = cpu_seconds() - cpu0;
+    double t_voxels = 0;
+    for(const auto& p : r.phases)
+      if(p.name == "voxels")
+        t_voxels = p.seconds;
     const double cells = double(r.cells);
     std::string phases;
     char buf[256];
@@ -55,8 +65,15 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
       std::snprintf(buf, sizeof buf, " | %s %.2f", p.name.c_str(), p.seconds);
       phases += buf;
     }
-    std::snprintf(buf, sizeof buf, " | write %.2f\n     %zu iterations, %zu cells cut, %zu filled, mesh %zu vertices | cpu",
-                  t_write, r.iterations, r.cut_cells, r.filled_cells, r.mesh_report.vertices);
+    const double rest = total - t_voxels - t_write_volume;
+    std::snprintf(buf, sizeof buf,
+                  " | write %.2f | write volume %.2f\n     volume output (voxels + write volume) %.2f s = %.1f %% of the "
+                  "rest; %s grid, %zu voxels changed, %s\n     %zu iterations, %zu cells cut, %zu filled, mesh %zu "
+                  "vertices | cpu",
+                  t_write, t_write_volume, t_voxels + t_write_volume, 100 * (t_voxels + t_write_volume) / rest,
+                  r.voxels.grid == TS::Simplified_voxels::Grid::input ? "input" : "DOUBLED",
+                  r.voxels.voxels_cut + r.voxels.voxels_filled, r.voxels.matches ? "verified" : "NOT VERIFIED",
+                  r.iterations, r.cut_cells, r.filled_cells, r.mesh_report.vertices);
     phases += buf;
     std::snprintf(buf, sizeof buf, " %.2f s = %.3f us/cell", cpu, 1e6 * cpu / cells);
     phases += buf;
