@@ -13,6 +13,7 @@ set(toposimp_test_sources
   test_filtration.cpp
   test_mesh_input.cpp
   test_persistence.cpp
+  test_protected_cells.cpp
   test_selection.cpp
   test_skeleton.cpp
   test_simplification.cpp

@@ -64,6 +64,9 @@ struct Shape_simplification_options
   bool contour = true;                        ///< extract and check the mesh
   /// Called with a line of progress at the end of each phase.
   std::function<void(const std::string&)> progress;
+  /// Cells that no cut or fill may change, by cell id of the pipeline's
+  /// complex (empty: none); see `Simplification_parameters::protected_cells()`.
+  std::function<bool(std::uint64_t)> protected_cells;
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -93,6 +96,7 @@ struct Shape_simplification_result
   std::size_t iterations = 0;                  ///< of Algorithm 1 (including the final check)
   std::size_t cut_cells = 0;                   ///< cells removed from the shape
   std::size_t filled_cells = 0;                ///< cells added to the shape
+  std::vector<Blocked_pair<std::uint64_t>> blocked_pairs; ///< minor pairs kept by protected cells
   std::vector<Iteration_report<std::uint64_t>> iteration_reports; ///< per iteration
   /// (dimension, birth time, death time, active) of every pair of positive
   /// persistence and every essential class of the input (for diagrams).

@@ -35,6 +35,23 @@ struct Changed_cell
 };
 
 /// \ingroup PkgTopologicalSimplificationSimplification
+/// A minor pair that protected cells kept (see
+/// `Simplification_parameters::protected_cells()`): in the last iteration it
+/// had no cut and no fill, and without the protection it would have had
+/// the ones marked here.
+template <class Index>
+struct Blocked_pair
+{
+  int dimension;          ///< of the feature
+  Index birth;            ///< birth cell
+  Index death;            ///< death cell (the maximum of `Index` for an essential class)
+  double birth_time;      ///< time of the birth cell
+  double death_time;      ///< time of the death cell (infinity for an essential class)
+  bool cut_blocked;       ///< the pair had a cut, which the protection forbade
+  bool fill_blocked;      ///< the pair had a fill, which the protection forbade
+};
+
+/// \ingroup PkgTopologicalSimplificationSimplification
 /// One iteration of Algorithm 1.
 template <class Index>
 struct Iteration_report
@@ -116,6 +133,7 @@ struct Simplification_result
   bool maximal = false;                         ///< no minor pair is left: `betti == target_betti`
   std::string reason;                           ///< why the result is not maximal (empty when it is)
   std::vector<std::string> warnings;            ///< e.g. a target above the input's Betti number, clamped
+  std::vector<Blocked_pair<Index>> blocked_pairs; ///< minor pairs that protected cells kept (then not maximal)
   double seconds = 0;                           ///< total time
 
   /// A few lines for people: the Betti numbers of the input, the target and

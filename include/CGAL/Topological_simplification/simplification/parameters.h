@@ -13,6 +13,7 @@
 #include <CGAL/Topological_simplification/simplification/geometric_measures.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <utility>
 
@@ -25,6 +26,13 @@ struct Ignore
 {
   template <class... A>
   void operator()(const A&...) const {}
+};
+
+// Default of protected_cells(): no cell is protected. simplify() recognizes
+// the type at compile time and then does no protection work at all.
+struct No_protected_cells
+{
+  bool operator()(std::uint64_t) const { return false; }
 };
 } // namespace internal
 
@@ -46,8 +54,10 @@ enum class Partial_skeletons
 /// \tparam Visitor   called as `visitor(report, filtration)` after each iteration's migration
 /// \tparam Progress  called as `progress(message)` at the start of each phase
 /// \tparam Input     called as `input(persistence)` with the `Persistence` of the input filtration
+/// \tparam Protected called as `is_protected(cell)` with a cell id (`std::uint64_t`): true if no cut or fill may
+///                   change the cell
 template <class Measure = Time_measure, class Visitor = internal::Ignore, class Progress = internal::Ignore,
-          class Input = internal::Ignore>
+          class Input = internal::Ignore, class Protected = internal::No_protected_cells>
 struct Simplification_parameters
 {
   Measure measure{};                      ///< cost of a cut or a fill
@@ -59,12 +69,14 @@ struct Simplification_parameters
   bool final_persistence = false;         ///< end with a persistence of the result instead of the Betti check
   std::size_t threads = 0;                ///< 0: two on large complexes when the machine has them; else this many
   Partial_skeletons partial = Partial_skeletons::automatic; ///< skeletons of the later iterations
+  Protected is_protected{};               ///< cells that no cut or fill may change
 
   /// Replaces the geometric measure.
   template <class M>
-  Simplification_parameters<M, Visitor, Progress, Input> geometric_measure(const M& m) const
+  Simplification_parameters<M, Visitor, Progress, Input, Protected> geometric_measure(const M& m) const
   {
-    return {m, visitor, progress, max_iterations, validate_input, input, final_persistence, threads, partial};
+    return {m, visitor, progress, max_iterations, validate_input, input, final_persistence, threads, partial,
+            is_protected};
   }
   /// Sets the maximum number of iterations of Algorithm 1 (at least 1).
   Simplification_parameters maximum_number_of_iterations(std::size_t k) const
@@ -73,15 +85,17 @@ struct Simplification_parameters
   }
   /// Sets the per-iteration visitor.
   template <class V>
-  Simplification_parameters<Measure, V, Progress, Input> iteration_visitor(const V& v) const
+  Simplification_parameters<Measure, V, Progress, Input, Protected> iteration_visitor(const V& v) const
   {
-    return {measure, v, progress, max_iterations, validate_input, input, final_persistence, threads, partial};
+    return {measure, v, progress, max_iterations, validate_input, input, final_persistence, threads, partial,
+            is_protected};
   }
   /// Sets the progress callback.
   template <class P>
-  Simplification_parameters<Measure, Visitor, P, Input> progress_callback(const P& p) const
+  Simplification_parameters<Measure, Visitor, P, Input, Protected> progress_callback(const P& p) const
   {
-    return {measure, visitor, p, max_iterations, validate_input, input, final_persistence, threads, partial};
+    return {measure, visitor, p, max_iterations, validate_input, input, final_persistence, threads, partial,
+            is_protected};
   }
   /// Sets a callback called once as `c(persistence)` with the
   /// `Persistence` (pairs, generators, co-generators) of the input
@@ -89,9 +103,10 @@ struct Simplification_parameters
   /// also needs the input's diagram or Betti numbers does not compute them
   /// a second time. The reference is valid during the call only.
   template <class C>
-  Simplification_parameters<Measure, Visitor, Progress, C> input_persistence_callback(const C& c) const
+  Simplification_parameters<Measure, Visitor, Progress, C, Protected> input_persistence_callback(const C& c) const
   {
-    return {measure, visitor, progress, max_iterations, validate_input, c, final_persistence, threads, partial};
+    return {measure, visitor, progress, max_iterations, validate_input, c, final_persistence, threads, partial,
+            is_protected};
   }
   /// Whether to validate the input filtration against the complex first.
   Simplification_parameters validate_input_filtration(bool b) const
@@ -132,6 +147,20 @@ struct Simplification_parameters
   Simplification_parameters partial_skeletons(Partial_skeletons mode) const
   {
     return with(&Simplification_parameters::partial, mode);
+  }
+  /// Sets the cells that no cut or fill may change: `predicate(cell)`,
+  /// called once per cell with the cell's id in the complex as a
+  /// `std::uint64_t`, returns true for a protected cell. A protected cell
+  /// stays on its side of the shape: the skeletons never collapse it, so the
+  /// generating sets go around it, and a pair whose birth (death) cell is
+  /// protected has no cut (fill). A minor pair left with neither is kept,
+  /// listed in `Simplification_result::blocked_pairs`, and the result is not
+  /// maximal. Without this parameter no protection work is done at all.
+  template <class C>
+  Simplification_parameters<Measure, Visitor, Progress, Input, C> protected_cells(const C& predicate) const
+  {
+    return {measure, visitor, progress, max_iterations, validate_input, input, final_persistence, threads, partial,
+            predicate};
   }
 
 private:
@@ -218,6 +247,17 @@ inline Topological_simplification::Simplification_parameters<>
 partial_skeletons(Topological_simplification::Partial_skeletons mode)
 {
   return Topological_simplification::Simplification_parameters<>().partial_skeletons(mode);
+}
+
+/// \ingroup PkgTopologicalSimplificationSimplification
+/// Starts a parameter chain with the cells that no cut or fill may change.
+template <class C>
+Topological_simplification::Simplification_parameters<
+  Topological_simplification::Time_measure, Topological_simplification::internal::Ignore,
+  Topological_simplification::internal::Ignore, Topological_simplification::internal::Ignore, C>
+protected_cells(const C& predicate)
+{
+  return Topological_simplification::Simplification_parameters<>().protected_cells(predicate);
 }
 
 } // namespace parameters

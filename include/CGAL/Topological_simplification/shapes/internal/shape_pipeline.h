@@ -169,7 +169,11 @@ private:
                     opt_.progress("  " + m);
                 })
                 .input_persistence_callback([this](const auto& P) { record_input(P); });
-    Simplification_result<Index> s = simplify(K_, std::move(F), opt_.target, np);
+    Simplification_result<Index> s =
+      opt_.protected_cells
+        ? simplify(K_, std::move(F), opt_.target,
+                   np.protected_cells([this](std::uint64_t c) { return opt_.protected_cells(c); }))
+        : simplify(K_, std::move(F), opt_.target, np);
     r_.target_betti = s.target_betti;
     r_.betti = s.betti;
     r_.maximal = s.maximal;
@@ -178,6 +182,12 @@ private:
     r_.iterations = s.iterations.size();
     r_.cut_cells = s.cut_cells.size();
     r_.filled_cells = s.filled_cells.size();
+    for(const auto& b : s.blocked_pairs) { // an essential class keeps the maximum id as its death cell
+      const bool essential = b.death == std::numeric_limits<Index>::max();
+      r_.blocked_pairs.push_back({b.dimension, std::uint64_t(b.birth),
+                                  essential ? std::numeric_limits<std::uint64_t>::max() : std::uint64_t(b.death),
+                                  b.birth_time, b.death_time, b.cut_blocked, b.fill_blocked});
+    }
     for(const auto& it : s.iterations)
       r_.iteration_reports.emplace_back(it);
     log_.end_phase("simplification", std::to_string(r_.iterations) + " iteration(s), " + std::to_string(r_.cut_cells) +

@@ -12,6 +12,9 @@
 // paper's last persistence computation. After each of persistence and
 // candidates the iteration may end the run, or be redone with dimension 0
 // when a persistence without it mispredicted (see dimension_0_confirmed()).
+// Protected cells (protected_cells()) are kept by the skeletons like the
+// generators; a minor pair that they leave without a cut or a fill stays
+// minor and is tried again, until an iteration has no candidate at all.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIMPLIFIER_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIMPLIFIER_H
@@ -28,6 +31,7 @@
 #include <CGAL/Topological_simplification/simplification/internal/bipartite_independent_set.h>
 #include <CGAL/Topological_simplification/simplification/internal/conflict_graph.h>
 #include <CGAL/Topological_simplification/simplification/internal/generating_sets.h>
+#include <CGAL/Topological_simplification/simplification/internal/protected_cells.h>
 #include <CGAL/Topological_simplification/simplification/internal/regions.h>
 #include <CGAL/Topological_simplification/simplification/internal/skeleton.h>
 #include <CGAL/Topological_simplification/simplification/parameters.h>
@@ -64,6 +68,8 @@ public:
       throw Invalid_input("simplify: the maximum number of iterations must be at least 1");
     result_.filtration = std::move(filtration);
     two_threads_ = use_second_thread(F_.size(), np.threads);
+    if constexpr(protecting)
+      protected_ = Protected_cells(F_.size(), np.is_protected);
   }
 
   // Iterations until no minor pair is left or none has a cut or a fill.
@@ -98,6 +104,8 @@ public:
 private:
   using P = Persistence<Complex, Index>;
   using Measure = std::decay_t<decltype(std::declval<const NP&>().measure)>;
+  static constexpr bool protecting =
+    !std::is_same<std::decay_t<decltype(std::declval<const NP&>().is_protected)>, No_protected_cells>::value;
 
   // How an iteration goes on after a step: to the next step, again (the
   // same iteration number, with dimension 0 or the generators it lacked),
@@ -285,6 +293,25 @@ private:
     if(!it.skeleton_ready)
       skeleton_.reset(F_);
     std::vector<Index> generator_cells, cogenerator_cells;
+    active_generator_cells(it, generator_cells, cogenerator_cells);
+    // Pairs that protected cells left without a candidate stay so near
+    // them: partial regions would only grow to the full collapse.
+    if(it.report.iteration > 1 && np_.partial != Partial_skeletons::never && !left_without_candidate_ &&
+       (np_.partial == Partial_skeletons::always || it.minor_pairs.size() <= partial_skeleton_pairs)) {
+      it.report.partial_skeletons = partial_skeletons(it, generator_cells, cogenerator_cells);
+      if(!it.report.partial_skeletons)
+        skeleton_.reset(F_);
+    }
+    if(!it.report.partial_skeletons)
+      skeleton_.collapse_both(K_, F_, kept<Shape_side>(generator_cells), kept<Background_side>(cogenerator_cells),
+                              two_threads_);
+    it.report.seconds_skeletons = clock_.lap();
+  }
+
+  // The cells of the generators and co-generators of the active pairs.
+  void active_generator_cells(const Iteration& it, std::vector<Index>& generator_cells,
+                              std::vector<Index>& cogenerator_cells) const
+  {
     const P& per = *it.persistence;
     for(int k = 0; k < n_; ++k)
       for(std::size_t i : per.active_pairs(k)) {
@@ -294,15 +321,17 @@ private:
           for(auto c : per.cogenerator(i))
             cogenerator_cells.push_back(Index(c));
       }
-    if(it.report.iteration > 1 && np_.partial != Partial_skeletons::never &&
-       (np_.partial == Partial_skeletons::always || it.minor_pairs.size() <= partial_skeleton_pairs)) {
-      it.report.partial_skeletons = partial_skeletons(it, generator_cells, cogenerator_cells);
-      if(!it.report.partial_skeletons)
-        skeleton_.reset(F_);
-    }
-    if(!it.report.partial_skeletons)
-      skeleton_.collapse_both(K_, F_, generator_cells, cogenerator_cells, two_threads_);
-    it.report.seconds_skeletons = clock_.lap();
+  }
+
+  // The cells that the collapse of the side `Side` keeps: `cells`, the
+  // (co-)generators, and the protected cells of the side.
+  template <class Side>
+  decltype(auto) kept(const std::vector<Index>& cells) const
+  {
+    if constexpr(protecting)
+      return Protected_on_side<Side, Index>(cells, protected_, F_);
+    else
+      return (cells);
   }
 
   // After a migration only the few minor pairs that the selection could
@@ -336,7 +365,8 @@ private:
         break;
       if(!always)
         budget -= std::max(shape_region.size(), background_region.size());
-      skeleton_.collapse_both_in_regions(K_, F_, generator_cells, cogenerator_cells, shape_region, background_region,
+      skeleton_.collapse_both_in_regions(K_, F_, kept<Shape_side>(generator_cells),
+                                         kept<Background_side>(cogenerator_cells), shape_region, background_region,
                                          two_threads_);
       std::vector<std::size_t> still_open;
       for(std::size_t i : open)
@@ -350,22 +380,29 @@ private:
     return open.empty();
   }
 
-  // Cuts of isolated birth cells, fills of isolated death cells.
+  // Cuts of isolated birth cells, fills of isolated death cells. The cells
+  // of a generating set other than its seed are removed ones, never
+  // protected; a protected seed has no candidate.
   void candidates(Iteration& it)
   {
     progress(it, "cuts and fills");
     clock_.restart();
     Cell_marker marker(F_.size());
+    left_without_candidate_ = false;
     for(std::size_t i : it.minor_pairs) {
       const auto& pr = pairs(it)[i];
-      if(skeleton_.is_isolated(std::size_t(pr.birth))) {
+      bool any = false;
+      if(skeleton_.is_isolated(std::size_t(pr.birth)) && !is_protected(std::size_t(pr.birth))) {
         append_generating_set<Shape_side>(K_, F_, skeleton_, std::size_t(pr.birth), marker, it.cuts);
         it.cut_pair.push_back(i);
+        any = true;
       }
-      if(!pr.is_essential() && skeleton_.is_isolated(std::size_t(pr.death))) {
+      if(!pr.is_essential() && skeleton_.is_isolated(std::size_t(pr.death)) && !is_protected(std::size_t(pr.death))) {
         append_generating_set<Background_side>(K_, F_, skeleton_, std::size_t(pr.death), marker, it.fills);
         it.fill_pair.push_back(i);
+        any = true;
       }
+      left_without_candidate_ = left_without_candidate_ || (protecting && !any);
     }
     it.report.candidate_cuts = it.cuts.size();
     it.report.candidate_fills = it.fills.size();
@@ -379,9 +416,45 @@ private:
       return Next::iterate;
     if(!dimension_0_confirmed(it))
       return Next::redo;
-    result_.reason = std::to_string(it.minor_pairs.size()) + " minor pairs left, none of which has a cut or a fill";
+    std::size_t without = it.minor_pairs.size();
+    if constexpr(protecting)
+      without -= blocked_pairs(it);
+    if(!result_.blocked_pairs.empty())
+      result_.reason = std::to_string(result_.blocked_pairs.size()) + " pair(s) blocked by protected cells";
+    if(without > 0)
+      result_.reason += (result_.reason.empty() ? "" : "; ") + std::to_string(without) +
+                        " minor pairs left, none of which has a cut or a fill";
     result_.iterations.push_back(std::move(it.report));
     return Next::stop;
+  }
+
+  bool is_protected(std::size_t c) const
+  {
+    if constexpr(protecting)
+      return protected_.contains(c);
+    else
+      return (void)c, false;
+  }
+
+  // Which of the minor pairs, none of which has a candidate, the protection
+  // blocked: those with a cut or a fill in the full skeletons collapsed
+  // without it (the run ends here: the skeletons are not needed after).
+  // Lists them in the result and returns how many there are.
+  std::size_t blocked_pairs(const Iteration& it)
+  {
+    std::vector<Index> generator_cells, cogenerator_cells;
+    active_generator_cells(it, generator_cells, cogenerator_cells);
+    skeleton_.reset(F_);
+    skeleton_.collapse_both(K_, F_, generator_cells, cogenerator_cells, two_threads_);
+    for(std::size_t i : it.minor_pairs) {
+      const auto& pr = pairs(it)[i];
+      const bool cut = skeleton_.is_isolated(std::size_t(pr.birth));
+      const bool fill = !pr.is_essential() && skeleton_.is_isolated(std::size_t(pr.death));
+      if(cut || fill)
+        result_.blocked_pairs.push_back({pr.dimension, pr.birth, pr.death, it.persistence->birth_time(pr),
+                                         it.persistence->death_time(pr), cut, fill});
+    }
+    return result_.blocked_pairs.size();
   }
 
   // Weighted maximum independent set of the conflict graph.
@@ -533,6 +606,8 @@ private:
   // allocated (and faulted in) again.
   Skeleton_for<Complex, Index> skeleton_;
   Persistence_workspace<Index> workspace_;
+  Protected_cells protected_; // empty without protected_cells()
+  bool left_without_candidate_ = false; // a minor pair of the last candidates() had none (protection only)
 };
 
 } // namespace internal
