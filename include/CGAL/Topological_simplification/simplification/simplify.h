@@ -32,7 +32,9 @@ namespace Topological_simplification {
 /// \param target what to keep in each dimension
 /// \param np parameters built with `CGAL::parameters::geometric_measure()`,
 ///        `maximum_number_of_iterations()`, `iteration_visitor()`, `progress_callback()`,
-///        `input_persistence_callback()`, `number_of_threads()`, `partial_skeletons()`.
+///        `input_persistence_callback()`, `number_of_threads()`, `partial_skeletons()`,
+///        `protected_cells()` (cells that no cut or fill may change; pairs it
+///        leaves without either are listed in the result's `blocked_pairs`).
 /// \throws Invalid_input when the filtration is not one of the complex, or
 ///         the measure returns a negative or non-finite cost.
 template <class Complex, class Index, class NP = Simplification_parameters<>>
