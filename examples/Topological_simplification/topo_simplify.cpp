@@ -19,6 +19,7 @@
 #include <CGAL/Topological_simplification/shapes/mask_filtration.h>
 #include <CGAL/Topological_simplification/shapes/mesh_to_volume.h>
 #include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
+#include <CGAL/Topological_simplification/shapes/simplify_label_map.h>
 #include <CGAL/Topological_simplification/shapes/simplify_mesh.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
 
@@ -37,6 +38,7 @@
 #include <functional>
 #include <iostream>
 #include <random>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -88,6 +90,10 @@ struct Options
   std::string filtration = "auto";        // --filtration: auto, values or distance
   std::string label;                      // --label: the label of a label map that is the shape
   int connectivity = 6;                   // --connectivity of the foreground
+  std::string protect;                    // --protect: a volume on the same grid, nonzero = may not change
+  std::string labels;                     // --labels: all, or L1,L2,... of a label map
+  std::vector<std::string> label_targets; // --label-target L:B0,B1,B2
+  std::uint64_t margin = 3;               // --margin around each label's box
   std::vector<std::string> mesh_outputs() const { return outputs_of(true); }
   std::vector<std::string> volume_outputs() const { return outputs_of(false); }
   std::vector<std::string> outputs_of(bool mesh) const
@@ -237,6 +243,7 @@ struct Run
   TS::Shape_simplification_result result;
   TS::Simplified_voxels voxels;                   // the simplified shape as voxels (volume outputs)
   json filtration;                                // which filtration the volume's shape got, and why
+  json blocked;                                   // the pairs that protected voxels kept
   double distance_seconds = 0;
   json mesh_input_json;                           // what reading and meshing a mesh input did
   std::vector<TS::Pipeline_phase> mesh_phases;    // the phases of simplify_mesh() before the pipeline's
@@ -268,6 +275,10 @@ int parse_command_line(int argc, char** argv, Options& opt, CLI::App& app)
                  "background takes the other")
     ->check(CLI::IsMember({6, 26}));
   app.add_option("--label", opt.label, "the shape is the voxels of this label of a label map (integer volume)");
+  app.add_option("--protect", opt.protect, "volume on the input's grid: its nonzero voxels may not change");
+  app.add_option("--labels", opt.labels, "simplify these labels of a label map, each on its box: all, or L1,L2,...");
+  app.add_option("--label-target", opt.label_targets, "with --labels: the target of one label, L:B0,B1,B2 (repeatable)");
+  app.add_option("--margin", opt.margin, "with --labels: voxels around each label's box (default 3)");
   app.add_option("--filtration", opt.filtration,
                  "what ranks the features: values (the volume's own), distance (signed distance to the shape's "
                  "voxels, in world units) or auto (default: distance for a two-valued mask or a --label, else values)")
@@ -306,6 +317,21 @@ int parse_command_line(int argc, char** argv, Options& opt, CLI::App& app)
   return -1;
 }
 
+// An integer of an option, or Invalid_input naming it.
+long long integer_of(const std::string& option, const std::string& text)
+{
+  std::size_t end = 0;
+  long long x = 0;
+  try {
+    x = std::stoll(text, &end);
+  } catch(const std::exception&) {
+    end = 0;
+  }
+  if(end == 0 || end != text.size())
+    throw TS::Invalid_input(option + " " + text + ": not an integer label");
+  return x;
+}
+
 bool writable_volume(const std::string& path)
 {
   const std::string f = TS::volume_format_of(path);
@@ -327,7 +353,8 @@ void complete_and_check(Options& opt, bool demo)
       opt.target = "1,1,0";
   } else if(!opt.analyze && opt.outputs.empty() && opt.changes.empty())
     throw TS::Invalid_input("-o OUTPUT is needed (or --analyze)");
-  if(!opt.analyze && opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0)
+  if(!opt.analyze && opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0 &&
+     opt.label_targets.empty())
     throw TS::Invalid_input("say what to keep: --target B0,B1,B2, --keep-persistence T or --keep-percent P "
                             "(or --analyze)");
   for(const std::string& o : opt.outputs)
@@ -344,16 +371,17 @@ void complete_and_check(Options& opt, bool demo)
     throw TS::Invalid_input("--analyze writes no volume (-o VOLUME, --changes)");
   if(!std::isfinite(opt.iso))
     throw TS::Invalid_input("--iso: the iso value must be a finite number");
-  if(!opt.label.empty()) {
-    std::size_t end = 0;
-    try {
-      (void)std::stoll(opt.label, &end);
-    } catch(const std::exception&) {
-      end = 0;
-    }
-    if(end == 0 || end != opt.label.size())
-      throw TS::Invalid_input("--label " + opt.label + ": not an integer label");
-  }
+  if(!opt.labels.empty()) {
+    if(demo || !TS::mesh_format_of(opt.input).empty())
+      throw TS::Invalid_input("--labels needs a label map (a volume input)");
+    if(!opt.label.empty() || opt.analyze || opt.filtration == "values" || opt.connectivity != 6)
+      throw TS::Invalid_input("--labels does not go with --label, --analyze, --filtration values or --connectivity 26");
+    if(!opt.mesh_outputs().empty())
+      throw TS::Invalid_input("--labels writes the label map (-o VOLUME), not a mesh: " + opt.mesh_outputs()[0]);
+  } else if(!opt.label_targets.empty())
+    throw TS::Invalid_input("--label-target goes with --labels");
+  if(!opt.label.empty())
+    (void)integer_of("--label", opt.label);
   if(opt.complex == "tetrahedral" && !TS::has_tetrahedral_mesh_route())
     throw TS::Invalid_input("--complex tetrahedral: this topo_simplify was built without TetGen; use --complex "
                             "cubical");
@@ -520,6 +548,20 @@ Volume_shape shape_of(const Options& opt, const CLI::App& app, const TS::Scalar_
   return shape;
 }
 
+// --protect: a volume on the input's grid, nonzero where nothing may change.
+std::vector<std::uint8_t> protected_voxels(const std::string& path, const TS::Scalar_volume& v)
+{
+  const TS::Scalar_volume p = TS::read_volume(path);
+  if(p.size != v.size)
+    throw TS::Invalid_input("--protect " + path + ": " + std::to_string(p.size[0]) + "x" + std::to_string(p.size[1]) +
+                            "x" + std::to_string(p.size[2]) + " voxels, not the input's " + std::to_string(v.size[0]) +
+                            "x" + std::to_string(v.size[1]) + "x" + std::to_string(v.size[2]));
+  std::vector<std::uint8_t> out(p.values.size());
+  for(std::size_t i = 0; i < out.size(); ++i)
+    out[i] = p.values[i] != 0 ? 1 : 0;
+  return out;
+}
+
 // A volume input (or the demo): read, then simplify_volume().
 void run_on_volume(const Options& opt, const CLI::App& app, const TS::Volume_read_options& ropt,
                    const TS::Shape_simplification_options& sopt, const Say& say, Run& run)
@@ -540,8 +582,17 @@ void run_on_volume(const Options& opt, const CLI::App& app, const TS::Volume_rea
   const Volume_shape shape = shape_of(opt, app, v, run, say);
   TS::Shape_simplification_options vopt = sopt;
   vopt.voxels = !opt.volume_outputs().empty() || !opt.changes.empty();
+  if(!opt.protect.empty())
+    vopt.protected_voxels = protected_voxels(opt.protect, v);
   TS::Volume_simplification_result vr = TS::simplify_volume(*shape.field, shape.level_set, vopt);
   run.voxels = std::move(vr.voxels);
+  run.blocked = json::array();
+  for(const auto& b : vr.blocked_pairs)
+    run.blocked.push_back({{"dimension", b.dimension},
+                           {"birth", b.birth_time},
+                           {"death", b.death_time},
+                           {"cut_blocked", b.cut_blocked},
+                           {"fill_blocked", b.fill_blocked}});
   run.result = std::move(vr);
 }
 
@@ -725,6 +776,8 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
   }
   if(!run.filtration.is_null())
     report["filtration"] = run.filtration;
+  if(!opt.protect.empty())
+    report["protected"] = {{"file", opt.protect}, {"blocked_pairs", run.blocked}};
   if(run.mesh_input) {
     report["mesh_input"] = run.mesh_input_json;
     if(run.mesh_input_json["complex"] == "tetrahedral") {
@@ -815,6 +868,119 @@ void print_summary(const Options& opt, const Run& run, const std::vector<std::st
   }
 }
 
+// --labels and --label-target: the labels in order, each with its target.
+std::vector<std::pair<long long, TS::Target>> label_targets(const Options& opt, const TS::Scalar_volume& map)
+{
+  std::vector<long long> labels;
+  if(opt.labels == "all") {
+    for(long long l : TS::labels_present(map))
+      if(l != 0)
+        labels.push_back(l);
+  } else {
+    std::stringstream list(opt.labels);
+    for(std::string item; std::getline(list, item, ',');)
+      labels.push_back(integer_of("--labels", item));
+  }
+  const bool common = !opt.target.empty() || opt.keep_persistence >= 0 || opt.keep_percent >= 0;
+  std::vector<std::pair<long long, TS::Target>> out;
+  for(long long l : labels) {
+    std::optional<TS::Target> t;
+    for(const std::string& lt : opt.label_targets) {
+      const std::size_t colon = lt.find(':');
+      if(colon == std::string::npos)
+        throw TS::Invalid_input("--label-target " + lt + ": not L:B0,B1,B2");
+      if(integer_of("--label-target", lt.substr(0, colon)) == l)
+        t = parse_target(lt.substr(colon + 1));
+    }
+    if(!t && !common)
+      throw TS::Invalid_input("label " + std::to_string(l) + " has no target: give --target or --label-target " +
+                              std::to_string(l) + ":B0,B1,B2");
+    out.emplace_back(l, t ? *t : target_of(opt));
+  }
+  return out;
+}
+
+json label_json(const TS::Label_simplification& l)
+{
+  const auto& r = l.result;
+  return {{"label", l.label},
+          {"box_first", l.box_first},
+          {"box_size", l.box_size},
+          {"input_betti", r.input_betti},
+          {"target_betti", r.target_betti},
+          {"betti", r.betti},
+          {"maximal", r.maximal},
+          {"reason", r.reason},
+          {"voxels_cut", r.voxels.voxels_cut},
+          {"voxels_filled", r.voxels.voxels_filled},
+          {"grid", r.voxels.grid == TS::Simplified_voxels::Grid::input ? "input" : "doubled"},
+          {"voxels_betti", r.voxels.betti},
+          {"written", l.written}};
+}
+
+// --labels: the chosen labels of a label map, each on its box, the map
+// written back; its own report. Returns the exit code.
+int run_label_map(const Options& opt, const Say& say, const Stopwatch& total)
+{
+  const Stopwatch read;
+  const TS::Scalar_volume map = TS::read_volume(opt.input);
+  const double read_seconds = read.seconds();
+  TS::Label_map_simplification_options lopt;
+  lopt.labels = label_targets(opt, map);
+  lopt.margin = opt.margin;
+  lopt.measure = parse_measure(opt.measure);
+  lopt.max_iterations = opt.max_iterations;
+  if(!opt.protect.empty())
+    lopt.protected_voxels = protected_voxels(opt.protect, map);
+  lopt.progress = say;
+  say("read: " + opt.input + ", " + std::to_string(lopt.labels.size()) + " label(s) to simplify");
+  const TS::Label_map_simplification_result r = TS::simplify_label_map(map, lopt);
+  std::vector<std::string> written;
+  for(const std::string& o : opt.volume_outputs())
+    for(const std::string& f : TS::write_volume(o, r.labels).files)
+      written.push_back(f);
+  if(!opt.changes.empty()) {
+    TS::Scalar_volume changes = r.labels;
+    changes.nifti.reset();
+    changes.source_type = "uint8";
+    for(std::size_t v = 0; v < changes.values.size(); ++v)
+      changes.values[v] = map.values[v] == r.labels.values[v] ? 0 : (r.labels.values[v] == 0 ? 1 : 2);
+    for(const std::string& f : TS::write_volume(opt.changes, changes).files)
+      written.push_back(f);
+  }
+  json report = {{"input", {{"file", opt.input}, {"size", map.size}, {"type", map.source_type}}},
+                 {"filtration", {{"kind", "signed distance"}, {"why", "--labels"}}},
+                 {"margin", opt.margin},
+                 {"labels", json::array()}};
+  std::vector<std::string> failures;
+  for(const auto& l : r.per_label) {
+    report["labels"].push_back(label_json(l));
+    if(!l.result.maximal)
+      failures.push_back("label " + std::to_string(l.label) + ": target not reached: " + l.result.reason);
+    else if(!l.written)
+      failures.push_back("label " + std::to_string(l.label) + ": its voxels could not be written on the input grid "
+                         "with the achieved Betti numbers; left unchanged");
+  }
+  report["timings"] = {{"read", read_seconds}, {"total", total.seconds()}};
+  report["peak_memory_bytes"] = peak_rss_bytes();
+  report["failures"] = failures;
+  report["success"] = failures.empty();
+  if(!opt.report.empty()) {
+    write_report(opt.report, report);
+    written.push_back(opt.report);
+  }
+  if(!opt.quiet) {
+    std::cerr << r.per_label.size() << " label(s): " << r.per_label.size() - failures.size() << " simplified and verified\n";
+    for(const auto& f : failures)
+      std::cerr << "FAILED: " << f << "\n";
+    std::cerr << "wrote:";
+    for(const auto& f : written)
+      std::cerr << " " << f;
+    std::cerr << "\n";
+  }
+  return failures.empty() ? 0 : 3;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -833,6 +999,8 @@ int main(int argc, char** argv)
   };
   try {
     complete_and_check(opt, opt.input.empty());
+    if(!opt.labels.empty())
+      return run_label_map(opt, say, total);
     Run run = run_pipeline(opt, app, say);
     const std::vector<std::string> written = write_outputs(opt, run);
     if(opt.analyze)

@@ -130,6 +130,49 @@ def main():
         check(set(np.unique(out[before != out]).tolist()) <= {0, 2}, "changed voxels become 0 or 2")
         check(betti(out == 2, 6) == [1, 1, 0], "label 2 has the Betti numbers (1, 1, 0)")
 
+    # --labels all: blobs of four labels, each to (1, 0, 0), with the others protected.
+    rng = np.random.default_rng(4)
+    n = 48
+    z, y, x = np.mgrid[0:n, 0:n, 0:n]
+    blobs = np.zeros((n, n, n), np.int16)
+    for label, (cx, cy, cz, r) in enumerate([(12, 12, 12, 7), (34, 15, 30, 8), (15, 34, 34, 6), (33, 35, 10, 6)], 1):
+        f = np.sqrt((x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2) - r + ndi.gaussian_filter(rng.normal(size=(n, n, n)), 1.0) * 6
+        blobs[(f < 0) & (blobs == 0)] = label
+    nibabel.save(nibabel.Nifti1Image(blobs.T, np.eye(4)), "blobs.nii.gz")
+    code, err = run(tool, ["blobs.nii.gz", "--labels", "all", "--target", "1,0,0", "--label-target", "3:1,*,0",
+                           "-o", "blobs_fixed.nii.gz", "--report", "b.json"])
+    check(code == 0, "--labels all: exit 0 (" + err.strip()[-200:] + ")")
+    report = json.load(open("b.json"))
+    out = np.asarray(nibabel.load("blobs_fixed.nii.gz").dataobj)
+    before = blobs.T
+    check(sorted(l["label"] for l in report["labels"]) == [1, 2, 3, 4], "every label is reported")
+    for label in (1, 2, 3, 4):
+        b_in, b_out = betti(before == label, 6), betti(out == label, 6)
+        wanted = [1, b_in[1], 0] if label == 3 else [1, 0, 0]
+        check(b_out == wanted, "label %d: %s -> %s (wanted %s)" % (label, b_in, b_out, wanted))
+    moved = before != out
+    check(np.all((before[moved] == 0) | (out[moved] == 0)), "no voxel goes from one label to another")
+
+    # --protect: the hole of a solid torus kept, so (1, 0, 0) must come from cuts.
+    clean = (noisy_torus(40, 8) < 0).astype(np.uint8)
+    hole = np.zeros_like(clean)
+    hole[:, 14:26, 14:26] = 1  # the column through the hole, every z
+    nibabel.save(nibabel.Nifti1Image(clean.T, np.eye(4)), "torus.nii.gz")
+    nibabel.save(nibabel.Nifti1Image(hole.T, np.eye(4)), "hole.nii.gz")
+    code, err = run(tool, ["torus.nii.gz", "--target", "1,0,0", "--protect", "hole.nii.gz", "-o", "cut.nii.gz",
+                           "--report", "p.json"])
+    check(code == 0, "--protect the hole: exit 0 (" + err.strip()[-200:] + ")")
+    cut = np.asarray(nibabel.load("cut.nii.gz").dataobj)
+    check(betti(clean.T, 6)[1] >= 1 and betti(cut, 6) == [1, 0, 0], "the torus becomes a ball: " + str(betti(cut, 6)))
+    check(np.array_equal(cut[hole.T > 0], clean.T[hole.T > 0]), "no protected voxel changed")
+    hole[:] = 0
+    hole[clean > 0] = 1  # everything protected: the handle cannot go
+    nibabel.save(nibabel.Nifti1Image(hole.T, np.eye(4)), "all.nii.gz")
+    code, err = run(tool, ["torus.nii.gz", "--target", "1,0,0", "--protect", "all.nii.gz", "-o", "same.nii.gz",
+                           "--report", "q.json"])
+    blocked = json.load(open("q.json"))["protected"]["blocked_pairs"]
+    check(code == 3 and len(blocked) >= 1, "a protected handle is blocked: exit 3, listed (%d)" % len(blocked))
+
     # 26-connectivity: Betti numbers of the input as the oracle counts them.
     code, err = run(tool, ["mask.nii.gz", "--connectivity", "26", "--analyze", "--report", "a.json"])
     check(code == 0, "26-connectivity analysis runs")

@@ -93,6 +93,11 @@ struct Shape_simplification_options
   /// Cells that no cut or fill may change, by cell id of the pipeline's
   /// complex (empty: none); see `Simplification_parameters::protected_cells()`.
   std::function<bool(std::uint64_t)> protected_cells;
+  /// `simplify_volume()` only: the voxels that no cut or fill may change
+  /// (nonzero), one per voxel of the volume, x fastest (empty: none). Every
+  /// cell that has a protected voxel (a vertex with 6-connectivity, a cube
+  /// around it with 26) is protected.
+  std::vector<std::uint8_t> protected_voxels;
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes

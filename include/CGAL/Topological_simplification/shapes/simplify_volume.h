@@ -50,6 +50,30 @@ void to_world_frame(const Scalar_volume& volume, Mesh& mesh)
     CGAL::Polygon_mesh_processing::reverse_face_orientations(mesh);
 }
 
+// The cells of K that hold a protected voxel: the 27 cells around its
+// vertex (6-connectivity) or its cube (26), in Khalimsky coordinates.
+inline std::vector<bool> protected_cells_of_voxels(const Scalar_volume& volume, const Level_set& level_set,
+                                                   const Cubical_complex<3>& K, const std::vector<std::uint8_t>& voxels)
+{
+  if(voxels.size() != volume.values.size())
+    throw Invalid_input("simplify_volume: Shape_simplification_options::protected_voxels has " +
+                        std::to_string(voxels.size()) + " values for " + std::to_string(volume.values.size()) +
+                        " voxels");
+  const std::uint64_t odd = level_set.connectivity == Connectivity::twenty_six ? 1 : 0;
+  std::vector<bool> cells(std::size_t(K.number_of_cells()), false);
+  std::size_t v = 0;
+  for(std::uint64_t k = 0; k < volume.size[2]; ++k)
+    for(std::uint64_t j = 0; j < volume.size[1]; ++j)
+      for(std::uint64_t i = 0; i < volume.size[0]; ++i, ++v)
+        if(voxels[v] != 0)
+          for(std::uint64_t dz = 0; dz < 3; ++dz)
+            for(std::uint64_t dy = 0; dy < 3; ++dy)
+              for(std::uint64_t dx = 0; dx < 3; ++dx)
+                cells[std::size_t(K.cell({{2 * (i + 1) + odd + dx - 1, 2 * (j + 1) + odd + dy - 1,
+                                           2 * (k + 1) + odd + dz - 1}}))] = true;
+  return cells;
+}
+
 template <class Index, class Measure>
 void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_set,
                           const Shape_simplification_options& opt, const Measure& measure,
@@ -65,7 +89,14 @@ void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_se
   // 26-connectivity, f is per voxel and the contouring interpolates the
   // corners' times.
   const bool cubes = level_set.connectivity == Connectivity::twenty_six;
-  Shape_pipeline<Index, Cubical_complex<3>, Measure> pipeline(K, grid.values, level_set, opt, measure, r, log);
+  // Protected voxels become protected cells of K.
+  Shape_simplification_options options = opt;
+  std::vector<bool> protected_cells;
+  if(!opt.protected_voxels.empty()) {
+    protected_cells = protected_cells_of_voxels(volume, level_set, K, opt.protected_voxels);
+    options.protected_cells = [&protected_cells](std::uint64_t c) { return bool(protected_cells[std::size_t(c)]); };
+  }
+  Shape_pipeline<Index, Cubical_complex<3>, Measure> pipeline(K, grid.values, level_set, options, measure, r, log);
   pipeline([&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
                Shape_simplification_result& out) {
     out.contouring = contour_cubical_shape(K, G, cubes ? corner_times(K, f) : f, out.mesh, copt);
