@@ -35,3 +35,7 @@ target_compile_definitions(result_checksum PRIVATE TOPOSIMP_SHARED_DATA_DIR="${P
 # Binary masks: the distance transform's time, and the noisy-torus mask on its three filtrations.
 add_executable(mask_distance_benchmark mask_distance_benchmark.cpp)
 target_link_libraries(mask_distance_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)
+
+# Label maps: every label on its box, against one whole-volume run.
+add_executable(label_map_benchmark label_map_benchmark.cpp)
+target_link_libraries(label_map_benchmark PRIVATE CGAL::Topological_simplification toposimp_benchmark_support)

@@ -6,6 +6,7 @@
 // characteristic of the cells), in both conventions; and simplify_volume()
 // with `voxels`, whose written voxels are counted again by that oracle.
 
+#include <CGAL/Topological_simplification/shapes/simplify_label_map.h>
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
 #include <CGAL/Topological_simplification/shapes/voxel_topology.h>
 
@@ -184,4 +185,82 @@ TEST_CASE("simplify_volume gives voxels with the achieved Betti numbers", "[voxe
       x = g(rng);
     check_voxels(v, TS::Level_set{0.3, round % 2 ? TS::Inside::above : TS::Inside::below}, TS::Target::betti_numbers({1, 0, 0}));
   }
+}
+
+TEST_CASE("simplify_label_map: each label to its target, no label takes another's voxels", "[voxels][labels]")
+{
+  // Three noisy blobs side by side, touching: labels 1, 2, 3.
+  const std::uint64_t n = 30;
+  TS::Scalar_volume map;
+  map.size = {{n, n, n}};
+  map.values.assign(std::size_t(n * n * n), 0.0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::size_t i = 0;
+  for(std::uint64_t z = 0; z < n; ++z)
+    for(std::uint64_t y = 0; y < n; ++y)
+      for(std::uint64_t x = 0; x < n; ++x, ++i)
+        for(int l = 0; l < 3; ++l) {
+          const double cx = 7.0 + 8.0 * l, d = std::sqrt((x - cx) * (x - cx) + (y - 15.0) * (y - 15.0) +
+                                                          (z - 15.0) * (z - 15.0));
+          if(map.values[i] == 0 && d - 5.0 + 1.0 * u(rng) < 0)
+            map.values[i] = l + 1;
+        }
+  auto mask_of = [&](const TS::Scalar_volume& m, int l) {
+    std::vector<std::uint8_t> out(m.values.size());
+    for(std::size_t v = 0; v < out.size(); ++v)
+      out[v] = m.values[v] == l ? 1 : 0;
+    return out;
+  };
+  TS::Label_map_simplification_options opt;
+  for(int l = 1; l <= 3; ++l)
+    opt.labels.emplace_back(l, TS::Target::betti_numbers({1, 0, 0}));
+  const TS::Label_map_simplification_result r = TS::simplify_label_map(map, opt);
+  REQUIRE(r.per_label.size() == 3);
+  bool some_work = false;
+  for(int l = 1; l <= 3; ++l) {
+    INFO("label " << l);
+    const auto before = oracle_betti(mask_of(map, l), map.size, 6);
+    some_work = some_work || before != std::vector<std::size_t>{1, 0, 0};
+    const auto& res = r.per_label[std::size_t(l - 1)].result;
+    std::string attempts;
+    for(const auto& a : res.voxels.attempts)
+      attempts += a + " / ";
+    INFO(res.reason << "; " << attempts);
+    CHECK(r.per_label[std::size_t(l - 1)].written);
+    CHECK(oracle_betti(mask_of(r.labels, l), map.size, 6) == std::vector<std::size_t>{1, 0, 0});
+  }
+  CHECK(some_work);
+  CHECK(r.success());
+  for(std::size_t v = 0; v < map.values.size(); ++v)
+    if(map.values[v] != r.labels.values[v])
+      REQUIRE((map.values[v] == 0 || r.labels.values[v] == 0));
+  CHECK_THROWS_AS(TS::simplify_label_map(map, TS::Label_map_simplification_options{{{7, TS::Target()}}}),
+                  TS::Invalid_input);
+}
+
+TEST_CASE("simplify_volume with protected voxels keeps them", "[voxels][protected]")
+{
+  const TS::Scalar_volume v = noisy_torus(24, 3, 0.3);
+  TS::Shape_simplification_options opt;
+  opt.target = TS::Target::betti_numbers({1, 0, 0});
+  opt.voxels = true;
+  opt.contour = false;
+  // The column through the hole: the handle must be cut, not filled.
+  opt.protected_voxels.assign(v.values.size(), 0);
+  std::size_t i = 0;
+  for(std::uint64_t z = 0; z < 24; ++z)
+    for(std::uint64_t y = 0; y < 24; ++y)
+      for(std::uint64_t x = 0; x < 24; ++x, ++i)
+        opt.protected_voxels[i] = (x >= 10 && x < 14 && y >= 10 && y < 14) ? 1 : 0;
+  const auto r = TS::simplify_volume(v, TS::Level_set{}, opt);
+  INFO(r.reason);
+  REQUIRE(r.maximal);
+  REQUIRE(r.voxels.matches);
+  CHECK(oracle_betti(r.voxels.inside, r.voxels.size, 6) == std::vector<std::size_t>{1, 0, 0});
+  for(std::size_t k = 0; k < v.values.size(); ++k)
+    if(opt.protected_voxels[k])
+      REQUIRE(r.voxels.changes[k] == 0);
+  opt.protected_voxels.assign(3, 1);
+  CHECK_THROWS_AS(TS::simplify_volume(v, TS::Level_set{}, opt), TS::Invalid_input);
 }

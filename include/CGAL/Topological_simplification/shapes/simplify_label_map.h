@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -85,13 +86,15 @@ class Label_map_simplifier
 public:
   Label_map_simplifier(const Label_map_simplification_options& options, Scalar_volume& map)
     : opt_(options), map_(map)
-  {}
+  {
+    bounding_boxes();
+  }
 
   Label_simplification operator()(long long label, const Target& target)
   {
     Label_simplification out;
     out.label = label;
-    if(!bounding_box(label, out))
+    if(!box_with_margin(label, out))
       throw Invalid_input("simplify_label_map: label " + std::to_string(label) + " has no voxel");
     const Scalar_volume region = cut_out(out);
     out.result = simplify_volume(label_distance_field(region, label), Level_set{0, Inside::below, opt_.connectivity},
@@ -105,27 +108,40 @@ public:
 private:
   std::size_t at(std::uint64_t i, std::uint64_t j, std::uint64_t k) const { return map_.index(i, j, k); }
 
-  // The box of the label's voxels plus the margin, clipped to the map.
-  bool bounding_box(long long label, Label_simplification& out) const
+  // The box of every label asked for, in one pass. A label's voxels do not
+  // change before its turn: the others' fills take background voxels only,
+  // their cuts give voxels to the background.
+  void bounding_boxes()
   {
-    std::array<std::uint64_t, 3> lo = map_.size, hi{{0, 0, 0}};
-    bool any = false;
+    for(const auto& lt : opt_.labels)
+      boxes_.emplace(lt.first, Box{map_.size, {{0, 0, 0}}, false});
+    std::size_t v = 0;
     for(std::uint64_t k = 0; k < map_.size[2]; ++k)
       for(std::uint64_t j = 0; j < map_.size[1]; ++j)
-        for(std::uint64_t i = 0; i < map_.size[0]; ++i)
-          if(map_.values[at(i, j, k)] == double(label)) {
-            const std::uint64_t p[3] = {i, j, k};
-            for(int a = 0; a < 3; ++a) {
-              lo[std::size_t(a)] = std::min(lo[std::size_t(a)], p[a]);
-              hi[std::size_t(a)] = std::max(hi[std::size_t(a)], p[a]);
-            }
-            any = true;
+        for(std::uint64_t i = 0; i < map_.size[0]; ++i, ++v) {
+          if(map_.values[v] == 0)
+            continue;
+          const auto it = boxes_.find((long long)(map_.values[v]));
+          if(it == boxes_.end())
+            continue;
+          const std::uint64_t p[3] = {i, j, k};
+          for(std::size_t a = 0; a < 3; ++a) {
+            it->second.lo[a] = std::min(it->second.lo[a], p[a]);
+            it->second.hi[a] = std::max(it->second.hi[a], p[a]);
           }
+          it->second.any = true;
+        }
+  }
+
+  // The label's box plus the margin, clipped to the map.
+  bool box_with_margin(long long label, Label_simplification& out) const
+  {
+    const Box& b = boxes_.at(label);
     for(std::size_t a = 0; a < 3; ++a) {
-      out.box_first[a] = lo[a] > opt_.margin ? lo[a] - opt_.margin : 0;
-      out.box_size[a] = std::min(map_.size[a] - 1, hi[a] + opt_.margin) - out.box_first[a] + 1;
+      out.box_first[a] = b.lo[a] > opt_.margin ? b.lo[a] - opt_.margin : 0;
+      out.box_size[a] = std::min(map_.size[a] - 1, b.hi[a] + opt_.margin) - out.box_first[a] + 1;
     }
-    return any;
+    return b.any;
   }
 
   // The region of the current map, in the map's frame.
@@ -189,8 +205,14 @@ private:
               c[v] == 1 ? 0.0 : double(out.label);
   }
 
+  struct Box
+  {
+    std::array<std::uint64_t, 3> lo, hi;
+    bool any;
+  };
   const Label_map_simplification_options& opt_;
   Scalar_volume& map_;
+  std::unordered_map<long long, Box> boxes_;
 };
 
 } // namespace internal

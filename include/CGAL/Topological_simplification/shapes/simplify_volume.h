@@ -19,6 +19,7 @@
 #include <CGAL/Topological_simplification/shapes/internal/volume_grid.h>
 #include <CGAL/Topological_simplification/shapes/internal/voxels_of_shape.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
+#include <CGAL/Topological_simplification/shapes/mask_filtration.h>
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 
@@ -55,12 +56,14 @@ void to_world_frame(const Scalar_volume& volume, Mesh& mesh)
 inline std::vector<bool> protected_cells_of_voxels(const Scalar_volume& volume, const Level_set& level_set,
                                                    const Cubical_complex<3>& K, const std::vector<std::uint8_t>& voxels)
 {
-  if(voxels.size() != volume.values.size())
+  if(!voxels.empty() && voxels.size() != volume.values.size())
     throw Invalid_input("simplify_volume: Shape_simplification_options::protected_voxels has " +
                         std::to_string(voxels.size()) + " values for " + std::to_string(volume.values.size()) +
                         " voxels");
   const std::uint64_t odd = level_set.connectivity == Connectivity::twenty_six ? 1 : 0;
   std::vector<bool> cells(std::size_t(K.number_of_cells()), false);
+  if(voxels.empty())
+    return cells;
   std::size_t v = 0;
   for(std::uint64_t k = 0; k < volume.size[2]; ++k)
     for(std::uint64_t j = 0; j < volume.size[1]; ++j)
@@ -74,10 +77,69 @@ inline std::vector<bool> protected_cells_of_voxels(const Scalar_volume& volume, 
   return cells;
 }
 
+Volume_simplification_result run_simplify_volume(const Scalar_volume& volume, const Level_set& level_set,
+                                                 const Shape_simplification_options& options, int repair_rounds,
+                                                 bool protect_padding);
+
+// When S' could not be written on the input grid (an extra cell could not
+// be settled), its unsettled voxels, whose topology is off, are simplified
+// again to S'`s Betti numbers, with their own distance filtration and the
+// same protection and the padding protected (so that no fill goes beyond
+// the border), in at most `rounds` nested rounds; the first exact
+// input-grid answer replaces the doubled grid, with the changes counted
+// against the input.
+inline void repair_on_input_grid(const Scalar_volume& volume, const Level_set& level_set,
+                                 const Shape_simplification_options& opt, const std::vector<std::uint8_t>& unsettled,
+                                 int rounds, Volume_simplification_result& r)
+{
+  Scalar_volume mask;
+  mask.size = volume.size;
+  mask.spacing = volume.spacing;
+  mask.values.assign(unsettled.begin(), unsettled.end());
+  Shape_simplification_options o = opt;
+  o.target = Target::betti_numbers(r.betti);
+  o.contour = false;
+  o.progress = nullptr;
+  const Volume_simplification_result again =
+    run_simplify_volume(mask_distance_field(mask, Level_set{0.5, Inside::above}),
+                        Level_set{0, Inside::below, level_set.connectivity}, o, rounds - 1, true);
+  const Simplified_voxels& w = again.voxels;
+  const bool exact = again.maximal && again.betti == r.betti && w.grid == Simplified_voxels::Grid::input && w.matches;
+  r.voxels.attempts.push_back("again on the unsettled voxels: " + (w.attempts.empty() ? std::string("no voxels") :
+                              w.attempts.back()) + (exact ? "" : ", kept the doubled grid"));
+  if(!exact)
+    return;
+  const std::vector<std::string> attempts = r.voxels.attempts;
+  r.voxels = w;
+  r.voxels.attempts = attempts;
+  r.voxels.voxels_cut = r.voxels.voxels_filled = 0;
+  for(std::size_t v = 0; v < w.inside.size(); ++v) {
+    const double x = volume.values[v];
+    const bool before = level_set.inside == Inside::below ? x < level_set.iso : x > level_set.iso;
+    const bool after = w.inside[v] != 0;
+    r.voxels.changes[v] = before == after ? 0 : (after ? 2 : 1);
+    if(before != after)
+      ++(after ? r.voxels.voxels_filled : r.voxels.voxels_cut);
+  }
+}
+
+// The cells of K with a vertex in the padding (Khalimsky coordinate 0 or
+// the last on some axis).
+inline void protect_padding_cells(const Cubical_complex<3>& K, std::vector<bool>& cells)
+{
+  const auto& m = K.khalimsky_sizes();
+  std::size_t c = 0;
+  for(std::uint64_t z = 0; z < m[2]; ++z)
+    for(std::uint64_t y = 0; y < m[1]; ++y)
+      for(std::uint64_t x = 0; x < m[0]; ++x, ++c)
+        if(x <= 1 || y <= 1 || z <= 1 || x + 2 >= m[0] || y + 2 >= m[1] || z + 2 >= m[2])
+          cells[c] = true;
+}
+
 template <class Index, class Measure>
 void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_set,
                           const Shape_simplification_options& opt, const Measure& measure,
-                          Volume_simplification_result& r)
+                          Volume_simplification_result& r, int repair_rounds, bool protect_padding)
 {
   Phase_log log(r.phases, opt.progress);
   // Step 1: the padded grid.
@@ -92,8 +154,10 @@ void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_se
   // Protected voxels become protected cells of K.
   Shape_simplification_options options = opt;
   std::vector<bool> protected_cells;
-  if(!opt.protected_voxels.empty()) {
+  if(!opt.protected_voxels.empty() || protect_padding) {
     protected_cells = protected_cells_of_voxels(volume, level_set, K, opt.protected_voxels);
+    if(protect_padding)
+      protect_padding_cells(K, protected_cells);
     options.protected_cells = [&protected_cells](std::uint64_t c) { return bool(protected_cells[std::size_t(c)]); };
   }
   Shape_pipeline<Index, Cubical_complex<3>, Measure> pipeline(K, grid.values, level_set, options, measure, r, log);
@@ -109,10 +173,29 @@ void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_se
   [&](const Simplification_result<Index>& s) {
     if(!opt.voxels)
       return;
-    r.voxels = Voxels_of_shape<Index>(K, grid.values, level_set, s, r.betti)();
+    Voxels_of_shape<Index> rounding(K, grid.values, level_set, s, r.betti);
+    r.voxels = rounding();
+    if(!rounding.unsettled().empty() && repair_rounds > 0 && r.maximal)
+      repair_on_input_grid(volume, level_set, opt, rounding.unsettled(), repair_rounds, r);
     log.end_phase("voxels", r.voxels.attempts.back() + ", " + std::to_string(r.voxels.voxels_cut) + " voxels cut, " +
                               std::to_string(r.voxels.voxels_filled) + " filled");
   });
+}
+
+// The pipeline at the index type and measure the run needs; voxels that
+// cannot be settled on the input grid get up to `repair_rounds` more rounds.
+inline Volume_simplification_result run_simplify_volume(const Scalar_volume& volume, const Level_set& level_set,
+                                                        const Shape_simplification_options& options, int repair_rounds,
+                                                        bool protect_padding)
+{
+  Volume_simplification_result r;
+  with_index_type(volume_grid_cells(volume, level_set.connectivity), [&](auto index_tag) {
+    using Index = decltype(index_tag);
+    with_measure(options.measure, [&](const auto& measure) {
+      simplify_volume_impl<Index>(volume, level_set, options, measure, r, repair_rounds, protect_padding);
+    });
+  });
+  return r;
 }
 
 } // namespace internal
@@ -153,14 +236,7 @@ inline Volume_simplification_result simplify_volume(const Scalar_volume& volume,
   if(options.voxels && level_set.connectivity == Connectivity::twenty_six)
     throw Invalid_input("simplify_volume: Shape_simplification_options::voxels: the simplified voxels are written "
                         "for 6-connectivity only (not yet for 26)");
-  Volume_simplification_result r;
-  internal::with_index_type(internal::volume_grid_cells(volume, level_set.connectivity), [&](auto index_tag) {
-    using Index = decltype(index_tag);
-    internal::with_measure(options.measure, [&](const auto& measure) {
-      internal::simplify_volume_impl<Index>(volume, level_set, options, measure, r);
-    });
-  });
-  return r;
+  return internal::run_simplify_volume(volume, level_set, options, 3, false);
 }
 
 #if defined(__GNUC__)

@@ -66,7 +66,11 @@ public:
   Simplified_voxels operator()()
   {
     Simplified_voxels r;
-    if(!touches_padding()) {
+    if(touches_padding()) { // a fill went beyond the border: the input grid cannot hold it
+      input_grid(r);
+      unsettled_ = r.inside;
+      r.attempts.push_back("input grid: the shape reached beyond the volume's border");
+    } else {
       input_grid(r);
       const std::vector<std::uint64_t> extra = extra_cells(r);
       r.extra_cells = extra.size();
@@ -74,13 +78,20 @@ public:
       if(settled && accept(r, "input grid: " + std::to_string(extra.size()) + " extra cells settled, " +
                                   std::to_string(r.voxels_removed) + " voxels removed"))
         return r;
-      if(!settled)
+      if(!settled) {
         r.attempts.push_back("input grid: an extra cell could not be settled by simple voxels");
+        unsettled_ = r.inside;
+      }
     }
     doubled_grid(r);
     accept(r, "doubled grid");
     return r;
   }
+
+  // The input-grid voxels when an extra cell could not be settled (empty
+  // otherwise): the vertices of S' with what the settling did, whose
+  // topology is then not that of S'.
+  const std::vector<std::uint8_t>& unsettled() const { return unsettled_; }
 
 private:
   double f(std::uint64_t v) const
@@ -357,6 +368,7 @@ private:
   const Filtration<Index>& G_;
   const std::vector<std::size_t>& betti_;
   std::array<std::uint64_t, 3> n_;
+  std::vector<std::uint8_t> unsettled_;
   Flat_hash_map<std::uint8_t> overlay_; // doubled voxels changed from S' while settling (1 in, 0 out)
 };
 
