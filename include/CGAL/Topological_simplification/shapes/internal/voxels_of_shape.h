@@ -177,8 +177,10 @@ private:
     return out;
   }
 
-  // The cells that have the 0-cell c as a vertex.
-  void around_vertex(std::uint64_t c, std::vector<std::uint64_t>& out) const
+  // f(dx, dy, dz, cell) for the cells at Khalimsky offsets in {-1, 0, 1}^3
+  // from c that are in the grid.
+  template <class F>
+  void for_each_around(std::uint64_t c, F&& f) const
   {
     const auto x = K_.coordinates(c);
     const auto& m = K_.khalimsky_sizes();
@@ -190,8 +192,14 @@ private:
           for(int a = 0; a < 3; ++a)
             in = in && y[a] >= 0 && y[a] < std::int64_t(m[std::size_t(a)]);
           if(in)
-            out.push_back(K_.cell({{std::uint64_t(y[0]), std::uint64_t(y[1]), std::uint64_t(y[2])}}));
+            f(dx, dy, dz, K_.cell({{std::uint64_t(y[0]), std::uint64_t(y[1]), std::uint64_t(y[2])}}));
         }
+  }
+
+  // The cells that have the 0-cell c as a vertex.
+  void around_vertex(std::uint64_t c, std::vector<std::uint64_t>& out) const
+  {
+    for_each_around(c, [&](int, int, int, std::uint64_t d) { out.push_back(d); });
   }
 
   // Membership of cell c in the doubled voxels being settled.
@@ -204,19 +212,11 @@ private:
   // The 3x3x3 doubled voxels around cell c (beyond the grid: background).
   std::uint32_t neighbourhood(std::uint64_t c) const
   {
-    const auto x = K_.coordinates(c);
-    const auto& m = K_.khalimsky_sizes();
     std::uint32_t bits = 0;
-    for(int dz = -1; dz <= 1; ++dz)
-      for(int dy = -1; dy <= 1; ++dy)
-        for(int dx = -1; dx <= 1; ++dx) {
-          const std::int64_t y[3] = {std::int64_t(x[0]) + dx, std::int64_t(x[1]) + dy, std::int64_t(x[2]) + dz};
-          bool in = true;
-          for(int a = 0; a < 3; ++a)
-            in = in && y[a] >= 0 && y[a] < std::int64_t(m[std::size_t(a)]);
-          if(in && in_doubled(K_.cell({{std::uint64_t(y[0]), std::uint64_t(y[1]), std::uint64_t(y[2])}})))
-            bits |= 1u << neighbour_bit(dx, dy, dz);
-        }
+    for_each_around(c, [&](int dx, int dy, int dz, std::uint64_t d) {
+      if(in_doubled(d))
+        bits |= 1u << neighbour_bit(dx, dy, dz);
+    });
     return bits;
   }
 
