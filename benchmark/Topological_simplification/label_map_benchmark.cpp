@@ -89,6 +89,13 @@ int main(int argc, char** argv)
   for(const auto& l : r.per_label) {
     verified += l.written && l.result.success();
     changed += l.result.voxels.voxels_cut + l.result.voxels.voxels_filled;
+    if(!(l.written && l.result.success())) {
+      const auto& b = l.result.input_betti;
+      const auto& a = l.result.betti;
+      std::printf("  label %lld: (%zu, %zu, %zu) -> (%zu, %zu, %zu), %s; %s\n", l.label, b[0], b[1], b[2], a[0], a[1],
+                  a[2], l.result.maximal ? "maximal" : l.result.reason.c_str(),
+                  l.result.voxels.attempts.empty() ? "" : l.result.voxels.attempts.back().c_str());
+    }
   }
 
   // One whole-volume run: the union of the labels as one mask.

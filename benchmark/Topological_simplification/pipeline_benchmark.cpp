@@ -37,7 +37,9 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     const double t_read = seconds_since(t0);
     TS::Shape_simplification_options opt;
     opt.target = TS::Target::betti_numbers({1, 0, 0});
-    opt.voxels = true; // the volume output too: its phase and its writing are timed apart
+    // TOPOSIMP_BENCH_VOXELS=1: the volume output too, its phase and its writing timed apart.
+    const bool voxels = std::getenv("TOPOSIMP_BENCH_VOXELS") != nullptr;
+    opt.voxels = voxels;
     const auto r = TS::simplify_volume(volume, TS::Level_set{iso, inside}, opt);
     const auto t1 = std::chrono::steady_clock::now();
     // TOPOSIMP_BENCH_KEEP=dir keeps every case's mesh (to compare two builds).
@@ -49,8 +51,9 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     TS::write_mesh(out, r.mesh);
     const double t_write = seconds_since(t1);
     const auto t2 = std::chrono::steady_clock::now();
-    TS::write_volume(std::string(std::filesystem::temp_directory_path() / "toposimp_pipeline_benchmark.nii.gz"),
-                     TS::simplified_voxel_volume(volume, r.voxels));
+    if(voxels)
+      TS::write_volume(std::string(std::filesystem::temp_directory_path() / "toposimp_pipeline_benchmark.nii.gz"),
+                       TS::simplified_voxel_volume(volume, r.voxels));
     const double t_write_volume = seconds_since(t2), total = seconds_since(t0), cpu = cpu_seconds() - cpu0;
     double t_voxels = 0;
     for(const auto& p : r.phases)

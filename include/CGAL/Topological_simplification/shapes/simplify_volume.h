@@ -175,8 +175,10 @@ void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_se
       return;
     Voxels_of_shape<Index> rounding(K, grid.values, level_set, s, r.betti);
     r.voxels = rounding();
-    if(!rounding.unsettled().empty() && repair_rounds > 0 && r.maximal)
+    if(!r.voxels.matches && !rounding.unsettled().empty() && repair_rounds > 0 && r.maximal)
       repair_on_input_grid(volume, level_set, opt, rounding.unsettled(), repair_rounds, r);
+    if(!r.voxels.matches && !protect_padding) // the outermost run falls back on the doubled grid
+      r.voxels = rounding.doubled(r.voxels);
     log.end_phase("voxels", r.voxels.attempts.back() + ", " + std::to_string(r.voxels.voxels_cut) + " voxels cut, " +
                               std::to_string(r.voxels.voxels_filled) + " filled");
   });

@@ -63,26 +63,35 @@ public:
       n_[std::size_t(a)] = nv[std::size_t(a)] - 2;
   }
 
+  // Steps 1 to 3: the voxels on the input grid, verified; when they cannot
+  // be settled (or S' reaches the padding), not matching, with unsettled().
   Simplified_voxels operator()()
   {
     Simplified_voxels r;
+    input_grid(r);
     if(touches_padding()) { // a fill went beyond the border: the input grid cannot hold it
-      input_grid(r);
       unsettled_ = r.inside;
       r.attempts.push_back("input grid: the shape reached beyond the volume's border");
-    } else {
-      input_grid(r);
-      const std::vector<std::uint64_t> extra = extra_cells(r);
-      r.extra_cells = extra.size();
-      const bool settled = settle(r, extra);
-      if(settled && accept(r, "input grid: " + std::to_string(extra.size()) + " extra cells settled, " +
-                                  std::to_string(r.voxels_removed) + " voxels removed"))
-        return r;
-      if(!settled) {
-        r.attempts.push_back("input grid: an extra cell could not be settled by simple voxels");
-        unsettled_ = r.inside;
-      }
+      return r;
     }
+    const std::vector<std::uint64_t> extra = extra_cells(r);
+    r.extra_cells = extra.size();
+    if(!settle(r, extra)) {
+      unsettled_ = r.inside;
+      r.attempts.push_back("input grid: an extra cell could not be settled by simple voxels");
+      return r;
+    }
+    accept(r, "input grid: " + std::to_string(extra.size()) + " extra cells settled, " +
+                std::to_string(r.voxels_removed) + " voxels removed");
+    return r;
+  }
+
+  // Step 4, the fallback: the doubled grid, which keeps r's attempts.
+  Simplified_voxels doubled(const Simplified_voxels& before) const
+  {
+    Simplified_voxels r;
+    r.attempts = before.attempts;
+    r.extra_cells = before.extra_cells;
     doubled_grid(r);
     accept(r, "doubled grid");
     return r;
