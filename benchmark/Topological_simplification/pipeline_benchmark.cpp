@@ -68,14 +68,19 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
       std::snprintf(buf, sizeof buf, " | %s %.2f", p.name.c_str(), p.seconds);
       phases += buf;
     }
-    const double rest = total - t_voxels - t_write_volume;
-    std::snprintf(buf, sizeof buf,
-                  " | write %.2f | write volume %.2f\n     volume output (voxels + write volume) %.2f s = %.1f %% of the "
-                  "rest; %s grid, %zu voxels changed, %s\n     %zu iterations, %zu cells cut, %zu filled, mesh %zu "
-                  "vertices | cpu",
-                  t_write, t_write_volume, t_voxels + t_write_volume, 100 * (t_voxels + t_write_volume) / rest,
-                  r.voxels.grid == TS::Simplified_voxels::Grid::input ? "input" : "DOUBLED",
-                  r.voxels.voxels_cut + r.voxels.voxels_filled, r.voxels.matches ? "verified" : "NOT VERIFIED",
+    std::snprintf(buf, sizeof buf, " | write %.2f", t_write);
+    phases += buf;
+    if(voxels) {
+      const double rest = total - t_voxels - t_write_volume;
+      std::snprintf(buf, sizeof buf,
+                    " | write volume %.2f\n     volume output (voxels + write volume) %.2f s = %.1f %% of the rest; %s "
+                    "grid, %zu voxels changed, %s",
+                    t_write_volume, t_voxels + t_write_volume, 100 * (t_voxels + t_write_volume) / rest,
+                    r.voxels.grid == TS::Simplified_voxels::Grid::input ? "input" : "DOUBLED",
+                    r.voxels.voxels_cut + r.voxels.voxels_filled, r.voxels.matches ? "verified" : "NOT VERIFIED");
+      phases += buf;
+    }
+    std::snprintf(buf, sizeof buf, "\n     %zu iterations, %zu cells cut, %zu filled, mesh %zu vertices | cpu",
                   r.iterations, r.cut_cells, r.filled_cells, r.mesh_report.vertices);
     phases += buf;
     std::snprintf(buf, sizeof buf, " %.2f s = %.3f us/cell", cpu, 1e6 * cpu / cells);
