@@ -70,14 +70,12 @@ inline Scalar_volume simplified_voxel_volume(const Scalar_volume& input, const S
   out.origin = input.origin;
   const bool doubled = voxels.grid == Simplified_voxels::Grid::doubled;
   if(doubled) {
-    std::array<double, 3> shift;
-    for(int a = 0; a < 3; ++a) {
-      shift[std::size_t(a)] = voxels.origin_offset * input.spacing[std::size_t(a)];
-      out.spacing[std::size_t(a)] = input.spacing[std::size_t(a)] / 2;
+    std::array<double, 3> first = input.origin; // voxel (0,0,0), in the index frame
+    for(std::size_t a = 0; a < 3; ++a) {
+      first[a] += voxels.origin_offset * input.spacing[a];
+      out.spacing[a] = input.spacing[a] / 2;
     }
-    for(int r = 0; r < 3; ++r)
-      for(int c = 0; c < 3; ++c)
-        out.origin[std::size_t(r)] += input.direction[std::size_t(3 * r + c)] * shift[std::size_t(c)];
+    out.origin = input.world_point(first);
   } else if(input.nifti) {
     out.nifti = input.nifti;
     out.nifti->scl_slope = out.nifti->scl_inter = 0;

@@ -69,7 +69,8 @@ public:
   {
     Simplified_voxels r;
     input_grid(r);
-    if(touches_padding()) { // a fill went beyond the border: the input grid cannot hold it
+    reaches_padding_ = touches_padding();
+    if(reaches_padding_) { // a fill went beyond the border: the input grid cannot hold it
       unsettled_ = r.inside;
       r.attempts.push_back("input grid: the shape reached beyond the volume's border");
       return r;
@@ -318,7 +319,7 @@ private:
   // reaches the padding.
   void doubled_grid(Simplified_voxels& r) const
   {
-    const bool whole = touches_padding();
+    const bool whole = reaches_padding_;
     const auto& m = K_.khalimsky_sizes();
     const std::uint64_t lo = whole ? 0 : 2;
     r.grid = Simplified_voxels::Grid::doubled;
@@ -377,6 +378,7 @@ private:
   const Filtration<Index>& G_;
   const std::vector<std::size_t>& betti_;
   std::array<std::uint64_t, 3> n_;
+  bool reaches_padding_ = false; // S' has a padding vertex (set by operator())
   std::vector<std::uint8_t> unsettled_;
   Flat_hash_map<std::uint8_t> overlay_; // doubled voxels changed from S' while settling (1 in, 0 out)
 };
