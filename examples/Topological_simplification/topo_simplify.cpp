@@ -754,6 +754,7 @@ json volume_output_json(const Options& opt, const Run& run)
           {"voxels_filled", w.voxels_filled},
           {"extra_cells", w.extra_cells},
           {"voxels_removed", w.voxels_removed},
+          {"voxels_added", w.voxels_added},
           {"attempts", w.attempts}};
 }
 

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <tuple>
 #include <vector>
 
 namespace TS = CGAL::Topological_simplification;
@@ -134,9 +135,34 @@ TS::Scalar_volume noisy_torus(std::uint64_t n, std::uint32_t seed, double noise)
   return v;
 }
 
+// A sum of 24 random plane waves of wavelength `wave` voxels: many handles
+// whose necks are one voxel thick, side by side with other parts.
+TS::Scalar_volume plane_waves(std::uint64_t n, double wave, std::uint32_t seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> phase(0.0, 2 * CGAL_PI);
+  std::vector<std::array<double, 4>> waves(24);
+  for(auto& k : waves) {
+    const double x = g(rng), y = g(rng), z = g(rng);
+    const double s = 2 * CGAL_PI / wave / std::sqrt(x * x + y * y + z * z);
+    k = {{x * s, y * s, z * s, phase(rng)}};
+  }
+  TS::Scalar_volume v;
+  v.size = {{n, n, n}};
+  v.values.resize(std::size_t(n * n * n));
+  std::size_t i = 0;
+  for(std::uint64_t z = 0; z < n; ++z)
+    for(std::uint64_t y = 0; y < n; ++y)
+      for(std::uint64_t x = 0; x < n; ++x, ++i)
+        for(const auto& k : waves)
+          v.values[i] += std::sin(k[0] * double(x) + k[1] * double(y) + k[2] * double(z) + k[3]);
+  return v;
+}
+
 // What simplify_volume() gives as voxels is counted again by the oracle,
 // and its changes are exactly the differences to the input mask.
-void check_voxels(const TS::Scalar_volume& v, const TS::Level_set& ls, const TS::Target& target)
+TS::Simplified_voxels check_voxels(const TS::Scalar_volume& v, const TS::Level_set& ls, const TS::Target& target)
 {
   TS::Shape_simplification_options opt;
   opt.target = target;
@@ -162,6 +188,7 @@ void check_voxels(const TS::Scalar_volume& v, const TS::Level_set& ls, const TS:
     CHECK(cut == w.voxels_cut);
     CHECK(filled == w.voxels_filled);
   }
+  return w;
 }
 
 } // namespace
@@ -184,6 +211,31 @@ TEST_CASE("simplify_volume gives voxels with the achieved Betti numbers", "[voxe
     for(double& x : v.values)
       x = g(rng);
     check_voxels(v, TS::Level_set{0.3, round % 2 ? TS::Inside::above : TS::Inside::below}, TS::Target::betti_numbers({1, 0, 0}));
+  }
+}
+
+TEST_CASE("simplify_volume writes cell-thin cuts between one-voxel parts on the input grid", "[voxels]")
+{
+  // Where a cut separates two one-voxel curves or sheets that touch, one of
+  // them is rerouted through added voxels (voxels_added) so that the other
+  // can lose a voxel without breaking.
+  std::size_t rerouted = 0;
+  for(std::uint32_t seed = 1; seed <= 6; ++seed) {
+    INFO("seed " << seed);
+    const TS::Simplified_voxels w =
+      check_voxels(plane_waves(24, 6, seed), TS::Level_set{}, TS::Target::betti_numbers({1, 0, 0}));
+    CHECK(w.grid == TS::Simplified_voxels::Grid::input);
+    rerouted += w.voxels_added;
+  }
+  CHECK(rerouted > 0);
+  // Where no reroute is found, the voxels that would have to go are taken
+  // out and kept out, and the rest simplified again: still the input grid.
+  for(const auto& c : {std::make_tuple(24, 4.0, 6u), std::make_tuple(32, 5.0, 1u), std::make_tuple(32, 5.0, 7u)}) {
+    INFO("n " << std::get<0>(c) << " wave " << std::get<1>(c) << " seed " << std::get<2>(c));
+    const TS::Simplified_voxels w = check_voxels(plane_waves(std::get<0>(c), std::get<1>(c), std::get<2>(c)),
+                                                 TS::Level_set{}, TS::Target::betti_numbers({1, 0, 0}));
+    CHECK(w.grid == TS::Simplified_voxels::Grid::input);
+    CHECK(w.attempts.size() >= 2); // the settling failed once
   }
 }
 

@@ -45,6 +45,9 @@ struct Simplified_voxels
   /// beyond it (with all their vertices in it), before any voxel was removed.
   std::size_t extra_cells = 0;
   std::size_t voxels_removed = 0;                ///< voxels removed to drop extra cells (steps 2 and 3)
+  /// Voxels added beside a removed one, where its removal alone would have
+  /// broken a one-voxel curve or sheet (the shape runs through them instead).
+  std::size_t voxels_added = 0;
   std::array<std::size_t, 3> betti{{0, 0, 0}};   ///< counted from `inside` (`voxel_betti_numbers()`)
   bool matches = false;                          ///< `betti` equals the simplified shape's
   /// The attempts, in order, e.g. "input grid: 12 extra cells", "removed 5 voxels: (1, 1, 0)".

@@ -82,21 +82,29 @@ Volume_simplification_result run_simplify_volume(const Scalar_volume& volume, co
                                                  bool protect_padding);
 
 // When S' could not be written on the input grid (an extra cell could not
-// be settled), its unsettled voxels, whose topology is off, are simplified
-// again to S'`s Betti numbers, with their own distance filtration and the
-// same protection and the padding protected (so that no fill goes beyond
-// the border), in at most `rounds` nested rounds; the first exact
-// input-grid answer replaces the doubled grid, with the changes counted
-// against the input.
+// be settled), its unsettled voxels, without the stuck ones (one vertex of
+// each extra cell left), are simplified again to S'`s Betti numbers, with
+// their own distance filtration, the same protection, the stuck voxels
+// protected too (else the cheapest repair would be the same cell-thin cut
+// again) and the padding protected (so that no fill goes beyond the
+// border), in at most `rounds` nested rounds; the first exact input-grid
+// answer replaces the doubled grid, with the changes counted against the
+// input.
 inline void repair_on_input_grid(const Scalar_volume& volume, const Level_set& level_set,
                                  const Shape_simplification_options& opt, const std::vector<std::uint8_t>& unsettled,
-                                 int rounds, Volume_simplification_result& r)
+                                 const std::vector<std::size_t>& stuck, int rounds, Volume_simplification_result& r)
 {
   Scalar_volume mask;
   mask.size = volume.size;
   mask.spacing = volume.spacing;
   mask.values.assign(unsettled.begin(), unsettled.end());
   Shape_simplification_options o = opt;
+  if(o.protected_voxels.empty())
+    o.protected_voxels.assign(unsettled.size(), 0);
+  for(std::size_t v : stuck) {
+    mask.values[v] = 0;
+    o.protected_voxels[v] = 1;
+  }
   o.target = Target::betti_numbers(r.betti);
   o.contour = false;
   o.progress = nullptr;
@@ -173,10 +181,10 @@ void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_se
   [&](const Simplification_result<Index>& s) {
     if(!opt.voxels)
       return;
-    Voxels_of_shape<Index> rounding(K, grid.values, level_set, s, r.betti);
+    Voxels_of_shape<Index> rounding(K, grid.values, level_set, s, r.betti, opt.protected_voxels);
     r.voxels = rounding();
     if(!r.voxels.matches && !rounding.unsettled().empty() && repair_rounds > 0 && r.maximal)
-      repair_on_input_grid(volume, level_set, opt, rounding.unsettled(), repair_rounds, r);
+      repair_on_input_grid(volume, level_set, opt, rounding.unsettled(), rounding.stuck_voxels(), repair_rounds, r);
     if(!r.voxels.matches && !protect_padding) // the outermost run falls back on the doubled grid
       r.voxels = rounding.doubled(r.voxels);
     log.end_phase("voxels", r.voxels.attempts.back() + ", " + std::to_string(r.voxels.voxels_cut) + " voxels cut, " +

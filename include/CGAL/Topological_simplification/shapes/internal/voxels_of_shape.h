@@ -18,11 +18,15 @@
 // type: the extra cell is added if it is simple; else the cells around one
 // of its vertices (the vertex included) are removed one simple voxel at a
 // time, trying the vertices nearest the outside (largest value - iso)
-// first. When every extra cell is settled, the doubled voxels are the full
+// first; else, where that vertex is on a one-voxel curve or sheet that its
+// removal would break, voxels beside it are first added with their cells
+// (simply) so that the curve or sheet runs through them instead (a
+// detour). When every extra cell is settled, the doubled voxels are the full
 // subcomplex of their vertices: the voxels of the input grid that these
 // vertices are have exactly the topology of S'. If an extra cell cannot be
-// settled, the doubled grid itself is the answer. Either answer is counted
-// again from the voxels (voxel_betti_numbers()).
+// settled, its vertex nearest the outside is "stuck" (stuck_voxels(), for
+// the caller's repair), and the doubled grid is the last answer. Every
+// answer is counted again from the voxels (voxel_betti_numbers()).
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_VOXELS_OF_SHAPE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_VOXELS_OF_SHAPE_H
@@ -55,8 +59,10 @@ class Voxels_of_shape
 {
 public:
   Voxels_of_shape(const Cubical_complex<3>& K, const std::vector<double>& values, const Level_set& level_set,
-                  const Simplification_result<Index>& s, const std::vector<std::size_t>& betti)
-    : K_(K), values_(values), level_set_(level_set), s_(s), G_(s.filtration), betti_(betti)
+                  const Simplification_result<Index>& s, const std::vector<std::size_t>& betti,
+                  const std::vector<std::uint8_t>& protected_voxels)
+    : K_(K), values_(values), level_set_(level_set), s_(s), G_(s.filtration), betti_(betti),
+      protected_voxels_(protected_voxels)
   {
     const auto& nv = K.vertex_counts();
     for(int a = 0; a < 3; ++a)
@@ -102,6 +108,11 @@ public:
   // otherwise): the vertices of S' with what the settling did, whose
   // topology is then not that of S'.
   const std::vector<std::uint8_t>& unsettled() const { return unsettled_; }
+
+  // Then, the voxels (indices into unsettled()) that would have to leave
+  // the shape for the extra cells left to go, one per extra cell, where
+  // their removal changes the topology.
+  const std::vector<std::size_t>& stuck_voxels() const { return stuck_; }
 
 private:
   double f(std::uint64_t v) const
@@ -230,32 +241,118 @@ private:
     return bits;
   }
 
-  // Removes the cells around vertex v (v included) one simple voxel at a
-  // time; on failure puts back what it removed.
-  bool remove_star(std::uint64_t v)
+  // Sets the doubled voxel c, noting its old state in the journal.
+  void set_doubled(std::uint64_t c, bool in)
   {
-    std::vector<std::uint64_t> star, removed;
-    around_vertex(K_.vertex_cell(v), star);
-    star.erase(std::remove_if(star.begin(), star.end(), [&](std::uint64_t c) { return !in_doubled(c); }), star.end());
-    bool progress = true;
-    while(!star.empty() && progress) {
+    journal_.emplace_back(c, std::uint8_t(in_doubled(c) ? 1 : 0));
+    overlay_[c] = in ? 1 : 0;
+  }
+
+  // Undoes the journal back to `mark` entries, and the voxels in `voxels`
+  // (which were added to r) with it.
+  void roll_back(std::size_t mark, Simplified_voxels& r, const std::vector<std::uint64_t>& voxels)
+  {
+    for(; journal_.size() > mark; journal_.pop_back())
+      overlay_[journal_.back().first] = journal_.back().second;
+    for(std::uint64_t w : voxels)
+      r.inside[std::size_t(voxel_of_vertex(K_.vertex_coordinates(w)))] = 0;
+  }
+
+  // Flips the doubled voxels of `cells` to `in`, one simple voxel at a time
+  // in passes until none is left or none is simple; true when none is left.
+  bool flip_simply(std::vector<std::uint64_t>& cells, bool in)
+  {
+    for(bool progress = true; !cells.empty() && progress;) {
       progress = false;
-      for(std::size_t i = 0; i < star.size();) {
-        if(is_simple_voxel(neighbourhood(star[i]))) {
-          overlay_[star[i]] = 0;
-          removed.push_back(star[i]);
-          star[i] = star.back();
-          star.pop_back();
+      for(std::size_t i = 0; i < cells.size();) {
+        if(is_simple_voxel(neighbourhood(cells[i]))) {
+          set_doubled(cells[i], in);
+          cells[i] = cells.back();
+          cells.pop_back();
           progress = true;
         } else {
           ++i;
         }
       }
     }
-    if(star.empty())
+    return cells.empty();
+  }
+
+  // Removes the cells around vertex v (v included) by simple voxels; on
+  // failure puts back what it removed.
+  bool remove_star(std::uint64_t v)
+  {
+    std::vector<std::uint64_t> star;
+    around_vertex(K_.vertex_cell(v), star);
+    star.erase(std::remove_if(star.begin(), star.end(), [&](std::uint64_t c) { return !in_doubled(c); }), star.end());
+    const std::size_t mark = journal_.size();
+    if(flip_simply(star, false))
       return true;
-    for(std::uint64_t c : removed)
-      overlay_[c] = 1;
+    for(; journal_.size() > mark; journal_.pop_back())
+      overlay_[journal_.back().first] = journal_.back().second;
+    return false;
+  }
+
+  // Whether the voxel of vertex w may join the shape: in the grid (not the
+  // padding), outside the voxels and not protected.
+  bool may_add(const Simplified_voxels& r, std::uint64_t w) const
+  {
+    const auto p = K_.vertex_coordinates(w);
+    for(int a = 0; a < 3; ++a)
+      if(p[std::size_t(a)] < 1 || p[std::size_t(a)] > n_[std::size_t(a)])
+        return false;
+    const std::size_t voxel = std::size_t(voxel_of_vertex(p));
+    return r.inside[voxel] == 0 && (protected_voxels_.empty() || protected_voxels_[voxel] == 0);
+  }
+
+  // Adds the voxel of vertex w with the cells around it that then have all
+  // their vertices in the voxels, by simple voxels; all or nothing.
+  bool add_star(Simplified_voxels& r, std::uint64_t w)
+  {
+    r.inside[std::size_t(voxel_of_vertex(K_.vertex_coordinates(w)))] = 1;
+    std::vector<std::uint64_t> star;
+    around_vertex(K_.vertex_cell(w), star);
+    star.erase(std::remove_if(star.begin(), star.end(),
+                              [&](std::uint64_t c) { return in_doubled(c) || !all_vertices_inside(c, r); }),
+               star.end());
+    const std::size_t mark = journal_.size();
+    if(flip_simply(star, true))
+      return true;
+    roll_back(mark, r, {w});
+    return false;
+  }
+
+  // Removes vertex v where its star is not removable as it is (v is on a
+  // one-voxel curve or sheet that the removal would break): the shape is
+  // first thickened beside v, one voxel of v's 26-neighbourhood at a time
+  // (added with its star by simple voxels, the nearest the inside first),
+  // until v's star can go, so that the curve or sheet then runs through
+  // the added voxels instead. All or nothing; the added voxels are counted.
+  bool remove_with_detour(Simplified_voxels& r, std::uint64_t v)
+  {
+    std::vector<std::pair<double, std::uint64_t>> beside;
+    const auto p = K_.vertex_coordinates(v);
+    for(int dz = -1; dz <= 1; ++dz)
+      for(int dy = -1; dy <= 1; ++dy)
+        for(int dx = -1; dx <= 1; ++dx) {
+          const std::array<std::uint64_t, 3> q{{p[0] + dx, p[1] + dy, p[2] + dz}}; // p is never on the padding
+          const std::uint64_t w = K_.vertex(q);
+          if(may_add(r, w))
+            beside.emplace_back(f(w), w);
+        }
+    std::sort(beside.begin(), beside.end());
+    const std::size_t mark = journal_.size();
+    std::vector<std::uint64_t> added;
+    for(const auto& fw : beside) {
+      if(!add_star(r, fw.second))
+        continue;
+      added.push_back(fw.second);
+      if(remove_star(v)) {
+        r.voxels_added += added.size();
+        return true;
+      }
+    }
+    roll_back(mark, r, added);
     return false;
   }
 
@@ -285,16 +382,33 @@ private:
   // the outside first.
   bool remove_a_vertex(Simplified_voxels& r, std::uint64_t c)
   {
+    journal_.clear(); // nothing before this can be undone
     std::vector<std::pair<double, std::uint64_t>> vertices;
     K_.for_each_vertex(c, [&](std::uint64_t v) { vertices.emplace_back(-f(v), v); });
     std::sort(vertices.begin(), vertices.end());
-    for(const auto& fv : vertices)
-      if(remove_star(fv.second)) {
-        r.inside[std::size_t(voxel_of_vertex(K_.vertex_coordinates(fv.second)))] = 0;
-        ++r.voxels_removed;
-        return true;
-      }
+    for(int detour = 0; detour < 2; ++detour)
+      for(const auto& fv : vertices)
+        if(detour ? remove_with_detour(r, fv.second) : remove_star(fv.second)) {
+          r.inside[std::size_t(voxel_of_vertex(K_.vertex_coordinates(fv.second)))] = 0;
+          ++r.voxels_removed;
+          return true;
+        }
     return false;
+  }
+
+  // For each extra cell left whole, its vertex nearest the outside: the
+  // voxels whose removal the settling could not make simple.
+  void note_stuck(const Simplified_voxels& r, const std::vector<std::uint64_t>& pending)
+  {
+    for(std::uint64_t c : pending) {
+      if(!all_vertices_inside(c, r))
+        continue;
+      std::pair<double, std::uint64_t> outermost(-1e300, 0);
+      K_.for_each_vertex(c, [&](std::uint64_t v) { outermost = std::max(outermost, std::make_pair(f(v), v)); });
+      stuck_.push_back(std::size_t(voxel_of_vertex(K_.vertex_coordinates(outermost.second))));
+    }
+    std::sort(stuck_.begin(), stuck_.end());
+    stuck_.erase(std::unique(stuck_.begin(), stuck_.end()), stuck_.end());
   }
 
   // Settles every extra cell (see the top of this file): simple additions
@@ -310,8 +424,10 @@ private:
       for(std::uint64_t c : pending)
         if(all_vertices_inside(c, r) && remove_a_vertex(r, c))
           removed = true;
-      if(!removed)
+      if(!removed) {
+        note_stuck(r, pending);
         return false;
+      }
     }
   }
 
@@ -379,8 +495,11 @@ private:
   const std::vector<std::size_t>& betti_;
   std::array<std::uint64_t, 3> n_;
   bool reaches_padding_ = false; // S' has a padding vertex (set by operator())
+  const std::vector<std::uint8_t>& protected_voxels_; // nonzero: may not change (empty: none)
   std::vector<std::uint8_t> unsettled_;
+  std::vector<std::size_t> stuck_; // see stuck_voxels()
   Flat_hash_map<std::uint8_t> overlay_; // doubled voxels changed from S' while settling (1 in, 0 out)
+  std::vector<std::pair<std::uint64_t, std::uint8_t>> journal_; // overlay changes with the old states, to undo
 };
 
 } // namespace internal
