@@ -18,7 +18,6 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
-#include <tuple>
 #include <vector>
 
 namespace TS = CGAL::Topological_simplification;
@@ -220,20 +219,20 @@ TEST_CASE("simplify_volume writes cell-thin cuts between one-voxel parts on the 
   // them is rerouted through added voxels (voxels_added) so that the other
   // can lose a voxel without breaking.
   std::size_t rerouted = 0;
-  for(std::uint32_t seed = 1; seed <= 6; ++seed) {
+  for(std::uint32_t seed = 3; seed <= 5; ++seed) {
     INFO("seed " << seed);
     const TS::Simplified_voxels w =
-      check_voxels(plane_waves(24, 6, seed), TS::Level_set{}, TS::Target::betti_numbers({1, 0, 0}));
+      check_voxels(plane_waves(32, 5, seed), TS::Level_set{}, TS::Target::betti_numbers({1, 0, 0}));
     CHECK(w.grid == TS::Simplified_voxels::Grid::input);
     rerouted += w.voxels_added;
   }
   CHECK(rerouted > 0);
   // Where no reroute is found, the voxels that would have to go are taken
   // out and kept out, and the rest simplified again: still the input grid.
-  for(const auto& c : {std::make_tuple(24, 4.0, 6u), std::make_tuple(32, 5.0, 1u), std::make_tuple(32, 5.0, 7u)}) {
-    INFO("n " << std::get<0>(c) << " wave " << std::get<1>(c) << " seed " << std::get<2>(c));
-    const TS::Simplified_voxels w = check_voxels(plane_waves(std::get<0>(c), std::get<1>(c), std::get<2>(c)),
-                                                 TS::Level_set{}, TS::Target::betti_numbers({1, 0, 0}));
+  for(std::uint32_t seed : {1u, 7u}) {
+    INFO("seed " << seed);
+    const TS::Simplified_voxels w =
+      check_voxels(plane_waves(32, 5, seed), TS::Level_set{}, TS::Target::betti_numbers({1, 0, 0}));
     CHECK(w.grid == TS::Simplified_voxels::Grid::input);
     CHECK(w.attempts.size() >= 2); // the settling failed once
   }

@@ -22,30 +22,51 @@ namespace internal {
 // Neighbourhood bit of offset (dx, dy, dz) in {-1, 0, 1}^3.
 constexpr int neighbour_bit(int dx, int dy, int dz) { return (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1); }
 
+// The positions of the 3x3x3 neighbourhood within squared distance `reach`
+// of each position (itself excluded), as bit masks.
+struct Neighbour_masks
+{
+  std::array<std::uint32_t, 27> within[4]; // reach 0 (unused), 1, 2, 3
+
+  Neighbour_masks()
+  {
+    for(int reach = 0; reach <= 3; ++reach)
+      for(int q = 0; q < 27; ++q) {
+        std::uint32_t m = 0;
+        for(int r = 0; r < 27; ++r) {
+          const int dx = r % 3 - q % 3, dy = (r / 3) % 3 - (q / 3) % 3, dz = r / 9 - q / 9;
+          const int d = dx * dx + dy * dy + dz * dz;
+          if(d >= 1 && d <= reach)
+            m |= 1u << r;
+        }
+        within[reach][std::size_t(q)] = m;
+      }
+  }
+};
+
+inline const Neighbour_masks& neighbour_masks()
+{
+  static const Neighbour_masks masks;
+  return masks;
+}
+
 // Components of the positions in `set` (27 bits) under the adjacency of
-// squared offset length at most `reach`, counting only those that contain a
-// position of `seeds`.
+// squared offset length at most `reach` (1, 2 or 3), counting only those
+// that contain a position of `seeds`.
 inline int count_components(std::uint32_t set, std::uint32_t seeds, int reach)
 {
+  const std::array<std::uint32_t, 27>& near = neighbour_masks().within[reach];
   int components = 0;
   std::uint32_t left = set;
   while(left & seeds) {
-    const int start = __builtin_ctz(left & seeds);
-    std::uint32_t stack = 1u << start;
+    std::uint32_t stack = 1u << __builtin_ctz(left & seeds);
     left &= ~stack;
     while(stack) {
       const int q = __builtin_ctz(stack);
       stack &= stack - 1;
-      const int qx = q % 3, qy = (q / 3) % 3, qz = q / 9;
-      for(int r = 0; r < 27; ++r) {
-        if(!(left & (1u << r)))
-          continue;
-        const int dx = r % 3 - qx, dy = (r / 3) % 3 - qy, dz = r / 9 - qz;
-        if(dx * dx + dy * dy + dz * dz <= reach && dx >= -1 && dx <= 1 && dy >= -1 && dy <= 1 && dz >= -1 && dz <= 1) {
-          left &= ~(1u << r);
-          stack |= 1u << r;
-        }
-      }
+      const std::uint32_t next = near[std::size_t(q)] & left;
+      left &= ~next;
+      stack |= next;
     }
     ++components;
   }
@@ -55,17 +76,10 @@ inline int count_components(std::uint32_t set, std::uint32_t seeds, int reach)
 // `foreground`: the 27 bits of the neighbourhood (the centre's is ignored).
 inline bool is_simple_voxel(std::uint32_t foreground)
 {
-  std::uint32_t n18 = 0, n6 = 0;
-  for(int b = 0; b < 27; ++b) {
-    const int dx = b % 3 - 1, dy = (b / 3) % 3 - 1, dz = b / 9 - 1;
-    const int d = dx * dx + dy * dy + dz * dz;
-    if(d >= 1 && d <= 2)
-      n18 |= 1u << b;
-    if(d == 1)
-      n6 |= 1u << b;
-  }
-  const std::uint32_t centre = 1u << neighbour_bit(0, 0, 0);
-  const std::uint32_t all = (1u << 27) - 1;
+  constexpr std::uint32_t centre = 1u << neighbour_bit(0, 0, 0);
+  constexpr std::uint32_t all = (1u << 27) - 1;
+  const std::uint32_t n18 = neighbour_masks().within[2][std::size_t(neighbour_bit(0, 0, 0))];
+  const std::uint32_t n6 = neighbour_masks().within[1][std::size_t(neighbour_bit(0, 0, 0))];
   const std::uint32_t fg = foreground & ~centre & all;
   const std::uint32_t bg = ~foreground & ~centre & all;
   return count_components(fg & n18, n6, 1) == 1 && count_components(bg, all, 3) == 1;

@@ -378,21 +378,20 @@ private:
     }
   }
 
-  // Removes one vertex of c with the cells around it, the vertices nearest
-  // the outside first.
-  bool remove_a_vertex(Simplified_voxels& r, std::uint64_t c)
+  // Removes one vertex of c with the cells around it (with a detour or
+  // not), the vertices nearest the outside first.
+  bool remove_a_vertex(Simplified_voxels& r, std::uint64_t c, bool detour)
   {
     journal_.clear(); // nothing before this can be undone
     std::vector<std::pair<double, std::uint64_t>> vertices;
     K_.for_each_vertex(c, [&](std::uint64_t v) { vertices.emplace_back(-f(v), v); });
     std::sort(vertices.begin(), vertices.end());
-    for(int detour = 0; detour < 2; ++detour)
-      for(const auto& fv : vertices)
-        if(detour ? remove_with_detour(r, fv.second) : remove_star(fv.second)) {
-          r.inside[std::size_t(voxel_of_vertex(K_.vertex_coordinates(fv.second)))] = 0;
-          ++r.voxels_removed;
-          return true;
-        }
+    for(const auto& fv : vertices)
+      if(detour ? remove_with_detour(r, fv.second) : remove_star(fv.second)) {
+        r.inside[std::size_t(voxel_of_vertex(K_.vertex_coordinates(fv.second)))] = 0;
+        ++r.voxels_removed;
+        return true;
+      }
     return false;
   }
 
@@ -413,21 +412,23 @@ private:
 
   // Settles every extra cell (see the top of this file): simple additions
   // first; where none is left, a vertex removed from each extra cell that
-  // is still whole; until none is left, or no removal is possible.
+  // is still whole; where no vertex can go as it is, with a detour (dearer,
+  // so only then); until none is left, or no removal is possible.
   bool settle(Simplified_voxels& r, std::vector<std::uint64_t> pending)
   {
-    while(true) {
+    for(bool detour = false;;) {
       add_simple_cells(r, pending);
       if(pending.empty())
         return true;
       bool removed = false;
       for(std::uint64_t c : pending)
-        if(all_vertices_inside(c, r) && remove_a_vertex(r, c))
+        if(all_vertices_inside(c, r) && remove_a_vertex(r, c, detour))
           removed = true;
-      if(!removed) {
+      if(!removed && detour) {
         note_stuck(r, pending);
         return false;
       }
+      detour = !removed;
     }
   }
 
