@@ -55,7 +55,7 @@ const char* const description =
   "3D volume: NRRD (.nrrd/.nhdr), MetaImage (.mha/.mhd), NumPy (.npy), MRC/CCP4 (.mrc/.map), legacy VTK\n"
   "(.vtk), VTK XML image data (.vti), NIfTI (.nii/.nii.gz/.hdr/.img), TIFF stacks (.tif/.tiff), VolVis SLC\n"
   "(.slc) or RAW (.raw with --raw-dims and --raw-type).\n"
-  "Its topology is that of the inside voxels with 6-connectivity; the mesh is in the volume's world\n"
+  "Its topology is that of the inside voxels with 6-connectivity (or 26); the mesh is in the volume's world\n"
   "coordinates (origin, spacing and axis directions from the header). A mesh (.off, .obj, .ply, .stl; any\n"
   "triangle or polygon soup, open, non-manifold or self-intersecting) is repaired; its solid is where\n"
   "the generalized winding number is at least 1/2.\n"
@@ -374,8 +374,8 @@ void complete_and_check(Options& opt, bool demo)
   if(!opt.labels.empty()) {
     if(demo || !TS::mesh_format_of(opt.input).empty())
       throw TS::Invalid_input("--labels needs a label map (a volume input)");
-    if(!opt.label.empty() || opt.analyze || opt.filtration == "values" || opt.connectivity != 6)
-      throw TS::Invalid_input("--labels does not go with --label, --analyze, --filtration values or --connectivity 26");
+    if(!opt.label.empty() || opt.analyze || opt.filtration == "values")
+      throw TS::Invalid_input("--labels does not go with --label, --analyze or --filtration values");
     if(!opt.mesh_outputs().empty())
       throw TS::Invalid_input("--labels writes the label map (-o VOLUME), not a mesh: " + opt.mesh_outputs()[0]);
   } else if(!opt.label_targets.empty())
@@ -753,8 +753,8 @@ json volume_output_json(const Options& opt, const Run& run)
           {"voxels_cut", w.voxels_cut},
           {"voxels_filled", w.voxels_filled},
           {"extra_cells", w.extra_cells},
-          {"voxels_removed", w.voxels_removed},
-          {"voxels_added", w.voxels_added},
+          {"voxels_settled", w.voxels_settled},
+          {"voxels_detoured", w.voxels_detoured},
           {"attempts", w.attempts}};
 }
 
@@ -929,6 +929,7 @@ int run_label_map(const Options& opt, const Say& say, const Stopwatch& total)
   TS::Label_map_simplification_options lopt;
   lopt.labels = label_targets(opt, map);
   lopt.margin = opt.margin;
+  lopt.connectivity = opt.connectivity == 26 ? TS::Connectivity::twenty_six : TS::Connectivity::six;
   lopt.measure = parse_measure(opt.measure);
   lopt.max_iterations = opt.max_iterations;
   if(!opt.protect.empty())

@@ -177,6 +177,16 @@ def main():
     code, err = run(tool, ["mask.nii.gz", "--connectivity", "26", "--analyze", "--report", "a.json"])
     check(code == 0, "26-connectivity analysis runs")
     check(json.load(open("a.json"))["input"]["betti"] == betti(mask.T, 26), "26-connected Betti numbers equal the oracle's")
+    code, err = run(tool, ["mask.nii.gz", "--connectivity", "26", "--target", "1,0,0", "-o", "fixed26.nii.gz",
+                           "--report", "c.json"])
+    check(code == 0, "26-connectivity to (1,0,0): exit 0 (" + err.strip()[-200:] + ")")
+    report = json.load(open("c.json"))
+    fixed26 = np.asarray(nibabel.load("fixed26.nii.gz").dataobj)
+    check(report["volume"]["grid"] == "input" and fixed26.shape == mask.T.shape, "26: written on the input grid")
+    check(betti(fixed26, 26) == [1, 0, 0], "26: the written mask has the Betti numbers (1, 0, 0) as closed cubes: " +
+          str(betti(fixed26, 26)))
+    changed = int((fixed26 != mask.T).sum())
+    check(changed < 0.02 * mask.size, "26: few voxels change (%d of %d)" % (changed, mask.size))
 
     # Bad input: exit 2 with a message naming the option.
     code, err = run(tool, ["mask.nii.gz", "--target", "1,1,0", "-o", "x.xyz"])

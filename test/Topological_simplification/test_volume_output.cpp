@@ -174,7 +174,8 @@ TS::Simplified_voxels check_voxels(const TS::Scalar_volume& v, const TS::Level_s
   REQUIRE(w.grid != TS::Simplified_voxels::Grid::none);
   CHECK(w.matches);
   CHECK(as_vector(w.betti) == r.betti);
-  CHECK(oracle_betti(w.inside, w.size, 6) == r.betti);
+  const bool cubes = ls.connectivity == TS::Connectivity::twenty_six && w.grid == TS::Simplified_voxels::Grid::input;
+  CHECK(oracle_betti(w.inside, w.size, cubes ? 26 : 6) == r.betti);
   if(w.grid == TS::Simplified_voxels::Grid::input) {
     std::size_t cut = 0, filled = 0;
     for(std::size_t i = 0; i < w.inside.size(); ++i) {
@@ -213,10 +214,36 @@ TEST_CASE("simplify_volume gives voxels with the achieved Betti numbers", "[voxe
   }
 }
 
+TEST_CASE("simplify_volume gives voxels with 26-connectivity (voxels as closed cubes)", "[voxels][connectivity]")
+{
+  // The cells a fill adds without a cube (a square between voxels) become
+  // a voxel; cut cubes take their lone faces with them.
+  const TS::Level_set cubes{0, TS::Inside::below, TS::Connectivity::twenty_six};
+  std::size_t input_grid = 0, runs = 0;
+  for(std::uint32_t seed = 1; seed <= 6; ++seed) {
+    INFO("seed " << seed);
+    const TS::Scalar_volume v = noisy_torus(24, seed, 0.9);
+    for(const auto& target : {TS::Target::betti_numbers({1, 1, 0}), TS::Target::betti_numbers({1, 0, 0})}) {
+      input_grid += check_voxels(v, cubes, target).grid == TS::Simplified_voxels::Grid::input;
+      ++runs;
+    }
+  }
+  for(std::uint32_t seed = 1; seed <= 4; ++seed) {
+    INFO("waves, seed " << seed);
+    for(const TS::Inside side : {TS::Inside::below, TS::Inside::above}) {
+      const TS::Level_set ls{0, side, TS::Connectivity::twenty_six};
+      input_grid += check_voxels(plane_waves(24, 6, seed), ls, TS::Target::betti_numbers({1, 0, 0})).grid ==
+                    TS::Simplified_voxels::Grid::input;
+      ++runs;
+    }
+  }
+  CHECK(input_grid == runs);
+}
+
 TEST_CASE("simplify_volume writes cell-thin cuts between one-voxel parts on the input grid", "[voxels]")
 {
   // Where a cut separates two one-voxel curves or sheets that touch, one of
-  // them is rerouted through added voxels (voxels_added) so that the other
+  // them is rerouted through added voxels (voxels_detoured) so that the other
   // can lose a voxel without breaking.
   std::size_t rerouted = 0;
   for(std::uint32_t seed = 3; seed <= 5; ++seed) {
@@ -224,7 +251,7 @@ TEST_CASE("simplify_volume writes cell-thin cuts between one-voxel parts on the 
     const TS::Simplified_voxels w =
       check_voxels(plane_waves(32, 5, seed), TS::Level_set{}, TS::Target::betti_numbers({1, 0, 0}));
     CHECK(w.grid == TS::Simplified_voxels::Grid::input);
-    rerouted += w.voxels_added;
+    rerouted += w.voxels_detoured;
   }
   CHECK(rerouted > 0);
   // Where no reroute is found, the voxels that would have to go are taken

@@ -41,13 +41,18 @@ struct Simplified_voxels
   std::vector<std::uint8_t> changes;
   std::size_t voxels_cut = 0;                    ///< voxels with change 1
   std::size_t voxels_filled = 0;                 ///< voxels with change 2
-  /// Cells that the input-grid voxels of the simplified shape would hold
-  /// beyond it (with all their vertices in it), before any voxel was removed.
+  /// Cells where the input-grid voxels of the simplified shape and the
+  /// shape differ, before any voxel changed: with 6-connectivity cells
+  /// outside it with all their vertices in it, with 26 cells of it on none
+  /// of its cubes.
   std::size_t extra_cells = 0;
-  std::size_t voxels_removed = 0;                ///< voxels removed to drop extra cells (steps 2 and 3)
-  /// Voxels added beside a removed one, where its removal alone would have
-  /// broken a one-voxel curve or sheet (the shape runs through them instead).
-  std::size_t voxels_added = 0;
+  /// Voxels changed so that extra cells go: removed with 6-connectivity,
+  /// added with 26.
+  std::size_t voxels_settled = 0;
+  /// Voxels changed the other way beside a settled one, where its change
+  /// alone would have broken (or joined) a one-voxel curve or sheet: the
+  /// shape runs through them instead (a detour).
+  std::size_t voxels_detoured = 0;
   std::array<std::size_t, 3> betti{{0, 0, 0}};   ///< counted from `inside` (`voxel_betti_numbers()`)
   bool matches = false;                          ///< `betti` equals the simplified shape's
   /// The attempts, in order, e.g. "input grid: 12 extra cells", "removed 5 voxels: (1, 1, 0)".

@@ -82,17 +82,18 @@ Volume_simplification_result run_simplify_volume(const Scalar_volume& volume, co
                                                  bool protect_padding);
 
 // When S' could not be written on the input grid (an extra cell could not
-// be settled), its unsettled voxels, without the stuck ones (one vertex of
-// each extra cell left), are simplified again to S'`s Betti numbers, with
-// their own distance filtration, the same protection, the stuck voxels
-// protected too (else the cheapest repair would be the same cell-thin cut
-// again) and the padding protected (so that no fill goes beyond the
-// border), in at most `rounds` nested rounds; the first exact input-grid
-// answer replaces the doubled grid, with the changes counted against the
-// input.
+// be settled), its unsettled voxels, with the stuck ones changed (one per
+// extra cell left: a vertex taken out with 6-connectivity, a cube put in
+// with 26), are simplified again to S'`s Betti numbers, with their own
+// distance filtration, the same protection, the stuck voxels protected too
+// (else the cheapest repair would be the same cell-thin cut or fill again)
+// and the padding protected (so that no fill goes beyond the border), in at
+// most `rounds` nested rounds; the first exact input-grid answer replaces
+// the doubled grid, with the changes counted against the input.
 inline void repair_on_input_grid(const Scalar_volume& volume, const Level_set& level_set,
                                  const Shape_simplification_options& opt, const std::vector<std::uint8_t>& unsettled,
-                                 const std::vector<std::size_t>& stuck, int rounds, Volume_simplification_result& r)
+                                 const std::vector<std::size_t>& stuck, std::uint8_t stuck_state, int rounds,
+                                 Volume_simplification_result& r)
 {
   Scalar_volume mask;
   mask.size = volume.size;
@@ -102,7 +103,7 @@ inline void repair_on_input_grid(const Scalar_volume& volume, const Level_set& l
   if(o.protected_voxels.empty())
     o.protected_voxels.assign(unsettled.size(), 0);
   for(std::size_t v : stuck) {
-    mask.values[v] = 0;
+    mask.values[v] = stuck_state;
     o.protected_voxels[v] = 1;
   }
   o.target = Target::betti_numbers(r.betti);
@@ -184,7 +185,8 @@ void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_se
     Voxels_of_shape<Index> rounding(K, grid.values, level_set, s, r.betti, opt.protected_voxels);
     r.voxels = rounding();
     if(!r.voxels.matches && !rounding.unsettled().empty() && repair_rounds > 0 && r.maximal)
-      repair_on_input_grid(volume, level_set, opt, rounding.unsettled(), rounding.stuck_voxels(), repair_rounds, r);
+      repair_on_input_grid(volume, level_set, opt, rounding.unsettled(), rounding.stuck_voxels(),
+                           rounding.stuck_state(), repair_rounds, r);
     if(!r.voxels.matches && !protect_padding) // the outermost run falls back on the doubled grid
       r.voxels = rounding.doubled(r.voxels);
     log.end_phase("voxels", r.voxels.attempts.back() + ", " + std::to_string(r.voxels.voxels_cut) + " voxels cut, " +
@@ -226,9 +228,8 @@ inline Volume_simplification_result run_simplify_volume(const Scalar_volume& vol
 /// \param volume a 3D volume
 /// \param level_set the iso value and the side of it that is the shape
 /// \param options target, measure, iterations, analysis only, contouring, progress
-/// \throws Invalid_input for a 2D volume, a non-finite iso value, a
-///         singular direction matrix, or `options.voxels` with
-///         `Connectivity::twenty_six` (not available yet).
+/// \throws Invalid_input for a 2D volume, a non-finite iso value or a
+///         singular direction matrix.
 inline Volume_simplification_result simplify_volume(const Scalar_volume& volume, const Level_set& level_set,
                                                     const Shape_simplification_options& options = {})
 {
@@ -243,9 +244,6 @@ inline Volume_simplification_result simplify_volume(const Scalar_volume& volume,
   if(!(std::fabs(volume.direction_determinant()) > 1e-6))
     throw Invalid_input("simplify_volume: the volume's direction matrix is singular (its columns are the unit "
                         "vectors of the index axes)");
-  if(options.voxels && level_set.connectivity == Connectivity::twenty_six)
-    throw Invalid_input("simplify_volume: Shape_simplification_options::voxels: the simplified voxels are written "
-                        "for 6-connectivity only (not yet for 26)");
   return internal::run_simplify_volume(volume, level_set, options, 3, false);
 }
 

@@ -38,6 +38,8 @@ public:
     }
   }
 
+  Value* find(std::uint64_t key) { return const_cast<Value*>(static_cast<const Flat_hash_map&>(*this).find(key)); }
+
   // The value of `key`, value-initialized when new.
   Value& operator[](std::uint64_t key)
   {
