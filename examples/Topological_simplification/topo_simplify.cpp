@@ -374,9 +374,8 @@ void complete_and_check(Options& opt, bool demo)
   if(!opt.labels.empty()) {
     if(demo || !TS::mesh_format_of(opt.input).empty())
       throw TS::Invalid_input("--labels needs a label map (a volume input)");
-    if(!opt.label.empty() || opt.analyze || opt.filtration == "values" || opt.connectivity != 6)
-      throw TS::Invalid_input("--labels does not go with --label, --analyze, --filtration values or --connectivity 26 "
-                              "(with 26 the other labels' protected cubes block the cuts along their faces)");
+    if(!opt.label.empty() || opt.analyze || opt.filtration == "values")
+      throw TS::Invalid_input("--labels does not go with --label, --analyze or --filtration values");
     if(!opt.mesh_outputs().empty())
       throw TS::Invalid_input("--labels writes the label map (-o VOLUME), not a mesh: " + opt.mesh_outputs()[0]);
   } else if(!opt.label_targets.empty())
@@ -930,6 +929,7 @@ int run_label_map(const Options& opt, const Say& say, const Stopwatch& total)
   TS::Label_map_simplification_options lopt;
   lopt.labels = label_targets(opt, map);
   lopt.margin = opt.margin;
+  lopt.connectivity = opt.connectivity == 26 ? TS::Connectivity::twenty_six : TS::Connectivity::six;
   lopt.measure = parse_measure(opt.measure);
   lopt.max_iterations = opt.max_iterations;
   if(!opt.protect.empty())

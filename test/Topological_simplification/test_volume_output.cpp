@@ -290,29 +290,33 @@ TEST_CASE("simplify_label_map: each label to its target, no label takes another'
       out[v] = m.values[v] == l ? 1 : 0;
     return out;
   };
-  TS::Label_map_simplification_options opt;
-  for(int l = 1; l <= 3; ++l)
-    opt.labels.emplace_back(l, TS::Target::betti_numbers({1, 0, 0}));
-  const TS::Label_map_simplification_result r = TS::simplify_label_map(map, opt);
-  REQUIRE(r.per_label.size() == 3);
-  bool some_work = false;
-  for(int l = 1; l <= 3; ++l) {
-    INFO("label " << l);
-    const auto before = oracle_betti(mask_of(map, l), map.size, 6);
-    some_work = some_work || before != std::vector<std::size_t>{1, 0, 0};
-    const auto& res = r.per_label[std::size_t(l - 1)].result;
-    std::string attempts;
-    for(const auto& a : res.voxels.attempts)
-      attempts += a + " / ";
-    INFO(res.reason << "; " << attempts);
-    CHECK(r.per_label[std::size_t(l - 1)].written);
-    CHECK(oracle_betti(mask_of(r.labels, l), map.size, 6) == std::vector<std::size_t>{1, 0, 0});
+  for(const int connectivity : {6, 26}) {
+    INFO(connectivity << "-connectivity");
+    TS::Label_map_simplification_options opt;
+    opt.connectivity = connectivity == 26 ? TS::Connectivity::twenty_six : TS::Connectivity::six;
+    for(int l = 1; l <= 3; ++l)
+      opt.labels.emplace_back(l, TS::Target::betti_numbers({1, 0, 0}));
+    const TS::Label_map_simplification_result r = TS::simplify_label_map(map, opt);
+    REQUIRE(r.per_label.size() == 3);
+    bool some_work = false;
+    for(int l = 1; l <= 3; ++l) {
+      INFO("label " << l);
+      const auto before = oracle_betti(mask_of(map, l), map.size, connectivity);
+      some_work = some_work || before != std::vector<std::size_t>{1, 0, 0};
+      const auto& res = r.per_label[std::size_t(l - 1)].result;
+      std::string attempts;
+      for(const auto& a : res.voxels.attempts)
+        attempts += a + " / ";
+      INFO(res.reason << "; " << attempts);
+      CHECK(r.per_label[std::size_t(l - 1)].written);
+      CHECK(oracle_betti(mask_of(r.labels, l), map.size, connectivity) == std::vector<std::size_t>{1, 0, 0});
+    }
+    CHECK(some_work);
+    CHECK(r.success());
+    for(std::size_t v = 0; v < map.values.size(); ++v)
+      if(map.values[v] != r.labels.values[v])
+        REQUIRE((map.values[v] == 0 || r.labels.values[v] == 0));
   }
-  CHECK(some_work);
-  CHECK(r.success());
-  for(std::size_t v = 0; v < map.values.size(); ++v)
-    if(map.values[v] != r.labels.values[v])
-      REQUIRE((map.values[v] == 0 || r.labels.values[v] == 0));
   CHECK_THROWS_AS(TS::simplify_label_map(map, TS::Label_map_simplification_options{{{7, TS::Target()}}}),
                   TS::Invalid_input);
 }

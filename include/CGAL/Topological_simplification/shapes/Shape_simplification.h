@@ -96,7 +96,9 @@ struct Shape_simplification_options
   /// `simplify_volume()` only: the voxels that no cut or fill may change
   /// (nonzero), one per voxel of the volume, x fastest (empty: none). Every
   /// cell that has a protected voxel (a vertex with 6-connectivity, a cube
-  /// around it with 26) is protected.
+  /// around it with 26) is protected, except, with 26, the faces that an
+  /// outside protected cube shares with inside cubes (they may be cut with
+  /// those).
   std::vector<std::uint8_t> protected_voxels;
 };
 

@@ -39,12 +39,7 @@ struct Label_map_simplification_options
   /// Voxels added around each label's bounding box (clipped to the map):
   /// fills can only use the background inside the box and margin.
   std::uint64_t margin = 3;
-  /// Of each label's voxels. With `Connectivity::twenty_six` the other
-  /// labels' protected cubes protect their faces too, the faces they share
-  /// with this label included, so cuts along touching labels are blocked
-  /// (reported in the label's result, never written wrong); the tool takes
-  /// 6 only.
-  Connectivity connectivity = Connectivity::six;
+  Connectivity connectivity = Connectivity::six; ///< of each label's voxels
   Measure_kind measure = Measure_kind::time;     ///< cost of cuts and fills
   std::size_t max_iterations = 1000;             ///< of Algorithm 1, per label
   bool protect_other_labels = true;              ///< fills take background voxels only

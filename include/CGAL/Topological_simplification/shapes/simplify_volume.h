@@ -61,6 +61,29 @@ inline std::vector<bool> protected_cells_of_voxels(const Scalar_volume& volume, 
                         std::to_string(voxels.size()) + " values for " + std::to_string(volume.values.size()) +
                         " voxels");
   const std::uint64_t odd = level_set.connectivity == Connectivity::twenty_six ? 1 : 0;
+  const auto inside_voxel = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+    if(i < 0 || j < 0 || k < 0 || i >= std::int64_t(volume.size[0]) || j >= std::int64_t(volume.size[1]) ||
+       k >= std::int64_t(volume.size[2]))
+      return false; // the padding
+    const double x = volume.value(std::uint64_t(i), std::uint64_t(j), std::uint64_t(k));
+    return level_set.inside == Inside::below ? x < level_set.iso : x > level_set.iso;
+  };
+  // With 26, whether the cell at Khalimsky coordinates c is a face of an
+  // inside cube (input voxel (i, j, k) is the cube at 2 (i, j, k) + 3).
+  const auto on_inside_cube = [&](const std::array<std::uint64_t, 3>& c) {
+    std::int64_t lo[3], hi[3];
+    for(std::size_t a = 0; a < 3; ++a) {
+      const std::int64_t x = std::int64_t(c[a]);
+      lo[a] = x % 2 ? (x - 3) / 2 : (x - 4) / 2;
+      hi[a] = x % 2 ? (x - 3) / 2 : (x - 2) / 2;
+    }
+    for(std::int64_t k = lo[2]; k <= hi[2]; ++k)
+      for(std::int64_t j = lo[1]; j <= hi[1]; ++j)
+        for(std::int64_t i = lo[0]; i <= hi[0]; ++i)
+          if(inside_voxel(i, j, k))
+            return true;
+    return false;
+  };
   std::vector<bool> cells(std::size_t(K.number_of_cells()), false);
   if(voxels.empty())
     return cells;
@@ -68,12 +91,21 @@ inline std::vector<bool> protected_cells_of_voxels(const Scalar_volume& volume, 
   for(std::uint64_t k = 0; k < volume.size[2]; ++k)
     for(std::uint64_t j = 0; j < volume.size[1]; ++j)
       for(std::uint64_t i = 0; i < volume.size[0]; ++i, ++v)
-        if(voxels[v] != 0)
+        if(voxels[v] != 0) {
+          // With 26, an outside voxel keeps out its cube and the faces of
+          // it that are not in the shape; the faces it shares with inside
+          // cubes belong to them and may be cut with them (a label beside
+          // another is then free along it).
+          const bool skip_shape = odd && !inside_voxel(std::int64_t(i), std::int64_t(j), std::int64_t(k));
           for(std::uint64_t dz = 0; dz < 3; ++dz)
             for(std::uint64_t dy = 0; dy < 3; ++dy)
-              for(std::uint64_t dx = 0; dx < 3; ++dx)
-                cells[std::size_t(K.cell({{2 * (i + 1) + odd + dx - 1, 2 * (j + 1) + odd + dy - 1,
-                                           2 * (k + 1) + odd + dz - 1}}))] = true;
+              for(std::uint64_t dx = 0; dx < 3; ++dx) {
+                const std::array<std::uint64_t, 3> c{{2 * (i + 1) + odd + dx - 1, 2 * (j + 1) + odd + dy - 1,
+                                                      2 * (k + 1) + odd + dz - 1}};
+                if(!skip_shape || !on_inside_cube(c))
+                  cells[std::size_t(K.cell(c))] = true;
+              }
+        }
   return cells;
 }
 
