@@ -17,6 +17,9 @@ option(TOPOSIMP_BUILD_BENCHMARKS "Build the benchmarks" ${TOPOSIMP_TOP_LEVEL})
 # TetGen (AGPL-3.0) serves the tetrahedral route for meshes only; without it
 # every other part is built and meshes go through the cubical route.
 option(TOPOSIMP_WITH_TETGEN "Use TetGen, when found, for the tetrahedral mesh route" ON)
+# The Python package: on by default when Debian's pybind11 (pybind11-dev) and
+# a Python with numpy are found.
+option(TOPOSIMP_WITH_PYTHON "Build the Python package when pybind11 is found" ON)
 
 if(TOPOSIMP_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -104,6 +107,29 @@ if(TOPOSIMP_BUILD_TESTS)
 endif()
 if(TOPOSIMP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Topological_simplification)
+endif()
+
+set(TOPOSIMP_BUILD_PYTHON OFF)
+if(TOPOSIMP_WITH_PYTHON)
+  # Debian's interpreter, which has numpy, unless one is given: another
+  # python3 may come first on PATH (pyenv).
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  # FindPython before pybind11, so that pybind11 uses it.
+  find_package(Python 3.7 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    set(TOPOSIMP_BUILD_PYTHON ON)
+  endif()
+endif()
+if(TOPOSIMP_BUILD_PYTHON)
+  message(STATUS "Python package: built for ${Python_EXECUTABLE} (${Python_VERSION}), pybind11 ${pybind11_VERSION}")
+  add_subdirectory(python)
+else()
+  message(STATUS "Python package: not built (TOPOSIMP_WITH_PYTHON=OFF, or pybind11-dev or Python not found)")
 endif()
 
 add_subdirectory(doc/Topological_simplification)

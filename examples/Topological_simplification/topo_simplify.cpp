@@ -14,6 +14,7 @@
 #include <CGAL/Topological_simplification/shapes/io/file_formats.h>
 #include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/simplification_report.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
 #include <CGAL/Topological_simplification/shapes/io/write_volume.h>
 #include <CGAL/Topological_simplification/shapes/mask_filtration.h>
@@ -512,27 +513,29 @@ Volume_shape shape_of(const Options& opt, const CLI::App& app, const TS::Scalar_
   shape.field = &v;
   const TS::Connectivity c = opt.connectivity == 26 ? TS::Connectivity::twenty_six : TS::Connectivity::six;
   shape.level_set = {opt.iso, opt.inside == "above" ? TS::Inside::above : TS::Inside::below, c};
-  double low = 0, high = 0;
   std::string why;
-  bool distance = opt.filtration == "distance";
+  bool distance = true;
   if(!opt.label.empty()) {
     if(app.count("--iso") || app.count("--inside"))
       throw TS::Invalid_input("--label selects the voxels equal to the label; --iso and --inside do not apply");
     if(opt.filtration == "values")
       throw TS::Invalid_input("--label " + opt.label + " --filtration values: a label's voxels have no values to rank "
                               "features by; use --filtration distance (the default)");
-    distance = true;
     why = "--label " + opt.label;
-  } else if(opt.filtration != "values" && TS::is_two_valued(v, low, high)) {
-    distance = true;
-    why = opt.filtration == "auto" ? "two-valued input" : "--filtration distance";
-    if(!app.count("--iso") && !app.count("--inside")) { // a mask: its higher value is the shape
-      shape.level_set.iso = 0.5 * (low + high);
-      shape.level_set.inside = TS::Inside::above;
-      why += ", the shape is the voxels of value " + json(high).dump();
-    }
   } else {
-    why = opt.filtration == "auto" ? "default" : "--filtration " + opt.filtration;
+    const TS::Shape_filtration asked = opt.filtration == "values"     ? TS::Shape_filtration::values
+                                       : opt.filtration == "distance" ? TS::Shape_filtration::distance
+                                                                      : TS::Shape_filtration::automatic;
+    const TS::Shape_filtration_choice choice =
+      TS::choose_shape_filtration(v.view(), shape.level_set, app.count("--iso") || app.count("--inside"), asked);
+    using Reason = TS::Shape_filtration_choice::Reason;
+    distance = choice.distance;
+    shape.level_set = choice.level_set;
+    why = choice.reason == Reason::two_valued ? "two-valued input"
+          : choice.reason == Reason::asked    ? "--filtration " + opt.filtration
+                                              : "default";
+    if(choice.shape_is_high_value)
+      why += ", the shape is the voxels of value " + json(choice.high).dump();
   }
   run.filtration = {{"kind", distance ? "signed distance" : "values"}, {"why", why}};
   if(!distance)
@@ -701,75 +704,27 @@ void print_persistence_summary(const TS::Shape_simplification_result& r)
   }
 }
 
-json iteration_reports_json(const TS::Shape_simplification_result& r)
-{
-  json per_iteration = json::array();
-  for(const auto& it : r.iteration_reports)
-    per_iteration.push_back({{"iteration", it.iteration},
-                             {"active", it.active},
-                             {"minor", it.minor},
-                             {"candidate_cuts", it.candidate_cuts},
-                             {"candidate_fills", it.candidate_fills},
-                             {"selected_cuts", it.selected_cuts},
-                             {"selected_fills", it.selected_fills},
-                             {"cells_cut", it.cells_cut},
-                             {"cells_filled", it.cells_filled},
-                             {"from_betti_numbers", it.from_betti_numbers},
-                             {"partial_skeletons", it.partial_skeletons},
-                             {"seconds",
-                              {{"persistence", it.seconds_persistence},
-                               {"skeletons", it.seconds_skeletons},
-                               {"candidates", it.seconds_candidates},
-                               {"selection", it.seconds_selection},
-                               {"migration", it.seconds_migration},
-                               {"betti_check", it.seconds_betti_check}}}});
-  return per_iteration;
-}
-
-// What failed, in the words of the report and of the summary.
-std::vector<std::string> failures_of(const Options& opt, const Run& run)
-{
-  const TS::Shape_simplification_result& r = run.result;
-  std::vector<std::string> failures;
-  if(!r.maximal)
-    failures.push_back("target not reached: " + r.reason);
-  if(!opt.analyze && !r.mesh_matches)
-    failures.push_back("mesh check failed: " + r.mesh_report.to_string());
-  if(run.voxels.grid != TS::Simplified_voxels::Grid::none && !run.voxels.matches)
-    failures.push_back("volume check failed: the written voxels have other Betti numbers (" + run.voxels.attempts.back() +
-                       ")");
-  return failures;
-}
-
 json volume_output_json(const Options& opt, const Run& run)
 {
-  const TS::Simplified_voxels& w = run.voxels;
-  return {{"files", opt.volume_outputs()},
-          {"changes_file", opt.changes},
-          {"grid", w.grid == TS::Simplified_voxels::Grid::input ? "input" : "doubled"},
-          {"size", w.size},
-          {"betti", w.betti},
-          {"betti_match_shape", w.matches},
-          {"voxels_cut", w.voxels_cut},
-          {"voxels_filled", w.voxels_filled},
-          {"extra_cells", w.extra_cells},
-          {"voxels_settled", w.voxels_settled},
-          {"voxels_detoured", w.voxels_detoured},
-          {"attempts", w.attempts}};
+  json j = TS::voxels_json(run.voxels);
+  j["files"] = opt.volume_outputs();
+  j["changes_file"] = opt.changes;
+  return j;
 }
 
+// The library's report of the run (TS::simplification_report()), with what
+// only the tool knows: files, the input's type and level set, the target's
+// rule, reading, writing, memory.
 json make_report(const Options& opt, const Run& run, const std::vector<std::string>& failures, double total_seconds)
 {
   const TS::Shape_simplification_result& r = run.result;
-  json report;
-  report["input"] = {{"file", run.demo ? "built-in demo" : opt.input},
-                     {"size", run.volume.size},
-                     {"type", run.volume.source_type},
-                     {"iso", opt.iso},
-                     {"inside", opt.inside},
-                     {"connectivity", opt.connectivity},
-                     {"cells", r.cells},
-                     {"betti", json(r.input_betti)}};
+  json report = TS::simplification_report(r);
+  report["input"].update({{"file", run.demo ? "built-in demo" : opt.input},
+                          {"size", run.volume.size},
+                          {"type", run.volume.source_type},
+                          {"iso", opt.iso},
+                          {"inside", opt.inside},
+                          {"connectivity", opt.connectivity}});
   if(!opt.label.empty()) {
     report["input"]["label"] = std::stoll(opt.label);
     report["input"].erase("iso");
@@ -788,40 +743,20 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
   }
   report["target"] = opt.analyze ? json("analysis only")
                                  : json{{"rule", run.target.description(3)}, {"betti", r.target_betti}};
-  report["achieved"] = {{"betti", json(r.betti)}};
-  report["maximal"] = r.maximal;
-  report["reason"] = r.reason;
-  report["warnings"] = r.warnings;
-  report["iterations"] = r.iterations;
-  report["cuts"] = r.cut_cells;
-  report["fills"] = r.filled_cells;
-  report["iteration_reports"] = iteration_reports_json(r);
   if(!opt.analyze) {
-    const auto& m = r.mesh_report;
-    report["mesh"] = {{"files", opt.mesh_outputs()},
-                      {"vertices", m.vertices},
-                      {"faces", m.faces},
-                      {"closed", m.closed},
-                      {"manifold", m.edge_manifold && m.vertex_manifold},
-                      {"oriented_outward", m.oriented_outward},
-                      {"self_intersections", m.self_intersecting_pairs},
-                      {"components", m.components},
-                      {"betti", m.betti},
-                      {"betti_match_shape", r.mesh_matches},
-                      {"refined_cells", r.contouring.refined_cells}};
+    report["mesh"] = TS::mesh_check_json(r);
+    report["mesh"]["files"] = opt.mesh_outputs();
   }
   if(run.voxels.grid != TS::Simplified_voxels::Grid::none)
     report["volume"] = volume_output_json(opt, run);
-  json timings = {{"read", run.read_seconds}};
+  json& timings = report["timings"];
+  timings["read"] = run.read_seconds;
   if(run.distance_seconds > 0)
     timings["distance"] = run.distance_seconds;
   for(const auto& ph : run.mesh_phases)
     timings[ph.name] = ph.seconds;
-  for(const auto& ph : r.phases)
-    timings[ph.name] = ph.seconds;
   timings["write"] = run.write_seconds;
   timings["total"] = total_seconds;
-  report["timings"] = timings;
   report["peak_memory_bytes"] = peak_rss_bytes();
   report["failures"] = failures;
   report["success"] = failures.empty();
@@ -1007,7 +942,7 @@ int main(int argc, char** argv)
     const std::vector<std::string> written = write_outputs(opt, run);
     if(opt.analyze)
       print_persistence_summary(run.result);
-    const std::vector<std::string> failures = failures_of(opt, run);
+    const std::vector<std::string> failures = TS::failures_of(run.result, !opt.analyze, run.voxels);
     if(!opt.report.empty())
       write_report(opt.report, make_report(opt, run, failures, total.seconds()));
     if(!opt.quiet) {

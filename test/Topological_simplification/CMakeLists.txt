@@ -26,6 +26,7 @@ set(toposimp_test_sources
   test_volume_io.cpp
   test_volume_oracles.cpp
   test_volume_output.cpp
+  test_volume_view.cpp
   test_volume_writers.cpp)
 if(TOPOSIMP_HAS_TETGEN)
   list(APPEND toposimp_test_sources test_tetrahedral.cpp) # the tetrahedral mesh route

@@ -73,6 +73,12 @@ struct Level_set
   /// Of the inside voxels, for volumes; `simplify_tetrahedral_shape()`
   /// refuses `twenty_six`, a notion of grids.
   Connectivity connectivity = Connectivity::six;
+
+  /// `value - iso`, or `iso - value` with `Inside::above`: the time of a
+  /// sample in Step 1, negative inside.
+  double signed_value(double value) const { return inside == Inside::below ? value - iso : iso - value; }
+  /// Whether a sample of this value is in the shape.
+  bool contains(double value) const { return signed_value(value) < 0; }
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes

@@ -59,6 +59,29 @@ struct Simplified_voxels
   std::vector<std::string> attempts;
 };
 
+namespace internal {
+
+// Sets `changes`, `voxels_cut` and `voxels_filled` of r against the voxels
+// before the run: before(x, y, z) for voxel (x, y, z) of r's grid.
+template <class Before>
+void count_voxel_changes(Simplified_voxels& r, const Before& before)
+{
+  r.changes.assign(r.inside.size(), 0);
+  r.voxels_cut = r.voxels_filled = 0;
+  std::size_t v = 0;
+  for(std::uint64_t z = 0; z < r.size[2]; ++z)
+    for(std::uint64_t y = 0; y < r.size[1]; ++y)
+      for(std::uint64_t x = 0; x < r.size[0]; ++x, ++v) {
+        const bool in_before = before(x, y, z), after = r.inside[v] != 0;
+        if(in_before != after) {
+          r.changes[v] = after ? 2 : 1;
+          ++(after ? r.voxels_filled : r.voxels_cut);
+        }
+      }
+}
+
+} // namespace internal
+
 /// \ingroup PkgTopologicalSimplificationShapes
 /// The volume to write for `voxels` of a run on `input`: its values
 /// (`inside`, or `changes` when `changes` is true) as uint8 samples in the

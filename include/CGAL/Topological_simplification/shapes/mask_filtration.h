@@ -23,6 +23,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -77,20 +78,43 @@ inline long long label_of(double x, std::size_t i, const std::string& where)
   return static_cast<long long>(x);
 }
 
-// The volume of the signed distance of the voxels `select` picks: v's
-// grid and frame, float64 values; NIfTI's scaling and intent are the mask's,
-// not the field's, and are dropped.
+// The volume of the signed distance of the voxels that `mask` (a range of
+// bool, x fastest) holds, on the grid and frame of v (1D to 3D), float64.
+template <class Mask>
+Scalar_volume distance_field_of(const Volume_view& v, const Mask& mask, const std::string& where, std::size_t threads)
+{
+  Scalar_volume out;
+  out.dimension = v.dimension;
+  out.size = {{v.size[0], v.size[1], v.size[2]}};
+  static_cast<Grid_frame&>(out) = v;
+  out.source_type = "float64";
+  const auto transform = [&](auto dimension) {
+    constexpr std::size_t D = decltype(dimension)::value;
+    std::array<std::size_t, D> size;
+    std::array<double, D> spacing;
+    for(std::size_t a = 0; a < D; ++a) {
+      size[a] = std::size_t(v.size[a]);
+      spacing[a] = v.spacing[a];
+    }
+    check_distance_grid<D>(where, std::uint64_t(mask.size()), size, spacing);
+    return Signed_distance_transform<D, Mask>(mask, size, spacing, threads)();
+  };
+  out.values = v.dimension == 1   ? transform(std::integral_constant<std::size_t, 1>())
+               : v.dimension == 2 ? transform(std::integral_constant<std::size_t, 2>())
+                                  : transform(std::integral_constant<std::size_t, 3>());
+  return out;
+}
+
+// The same for the voxels of a Scalar_volume that `select` picks, without a
+// copy; NIfTI's scaling and intent are the mask's, not the field's, and are
+// dropped from the header the result keeps.
 template <class Select>
 Scalar_volume distance_field_of(const Scalar_volume& v, const Select& select, const std::string& where,
                                 std::size_t threads)
 {
-  Scalar_volume out;
-  out.dimension = v.dimension;
-  out.size = v.size;
-  out.spacing = v.spacing;
-  out.origin = v.origin;
-  out.direction = v.direction;
-  out.source_type = "float64";
+  Volume_view frame = v.view();
+  frame.dimension = v.dimension; // a 2D volume gets the 2D distance
+  Scalar_volume out = distance_field_of(frame, Voxel_selection<Select>{&v.values, select}, where, threads);
   out.nifti = v.nifti;
   if(out.nifti) {
     out.nifti->scl_slope = 0;
@@ -99,19 +123,33 @@ Scalar_volume distance_field_of(const Scalar_volume& v, const Select& select, co
     out.nifti->intent_p = {{0, 0, 0}};
     out.nifti->intent_name.clear();
   }
-  const Voxel_selection<Select> mask{&v.values, select};
-  if(v.dimension == 2) {
-    const std::array<std::size_t, 2> size{{std::size_t(v.size[0]), std::size_t(v.size[1])}};
-    const std::array<double, 2> spacing{{v.spacing[0], v.spacing[1]}};
-    check_distance_grid<2>(where, std::uint64_t(v.values.size()), size, spacing);
-    out.values = Signed_distance_transform<2, Voxel_selection<Select>>(mask, size, spacing, threads)();
-  } else {
-    const std::array<std::size_t, 3> size{{std::size_t(v.size[0]), std::size_t(v.size[1]), std::size_t(v.size[2])}};
-    check_distance_grid<3>(where, std::uint64_t(v.values.size()), size, v.spacing);
-    out.values = Signed_distance_transform<3, Voxel_selection<Select>>(mask, size, v.spacing, threads)();
-  }
   return out;
 }
+
+// The state of is_two_valued(): the values seen so far take one or two
+// distinct finite values.
+struct Two_values
+{
+  bool any = false;
+  double low = 0, high = 0;
+  // False once a third value or a non-finite one shows.
+  bool add(double x)
+  {
+    if(!std::isfinite(x))
+      return false;
+    if(!any) {
+      any = true;
+      low = high = x;
+      return true;
+    }
+    if(x == low || x == high)
+      return true;
+    if(low != high)
+      return false;
+    (x < low ? low : high) = x;
+    return true;
+  }
+};
 
 } // namespace internal
 
@@ -123,19 +161,27 @@ Scalar_volume distance_field_of(const Scalar_volume& v, const Select& select, co
 /// the distance filtration (`mask_distance_field()`) for a mask.
 inline bool is_two_valued(const Scalar_volume& volume, double& low, double& high)
 {
-  if(volume.values.empty())
+  internal::Two_values t;
+  for(double x : volume.values)
+    if(!t.add(x))
+      return false;
+  low = t.low;
+  high = t.high;
+  return t.any;
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// `is_two_valued()` of the samples of a view (false for a view without samples).
+inline bool is_two_valued(const Volume_view& volume, double& low, double& high)
+{
+  if(volume.data == nullptr || volume.number_of_samples() == 0)
     return false;
-  low = high = volume.values.front();
-  for(double x : volume.values) {
-    if(!std::isfinite(x))
-      return false;
-    if(x == low || x == high)
-      continue;
-    if(low != high)
-      return false;
-    (x < low ? low : high) = x;
-  }
-  return true;
+  internal::Two_values t;
+  bool two = true;
+  volume.for_each_value([&](const std::array<std::uint64_t, 4>&, double x) { two = two && t.add(x); });
+  low = t.low;
+  high = t.high;
+  return two;
 }
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -168,10 +214,82 @@ inline Scalar_volume mask_distance_field(const Scalar_volume& volume, const Leve
   internal::check_mask_volume(volume, where);
   if(!std::isfinite(level_set.iso))
     throw Invalid_input(where + "level_set: the iso value is not finite");
-  const double iso = level_set.iso;
-  if(level_set.inside == Inside::below)
-    return internal::distance_field_of(volume, [iso](double x) { return x < iso; }, where, threads);
-  return internal::distance_field_of(volume, [iso](double x) { return x > iso; }, where, threads);
+  return internal::distance_field_of(volume, [level_set](double x) { return level_set.contains(x); }, where, threads);
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// `mask_distance_field()` of the samples of a 1D, 2D or 3D view, in its frame (a 1D view
+/// gives a `Scalar_volume` of dimension 1): the selection is read once into one byte per
+/// voxel, the samples are not copied.
+/// \throws Invalid_input as `mask_distance_field()`, and when the view fails `Volume_view::check()`.
+inline Scalar_volume mask_distance_field(const Volume_view& volume, const Level_set& level_set,
+                                         std::size_t threads = 0)
+{
+  const std::string where = "mask_distance_field: ";
+  volume.check(where);
+  if(volume.dimension > 3)
+    throw Invalid_input(where + "volume: dimension " + std::to_string(volume.dimension) + ", not 1 to 3");
+  if(!std::isfinite(level_set.iso))
+    throw Invalid_input(where + "level_set: the iso value is not finite");
+  std::vector<std::uint8_t> inside;
+  inside.reserve(std::size_t(volume.number_of_samples()));
+  volume.for_each_value([&](const std::array<std::uint64_t, 4>&, double x) { inside.push_back(level_set.contains(x)); });
+  return internal::distance_field_of(volume, inside, where, threads);
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Which filtration the shape of a volume gets.
+enum class Shape_filtration
+{
+  automatic, ///< the signed distance for a two-valued volume (a mask), else the values
+  values,    ///< the volume's values
+  distance   ///< the signed distance to the shape's voxels (`mask_distance_field()`)
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// What `choose_shape_filtration()` decided, and why.
+struct Shape_filtration_choice
+{
+  /// Why the filtration is what it is.
+  enum class Reason
+  {
+    values_by_default, ///< `automatic` on a volume of more than two values
+    asked,             ///< `values` or `distance` was asked for
+    two_valued         ///< `automatic` on a two-valued volume: a mask
+  };
+  bool distance = false;         ///< the signed distance filtration, else the values
+  Level_set level_set;           ///< the shape in the volume's values
+  Reason reason = Reason::values_by_default;
+  /// A two-valued volume without a given level set: the shape is the voxels of the higher value
+  /// `high` (`level_set` is then {value > (low + high) / 2}).
+  bool shape_is_high_value = false;
+  double low = 0, high = 0; ///< the two values of a two-valued volume
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The filtration of the shape that `level_set` selects in `volume`, as `topo_simplify` and the
+/// Python module choose it: `automatic` gives a two-valued volume (a binary mask, whose values
+/// cannot rank features) the signed distance, and when the caller gave no level set
+/// (`level_set_given` false) its shape is the voxels of the higher value.
+inline Shape_filtration_choice choose_shape_filtration(const Volume_view& volume, const Level_set& level_set,
+                                                       bool level_set_given, Shape_filtration asked)
+{
+  Shape_filtration_choice c;
+  c.level_set = level_set;
+  c.distance = asked == Shape_filtration::distance;
+  c.reason = asked == Shape_filtration::automatic ? Shape_filtration_choice::Reason::values_by_default
+                                                  : Shape_filtration_choice::Reason::asked;
+  if(asked != Shape_filtration::values && is_two_valued(volume, c.low, c.high)) {
+    c.distance = true;
+    if(asked == Shape_filtration::automatic)
+      c.reason = Shape_filtration_choice::Reason::two_valued;
+    if(!level_set_given) {
+      c.level_set.iso = 0.5 * (c.low + c.high);
+      c.level_set.inside = Inside::above;
+      c.shape_is_high_value = true;
+    }
+  }
+  return c;
 }
 
 /// \ingroup PkgTopologicalSimplificationShapes

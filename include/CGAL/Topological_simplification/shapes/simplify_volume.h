@@ -36,10 +36,10 @@ namespace Topological_simplification {
 namespace internal {
 
 // The mesh, contoured in the grid's index frame, moved to the volume's
-// world frame (Scalar_volume::world_point()); a left-handed frame would
+// world frame (Grid_frame::world_point()); a left-handed frame would
 // turn the faces inwards, so their orientation is reversed then.
 template <class Mesh>
-void to_world_frame(const Scalar_volume& volume, Mesh& mesh)
+void to_world_frame(const Grid_frame& volume, Mesh& mesh)
 {
   using Point = typename Mesh::Point;
   for(auto v : mesh.vertices()) {
@@ -53,12 +53,12 @@ void to_world_frame(const Scalar_volume& volume, Mesh& mesh)
 
 // The cells of K that hold a protected voxel: the 27 cells around its
 // vertex (6-connectivity) or its cube (26), in Khalimsky coordinates.
-inline std::vector<bool> protected_cells_of_voxels(const Scalar_volume& volume, const Level_set& level_set,
+inline std::vector<bool> protected_cells_of_voxels(const Volume_view& volume, const Level_set& level_set,
                                                    const Cubical_complex<3>& K, const std::vector<std::uint8_t>& voxels)
 {
-  if(!voxels.empty() && voxels.size() != volume.values.size())
+  if(!voxels.empty() && voxels.size() != volume.number_of_samples())
     throw Invalid_input("simplify_volume: Shape_simplification_options::protected_voxels has " +
-                        std::to_string(voxels.size()) + " values for " + std::to_string(volume.values.size()) +
+                        std::to_string(voxels.size()) + " values for " + std::to_string(volume.number_of_samples()) +
                         " voxels");
   const std::uint64_t odd = level_set.connectivity == Connectivity::twenty_six ? 1 : 0;
   const auto inside_voxel = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
@@ -66,23 +66,17 @@ inline std::vector<bool> protected_cells_of_voxels(const Scalar_volume& volume, 
        k >= std::int64_t(volume.size[2]))
       return false; // the padding
     const double x = volume.value(std::uint64_t(i), std::uint64_t(j), std::uint64_t(k));
-    return level_set.inside == Inside::below ? x < level_set.iso : x > level_set.iso;
+    return level_set.contains(x);
   };
   // With 26, whether the cell at Khalimsky coordinates c is a face of an
-  // inside cube (input voxel (i, j, k) is the cube at 2 (i, j, k) + 3).
+  // inside cube (input voxel i is the cube at 2 i + 3 on each axis).
   const auto on_inside_cube = [&](const std::array<std::uint64_t, 3>& c) {
-    std::int64_t lo[3], hi[3];
-    for(std::size_t a = 0; a < 3; ++a) {
-      const std::int64_t x = std::int64_t(c[a]);
-      lo[a] = x % 2 ? (x - 3) / 2 : (x - 4) / 2;
-      hi[a] = x % 2 ? (x - 3) / 2 : (x - 2) / 2;
-    }
-    for(std::int64_t k = lo[2]; k <= hi[2]; ++k)
-      for(std::int64_t j = lo[1]; j <= hi[1]; ++j)
-        for(std::int64_t i = lo[0]; i <= hi[0]; ++i)
-          if(inside_voxel(i, j, k))
-            return true;
-    return false;
+    bool inside = false;
+    for_each_voxel_cell_of(c, K.khalimsky_sizes(), 1, [&](const std::array<std::uint64_t, 3>& w) {
+      inside = inside || inside_voxel((std::int64_t(w[0]) - 3) / 2, (std::int64_t(w[1]) - 3) / 2,
+                                      (std::int64_t(w[2]) - 3) / 2);
+    });
+    return inside;
   };
   std::vector<bool> cells(std::size_t(K.number_of_cells()), false);
   if(voxels.empty())
@@ -109,7 +103,7 @@ inline std::vector<bool> protected_cells_of_voxels(const Scalar_volume& volume, 
   return cells;
 }
 
-Volume_simplification_result run_simplify_volume(const Scalar_volume& volume, const Level_set& level_set,
+Volume_simplification_result run_simplify_volume(const Volume_view& volume, const Level_set& level_set,
                                                  const Shape_simplification_options& options, int repair_rounds,
                                                  bool protect_padding);
 
@@ -122,13 +116,13 @@ Volume_simplification_result run_simplify_volume(const Scalar_volume& volume, co
 // and the padding protected (so that no fill goes beyond the border), in at
 // most `rounds` nested rounds; the first exact input-grid answer replaces
 // the doubled grid, with the changes counted against the input.
-inline void repair_on_input_grid(const Scalar_volume& volume, const Level_set& level_set,
+inline void repair_on_input_grid(const Volume_view& volume, const Level_set& level_set,
                                  const Shape_simplification_options& opt, const std::vector<std::uint8_t>& unsettled,
                                  const std::vector<std::size_t>& stuck, std::uint8_t stuck_state, int rounds,
                                  Volume_simplification_result& r)
 {
   Scalar_volume mask;
-  mask.size = volume.size;
+  mask.size = {{volume.size[0], volume.size[1], volume.size[2]}};
   mask.spacing = volume.spacing;
   mask.values.assign(unsettled.begin(), unsettled.end());
   Shape_simplification_options o = opt;
@@ -141,9 +135,9 @@ inline void repair_on_input_grid(const Scalar_volume& volume, const Level_set& l
   o.target = Target::betti_numbers(r.betti);
   o.contour = false;
   o.progress = nullptr;
+  const Scalar_volume distance = mask_distance_field(mask, Level_set{0.5, Inside::above});
   const Volume_simplification_result again =
-    run_simplify_volume(mask_distance_field(mask, Level_set{0.5, Inside::above}),
-                        Level_set{0, Inside::below, level_set.connectivity}, o, rounds - 1, true);
+    run_simplify_volume(distance.view(), Level_set{0, Inside::below, level_set.connectivity}, o, rounds - 1, true);
   const Simplified_voxels& w = again.voxels;
   const bool exact = again.maximal && again.betti == r.betti && w.grid == Simplified_voxels::Grid::input && w.matches;
   r.voxels.attempts.push_back("again on the unsettled voxels: " + (w.attempts.empty() ? std::string("no voxels") :
@@ -153,15 +147,9 @@ inline void repair_on_input_grid(const Scalar_volume& volume, const Level_set& l
   const std::vector<std::string> attempts = r.voxels.attempts;
   r.voxels = w;
   r.voxels.attempts = attempts;
-  r.voxels.voxels_cut = r.voxels.voxels_filled = 0;
-  for(std::size_t v = 0; v < w.inside.size(); ++v) {
-    const double x = volume.values[v];
-    const bool before = level_set.inside == Inside::below ? x < level_set.iso : x > level_set.iso;
-    const bool after = w.inside[v] != 0;
-    r.voxels.changes[v] = before == after ? 0 : (after ? 2 : 1);
-    if(before != after)
-      ++(after ? r.voxels.voxels_filled : r.voxels.voxels_cut);
-  }
+  count_voxel_changes(r.voxels, [&](std::uint64_t x, std::uint64_t y, std::uint64_t z) {
+    return level_set.contains(volume.value(x, y, z));
+  });
 }
 
 // The cells of K with a vertex in the padding (Khalimsky coordinate 0 or
@@ -178,7 +166,7 @@ inline void protect_padding_cells(const Cubical_complex<3>& K, std::vector<bool>
 }
 
 template <class Index, class Measure>
-void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_set,
+void simplify_volume_impl(const Volume_view& volume, const Level_set& level_set,
                           const Shape_simplification_options& opt, const Measure& measure,
                           Volume_simplification_result& r, int repair_rounds, bool protect_padding)
 {
@@ -228,7 +216,7 @@ void simplify_volume_impl(const Scalar_volume& volume, const Level_set& level_se
 
 // The pipeline at the index type and measure the run needs; voxels that
 // cannot be settled on the input grid get up to `repair_rounds` more rounds.
-inline Volume_simplification_result run_simplify_volume(const Scalar_volume& volume, const Level_set& level_set,
+inline Volume_simplification_result run_simplify_volume(const Volume_view& volume, const Level_set& level_set,
                                                         const Shape_simplification_options& options, int repair_rounds,
                                                         bool protect_padding)
 {
@@ -257,26 +245,37 @@ inline Volume_simplification_result run_simplify_volume(const Scalar_volume& vol
 /// (`check_mesh()`) and given in the volume's world frame (`origin`,
 /// `spacing` and `direction`).
 ///
-/// \param volume a 3D volume
+/// \param volume a 3D view of the samples, of any type and strides: read in
+///        place (Step 1 builds its padded grid from it), never copied
 /// \param level_set the iso value and the side of it that is the shape
 /// \param options target, measure, iterations, analysis only, contouring, progress
-/// \throws Invalid_input for a 2D volume, a non-finite iso value or a
-///         singular direction matrix.
+/// \throws Invalid_input for a view that is not 3D or fails `Volume_view::check()`,
+///         a NaN or infinite sample, a non-finite iso value or a singular direction matrix.
+inline Volume_simplification_result simplify_volume(const Volume_view& volume, const Level_set& level_set,
+                                                    const Shape_simplification_options& options = {})
+{
+  const std::string who = "simplify_volume: ";
+  if(volume.dimension != 3)
+    throw Invalid_input(who + "a 3D volume is needed (this one is " + std::to_string(volume.dimension) + "D)");
+  volume.check(who);
+  if(!std::isfinite(level_set.iso))
+    throw Invalid_input(who + "the iso value is not finite");
+  if(!(std::fabs(volume.direction_determinant()) > 1e-6))
+    throw Invalid_input(who + "the volume's direction matrix is singular (its columns are the unit "
+                        "vectors of the index axes)");
+  return internal::run_simplify_volume(volume, level_set, options, 3, false);
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// `simplify_volume(volume.view(), level_set, options)`.
+/// \throws Invalid_input as that function, and when `values` are not one per voxel.
 inline Volume_simplification_result simplify_volume(const Scalar_volume& volume, const Level_set& level_set,
                                                     const Shape_simplification_options& options = {})
 {
-  if(volume.dimension != 3)
-    throw Invalid_input("simplify_volume: a 3D volume is needed (this one is " + std::to_string(volume.dimension) +
-                        "D)");
-  if(!std::isfinite(level_set.iso))
-    throw Invalid_input("simplify_volume: the iso value is not finite");
-  for(double x : volume.direction)
-    if(!std::isfinite(x))
-      throw Invalid_input("simplify_volume: the volume's direction matrix is not finite");
-  if(!(std::fabs(volume.direction_determinant()) > 1e-6))
-    throw Invalid_input("simplify_volume: the volume's direction matrix is singular (its columns are the unit "
-                        "vectors of the index axes)");
-  return internal::run_simplify_volume(volume, level_set, options, 3, false);
+  if(volume.dimension == 3 && volume.values.size() != volume.number_of_voxels())
+    throw Invalid_input("simplify_volume: the volume has " + std::to_string(volume.values.size()) + " values for " +
+                        std::to_string(volume.number_of_voxels()) + " voxels");
+  return simplify_volume(volume.view(), level_set, options);
 }
 
 #if defined(__GNUC__)

@@ -42,7 +42,7 @@ inline std::array<std::size_t, 3> voxel_betti_numbers(const Scalar_volume& volum
   std::vector<std::uint8_t> inside(volume.values.size());
   for(std::size_t v = 0; v < inside.size(); ++v) {
     const double x = volume.values[v];
-    inside[v] = (level_set.inside == Inside::below ? x < level_set.iso : x > level_set.iso) ? 1 : 0;
+    inside[v] = level_set.contains(x) ? 1 : 0;
   }
   return voxel_betti_numbers(inside, volume.size, level_set.connectivity == Connectivity::six ? 6 : 26);
 }

@@ -49,14 +49,22 @@ struct Candidate
 /// \ingroup PkgTopologicalSimplificationSimplification
 /// The paper's default: |f(b)| for a cut, |f(d)| for a fill, i.e. how far
 /// from the iso level the filtration had to reach to create the feature
-/// (cut) or to kill it (fill).
+/// (cut) or to kill it (fill); among equal times, the smaller candidate.
+/// Equal times are the rule, not the exception, in a binary mask's distance
+/// filtration (every one-voxel speck is born at -h/2, every outside voxel
+/// beside the shape is at +h/2, so a fill running along the surface costs
+/// what a one-voxel cut costs) and common in integer volumes; there the
+/// paper's measure leaves the choice to chance. The cost is |f| (1 + 2^-32
+/// cells), which orders candidates of different times as |f| does (up to a
+/// relative 2^-12 for a million cells).
 struct Time_measure
 {
   /// The cost of `c`.
   template <class Index>
   double operator()(const Candidate<Index>& c) const
   {
-    return std::abs(c.kind == Candidate_kind::cut ? c.birth_time : c.death_time);
+    const double t = std::abs(c.kind == Candidate_kind::cut ? c.birth_time : c.death_time);
+    return t * (1 + 0x1p-32 * double(c.size()));
   }
 };
 

@@ -211,7 +211,7 @@ private:
       copt.filled_cells.push_back(std::uint64_t(c.cell));
     std::vector<double> f(values_.size());
     for(std::size_t v = 0; v < values_.size(); ++v)
-      f[v] = level_set_.inside == Inside::below ? values_[v] - level_set_.iso : level_set_.iso - values_[v];
+      f[v] = level_set_.signed_value(values_[v]);
     const std::string detail = contour(s.filtration, copt, f, r_);
     r_.contoured = true;
     log_.end_phase("contouring", detail);

@@ -14,7 +14,7 @@
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 #include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
-#include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/Volume_view.h>
 
 #include <algorithm>
 #include <array>
@@ -25,38 +25,58 @@ namespace CGAL {
 namespace Topological_simplification {
 namespace internal {
 
-// The volume padded by one layer of voxels strictly outside the shape.
-inline std::vector<double> padded_values(const Scalar_volume& v, double iso, Inside inside, std::array<std::uint64_t, 3>& n)
+// The volume padded by one layer of voxels strictly outside the shape, as
+// double: one pass over the view's samples, in their type.
+inline std::vector<double> padded_values(const Volume_view& v, double iso, Inside inside, std::array<std::uint64_t, 3>& n)
 {
   for(int a = 0; a < 3; ++a)
     n[std::size_t(a)] = v.size[std::size_t(a)] + 2;
   double lo = iso, hi = iso;
-  for(double x : v.values) {
+  v.for_each_value([&](const std::array<std::uint64_t, 4>&, double x) {
     lo = std::min(lo, x);
     hi = std::max(hi, x);
-  }
+  });
   const double outside = inside == Inside::below ? hi + 1 : lo - 1;
   std::vector<double> out(std::size_t(n[0] * n[1] * n[2]), outside);
-  for(std::uint64_t k = 0; k < v.size[2]; ++k)
-    for(std::uint64_t j = 0; j < v.size[1]; ++j)
-      for(std::uint64_t i = 0; i < v.size[0]; ++i)
-        out[std::size_t((i + 1) + n[0] * ((j + 1) + n[1] * (k + 1)))] = v.value(i, j, k);
+  v.for_each_value([&](const std::array<std::uint64_t, 4>& at, double x) {
+    out[std::size_t((at[0] + 1) + n[0] * ((at[1] + 1) + n[1] * (at[2] + 1)))] = x;
+  });
   return out;
 }
 
 // Vertices per axis of the padded grid.
-inline std::array<std::uint64_t, 3> volume_grid_size(const Scalar_volume& v, Connectivity connectivity)
+inline std::array<std::uint64_t, 3> volume_grid_size(const Volume_view& v, Connectivity connectivity)
 {
   const std::uint64_t extra = connectivity == Connectivity::six ? 2 : 3;
   return {{v.size[0] + extra, v.size[1] + extra, v.size[2] + extra}};
 }
 
-inline std::uint64_t volume_grid_cells(const Scalar_volume& v, Connectivity connectivity)
+inline std::uint64_t volume_grid_cells(const Volume_view& v, Connectivity connectivity)
 {
   std::uint64_t cells = 1;
   for(std::uint64_t n : volume_grid_size(v, connectivity))
     cells *= 2 * n - 1;
   return cells;
+}
+
+// Calls fn with the Khalimsky coordinates of the voxel cells of cell x in a
+// grid of Khalimsky sizes m: its vertices (odd = 0, 6-connectivity) or the
+// cubes on it (odd = 1, 26), the cells at -1/+1 on each axis where x has not
+// the voxels' parity (one side only at the grid's border).
+template <class F>
+void for_each_voxel_cell_of(const std::array<std::uint64_t, 3>& x, const std::array<std::uint64_t, 3>& m,
+                            std::uint64_t odd, F&& fn)
+{
+  std::array<std::uint64_t, 3> lo, hi;
+  for(std::size_t a = 0; a < 3; ++a) {
+    const bool same = (x[a] & 1) == odd;
+    lo[a] = same || x[a] == 0 ? x[a] + (same ? 0 : 1) : x[a] - 1;
+    hi[a] = same || x[a] + 1 == m[a] ? x[a] - (same ? 0 : 1) : x[a] + 1;
+  }
+  for(std::uint64_t z = lo[2]; z <= hi[2]; z += 2)
+    for(std::uint64_t y = lo[1]; y <= hi[1]; y += 2)
+      for(std::uint64_t w = lo[0]; w <= hi[0]; w += 2)
+        fn(std::array<std::uint64_t, 3>{{w, y, z}});
 }
 
 // The padded grid and its values: per vertex (six) or per cube (twenty_six).
@@ -66,7 +86,7 @@ struct Volume_grid
   std::vector<double> values;
 };
 
-inline Volume_grid volume_grid(const Scalar_volume& v, const Level_set& level_set)
+inline Volume_grid volume_grid(const Volume_view& v, const Level_set& level_set)
 {
   std::array<std::uint64_t, 3> voxels;
   std::vector<double> values = padded_values(v, level_set.iso, level_set.inside, voxels);

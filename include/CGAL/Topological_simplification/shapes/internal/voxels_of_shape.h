@@ -44,6 +44,7 @@
 #include <CGAL/Topological_simplification/shapes/Simplified_voxels.h>
 #include <CGAL/Topological_simplification/shapes/internal/flat_hash_map.h>
 #include <CGAL/Topological_simplification/shapes/internal/simple_voxel.h>
+#include <CGAL/Topological_simplification/shapes/internal/volume_grid.h>
 #include <CGAL/Topological_simplification/shapes/voxel_topology.h>
 #include <CGAL/Topological_simplification/simplification/Simplification_result.h>
 
@@ -136,7 +137,7 @@ private:
     const auto x = K_.coordinates(c);
     const double value = values_[std::size_t((x[0] - odd_) / 2 +
                                              padded_[0] * ((x[1] - odd_) / 2 + padded_[1] * ((x[2] - odd_) / 2)))];
-    return level_set_.inside == Inside::below ? value - level_set_.iso : level_set_.iso - value;
+    return level_set_.signed_value(value);
   }
   bool in_result(std::uint64_t c) const { return G_.is_negative(std::size_t(c)); }
 
@@ -170,18 +171,8 @@ private:
   template <class F>
   void for_each_voxel_of(std::uint64_t c, F&& fn) const
   {
-    const auto x = K_.coordinates(c);
-    const auto& m = K_.khalimsky_sizes();
-    std::array<std::uint64_t, 3> lo, hi;
-    for(std::size_t a = 0; a < 3; ++a) {
-      const bool same = (x[a] & 1) == odd_;
-      lo[a] = same || x[a] == 0 ? x[a] + (same ? 0 : 1) : x[a] - 1;
-      hi[a] = same || x[a] + 1 == m[a] ? x[a] - (same ? 0 : 1) : x[a] + 1;
-    }
-    for(std::uint64_t z = lo[2]; z <= hi[2]; z += 2)
-      for(std::uint64_t y = lo[1]; y <= hi[1]; y += 2)
-        for(std::uint64_t w = lo[0]; w <= hi[0]; w += 2)
-          fn(K_.cell({{w, y, z}}));
+    for_each_voxel_cell_of(K_.coordinates(c), K_.khalimsky_sizes(), odd_,
+                           [&](const std::array<std::uint64_t, 3>& w) { fn(K_.cell(w)); });
   }
 
   // Whether the voxels `in` holds stand for cell c: all its vertices (6),
@@ -560,23 +551,12 @@ private:
   // it when the input's voxels stood for it).
   void record_changes(Simplified_voxels& r) const
   {
-    r.changes.assign(r.inside.size(), 0);
-    r.voxels_cut = r.voxels_filled = 0;
     const std::uint64_t lo = r.origin_offset < -0.75 ? 0 : 2;
     const auto input_inside = [&](std::uint64_t v) { return f(v) < 0; };
-    std::size_t v = 0;
-    for(std::uint64_t z = 0; z < r.size[2]; ++z)
-      for(std::uint64_t y = 0; y < r.size[1]; ++y)
-        for(std::uint64_t x = 0; x < r.size[0]; ++x, ++v) {
-          const bool before = r.grid == Simplified_voxels::Grid::input
-                                ? input_inside(voxel_cell(x, y, z))
-                                : implied_by(K_.cell({{x + lo, y + lo, z + lo}}), input_inside);
-          const bool after = r.inside[v] != 0;
-          if(before != after) {
-            r.changes[v] = after ? 2 : 1;
-            ++(after ? r.voxels_filled : r.voxels_cut);
-          }
-        }
+    count_voxel_changes(r, [&](std::uint64_t x, std::uint64_t y, std::uint64_t z) {
+      return r.grid == Simplified_voxels::Grid::input ? input_inside(voxel_cell(x, y, z))
+                                                      : implied_by(K_.cell({{x + lo, y + lo, z + lo}}), input_inside);
+    });
   }
 
   // Counts the voxels' Betti numbers (under the run's connectivity on the

@@ -140,9 +140,9 @@ inline std::vector<std::uint64_t> sizes_of(const Input_file& file, const Metaima
 
 // TransformMatrix: the direction of index axis a is its numbers 3a..3a+2
 // (as ITK reads it; the step of axis a is spacing[a] times it).
-inline Grid_frame frame_of(const Input_file& file, const Metaimage_fields& h)
+inline Axis_frame frame_of(const Input_file& file, const Metaimage_fields& h)
 {
-  Grid_frame frame;
+  Axis_frame frame;
   std::array<double, 3> spacing{{1, 1, 1}};
   const auto& sw = !h.spacing.empty() ? h.spacing : h.size;
   if(!sw.empty()) {

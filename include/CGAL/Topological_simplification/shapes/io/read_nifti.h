@@ -185,9 +185,9 @@ inline void apply_nifti_scaling(const Input_file& f, Scalar_volume& v, const Nif
 }
 
 // The frame of the standard's rule, refused when it is singular.
-inline Grid_frame checked_nifti_frame(const Input_file& f, const Nifti_metadata& m)
+inline Axis_frame checked_nifti_frame(const Input_file& f, const Nifti_metadata& m)
 {
-  const Grid_frame frame = nifti_frame(m);
+  const Axis_frame frame = nifti_frame(m);
   const auto& x = frame.axes;
   const double det = x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) - x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
                      x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0]);
@@ -231,7 +231,7 @@ inline Scalar_volume read_nifti(const std::string& path, const Volume_read_optio
   const bool gz = is_gzip(file);
   const Nifti_image image = read_nifti_header(file, gz);
   const Grid grid = check_grid(file, image.sizes, image.type, options);
-  const Grid_frame frame = checked_nifti_frame(file, image.meta);
+  const Axis_frame frame = checked_nifti_frame(file, image.meta);
   Volume_payload payload = raw_payload(image.type, image.big ? Byte_order::big : Byte_order::little, 0);
   bool data_gz = gz;
   if(!image.single_file) {

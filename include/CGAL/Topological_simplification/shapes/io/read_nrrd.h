@@ -205,9 +205,9 @@ inline std::array<double, 3> nrrd_per_axis(const Input_file& file, const std::ve
 
 // The world step of each index axis: the vectors themselves in a 3D space;
 // otherwise a signed length along the axis (negative: flipped).
-inline Grid_frame frame_of(const Input_file& file, const Nrrd_fields& h)
+inline Axis_frame frame_of(const Input_file& file, const Nrrd_fields& h)
 {
-  Grid_frame frame;
+  Axis_frame frame;
   auto& axes = frame.axes;
   if(!h.directions.empty()) {
     const auto dirs = nrrd_vectors(file, h.directions, "space directions");

@@ -39,7 +39,8 @@ struct Tiff_page
   bool operator==(const Tiff_page& o) const { return width == o.width && height == o.height && type == o.type; }
 };
 
-// The keys of an ImageJ description ("ImageJ=1.53t\nimages=10\nspacing=2.5\n...").
+// The keys of an ImageJ description ("ImageJ=1.53t\nimages=10\nspacing=2.5\n..."), or of
+// the same keys after "Topological_simplification", as write_volume() writes them.
 struct Imagej_description
 {
   bool present = false;
@@ -50,7 +51,7 @@ struct Imagej_description
 inline Imagej_description parse_imagej_description(const std::string& text)
 {
   Imagej_description d;
-  if(text.compare(0, 7, "ImageJ=") != 0)
+  if(text.compare(0, 7, "ImageJ=") != 0 && text.compare(0, 27, "Topological_simplification\n") != 0)
     return d;
   d.present = true;
   std::size_t pos = 0;
@@ -312,9 +313,10 @@ private:
 /// all have the same size and sample type.
 ///
 /// Spacing: x and y are 1/XResolution and 1/YResolution, in the file's unit and not converted,
-/// when the file is an ImageJ file (ImageDescription starting with `ImageJ=`) or its
-/// ResolutionUnit is not inch (a resolution in dots per inch, the TIFF default, is a print
-/// size and is ignored); z is the `spacing=` of an ImageJ description; 1 otherwise. The origin
+/// when the file is an ImageJ file (ImageDescription starting with `ImageJ=`, or
+/// `Topological_simplification` as `write_volume()` writes it) or its ResolutionUnit is not
+/// inch (a resolution in dots per inch, the TIFF default, is a print size and is ignored); z
+/// is the `spacing=` of such a description; 1 otherwise. The origin
 /// is 0 and the direction the identity (TIFF has neither). ImageJ hyperstacks of several
 /// channels or frames are refused.
 ///

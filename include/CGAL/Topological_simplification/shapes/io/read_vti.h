@@ -436,9 +436,9 @@ private:
 
   // Point (i, j, k) of the extent is at Origin + Direction (Spacing *
   // index); a cell sample at the centre of its cell.
-  Grid_frame frame() const
+  Axis_frame frame() const
   {
-    Grid_frame f;
+    Axis_frame f;
     f.origin = origin_;
     for(std::size_t a = 0; a < 3; ++a) {
       const bool flat = whole_[2 * a + 1] == whole_[2 * a];

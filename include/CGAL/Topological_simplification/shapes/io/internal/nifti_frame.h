@@ -51,9 +51,9 @@ inline std::array<std::array<double, 3>, 3> nifti_rotation(const Nifti_metadata&
 // The world step of each index axis and the position of voxel (0,0,0):
 // the sform when sform_code > 0, else the qform when qform_code > 0, else
 // pixdim along the world axes from the world origin.
-inline Grid_frame nifti_frame(const Nifti_metadata& m)
+inline Axis_frame nifti_frame(const Nifti_metadata& m)
 {
-  Grid_frame f;
+  Axis_frame f;
   if(m.sform_code > 0) {
     for(std::size_t a = 0; a < 3; ++a)
       for(std::size_t r = 0; r < 3; ++r)
@@ -80,7 +80,7 @@ inline Grid_frame nifti_frame(const Nifti_metadata& m)
 
 // Whether two frames of a grid of `size` points agree up to rounding: every
 // point within 1e-9 of the grid's extent.
-inline bool nifti_frames_agree(const Grid_frame& x, const Grid_frame& y, const std::array<std::uint64_t, 3>& size)
+inline bool nifti_frames_agree(const Axis_frame& x, const Axis_frame& y, const std::array<std::uint64_t, 3>& size)
 {
   double scale = 0;
   for(std::size_t c = 0; c < 3; ++c) {
@@ -136,7 +136,7 @@ inline std::array<double, 3> nifti_quaternion(const std::array<std::array<double
 
 // Stores frame `f` as the sform, pixdim[0..3] and, when the axes are
 // orthogonal, the qform; returns whether the qform could hold it.
-inline bool store_nifti_frame(Nifti_metadata& m, const Grid_frame& f)
+inline bool store_nifti_frame(Nifti_metadata& m, const Axis_frame& f)
 {
   std::array<std::array<double, 3>, 3> r{}; // unit axes as columns
   for(std::size_t a = 0; a < 3; ++a) {

@@ -27,7 +27,7 @@ namespace io {
 //     checked; a Volume_payload of the sample type, byte order, encoding and
 //     skips;
 //   sizes_of(const Input_file&, const Fields&): the points per axis;
-//   frame_of(const Input_file&, const Fields&): a Grid_frame;
+//   frame_of(const Input_file&, const Fields&): a Axis_frame;
 //   locate_data(const Text_header&, const Fields&, Volume_payload&): the
 //     data file, or the offset of the data after the header;
 //   check_skip(const Input_file&, const Fields&): the skips the format
@@ -41,7 +41,7 @@ Scalar_volume read_text_header_volume(const std::string& path, const Volume_read
   read_fields(header, h);
   Volume_payload payload = encoding_of(header, h);
   const Grid grid = check_grid(file, sizes_of(file, h), payload.type, options);
-  const Grid_frame frame = frame_of(file, h);
+  const Axis_frame frame = frame_of(file, h);
   locate_data(header, h, payload);
   Payload_reader data(file, payload);
   check_skip(file, h);

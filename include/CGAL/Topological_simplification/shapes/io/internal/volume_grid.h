@@ -180,13 +180,13 @@ inline void set_geometry(const Input_file& f, Scalar_volume& v, const std::array
 }
 
 // The world step vector of each index axis and the position of point (0,0,0).
-struct Grid_frame
+struct Axis_frame
 {
   std::array<std::array<double, 3>, 3> axes{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
   std::array<double, 3> origin{{0, 0, 0}};
 };
 
-inline void set_geometry(const Input_file& f, Scalar_volume& v, const Grid_frame& frame)
+inline void set_geometry(const Input_file& f, Scalar_volume& v, const Axis_frame& frame)
 {
   set_geometry(f, v, frame.axes, frame.origin);
 }

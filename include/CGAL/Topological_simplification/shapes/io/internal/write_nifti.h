@@ -53,9 +53,9 @@ private:
 // The frame of the volume in the file's index order: each axis reversed where
 // it points against the metadata's axis (a reader flipped it), so that the
 // file's voxels keep their order.
-inline Grid_frame nifti_file_frame(const Scalar_volume& v, const Grid_frame& meta, std::array<bool, 3>& flips)
+inline Axis_frame nifti_file_frame(const Scalar_volume& v, const Axis_frame& meta, std::array<bool, 3>& flips)
 {
-  Grid_frame f;
+  Axis_frame f;
   f.origin = v.origin;
   for(std::size_t a = 0; a < 3; ++a)
     for(std::size_t c = 0; c < 3; ++c)
@@ -79,7 +79,7 @@ inline Grid_frame nifti_file_frame(const Scalar_volume& v, const Grid_frame& met
 inline Nifti_metadata nifti_metadata_to_write(const Scalar_volume& v, std::array<bool, 3>& flips)
 {
   Nifti_metadata m = v.nifti ? *v.nifti : Nifti_metadata{};
-  const Grid_frame frame = nifti_file_frame(v, nifti_frame(m), flips);
+  const Axis_frame frame = nifti_file_frame(v, nifti_frame(m), flips);
   if(v.nifti && nifti_frames_agree(nifti_frame(m), frame, v.size))
     return m;
   const bool codes = m.qform_code > 0 || m.sform_code > 0;

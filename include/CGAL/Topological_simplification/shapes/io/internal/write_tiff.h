@@ -2,8 +2,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Multi-page TIFF writer through libtiff: one page per z slice in strips,
-// uncompressed, LZW or deflate; the spacing as resolution tags and an ImageJ
-// description (BigTIFF when the samples need more than 4 GB).
+// uncompressed, LZW or deflate; the spacing as resolution tags and, for z, a
+// description of this library's (BigTIFF when the samples need more than
+// 4 GB). Not an ImageJ description: ImageJ and tifffile take a file that
+// says "ImageJ=" to hold its pages' data contiguously, and libtiff writes
+// each page's directory after its data, between the pages, so they would
+// read the directories as samples.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_INTERNAL_WRITE_TIFF_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_INTERNAL_WRITE_TIFF_H
@@ -92,7 +96,7 @@ private:
                    std::uint16_t(std::min<std::uint64_t>(v_.size[2], 65535)));
     }
     if(k == 0) {
-      const std::string d = "ImageJ=1.11a\nimages=" + std::to_string(v_.size[2]) +
+      const std::string d = "Topological_simplification\nimages=" + std::to_string(v_.size[2]) +
                             "\nslices=" + std::to_string(v_.size[2]) + "\nspacing=" + number_text(v_.spacing[2]) +
                             "\nloop=false\n";
       TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, d.c_str());

@@ -1,0 +1,120 @@
+# Copyright (c) 2026 The Topological_simplification authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""simplify() reaches its target on random fields; the output masks are counted by GUDHI."""
+
+import numpy as np
+import pytest
+import scipy.ndimage
+
+import topological_simplification as ts
+from oracles import mask_betti
+
+
+def smooth_field(shape, seed, sigma=1.5):
+    rng = np.random.default_rng(seed)
+    return scipy.ndimage.gaussian_filter(rng.normal(size=shape), sigma)
+
+
+@pytest.mark.parametrize("connectivity", [6, 26])
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_3d_targets_reached_and_masks_exact(connectivity, seed):
+    a = smooth_field((24, 22, 20), seed)
+    before = ts.betti_numbers(a, connectivity=connectivity)
+    assert before[0] > 1 or before[1] > 0  # something to simplify
+    for target in [(1, 0, 0), (1, 1, 0)]:
+        r = ts.simplify(a, target=target, connectivity=connectivity)
+        assert r.maximal and r.betti_out == target and r.betti_in == before
+        assert r.report["success"], r.report["failures"]
+        assert r.volume.shape == a.shape and r.volume.dtype == np.uint8 and r.volume_grid == "input"
+        assert mask_betti(r.volume, connectivity) == target
+        inside = a < 0
+        assert np.array_equal(r.changes == 1, inside & (r.volume == 0))
+        assert np.array_equal(r.changes == 2, ~inside & (r.volume == 1))
+        # Least change: a few percent of the voxels at most.
+        assert (r.changes != 0).sum() < 0.05 * a.size
+
+
+@pytest.mark.parametrize("seed", [4, 5])
+def test_2d_and_1d(seed):
+    a = smooth_field((40, 36), seed, 1.2)
+    for connectivity in (4, 8):
+        r = ts.simplify(a, target=(1, 0), connectivity=connectivity)
+        assert r.betti_out == (1, 0) and r.volume.shape == a.shape
+        assert mask_betti(r.volume, 6 if connectivity == 4 else 26) == (1, 0)
+    line = smooth_field((60,), seed, 1.0)
+    r = ts.simplify(line, target=(1,))
+    assert r.betti_out == (1,)
+    assert scipy.ndimage.label(r.volume)[1] == 1
+    with pytest.raises(ValueError, match="3D arrays only"):
+        r.mesh()
+
+
+def test_mesh_is_closed_outward_and_in_numpy_order():
+    a = smooth_field((20, 24, 28), 9)
+    r = ts.simplify(a, target=(1, 0, 0), spacing=(1.0, 2.0, 0.5))
+    v, f, labels = r.mesh()
+    assert v.shape[1] == 3 and f.shape[1] == 3 and len(labels) == len(f)
+    assert r.report["mesh"]["closed"] and r.report["mesh"]["oriented_outward"]
+    # numpy order: axis 0 spans 20 samples of spacing 1, axis 1 24 of 2, axis 2 28 of 0.5;
+    # the surface stays before the padding, one spacing beyond the last sample.
+    assert v.min() > -2 and v[:, 0].max() < 20 and v[:, 1].max() > 25 and v[:, 2].max() < 14
+    # Outward: the signed volume is positive.
+    p = v[f]
+    volume = np.einsum("ij,ij->i", p[:, 0], np.cross(p[:, 1], p[:, 2])).sum() / 6
+    assert volume > 0
+    assert set(np.unique(labels)) <= {0, 1, 2}
+
+
+def test_keep_persistence_and_measures():
+    a = smooth_field((20, 20, 20), 6)
+    r = ts.simplify(a, keep_persistence=0.1)
+    assert r.maximal
+    for measure in ("size", "prefer-cut", "prefer-fill"):
+        assert ts.simplify(a, target=(1, 0, 0), measure=measure).betti_out == (1, 0, 0)
+
+
+def test_protected_voxels_are_unchanged():
+    a = smooth_field((22, 22, 22), 7)
+    free = ts.simplify(a, target=(1, 0, 0))
+    protect = free.changes != 0
+    r = ts.simplify(a, target=(1, 0, 0), protect=protect)
+    assert not (r.changes[protect] != 0).any()
+
+
+def test_progress_and_interrupt():
+    a = smooth_field((20, 20, 20), 8)
+    lines = []
+    ts.simplify(a, target=(1, 0, 0), progress=lines.append)
+    assert len(lines) >= 3 and all(isinstance(x, str) for x in lines)
+
+    def stop(line):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        ts.simplify(a, target=(1, 0, 0), progress=stop)
+    # The module still works after an interrupted run.
+    assert ts.simplify(a, target=(1, 0, 0)).betti_out == (1, 0, 0)
+
+
+def test_ctrl_c_stops_a_long_run():
+    import os
+    import signal
+    import threading
+    import time
+
+    a = smooth_field((64, 64, 64), 10, 1.0)
+    fired = []
+
+    def interrupt():
+        fired.append(time.perf_counter())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(0.3, interrupt)
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            for _ in range(100):
+                ts.simplify(a, target=(1, 0, 0))
+        assert time.perf_counter() - fired[0] < 2.0  # stopped at the next phase
+    finally:
+        timer.cancel()
