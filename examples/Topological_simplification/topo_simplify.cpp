@@ -163,13 +163,7 @@ TS::Target parse_target(const std::string& text)
 
 TS::Measure_kind parse_measure(const std::string& m)
 {
-  if(m == "size")
-    return TS::Measure_kind::size;
-  if(m == "prefer-cut")
-    return TS::Measure_kind::prefer_cut;
-  if(m == "prefer-fill")
-    return TS::Measure_kind::prefer_fill;
-  return TS::Measure_kind::time;
+  return TS::measure_kind_from_name(m).value_or(TS::Measure_kind::time); // CLI11 checked the name
 }
 
 // The demo: a solid torus (the feature to keep) with value noise that makes

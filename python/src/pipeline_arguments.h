@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,14 +55,8 @@ inline TS::Target target_of(const std::string& kind, const std::vector<double>& 
 
 inline TS::Measure_kind measure_of(const std::string& m)
 {
-  if(m == "time")
-    return TS::Measure_kind::time;
-  if(m == "size")
-    return TS::Measure_kind::size;
-  if(m == "prefer-cut")
-    return TS::Measure_kind::prefer_cut;
-  if(m == "prefer-fill")
-    return TS::Measure_kind::prefer_fill;
+  if(const std::optional<TS::Measure_kind> k = TS::measure_kind_from_name(m))
+    return *k;
   throw TS::Invalid_input("measure: '" + m + "', not 'time', 'size', 'prefer-cut' or 'prefer-fill'");
 }
 

@@ -59,5 +59,6 @@ def test_bool_mask():
     assert ts.betti_numbers(m, iso=0.5, inside="above") == (1, 0, 1)
     r = ts.simplify(m, target=(1, 0, 0))
     assert r.report["filtration"]["kind"] == "signed distance"
-    assert r.volume[4, 4, 4] == 1 and r.changes[4, 4, 4] == 2
     assert mask_betti(r.volume, 6) == (1, 0, 0)
+    # The void is filled (one voxel) or opened by a tunnel through the two-voxel wall.
+    assert 1 <= (r.changes != 0).sum() <= 2

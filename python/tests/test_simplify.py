@@ -118,3 +118,35 @@ def test_ctrl_c_stops_a_long_run():
         assert time.perf_counter() - fired[0] < 2.0  # stopped at the next phase
     finally:
         timer.cancel()
+
+
+def test_callable_measure():
+    a = smooth_field((20, 18, 16), 12)
+    by_size = ts.simplify(a, target=(1, 0, 0), measure="size")
+    same = ts.simplify(a, target=(1, 0, 0), measure=lambda kind, cells, birth, death: float(len(cells)))
+    assert np.array_equal(same.volume, by_size.volume) and same.betti_out == (1, 0, 0)
+    # The cells are positions in the array: a cut's vertices are samples of the shape, a
+    # fill's are samples outside it.
+    seen = {"cut": 0, "fill": 0}
+
+    def check(kind, cells, birth, death):
+        assert cells.ndim == 2 and cells.shape[1] == 3 and cells.dtype == np.float64
+        assert birth < 0 <= death or not np.isfinite(death)
+        vertices = cells[(cells == np.round(cells)).all(axis=1)].astype(int)
+        values = a[tuple(vertices.T)]
+        assert (values < 0).all() if kind == "cut" else (values >= 0).all()
+        seen[kind] += 1
+        return abs(birth) if kind == "cut" else abs(death)
+
+    assert ts.simplify(a, target=(1, 0, 0), measure=check).betti_out == (1, 0, 0)
+    assert seen["cut"] > 0 and seen["fill"] > 0
+
+    def broken(kind, cells, birth, death):
+        raise RuntimeError("my measure broke")
+
+    with pytest.raises(RuntimeError, match="my measure broke"):
+        ts.simplify(a, target=(1, 0, 0), measure=broken)
+    with pytest.raises(TypeError, match="number"):
+        ts.simplify(a, target=(1, 0, 0), measure=lambda *args: "cheap")
+    with pytest.raises(ValueError, match="finite and >= 0"):
+        ts.simplify(a, target=(1, 0, 0), measure=lambda *args: -1.0)

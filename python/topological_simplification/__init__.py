@@ -110,7 +110,30 @@ def persistence(a, iso=0.0, inside="below", connectivity=6):
     return out
 
 
-class Result:
+class _Run:
+    """What a pipeline did: ``betti_in``, ``betti_out``, ``maximal``, ``report``, ``mesh()``."""
+
+    def __init__(self, d):
+        self.betti_in = d["betti_in"]
+        self.betti_out = d["betti_out"]
+        self.maximal = d["maximal"]
+        self.report = json.loads(d["report"])
+        self._mesh = d["mesh"]
+
+    def mesh(self):
+        """The closed, manifold, outward surface of the result: ``(vertices float64 (n, 3),
+        faces int64 (m, 3), labels uint8 (m,))``, labels 0 on the input's surface, 1 on cuts, 2 on
+        fills."""
+        if self._mesh is None:
+            raise ValueError("mesh: a mesh is made for 3D arrays only (and not with mesh=False)")
+        return self._mesh
+
+    def __repr__(self):
+        return (f"<{type(self).__name__} betti {self.betti_in} -> {self.betti_out}, maximal={self.maximal}, "
+                f"success={self.report.get('success')}>")
+
+
+class Result(_Run):
     """What ``simplify()`` did.
 
     Attributes:
@@ -121,29 +144,15 @@ class Result:
         betti_in, betti_out: Betti numbers of the input shape and of the result.
         maximal: the target was reached (no pair left that it asks to remove).
         report: the run as a dict, in the words of ``topo_simplify --report``.
+
+    ``mesh()`` is in numpy's axis order, 3D arrays only.
     """
 
     def __init__(self, d):
+        super().__init__(d)
         self.volume = d["volume"]
         self.changes = d["changes"]
         self.volume_grid = d["volume_grid"]
-        self.betti_in = d["betti_in"]
-        self.betti_out = d["betti_out"]
-        self.maximal = d["maximal"]
-        self.report = json.loads(d["report"])
-        self._mesh = d["mesh"]
-
-    def mesh(self):
-        """The closed, manifold, outward surface of the result, in numpy's axis order:
-        ``(vertices float64 (n, 3), faces int64 (m, 3), labels uint8 (m,))``, labels 0 on the
-        input's surface, 1 on cuts, 2 on fills. 3D arrays only."""
-        if self._mesh is None:
-            raise ValueError("mesh: a mesh is made for 3D arrays only (and not with mesh=False)")
-        return self._mesh
-
-    def __repr__(self):
-        return (f"<Result betti {self.betti_in} -> {self.betti_out}, maximal={self.maximal}, "
-                f"success={self.report.get('success')}>")
 
 
 def _target(target, keep_persistence, keep_percent, ndim):
@@ -174,8 +183,12 @@ def simplify(a, target=None, *, keep_persistence=None, keep_percent=None, iso=No
         iso, inside: the shape, ``{a < iso}`` or ``{a > iso}``; default 0 and 'below', or for a
             two-valued array its higher value.
         connectivity: 6 or 26 (see the package's help).
-        measure: the cost of cuts and fills: 'time' (the paper's), 'size', 'prefer-cut',
-            'prefer-fill'.
+        measure: the cost of cuts and fills: 'time' (the paper's, equal times broken by size),
+            'size', 'prefer-cut', 'prefer-fill', or a callable ``cost(kind, cells, birth, death)``
+            returning a number >= 0: ``kind`` is 'cut' or 'fill', ``cells`` the candidate's cells as
+            positions in ``a`` (float64, one row per cell, one column per axis; a cell between
+            samples has .5 where it spans two), ``birth`` and ``death`` the times of its pair
+            (``value - iso``, or ``iso - value`` above).
         filtration: 'auto', 'values' or 'distance' (the signed distance to the shape's voxels).
         protect: an array of ``a.shape``, nonzero where nothing may change.
         max_iterations: of the algorithm.
@@ -194,8 +207,11 @@ def simplify(a, target=None, *, keep_persistence=None, keep_percent=None, iso=No
     top = _top_cells(connectivity, a.ndim)
     if inside is not None:
         _inside(inside)
-    if not isinstance(measure, str):
-        raise TypeError("measure: a name ('time', 'size', 'prefer-cut', 'prefer-fill') is needed")
+    measure_callable = None
+    if callable(measure):
+        measure, measure_callable = "time", measure
+    elif not isinstance(measure, str):
+        raise TypeError("measure: a name ('time', 'size', 'prefer-cut', 'prefer-fill') or a callable is needed")
     if progress is not None and not callable(progress):
         raise TypeError("progress: a callable is needed")
     if protect is not None:
@@ -203,30 +219,14 @@ def simplify(a, target=None, *, keep_persistence=None, keep_percent=None, iso=No
     if isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer)) or max_iterations < 1:
         raise ValueError("max_iterations: a whole number >= 1 is needed")
     d = _core._simplify(a, kind, values, None if iso is None else float(iso), inside, 26 if top else 6,
-                        measure, filtration, protect, int(max_iterations), progress, spacing, origin, direction,
+                        measure, measure_callable, filtration, protect, int(max_iterations), progress, spacing, origin, direction,
                         bool(mesh))
     return Result(d)
 
 
-class MeshResult:
+class MeshResult(_Run):
     """What ``simplify_mesh()`` did: ``betti_in``, ``betti_out``, ``maximal``, ``report`` and
     ``mesh()``, the simplified closed surface in the input's coordinates."""
-
-    def __init__(self, d):
-        self.betti_in = d["betti_in"]
-        self.betti_out = d["betti_out"]
-        self.maximal = d["maximal"]
-        self.report = json.loads(d["report"])
-        self._mesh = d["mesh"]
-
-    def mesh(self):
-        """``(vertices float64 (n, 3), faces int64 (m, 3), labels uint8 (m,))``, labels 0 on the
-        input's surface, 1 on cuts, 2 on fills."""
-        return self._mesh
-
-    def __repr__(self):
-        return (f"<MeshResult betti {self.betti_in} -> {self.betti_out}, maximal={self.maximal}, "
-                f"success={self.report.get('success')}>")
 
 
 def simplify_mesh(vertices, faces, target=None, *, keep_persistence=None, keep_percent=None,

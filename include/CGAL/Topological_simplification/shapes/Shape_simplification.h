@@ -16,6 +16,7 @@
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 #include <CGAL/Topological_simplification/simplification/Simplification_result.h>
 #include <CGAL/Topological_simplification/simplification/Target.h>
+#include <CGAL/Topological_simplification/simplification/geometric_measures.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -23,6 +24,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -39,6 +41,22 @@ enum class Measure_kind
   prefer_cut,  ///< `Prefer_cut_measure`
   prefer_fill  ///< `Prefer_fill_measure`
 };
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The measure named `name` in the spelling of the tool (`--measure`) and of the Python
+/// package: `time`, `size`, `prefer-cut`, `prefer-fill`; `std::nullopt` for anything else.
+inline std::optional<Measure_kind> measure_kind_from_name(const std::string& name)
+{
+  if(name == "time")
+    return Measure_kind::time;
+  if(name == "size")
+    return Measure_kind::size;
+  if(name == "prefer-cut")
+    return Measure_kind::prefer_cut;
+  if(name == "prefer-fill")
+    return Measure_kind::prefer_fill;
+  return std::nullopt;
+}
 
 /// \ingroup PkgTopologicalSimplificationShapes
 /// The connectivity of the inside voxels of a volume; the background takes
@@ -88,6 +106,10 @@ struct Shape_simplification_options
 {
   Target target;                              ///< what to keep (default: everything)
   Measure_kind measure = Measure_kind::time;  ///< cost of cuts and fills
+  /// When set, the cost of cuts and fills instead of `measure`: a measure chosen at run time
+  /// (a script's), given each candidate with its cells as cell ids of the pipeline's complex.
+  /// Finite and >= 0, as every measure.
+  std::function<double(const Candidate<std::uint64_t>&)> custom_measure;
   std::size_t max_iterations = 1000;          ///< of Algorithm 1
   bool simplify = true;                       ///< false: only the input's persistence (analysis)
   bool contour = true;                        ///< extract and check the mesh

@@ -90,7 +90,7 @@ Shape_simplification_result simplify_tetrahedral_shape(const Complex& K, const s
   Simplicial_contouring_statistics cstats;
   internal::with_index_type(std::uint64_t(K.number_of_cells()), [&](auto index_tag) {
     using Index = decltype(index_tag);
-    internal::with_measure(options.measure, [&](const auto& measure) {
+    internal::with_measure(options, [&](const auto& measure) {
       internal::simplify_tetrahedral_impl<Index>(K, values, level_set, options, measure, r, cstats);
     });
   });

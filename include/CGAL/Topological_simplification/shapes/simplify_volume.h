@@ -223,7 +223,7 @@ inline Volume_simplification_result run_simplify_volume(const Volume_view& volum
   Volume_simplification_result r;
   with_index_type(volume_grid_cells(volume, level_set.connectivity), [&](auto index_tag) {
     using Index = decltype(index_tag);
-    with_measure(options.measure, [&](const auto& measure) {
+    with_measure(options, [&](const auto& measure) {
       simplify_volume_impl<Index>(volume, level_set, options, measure, r, repair_rounds, protect_padding);
     });
   });

@@ -30,6 +30,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -71,11 +72,41 @@ inline std::string betti_text(const std::vector<std::size_t>& b)
   return s + ")";
 }
 
-// Calls run(measure) with the measure `kind` names.
-template <class Run>
-void with_measure(Measure_kind kind, Run run)
+// Shape_simplification_options::custom_measure as a measure of the
+// pipeline's index type: 32-bit cell ids are copied to 64-bit ones.
+struct Custom_measure
 {
-  switch(kind) {
+  const std::function<double(const Candidate<std::uint64_t>&)>* cost;
+
+  template <class Index>
+  double operator()(const Candidate<Index>& c) const
+  {
+    if constexpr(std::is_same_v<Index, std::uint64_t>) {
+      return (*cost)(c);
+    } else {
+      thread_local std::vector<std::uint64_t> cells;
+      cells.assign(c.begin(), c.end());
+      const std::uint64_t death = c.death == std::numeric_limits<Index>::max()
+                                    ? std::numeric_limits<std::uint64_t>::max()
+                                    : std::uint64_t(c.death);
+      const Candidate<std::uint64_t> wide{c.kind,        c.dimension,  std::uint64_t(c.birth),
+                                          death,         c.birth_time, c.death_time,
+                                          cells.data(), cells.data() + cells.size()};
+      return (*cost)(wide);
+    }
+  }
+};
+
+// Calls run(measure) with the measure the options name: the custom one
+// when set, else the one `measure` names.
+template <class Run>
+void with_measure(const Shape_simplification_options& options, Run run)
+{
+  if(options.custom_measure) {
+    run(Custom_measure{&options.custom_measure});
+    return;
+  }
+  switch(options.measure) {
   case Measure_kind::size: run(Size_measure()); break;
   case Measure_kind::prefer_cut: run(Prefer_cut_measure()); break;
   case Measure_kind::prefer_fill: run(Prefer_fill_measure()); break;
