@@ -311,7 +311,7 @@ TEST_CASE("is_two_valued detects masks", "[mask_distance]")
   CHECK_FALSE(TS::is_two_valued(v, lo, hi));
 }
 
-TEST_CASE("mask_distance_field: a noisy torus mask is repaired with far fewer changes", "[mask_distance]")
+TEST_CASE("mask_distance_field: a noisy torus mask is repaired with about one cell per speck and void", "[mask_distance]")
 {
   const std::uint64_t n = 40;
   const std::vector<std::uint8_t> mask = noisy_torus_mask(n, 11, 4.5, 0.01, 2027);
@@ -330,7 +330,11 @@ TEST_CASE("mask_distance_field: a noisy torus mask is repaired with far fewer ch
   CHECK(raw.input_betti[2] >= 10);
   CHECK(distance.betti == std::vector<std::size_t>{1, 1, 0});
   CHECK(distance.mesh_matches);
-  CHECK(5 * changed(distance) < changed(raw));
+  // The distance ranks the specks and voids by size: about one cell each
+  // goes. The raw mask, all of whose costs are equal, is left to the
+  // tie-break by size (before it, it joined specks by long fills: 5x more).
+  CHECK(changed(distance) <= changed(raw));
+  CHECK(changed(distance) < 2 * (distance.input_betti[0] - 1 + distance.input_betti[2]));
 }
 
 TEST_CASE("mask filtrations: bad input names the parameter", "[mask_distance]")

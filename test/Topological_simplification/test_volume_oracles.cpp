@@ -171,7 +171,8 @@ def dump_tiff(pairs):
                   "compression": int(p.compression), "tiled": bool(p.is_tiled),
                   "xres": rational("XResolution"), "yres": rational("YResolution"),
                   "unit": int(tags["ResolutionUnit"].value) if "ResolutionUnit" in tags else 2,
-                  "imagej": t.is_imagej, "spacing": num(ij["spacing"]) if "spacing" in ij else None}
+                  "imagej": t.is_imagej, "spacing": num(ij["spacing"]) if "spacing" in ij else None,
+                  "description": p.description}
         json.dump(fields, open(prefix + ".json", "w"))
 
 mode, args = sys.argv[1], sys.argv[2:]
@@ -420,6 +421,14 @@ TEST_CASE("oracle tifffile: TIFF files the package writes", "[io][tiff][oracle]"
       written.add(std::string("ours_") + fixtures::kind_name(k) + (c == TS::Volume_compression::none ? "" : "_z") + ".tif", v, o);
     }
   written.add("flat.tif", flat_volume(fixtures::Kind::uint16));
+  // Two small slices: a reader that takes an ImageJ file's pages as one
+  // block would read the first page's directory as the second page.
+  TS::Scalar_volume two;
+  two.size = {{4, 3, 2}};
+  two.values = fixtures::pattern(fixtures::Kind::uint8, 24);
+  two.source_type = "uint8";
+  two.spacing = {{0.25, 0.5, 3.5}};
+  written.add("two_slices.tif", two, TS::Volume_write_options{});
   run_oracle(dir, "dump-tiff" + written.dump);
   for(const auto& [name, v] : written.files) {
     INFO(name);
@@ -433,7 +442,13 @@ TEST_CASE("oracle tifffile: TIFF files the package writes", "[io][tiff][oracle]"
     CHECK(j["xres"][1].get<double>() / j["xres"][0].get<double>() == v.spacing[0]);
     CHECK(j["yres"][1].get<double>() / j["yres"][0].get<double>() == v.spacing[1]);
     CHECK(j["unit"].get<int>() == 1);
-    CHECK(j["imagej"].get<bool>());
-    CHECK(number(j["spacing"]) == v.spacing[2]);
+    // Not an ImageJ file (its readers would take the pages as one block);
+    // z's spacing is in the description that read_volume() reads.
+    CHECK_FALSE(j["imagej"].get<bool>());
+    if(v.size[2] > 1) {
+      const std::string d = j["description"].get<std::string>();
+      CHECK(d.rfind("Topological_simplification\n", 0) == 0);
+      CHECK(TS::read_volume(dir + "/" + name).spacing[2] == v.spacing[2]);
+    }
   }
 }

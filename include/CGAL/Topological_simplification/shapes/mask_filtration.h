@@ -257,13 +257,14 @@ struct Shape_filtration_choice
     asked,             ///< `values` or `distance` was asked for
     two_valued         ///< `automatic` on a two-valued volume: a mask
   };
-  bool distance = false;         ///< the signed distance filtration, else the values
-  Level_set level_set;           ///< the shape in the volume's values
-  Reason reason = Reason::values_by_default;
+  bool distance = false;                     ///< the signed distance filtration, else the values
+  Level_set level_set;                       ///< the shape in the volume's values
+  Reason reason = Reason::values_by_default; ///< why
   /// A two-valued volume without a given level set: the shape is the voxels of the higher value
   /// `high` (`level_set` is then {value > (low + high) / 2}).
   bool shape_is_high_value = false;
-  double low = 0, high = 0; ///< the two values of a two-valued volume
+  double low = 0;  ///< the lower value of a two-valued volume
+  double high = 0; ///< the higher value of a two-valued volume
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes

@@ -63,7 +63,7 @@ constexpr Sample_type sample_type_of()
 /// `{n_x, n_y, n_z}` with strides `{1, n_x, n_x n_y}`: axis orders are reversed.
 struct Volume_view : Grid_frame
 {
-  static constexpr int max_dimension = 4;
+  static constexpr int max_dimension = 4; ///< the most axes a view has
 
   const void* data = nullptr;                        ///< the sample at (0,0,0,0)
   Sample_type type = Sample_type::float64;           ///< any but float16
