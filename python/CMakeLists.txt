@@ -47,6 +47,12 @@ if(TOPOSIMP_BUILD_TESTS)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TOPOSIMP_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data"
     LABELS python
     TIMEOUT 600)
+  # cmake --install puts an importable package where it says (under a
+  # DESTDIR here, so the test writes nothing outside the build folder).
+  set(toposimp_python_stage "${CMAKE_BINARY_DIR}/python_install_test")
+  add_test(NAME python_install
+           COMMAND sh -c "rm -rf '${toposimp_python_stage}' && DESTDIR='${toposimp_python_stage}' '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --component python > /dev/null && cd / && PYTHONPATH='${toposimp_python_stage}${TOPOSIMP_PYTHON_INSTALL_DIR}' '${Python_EXECUTABLE}' -c 'import numpy, topological_simplification as ts; assert ts.__file__.startswith(\"${toposimp_python_stage}\"), ts.__file__; assert ts.simplify(numpy.random.default_rng(0).normal(size=(9, 9, 9)), target=(1, 0, 0)).betti_out == (1, 0, 0); print(ts.__file__)'")
+  set_tests_properties(python_install PROPERTIES LABELS "install;python" TIMEOUT 120)
   # The example script, on its built-in mask.
   add_test(NAME python_example_simplify_mask
            COMMAND "${Python_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/examples/Topological_simplification/simplify_mask.py"
