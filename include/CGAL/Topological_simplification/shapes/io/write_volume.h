@@ -38,8 +38,8 @@ namespace Topological_simplification {
 /// What each format holds: NRRD, MetaImage, VTK XML and NIfTI the origin, spacing and direction
 /// (NIfTI-1 in float32); MRC and legacy VTK the origin and spacing (MRC in float32); TIFF the
 /// spacing (x and y as float32 resolutions, z in a description that `read_volume()` reads;
-/// not an ImageJ description, whose readers would take libtiff's pages, each directory after
-/// its data, as one contiguous block); NumPy none. NIfTI,
+/// not an ImageJ description: for that, ImageJ's readers may take the pages as one contiguous
+/// block, which libtiff's layout, each directory after its data, is not); NumPy none. NIfTI,
 /// NumPy and TIFF keep a 2D volume 2D, the others write it as one slice. NIfTI writes the
 /// volume's `nifti` metadata back (see `Nifti_metadata`), with the voxels in the file's
 /// original order. The returned report says what was dropped. Each file read back with

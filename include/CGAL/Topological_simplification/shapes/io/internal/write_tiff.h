@@ -4,10 +4,11 @@
 // Multi-page TIFF writer through libtiff: one page per z slice in strips,
 // uncompressed, LZW or deflate; the spacing as resolution tags and, for z, a
 // description of this library's (BigTIFF when the samples need more than
-// 4 GB). Not an ImageJ description: ImageJ and tifffile take a file that
-// says "ImageJ=" to hold its pages' data contiguously, and libtiff writes
-// each page's directory after its data, between the pages, so they would
-// read the directories as samples.
+// 4 GB). Not an ImageJ description: tifffile (and ImageJ) may take a file
+// that says "ImageJ=" to hold its pages' data contiguously (tifffile does
+// when the data of all pages would end before the second directory: always
+// for two slices), and libtiff writes each page's directory after its data,
+// so they would read a directory as samples.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_INTERNAL_WRITE_TIFF_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_INTERNAL_WRITE_TIFF_H
