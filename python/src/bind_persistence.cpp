@@ -14,6 +14,7 @@
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 #include <CGAL/Topological_simplification/filtration/top_cell_filtration.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
+#include <CGAL/Topological_simplification/shapes/internal/volume_grid.h>
 
 #include <pybind11/stl.h>
 
@@ -32,35 +33,20 @@ template <int D>
 void critical_sample(const TS::Cubical_complex<D>& K, const TS::Volume_view& v, std::uint64_t c, bool top,
                      std::int64_t* out)
 {
-  const auto x = K.coordinates(c);
-  const auto& m = K.khalimsky_sizes();
-  std::array<std::uint64_t, D> lo, hi;
-  for(int a = 0; a < D; ++a) {
-    // The voxels' parity: even for vertices, odd for top cells.
-    const bool on = (x[a] & 1) == (top ? 1u : 0u);
-    lo[a] = on ? x[a] : (x[a] == 0 ? 1 : x[a] - 1);
-    hi[a] = on ? x[a] : (x[a] + 1 == m[a] ? x[a] - 1 : x[a] + 1);
-  }
   std::array<std::uint64_t, 4> best{{0, 0, 0, 0}}, at{{0, 0, 0, 0}};
   bool found = false;
   double best_value = 0;
-  // All combinations of lo/hi per axis (2^D at most).
-  for(unsigned mask = 0; mask < (1u << D); ++mask) {
-    bool valid = true;
-    for(int a = 0; a < D; ++a) {
-      const std::uint64_t k = (mask >> a) & 1 ? hi[a] : lo[a];
-      valid = valid && (((mask >> a) & 1) == 0 || hi[a] != lo[a]);
-      at[std::size_t(a)] = top ? (k - 1) / 2 : k / 2;
-    }
-    if(!valid)
-      continue;
+  TS::internal::for_each_voxel_cell_of(K.coordinates(c), K.khalimsky_sizes(), top ? 1 : 0,
+                                       [&](const std::array<std::uint64_t, std::size_t(D)>& w) {
+    for(int a = 0; a < D; ++a)
+      at[std::size_t(a)] = w[std::size_t(a)] / 2; // (w - 1) / 2 for the odd ones
     const double value = v.value(at[0], at[1], at[2], at[3]);
     if(!found || (top ? value < best_value : value > best_value)) {
       found = true;
       best_value = value;
       best = at;
     }
-  }
+  });
   for(int a = 0; a < D; ++a)
     out[D - 1 - a] = std::int64_t(best[std::size_t(a)]);
 }

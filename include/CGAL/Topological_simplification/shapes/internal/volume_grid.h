@@ -60,23 +60,33 @@ inline std::uint64_t volume_grid_cells(const Volume_view& v, Connectivity connec
 }
 
 // Calls fn with the Khalimsky coordinates of the voxel cells of cell x in a
-// grid of Khalimsky sizes m: its vertices (odd = 0, 6-connectivity) or the
-// cubes on it (odd = 1, 26), the cells at -1/+1 on each axis where x has not
-// the voxels' parity (one side only at the grid's border).
-template <class F>
-void for_each_voxel_cell_of(const std::array<std::uint64_t, 3>& x, const std::array<std::uint64_t, 3>& m,
+// grid of Khalimsky sizes m (any dimension D): its vertices (odd = 0, the
+// samples at the vertices: 6-connectivity in 3D) or the top cells on it
+// (odd = 1, the samples as top cells: 26), the cells at -1/+1 on each axis
+// where x has not the voxels' parity (one side only at the grid's border).
+template <std::size_t D, class F>
+void for_each_voxel_cell_of(const std::array<std::uint64_t, D>& x, const std::array<std::uint64_t, D>& m,
                             std::uint64_t odd, F&& fn)
 {
-  std::array<std::uint64_t, 3> lo, hi;
-  for(std::size_t a = 0; a < 3; ++a) {
+  std::array<std::uint64_t, D> lo, hi;
+  for(std::size_t a = 0; a < D; ++a) {
     const bool same = (x[a] & 1) == odd;
     lo[a] = same || x[a] == 0 ? x[a] + (same ? 0 : 1) : x[a] - 1;
     hi[a] = same || x[a] + 1 == m[a] ? x[a] - (same ? 0 : 1) : x[a] + 1;
   }
-  for(std::uint64_t z = lo[2]; z <= hi[2]; z += 2)
-    for(std::uint64_t y = lo[1]; y <= hi[1]; y += 2)
-      for(std::uint64_t w = lo[0]; w <= hi[0]; w += 2)
-        fn(std::array<std::uint64_t, 3>{{w, y, z}});
+  // Every combination, axis 0 fastest, by steps of 2.
+  std::array<std::uint64_t, D> w = lo;
+  for(;;) {
+    fn(static_cast<const std::array<std::uint64_t, D>&>(w));
+    std::size_t a = 0;
+    while(a < D && w[a] + 2 > hi[a]) {
+      w[a] = lo[a];
+      ++a;
+    }
+    if(a == D)
+      return;
+    w[a] += 2;
+  }
 }
 
 // The padded grid and its values: per vertex (six) or per cube (twenty_six).
