@@ -14,8 +14,15 @@ pybind11_add_module(toposimp_python_core MODULE NO_EXTRAS
   src/bind_persistence.cpp
   src/bind_simplify.cpp
   src/bind_mesh.cpp
-  src/bind_io.cpp)
+  src/bind_io.cpp
+  src/huge_pages.cpp)
 target_link_libraries(toposimp_python_core PRIVATE CGAL::Topological_simplification nlohmann_json::nlohmann_json)
+# Only PyInit__core leaves the module, so that its operator new
+# (huge_pages.cpp) stays its own.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(toposimp_python_core PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/exports.map")
+  set_property(TARGET toposimp_python_core APPEND PROPERTY LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/exports.map")
+endif()
 set_target_properties(toposimp_python_core PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY "${TOPOSIMP_PYTHON_PACKAGE_DIR}")

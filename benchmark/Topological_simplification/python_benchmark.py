@@ -67,13 +67,8 @@ def run_tool(tool, npy, out_dir):
             "faces": r["mesh"]["faces"], "success": r["success"], "grid": r["volume"]["grid"]}
 
 
-def run_module(npy, huge_pages=False):
-    # The tool asks for transparent huge pages itself (huge_page_allocation.h); a Python process
-    # gets them from glibc only with this tunable, set before the process starts.
-    env = dict(os.environ)
-    if huge_pages:
-        env["GLIBC_TUNABLES"] = "glibc.malloc.hugetlb=1"
-    out = subprocess.run([sys.executable, "-c", MODULE_RUN, npy], check=True, capture_output=True, text=True, env=env)
+def run_module(npy):
+    out = subprocess.run([sys.executable, "-c", MODULE_RUN, npy], check=True, capture_output=True, text=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -84,29 +79,23 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         npy = os.path.join(d, "field.npy")
         np.save(npy, smooth_noise(n))
-        tool_runs, module_runs, huge_runs = [], [], []
+        tool_runs, module_runs = [], []
         for k in range(rounds):
             tool_runs.append(run_tool(tool, npy, d))
             module_runs.append(run_module(npy))
-            huge_runs.append(run_module(npy, huge_pages=True))
             print(f"round {k + 1}: tool {tool_runs[-1]['seconds']:.2f} s {tool_runs[-1]['peak'] / 2**20:.0f} MiB, "
-                  f"module {module_runs[-1]['seconds']:.2f} s {module_runs[-1]['peak'] / 2**20:.0f} MiB, "
-                  f"module with huge pages {huge_runs[-1]['seconds']:.2f} s {huge_runs[-1]['peak'] / 2**20:.0f} MiB",
+                  f"module {module_runs[-1]['seconds']:.2f} s {module_runs[-1]['peak'] / 2**20:.0f} MiB",
                   flush=True)
-    for t, m, h in zip(tool_runs, module_runs, huge_runs):
-        assert t["betti"] == m["betti"] == h["betti"] and t["faces"] == m["faces"] == h["faces"], (t, m, h)
+    for t, m in zip(tool_runs, module_runs):
+        assert t["betti"] == m["betti"] and t["faces"] == m["faces"], (t, m)
     ts_ = statistics.median(r["seconds"] for r in tool_runs)
     ms = statistics.median(r["seconds"] for r in module_runs)
     tp = statistics.median(r["peak"] for r in tool_runs)
     mp = statistics.median(r["peak"] for r in module_runs)
-    hs = statistics.median(r["seconds"] for r in huge_runs)
-    hp = statistics.median(r["peak"] for r in huge_runs)
     mask = n ** 3
     print(f"{n}^3 float32 smooth noise, target (1, 0, 0), {rounds} rounds, medians:")
     print(f"  time:   topo_simplify {ts_:.2f} s (read, pipeline, write), ts.simplify {ms:.2f} s: {ms / ts_:.3f}x "
           f"(bar 1.05x)")
-    print(f"  with GLIBC_TUNABLES=glibc.malloc.hugetlb=1: ts.simplify {hs:.2f} s: {hs / ts_:.3f}x, "
-          f"{hp / 2**20:.0f} MiB")
     print(f"  memory: topo_simplify {tp / 2**20:.0f} MiB, python process {mp / 2**20:.0f} MiB; "
           f"excess {(mp - tp) / 2**20:.0f} MiB against one mask {mask / 2**20:.0f} MiB "
           f"({'within' if mp <= tp + mask else 'over'} the bar)")

@@ -2,6 +2,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Arrays are read where they lie: every number type, C and Fortran order, slices, read-only."""
 
+import shutil
+import subprocess
+
 import numpy as np
 import pytest
 
@@ -62,3 +65,15 @@ def test_bool_mask():
     assert mask_betti(r.volume, 6) == (1, 0, 0)
     # The void is filled (one voxel) or opened by a tunnel through the two-voxel wall.
     assert 1 <= (r.changes != 0).sum() <= 2
+
+
+def test_module_keeps_its_allocator_to_itself():
+    # The module replaces operator new for its own code (huge_pages.cpp); exported, it would
+    # replace it for every extension loaded after it. Only the init function may leave.
+    nm = shutil.which("nm")
+    if nm is None:
+        pytest.skip("nm (binutils) not installed")
+    out = subprocess.run([nm, "-D", "--defined-only", ts._core.__file__], check=True, capture_output=True,
+                         text=True).stdout
+    exported = [line.split()[-1] for line in out.splitlines() if line.strip()]
+    assert exported == ["PyInit__core"], exported

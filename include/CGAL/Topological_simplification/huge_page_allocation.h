@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Opt-in, for programs: include this header in exactly ONE translation unit
-// of an executable (never in a library) to replace the global operator new
+// of an executable (never in a library, unless the library exports none of
+// these functions, as the Python module does) to replace the global operator new
 // and delete so that every large allocation asks Linux for transparent huge
 // pages before its first touch. The pipelines allocate arrays of tens to
 // thousands of megabytes, touch them once and free them phase after phase;
