@@ -20,6 +20,9 @@ option(TOPOSIMP_WITH_TETGEN "Use TetGen, when found, for the tetrahedral mesh ro
 # The Python package: on by default when Debian's pybind11 (pybind11-dev) and
 # a Python with numpy are found.
 option(TOPOSIMP_WITH_PYTHON "Build the Python package when pybind11 is found" ON)
+# libFuzzer harnesses of every reader and writer (clang only; CI builds them
+# in its sanitizer build and runs them).
+option(TOPOSIMP_BUILD_FUZZERS "Build the fuzz harnesses (needs clang and libFuzzer)" OFF)
 
 if(TOPOSIMP_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -104,6 +107,9 @@ endif()
 if(TOPOSIMP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test/Topological_simplification)
+  if(TOPOSIMP_BUILD_FUZZERS)
+    add_subdirectory(test/Topological_simplification/fuzz)
+  endif()
 endif()
 if(TOPOSIMP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Topological_simplification)

@@ -51,13 +51,20 @@ struct Options
   std::string raw_dims, raw_type, raw_endian = "little";
 };
 
-// Fails with the one-line message the tool prints for an unwritable output.
-std::ofstream open_output(const std::string& path)
+// An output written by fill(out), under a temporary name renamed over
+// `path` when complete (never a half-written file); fails with the one-line
+// message the tool prints for an unwritable output.
+template <class Fill>
+void write_output(const std::string& path, Fill&& fill)
 {
-  std::ofstream out(path, std::ios::binary);
+  TS::Staged_file staged(path);
+  std::ofstream out(staged.temporary(), std::ios::binary);
   if(!out)
     throw TS::Invalid_input(path + ": cannot open for writing");
-  return out;
+  fill(out);
+  out.close();
+  if(!out || !staged.commit())
+    throw TS::Invalid_input(path + ": write failed");
 }
 
 template <int D>
@@ -92,36 +99,31 @@ int run(const TS::Scalar_volume& volume, const Options& opt, nlohmann::json& sum
 
   double t_outputs = 0;
   t0 = std::chrono::steady_clock::now();
-  if(!opt.pairs.empty()) {
-    std::ofstream out = open_output(opt.pairs);
-    out << "dim,birth,death,birth_cell,death_cell,active\n";
-    char line[160];
-    for(const auto& p : P.pairs()) {
-      if(!p.is_essential() && !(P.death_time(p) > P.birth_time(p)))
-        continue;
-      if(p.is_essential())
-        std::snprintf(line, sizeof line, "%d,%.17g,inf,%llu,,%d\n", p.dimension, P.birth_time(p),
-                      (unsigned long long)p.birth, P.is_active(p) ? 1 : 0);
-      else
-        std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%llu,%llu,%d\n", p.dimension, P.birth_time(p),
-                      P.death_time(p), (unsigned long long)p.birth, (unsigned long long)p.death,
-                      P.is_active(p) ? 1 : 0);
-      out << line;
-    }
-    if(!out)
-      throw TS::Invalid_input(opt.pairs + ": write failed");
-  }
+  if(!opt.pairs.empty())
+    write_output(opt.pairs, [&](std::ostream& out) {
+      out << "dim,birth,death,birth_cell,death_cell,active\n";
+      char line[160];
+      for(const auto& p : P.pairs()) {
+        if(!p.is_essential() && !(P.death_time(p) > P.birth_time(p)))
+          continue;
+        if(p.is_essential())
+          std::snprintf(line, sizeof line, "%d,%.17g,inf,%llu,,%d\n", p.dimension, P.birth_time(p),
+                        (unsigned long long)p.birth, P.is_active(p) ? 1 : 0);
+        else
+          std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%llu,%llu,%d\n", p.dimension, P.birth_time(p),
+                        P.death_time(p), (unsigned long long)p.birth, (unsigned long long)p.death,
+                        P.is_active(p) ? 1 : 0);
+        out << line;
+      }
+    });
   if(!opt.diagram.empty()) {
     std::vector<TS::Diagram_point> points;
     for(const auto& p : P.pairs())
       if(p.is_essential() || P.death_time(p) > P.birth_time(p))
         points.push_back({p.dimension, P.birth_time(p), P.death_time(p)});
-    std::ofstream out = open_output(opt.diagram);
     TS::Diagram_svg_options svg;
     svg.title = "Persistence diagram of " + opt.input;
-    TS::write_persistence_diagram_svg(out, points, svg);
-    if(!out)
-      throw TS::Invalid_input(opt.diagram + ": write failed");
+    write_output(opt.diagram, [&](std::ostream& out) { TS::write_persistence_diagram_svg(out, points, svg); });
   }
   t_outputs = seconds_since(t0);
 
@@ -189,10 +191,8 @@ int main(int argc, char** argv)
     const TS::Scalar_volume volume = TS::read_volume(opt.input, ropt);
     nlohmann::json summary;
     int rc = volume.dimension == 2 ? run<2>(volume, opt, summary) : run<3>(volume, opt, summary);
-    if(!opt.summary.empty()) {
-      std::ofstream out = open_output(opt.summary);
-      out << summary.dump(2) << "\n";
-    }
+    if(!opt.summary.empty())
+      write_output(opt.summary, [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
     return rc;
   } catch(const TS::Invalid_input& e) {
     std::cerr << e.what() << "\n";

@@ -11,6 +11,7 @@
 
 #include <CGAL/Topological_simplification/huge_page_allocation.h> // this program's operator new: large arrays on huge pages
 #include <CGAL/Topological_simplification/persistence/Persistence_diagram_svg.h>
+#include <CGAL/Topological_simplification/shapes/io/Staged_file.h>
 #include <CGAL/Topological_simplification/shapes/io/file_formats.h>
 #include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
@@ -31,9 +32,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -616,34 +620,44 @@ Run run_pipeline(const Options& opt, const CLI::App& app, const Say& say)
   return run;
 }
 
+// A text output written by fill(out), staged: complete or not there at all.
+template <class Fill>
+void write_text_output(const std::string& path, Fill&& fill)
+{
+  TS::Staged_file staged(path);
+  std::ofstream out(staged.temporary());
+  if(!out)
+    throw TS::Invalid_input(path + ": cannot open for writing: " + std::strerror(errno));
+  fill(out);
+  out.close();
+  if(!out || !staged.commit())
+    throw TS::Invalid_input(path + ": writing failed: " + std::strerror(errno));
+}
+
 void write_pairs_csv(const std::string& path, const TS::Shape_simplification_result& r)
 {
-  std::ofstream out(path);
-  if(!out)
-    throw TS::Invalid_input(path + ": cannot open for writing");
-  out << "dim,birth,death,active\n";
-  char line[128];
-  for(const auto& p : r.input_pairs) {
-    if(std::isinf(std::get<2>(p)))
-      std::snprintf(line, sizeof line, "%d,%.17g,inf,%d\n", std::get<0>(p), std::get<1>(p), int(std::get<3>(p)));
-    else
-      std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%d\n", std::get<0>(p), std::get<1>(p), std::get<2>(p),
-                    int(std::get<3>(p)));
-    out << line;
-  }
+  write_text_output(path, [&](std::ostream& out) {
+    out << "dim,birth,death,active\n";
+    char line[128];
+    for(const auto& p : r.input_pairs) {
+      if(std::isinf(std::get<2>(p)))
+        std::snprintf(line, sizeof line, "%d,%.17g,inf,%d\n", std::get<0>(p), std::get<1>(p), int(std::get<3>(p)));
+      else
+        std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%d\n", std::get<0>(p), std::get<1>(p), std::get<2>(p),
+                      int(std::get<3>(p)));
+      out << line;
+    }
+  });
 }
 
 void write_diagram_svg(const std::string& path, const std::string& title, const TS::Shape_simplification_result& r)
 {
-  std::ofstream out(path);
-  if(!out)
-    throw TS::Invalid_input(path + ": cannot open for writing");
   std::vector<TS::Diagram_point> points;
   for(const auto& p : r.input_pairs)
     points.push_back({std::get<0>(p), std::get<1>(p), std::get<2>(p)});
   TS::Diagram_svg_options svg;
   svg.title = title;
-  TS::write_persistence_diagram_svg(out, points, svg);
+  write_text_output(path, [&](std::ostream& out) { TS::write_persistence_diagram_svg(out, points, svg); });
 }
 
 // The mesh, the pairs and the diagram; returns the files written (the report comes later).
@@ -759,15 +773,11 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
 
 void write_report(const std::string& path, const json& report)
 {
-  std::ofstream out(path);
-  if(!out)
-    throw TS::Invalid_input(path + ": cannot open for writing");
-  out << report.dump(2) << "\n";
+  write_text_output(path, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
 }
 
-// The closing lines on stderr: Betti numbers, the mesh, warnings, failures, files.
-void print_summary(const Options& opt, const Run& run, const std::vector<std::string>& written,
-                   const std::vector<std::string>& failures)
+// The closing lines on stderr: Betti numbers, the mesh, the voxels, files.
+void print_summary(const Options& opt, const Run& run, const std::vector<std::string>& written)
 {
   const TS::Shape_simplification_result& r = run.result;
   auto b = [](const std::vector<std::size_t>& v) {
@@ -786,16 +796,21 @@ void print_summary(const Options& opt, const Run& run, const std::vector<std::st
               << w.size[0] << "x" << w.size[1] << "x" << w.size[2] << ", " << w.voxels_cut << " cut, " << w.voxels_filled
               << " filled, Betti numbers " << b({w.betti[0], w.betti[1], w.betti[2]})
               << (w.matches ? ", verified" : ", CHECK FAILED") << "\n";
-  for(const auto& w : r.warnings)
-    std::cerr << "warning: " << w << "\n";
-  for(const auto& f : failures)
-    std::cerr << "FAILED: " << f << "\n";
   if(!written.empty()) {
     std::cerr << "wrote:";
     for(const auto& f : written)
       std::cerr << " " << f;
     std::cerr << (run.demo ? " (in the current folder)" : "") << "\n";
   }
+}
+
+// Warnings and failures, on stderr whatever --quiet says.
+void print_problems(const TS::Shape_simplification_result& r, const std::vector<std::string>& failures)
+{
+  for(const auto& w : r.warnings)
+    std::cerr << "warning: " << w << "\n";
+  for(const auto& f : failures)
+    std::cerr << "FAILED: " << f << "\n";
 }
 
 // --labels and --label-target: the labels in order, each with its target.
@@ -888,6 +903,9 @@ int run_label_map(const Options& opt, const Say& say, const Stopwatch& total)
     report["labels"].push_back(label_json(l));
     if(!l.result.maximal)
       failures.push_back("label " + std::to_string(l.label) + ": target not reached: " + l.result.reason);
+    else if(l.result.target_clamped)
+      failures.push_back("label " + std::to_string(l.label) + ": target not reachable as asked: " +
+                         l.result.warnings.front());
     else if(!l.written)
       failures.push_back("label " + std::to_string(l.label) + ": its voxels could not be written on the input grid "
                          "with the achieved Betti numbers; left unchanged");
@@ -900,10 +918,13 @@ int run_label_map(const Options& opt, const Say& say, const Stopwatch& total)
     write_report(opt.report, report);
     written.push_back(opt.report);
   }
+  for(const auto& l : r.per_label) // warnings and failures even with --quiet, which hides progress only
+    for(const auto& w : l.result.warnings)
+      std::cerr << "warning: label " << l.label << ": " << w << "\n";
+  for(const auto& f : failures)
+    std::cerr << "FAILED: " << f << "\n";
   if(!opt.quiet) {
     std::cerr << r.per_label.size() << " label(s): " << r.per_label.size() - failures.size() << " simplified and verified\n";
-    for(const auto& f : failures)
-      std::cerr << "FAILED: " << f << "\n";
     std::cerr << "wrote:";
     for(const auto& f : written)
       std::cerr << " " << f;
@@ -912,10 +933,22 @@ int run_label_map(const Options& opt, const Say& say, const Stopwatch& total)
   return failures.empty() ? 0 : 3;
 }
 
+// Ctrl-C, kill, a closed terminal: the outputs being written go (they are
+// staged under temporary names, see Staged_file), then the signal ends the
+// program as it would have.
+extern "C" void remove_outputs_and_end(int signal)
+{
+  TS::remove_staged_files();
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+  for(int s : {SIGINT, SIGTERM, SIGHUP})
+    std::signal(s, remove_outputs_and_end);
   Options opt;
   CLI::App app{description, "topo_simplify"};
   if(const int code = parse_command_line(argc, argv, opt, app); code >= 0)
@@ -941,8 +974,9 @@ int main(int argc, char** argv)
       write_report(opt.report, make_report(opt, run, failures, total.seconds()));
     if(!opt.quiet) {
       say("write: " + std::to_string(written.size()) + " file(s)");
-      print_summary(opt, run, written, failures);
+      print_summary(opt, run, written);
     }
+    print_problems(run.result, failures); // --quiet hides progress only
     return failures.empty() ? 0 : 3;
   } catch(const TS::Invalid_input& e) {
     std::string what = e.what();

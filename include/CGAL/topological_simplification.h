@@ -39,6 +39,7 @@
 #include <CGAL/Topological_simplification/shapes/io/file_formats.h>
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/write_volume.h>
+#include <CGAL/Topological_simplification/shapes/io/Staged_file.h>
 #include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
 #include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/winding_number.h>

@@ -2,6 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """simplify() reaches its target on random fields; the output masks are counted by GUDHI."""
 
+import warnings
+
 import numpy as np
 import pytest
 import scipy.ndimage
@@ -150,3 +152,21 @@ def test_callable_measure():
         ts.simplify(a, target=(1, 0, 0), measure=lambda *args: "cheap")
     with pytest.raises(ValueError, match="finite and >= 0"):
         ts.simplify(a, target=(1, 0, 0), measure=lambda *args: -1.0)
+
+
+def test_target_above_the_input_warns_and_fails():
+    # An empty mask cannot gain the component the target asks for: the target is lowered with
+    # a warning at the caller's line, and the report lists it as a failure (the tool exits 3).
+    a = np.zeros((8, 8, 8), dtype=np.uint8)
+    with pytest.warns(UserWarning, match="clamped") as caught:
+        r = ts.simplify(a, target=(1, 0, 0))
+    assert caught[0].filename == __file__
+    assert r.betti_out == (0, 0, 0)
+    assert r.report["success"] is False
+    assert any("not reachable as asked" in f for f in r.report["failures"])
+    # A target the input can meet: no warning, success.
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        full = ts.simplify(a + 1, target=(1, 0, 0))  # one value, not 0: all foreground
+        assert full.betti_in == (1, 0, 0) and full.report["success"] is True
+        assert ts.simplify(np.full((8, 8, 8), -1.0), target=(1, 0, 0), iso=0).report["success"] is True

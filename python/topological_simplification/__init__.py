@@ -22,14 +22,18 @@ Conventions, as numpy and scikit-image users expect:
   (through faces, edges and corners; 8 in 2D, 80 in 4D); the background gets the other one.
   The 2D and 4D numbers are accepted too.
 - A two-valued array (a binary mask) is ranked by the signed distance to its boundary, and
-  without ``iso`` its shape is the voxels of its higher value (``filtration='auto'``).
+  without ``iso`` its shape is the voxels of its higher value (``filtration='auto'``); an
+  array of one value is all shape if the value is not 0, empty if it is 0.
 - The GIL is released while the C++ code runs; ``progress`` is called with one line per
   phase, and Ctrl-C stops a run at the next phase with ``KeyboardInterrupt``.
 - Bad input raises ``ValueError`` (``TypeError`` for a wrong type), and what a file or the
-  file system refuses raises ``OSError``, with the library's message.
+  file system refuses raises ``OSError``, with the library's message. A target that asks for
+  more features than the shape has is lowered to what it has with a ``UserWarning``, and the
+  report lists it in ``failures`` (``success`` false), as the tool exits 3.
 """
 
 import json
+import warnings
 
 import numpy as np
 
@@ -119,6 +123,14 @@ class _Run:
         self.maximal = d["maximal"]
         self.report = json.loads(d["report"])
         self._mesh = d["mesh"]
+
+    def _warn(self):
+        # What the tool prints as "warning:" (a target above the input's Betti numbers, which
+        # the report then lists as a failure), as Python warnings at the line that called
+        # simplify() or simplify_mesh().
+        for w in self.report.get("warnings", []):
+            warnings.warn(w, UserWarning, stacklevel=3)
+        return self
 
     def mesh(self):
         """The closed, manifold, outward surface of the result: ``(vertices float64 (n, 3),
@@ -221,7 +233,7 @@ def simplify(a, target=None, *, keep_persistence=None, keep_percent=None, iso=No
     d = _core._simplify(a, kind, values, None if iso is None else float(iso), inside, 26 if top else 6,
                         measure, measure_callable, filtration, protect, int(max_iterations), progress, spacing, origin, direction,
                         bool(mesh))
-    return Result(d)
+    return Result(d)._warn()
 
 
 class MeshResult(_Run):
@@ -250,7 +262,8 @@ def simplify_mesh(vertices, faces, target=None, *, keep_persistence=None, keep_p
     if isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer)) or max_iterations < 1:
         raise ValueError("max_iterations: a whole number >= 1 is needed")
     return MeshResult(_core._simplify_mesh(_array(vertices, "vertices"), _array(faces, "faces"), kind, values,
-                                           complex, float(resolution), measure, int(max_iterations), progress))
+                                           complex, float(resolution), measure, int(max_iterations),
+                                           progress))._warn()
 
 
 def read_volume(path):

@@ -1011,3 +1011,43 @@ TEST_CASE("data: noisy and Thingi10K meshes read and give a signed distance grid
   // 521599 (hollow, (1,0,1)) has walls thinner than a cell below about 200
   // cells (64: (1,6,0)); it gives (1,0,1) at 200 (about 28 s), too slow here.
 }
+
+TEST_CASE("read_mesh: a PLY element without properties costs nothing, whatever its count", "[mesh]")
+{
+  // Regression: its items hold no bytes, so the count was never checked
+  // against the file and the loop ran 1.3e16 (or 2^64 - 1) empty times.
+  check_error(write_file("noprop1.ply", "ply\nformat ascii 1.0\nelement edge 13333333333333333\nend_header\n"),
+              "no vertex element");
+  std::string cube = cube_ply(1, false, "uchar", "int");
+  const std::size_t end = cube.find("end_header\n");
+  REQUIRE(end != std::string::npos);
+  cube.insert(end, "element junk 18446744073709551615\n");
+  check_cube(TS::read_mesh(write_file("noprop2.ply", cube)));
+  // A count is the whole word: an embedded NUL ends nothing.
+  check_error(write_file("nulcount.ply", std::string("ply\nformat ascii 1.0\nelement vertex 3") + '\0' +
+                                           "junk\nproperty float x\nproperty float y\nproperty float z\nend_header\n"),
+              "bad count");
+  check_error(write_file("signcount.ply", "ply\nformat ascii 1.0\nelement vertex -3\nend_header\n"), "bad count");
+}
+
+TEST_CASE("read_mesh: text formats with a UTF-8 byte order mark read like their clean twins", "[mesh]")
+{
+  const std::string bom = "\xEF\xBB\xBF";
+  TS::Mesh_read_report r;
+  check_cube(TS::read_mesh(write_file("bom.off", bom + cube_off_ascii()), &r));
+  CHECK(r.format == "OFF");
+  check_cube(TS::read_mesh(write_file("bom.obj", bom + cube_obj()), &r));
+  CHECK(r.format == "OBJ");
+  check_cube(TS::read_mesh(write_file("bom_a.ply", bom + cube_ply(0, false, "uchar", "int")), &r));
+  CHECK(r.format == "PLY ascii");
+  check_cube(TS::read_mesh(write_file("bom_b.ply", bom + cube_ply(1, false, "uchar", "int")), &r));
+  CHECK(r.format == "PLY binary_little_endian");
+  check_cube(TS::read_mesh(write_file("bom.stl", bom + cube_stl_ascii()), &r));
+  CHECK(r.format == "STL ascii");
+  // A binary STL's header is bytes, not text: one that starts with the
+  // mark's bytes keeps all 80 of them.
+  std::string b = cube_stl_binary("binary cube");
+  b.replace(0, 3, bom);
+  check_cube(TS::read_mesh(write_file("bom_b.stl", b), &r));
+  CHECK(r.format == "STL binary");
+}

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -416,6 +417,28 @@ TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[progr
     CHECK(r.exit_code == 3);
     CHECK(std::filesystem::exists(dir + "/x.ply"));
     CHECK_THAT(fixtures::read_file(dir + "/x.json"), Catch::Contains("\"success\": false"));
+  }
+  SECTION("a target above the input's Betti numbers: exit 3 and why, even with --quiet")
+  {
+    // Regression: an all-outside volume asked for one component exited 0
+    // with an empty mesh, and --quiet hid the only sign, a warning.
+    const std::vector<double> outside(std::size_t(n * n * n), 0.0); // an empty mask
+    const std::string empty = dir + "/outside.npy";
+    fixtures::write_file(empty, fixtures::npy_file(1, "<f4", false, {n, n, n},
+                                                   fixtures::encode(fixtures::Kind::float32, outside, false)));
+    const Run r = run(tool + " " + empty + " --target 1,0,0 -q -o " + dir + "/e.ply --report " + dir + "/e.json", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 3);
+    CHECK_THAT(r.err, Catch::Contains("warning: target b0"));
+    CHECK_THAT(r.err, Catch::Contains("FAILED: target not reachable as asked"));
+    CHECK(count_lines(r.err) == 2); // progress stays hidden
+    const std::string report = fixtures::read_file(dir + "/e.json");
+    CHECK_THAT(report, Catch::Contains("\"success\": false"));
+    CHECK_THAT(report, Catch::Contains("not reachable as asked"));
+    // Kept features that the input has: a success, quiet.
+    const Run fine = run(tool + " " + good + " --target 1,0,0 -q -o " + dir + "/f.ply", dir);
+    CHECK(fine.exit_code == 0);
+    CHECK(fine.err.empty());
   }
   SECTION("bad input and usage: exit 2 and one line")
   {
@@ -971,4 +994,134 @@ TEST_CASE("topo_simplify: the default mesh complex, with and without TetGen", "[
     CHECK(count_lines(r.err) == 1);
     CHECK_THAT(r.err, Catch::Contains("--complex tetrahedral") && Catch::Contains("TetGen"));
   }
+}
+
+namespace {
+
+// A report without what varies from run to run: the "seconds" and
+// "timings" objects and the peak memory.
+std::string without_times(const std::string& report)
+{
+  std::istringstream in(report);
+  std::string out, line;
+  int skipping = 0; // brace depth inside a skipped object
+  while(std::getline(in, line)) {
+    if(skipping == 0 && (line.find("\"seconds\": {") != std::string::npos ||
+                         line.find("\"timings\": {") != std::string::npos)) {
+      skipping = 1;
+      continue;
+    }
+    if(skipping > 0) {
+      skipping += int(std::count(line.begin(), line.end(), '{')) - int(std::count(line.begin(), line.end(), '}'));
+      continue;
+    }
+    if(line.find("\"peak_memory_bytes\"") == std::string::npos && line.find("_seconds\"") == std::string::npos &&
+       line.find("\"seconds_") == std::string::npos)
+      out += line + "\n";
+  }
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("topo_simplify: byte-identical meshes, volumes and reports on 1 and 2 threads", "[programs][tool]")
+{
+  const std::string dir = fixtures::scratch_dir("tool_threads");
+  std::mt19937_64 rng(7);
+  const std::uint64_t n = 48;
+  fixtures::write_file(dir + "/pretzel.npy",
+                       fixtures::npy_file(1, "<f4", false, {n, n, n},
+                                          fixtures::encode(fixtures::Kind::float32, synthetic("pretzel", n, rng), false)));
+  fixtures::write_file(dir + "/torus.off", noisy_torus_off());
+  const struct
+  {
+    std::string input, options, outputs;
+  } runs[] = {{"pretzel.npy", "--target 1,0,0", "out.ply out.nii.gz changes.nrrd"},
+              {"torus.off", "--target 1,1,0 --complex cubical --resolution 40", "out.ply"}};
+  for(const auto& c : runs) {
+    std::map<std::string, std::string> first;
+    for(const char* threads : {"1", "2"}) {
+      const std::string sub = dir + "/t" + threads;
+      std::filesystem::create_directories(sub);
+      std::string command = "cd " + sub + " && TOPOSIMP_THREADS=" + threads + " " + tool + " ../" + c.input + " " +
+                            c.options + " -q --report report.json";
+      std::istringstream outs(c.outputs);
+      std::vector<std::string> files{"report.json"};
+      for(std::string f; outs >> f;) {
+        command += (f.rfind("changes", 0) == 0 ? " --changes " : " -o ") + f;
+        files.push_back(f);
+      }
+      const Run r = run(command, sub);
+      INFO(command << "\n" << r.err);
+      REQUIRE(r.exit_code == 0);
+      for(const std::string& f : files) {
+        std::string bytes = fixtures::read_file(sub + "/" + f);
+        REQUIRE(!bytes.empty());
+        if(f == "report.json")
+          bytes = without_times(bytes);
+        if(first.count(f) == 0)
+          first[f] = bytes;
+        else
+          CHECK((bytes == first[f] ? "same" : "DIFFERENT: " + c.input + " " + f) == std::string("same"));
+      }
+    }
+  }
+}
+
+TEST_CASE("topo_simplify: an interrupted run leaves the old outputs or complete ones, no partial file",
+          "[programs][tool]")
+{
+  // SIGTERM and SIGINT at times spread over a run, the write phase
+  // included: each output is then byte for byte the old file or the one a
+  // full run writes, and no temporary file stays.
+  const std::string dir = fixtures::scratch_dir("tool_interrupted");
+  std::mt19937_64 rng(11);
+  const std::uint64_t n = 96;
+  fixtures::write_file(dir + "/chain.npy",
+                       fixtures::npy_file(1, "<f4", false, {n, n, n},
+                                          fixtures::encode(fixtures::Kind::float32, synthetic("chain", n, rng), false)));
+  const std::vector<std::string> outputs = {"m.off", "m.ply", "v.nii", "v.tif", "report.json"};
+  const std::string command = tool + " ../chain.npy --target 1,0,0 -o m.off -o m.ply -o v.nii -o v.tif "
+                                     "--report report.json";
+  const std::string full = dir + "/full";
+  std::filesystem::create_directories(full);
+  const auto start = std::chrono::steady_clock::now();
+  const Run first = run("cd " + full + " && " + command, full);
+  REQUIRE(first.exit_code == 0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // When the writing begins: the time stamp of the progress line before it.
+  const std::size_t checks = first.err.find("] checks:");
+  REQUIRE(checks != std::string::npos);
+  const double writing = std::stod(first.err.substr(first.err.rfind('[', checks) + 1));
+  std::map<std::string, std::string> complete;
+  for(const auto& f : outputs)
+    complete[f] = fixtures::read_file(full + "/" + f);
+  const int kills = 10;
+  int interrupted = 0;
+  for(int k = 0; k < kills; ++k) {
+    const std::string sub = dir + "/k" + std::to_string(k);
+    std::filesystem::remove_all(sub);
+    std::filesystem::create_directories(sub);
+    for(const auto& f : outputs)
+      fixtures::write_file(sub + "/" + f, "old " + f + "\n");
+    // Spread from a little before the writing to the end of the run.
+    const double at = 0.8 * writing + (seconds - 0.8 * writing) * (k + 0.5) / kills;
+    char delay[32];
+    std::snprintf(delay, sizeof delay, "%.3f", at);
+    const char* signal = k % 2 ? "INT" : "TERM";
+    const Run r = run("cd " + sub + " && timeout -s " + std::string(signal) + " " + delay + " " + command + " -q", sub);
+    INFO("signal " << signal << " after " << delay << " s of " << seconds << " s, exit " << r.exit_code << "\n"
+                   << r.err);
+    interrupted += r.exit_code == 124;
+    CHECK((r.exit_code == 0 || r.exit_code == 124));
+    for(const auto& f : outputs) {
+      const std::string bytes = fixtures::read_file(sub + "/" + f);
+      const bool old = bytes == "old " + f + "\n";
+      const bool whole = f == "report.json" ? without_times(bytes) == without_times(complete[f]) : bytes == complete[f];
+      CHECK(((old || whole) ? "old or complete" : "PARTIAL " + f) == std::string("old or complete"));
+    }
+    for(const auto& e : std::filesystem::directory_iterator(sub))
+      CHECK(e.path().filename().string().find(".part") == std::string::npos);
+  }
+  CHECK(interrupted > 0); // some runs were cut short
 }

@@ -17,9 +17,15 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <numeric>
 #include <random>
 #include <sstream>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace TS = CGAL::Topological_simplification;
 using fixtures::Kind;
@@ -1733,5 +1739,141 @@ TEST_CASE("SVG diagram: density binning at 10^6 points, bounded size", "[io][svg
     p.push_back({0, -2.5, std::numeric_limits<double>::infinity()});
     TS::write_persistence_diagram_svg(small, p, t);
     fixtures::write_file(std::string(dir) + "/circles.svg", small.str());
+  }
+}
+
+namespace {
+
+// The resident memory that fn adds at its peak, measured in a child process
+// (the test process's own peak would hide it); fn's exceptions end the child
+// normally. Negative if the child died of a signal.
+long long peak_growth_bytes(const std::function<void()>& fn)
+{
+  long long pages = 0, resident = 0;
+  {
+    std::ifstream statm("/proc/self/statm");
+    statm >> pages >> resident;
+  }
+  const long long before = resident * sysconf(_SC_PAGESIZE);
+  const pid_t pid = fork();
+  if(pid == 0) {
+    try {
+      fn();
+    } catch(...) {
+    }
+    _exit(0);
+  }
+  int status = 0;
+  struct rusage ru;
+  REQUIRE(wait4(pid, &status, 0, &ru) == pid);
+  if(!WIFEXITED(status))
+    return -1;
+  return ru.ru_maxrss * 1024LL - before;
+}
+
+} // namespace
+
+TEST_CASE("readers allocate what the file can hold and read what they need", "[io]")
+{
+  // Regressions: the SLC and VTK XML readers allocated the claimed grid
+  // (3e8 samples, 2.35 GB) before finding that the data were missing; a text
+  // NRRD read its detached data file whole (twice) for one value.
+  const std::string dir = fixtures::scratch_dir("claims");
+  const long long bound = 256LL << 20;
+  const std::string slc = join(dir, "claim.slc");
+  fixtures::write_file(slc, "11111 1000 1000 300 8\n1 1 1 0 0 0 1\n0 0X");
+  check_error(slc, "cannot be stored");
+  CHECK(peak_growth_bytes([&] { TS::read_volume(slc); }) < bound);
+  const std::string vti = join(dir, "claim.vti");
+  fixtures::write_file(vti, "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" "
+                            "byte_order=\"LittleEndian\">\n<ImageData WholeExtent=\"0 999 0 999 0 299\" "
+                            "Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 999 0 999 0 299\"><PointData "
+                            "Scalars=\"s\"><DataArray type=\"Float64\" Name=\"s\" format=\"ascii\">0 1</DataArray>"
+                            "</PointData></Piece></ImageData></VTKFile>\n");
+  check_error(vti, "cannot be stored");
+  CHECK(peak_growth_bytes([&] { TS::read_volume(vti); }) < bound);
+  // A gzip stream of 300 KB claiming 3e8 samples (within zlib's ratio,
+  // which the header check allows): the values grow as the stream gives
+  // them, so its end comes at 300 KB of samples, not after allocating 2.4 GB.
+  std::mt19937_64 rng(5);
+  std::string noise(300 << 10, '\0');
+  for(char& c : noise)
+    c = char(rng());
+  const std::string gz = join(dir, "claim.nrrd");
+  fixtures::write_file(gz, "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 1000 1000 300\nencoding: gzip\n\n" +
+                             fixtures::deflate_bytes(noise, true));
+  check_error(gz, "truncated");
+  CHECK(peak_growth_bytes([&] { TS::read_volume(gz); }) < bound);
+  // One text value, and a data file of 1 GiB (sparse: no disk used).
+  const std::string nhdr = join(dir, "one.nhdr"), data = join(dir, "long.txt");
+  fixtures::write_file(nhdr, "NRRD0004\ntype: float\ndimension: 3\nsizes: 1 1 1\nencoding: text\n"
+                             "data file: long.txt\n\n");
+  fixtures::write_file(data, "1.5\n");
+  std::filesystem::resize_file(data, std::uintmax_t(1) << 30);
+  const TS::Scalar_volume one = TS::read_volume(nhdr);
+  REQUIRE(one.values.size() == 1);
+  CHECK(one.values[0] == 1.5);
+  CHECK(peak_growth_bytes([&] { TS::read_volume(nhdr); }) < bound);
+  std::filesystem::remove(data);
+}
+
+TEST_CASE("VTK XML: nesting is bounded before parsing, comments and quotes are not tags", "[io]")
+{
+  // Regression: 22,000 nested elements (9,000 under ASan) overflowed the
+  // stack of the recursive XML parser (signal 11).
+  const std::string dir = fixtures::scratch_dir("vti_deep");
+  std::string deep = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\">";
+  for(int k = 0; k < 30000; ++k)
+    deep += "<a>";
+  for(int k = 0; k < 30000; ++k)
+    deep += "</a>";
+  deep += "</VTKFile>\n";
+  fixtures::write_file(join(dir, "deep.vti"), deep);
+  check_error(join(dir, "deep.vti"), "nest deeper than 64");
+  const std::array<long, 6> whole{{0, 2, 0, 3, 0, 1}};
+  const std::vector<double> values = vti_values(Kind::uint16, {{3, 4, 2}});
+  auto value = [&](long i, long j, long k) { return values[std::size_t(i + 3 * (j + 4 * k))]; };
+  fixtures::Vti_options o;
+  o.format = "ascii";
+  std::string good = fixtures::vti_file(Kind::uint16, whole, {whole}, value, o);
+  // Markup-like text where it is not markup: 100 "<b>" in a comment and in a
+  // quoted attribute value.
+  std::string fake;
+  for(int k = 0; k < 100; ++k)
+    fake += "<b>";
+  const std::size_t root = good.find("<VTKFile");
+  REQUIRE(root != std::string::npos);
+  good.insert(root, "<!-- " + fake + " -->\n");
+  const std::size_t image = good.find("<ImageData");
+  REQUIRE(image != std::string::npos);
+  good.insert(image + 10, " Note='" + fake + "'");
+  fixtures::write_file(join(dir, "fake_tags.vti"), good);
+  check_volume(TS::read_volume(join(dir, "fake_tags.vti")), {{3, 4, 2}}, values, "uint16");
+}
+
+TEST_CASE("text headers with a UTF-8 byte order mark read like their clean twins", "[io]")
+{
+  const std::string dir = fixtures::scratch_dir("bom");
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::string nrrd = "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 1 1\nencoding: text\n\n3 4\n";
+  const std::string mhd = "ObjectType = Image\nNDims = 3\nDimSize = 2 1 1\nElementType = MET_UCHAR\n"
+                          "ElementDataFile = LOCAL\n";
+  const std::string vtk = "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 1 1\n"
+                          "ORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA 2\nSCALARS s unsigned_char 1\nLOOKUP_TABLE default\n"
+                          "3 4\n";
+  const struct
+  {
+    const char* name;
+    std::string text;
+  } files[] = {{"v.nrrd", nrrd}, {"v.mha", mhd + std::string("\x03\x04", 2)}, {"v.vtk", vtk}};
+  for(const auto& f : files) {
+    INFO(f.name);
+    fixtures::write_file(join(dir, std::string("clean_") + f.name), f.text);
+    fixtures::write_file(join(dir, std::string("bom_") + f.name), bom + f.text);
+    const TS::Scalar_volume clean = TS::read_volume(join(dir, std::string("clean_") + f.name));
+    const TS::Scalar_volume marked = TS::read_volume(join(dir, std::string("bom_") + f.name));
+    CHECK(clean.values == std::vector<double>{3, 4});
+    CHECK(marked.values == clean.values);
+    CHECK(marked.size == clean.size);
   }
 }

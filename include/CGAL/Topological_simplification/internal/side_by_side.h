@@ -10,8 +10,10 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIDE_BY_SIDE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_INTERNAL_SIDE_BY_SIDE_H
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <exception>
 #include <system_error>
 #include <thread>
@@ -20,20 +22,36 @@ namespace CGAL {
 namespace Topological_simplification {
 namespace internal {
 
+// TOPOSIMP_THREADS=N in the environment (N >= 1, read once): the threads
+// every phase may use, 1 for none besides the caller's; 0 when unset
+// (automatic). Results never depend on it (the tests compare 1 and 2).
+inline std::size_t thread_setting()
+{
+  static const std::size_t n = [] {
+    const char* v = std::getenv("TOPOSIMP_THREADS");
+    const long k = v ? std::strtol(v, nullptr, 10) : 0;
+    return k >= 1 ? std::size_t(std::min(k, 64L)) : std::size_t(0);
+  }();
+  return n;
+}
+
 // The default choice of the phases that have a second thread: two when the
 // work is large enough to pay for a thread (2^20 cells or more, by
 // default) and the machine has two cores; `requested` (1, 2, ...) decides
-// instead when it is not 0.
+// instead when it is not 0, else TOPOSIMP_THREADS when set.
 inline bool use_second_thread(std::uint64_t cells, std::size_t requested = 0,
                               std::uint64_t threshold = std::uint64_t(1) << 20)
 {
   if(requested != 0)
     return requested >= 2;
+  if(thread_setting() != 0)
+    return thread_setting() >= 2;
   return cells >= threshold && std::thread::hardware_concurrency() >= 2;
 }
 
 // Runs side() on a second thread while main() runs on this one when `two`
-// holds and a thread can be created; otherwise main() and then side(). The
+// holds (and TOPOSIMP_THREADS is not 1) and a thread can be created;
+// otherwise main() and then side(). The
 // two must not write data that the other reads. An exception of main() is
 // rethrown once side() has ended; one of side() after main() has ended.
 template <class Main, class Side>
@@ -48,7 +66,7 @@ void run_side_by_side(bool two, Main&& main, Side&& side)
     }
   };
   std::thread helper;
-  if(two) {
+  if(two && thread_setting() != 1) {
     try {
       helper = std::thread(guarded_side);
     } catch(const std::system_error&) { // no second thread: in turn below

@@ -154,6 +154,7 @@ struct Shape_simplification_result
   bool maximal = false;                        ///< no minor pair left
   std::string reason;                          ///< why not maximal
   std::vector<std::string> warnings;           ///< e.g. clamped targets
+  bool target_clamped = false;                 ///< a Betti number asked for was above the input's (see `warnings`)
   std::size_t iterations = 0;                  ///< of Algorithm 1 (including the final check)
   std::size_t cut_cells = 0;                   ///< cells removed from the shape
   std::size_t filled_cells = 0;                ///< cells added to the shape

@@ -261,7 +261,8 @@ struct Shape_filtration_choice
   Level_set level_set;                       ///< the shape in the volume's values
   Reason reason = Reason::values_by_default; ///< why
   /// A two-valued volume without a given level set: the shape is the voxels of the higher value
-  /// `high` (`level_set` is then {value > (low + high) / 2}).
+  /// `high` (`level_set` is then {value > (low + high) / 2}). A volume of one value is a mask
+  /// that is all foreground when that value is not 0, all background when it is 0.
   bool shape_is_high_value = false;
   double low = 0;  ///< the lower value of a two-valued volume
   double high = 0; ///< the higher value of a two-valued volume
@@ -271,7 +272,8 @@ struct Shape_filtration_choice
 /// The filtration of the shape that `level_set` selects in `volume`, as `topo_simplify` and the
 /// Python module choose it: `automatic` gives a two-valued volume (a binary mask, whose values
 /// cannot rank features) the signed distance, and when the caller gave no level set
-/// (`level_set_given` false) its shape is the voxels of the higher value.
+/// (`level_set_given` false) its shape is the voxels of the higher value (of one value: all of
+/// them if it is not 0, none if it is 0).
 inline Shape_filtration_choice choose_shape_filtration(const Volume_view& volume, const Level_set& level_set,
                                                        bool level_set_given, Shape_filtration asked)
 {
@@ -285,9 +287,12 @@ inline Shape_filtration_choice choose_shape_filtration(const Volume_view& volume
     if(asked == Shape_filtration::automatic)
       c.reason = Shape_filtration_choice::Reason::two_valued;
     if(!level_set_given) {
-      c.level_set.iso = 0.5 * (c.low + c.high);
       c.level_set.inside = Inside::above;
       c.shape_is_high_value = true;
+      if(c.low < c.high)
+        c.level_set.iso = 0.5 * (c.low + c.high);
+      else // one value: foreground where nonzero, as in a mask (an empty one is all 0)
+        c.level_set.iso = c.low != 0 ? c.low - std::max(1.0, std::fabs(c.low)) : 0.5;
     }
   }
   return c;

@@ -133,6 +133,9 @@ struct Simplification_result
   bool maximal = false;                         ///< no minor pair is left: `betti == target_betti`
   std::string reason;                           ///< why the result is not maximal (empty when it is)
   std::vector<std::string> warnings;            ///< e.g. a target above the input's Betti number, clamped
+  /// A Betti number asked for was above the input's and was lowered to it
+  /// (`warnings` says which): the result cannot be what was asked.
+  bool target_clamped = false;
   std::vector<Blocked_pair<Index>> blocked_pairs; ///< minor pairs that protected cells kept (then not maximal)
   double seconds = 0;                           ///< total time
 

@@ -19,6 +19,7 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SELF_INTERSECTIONS_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SELF_INTERSECTIONS_H
 
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/shapes/internal/triangle_pair_intersection.h>
 
 #include <CGAL/Kernel_traits.h>
@@ -48,11 +49,8 @@ namespace internal {
 // (at most 8); TOPOSIMP_THREADS=N in the environment sets the number.
 inline std::size_t self_intersection_threads(std::uint64_t pairs_bound)
 {
-  if(const char* v = std::getenv("TOPOSIMP_THREADS")) {
-    const long n = std::strtol(v, nullptr, 10);
-    if(n >= 1)
-      return std::size_t(std::min(n, 64L));
-  }
+  if(thread_setting() != 0)
+    return thread_setting();
   if(pairs_bound < 200000)
     return 1;
   const unsigned h = std::thread::hardware_concurrency();

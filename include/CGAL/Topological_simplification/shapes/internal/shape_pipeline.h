@@ -214,6 +214,7 @@ private:
     r_.maximal = s.maximal;
     r_.reason = s.reason;
     r_.warnings = s.warnings;
+    r_.target_clamped = s.target_clamped;
     r_.iterations = s.iterations.size();
     r_.cut_cells = s.cut_cells.size();
     r_.filled_cells = s.filled_cells.size();

@@ -151,12 +151,9 @@ inline Ply_header read_ply_header(Byte_cursor& in, Mesh_read_report& r)
         in.fail("header: bad element line");
       Ply_element e;
       e.name = std::string(w[1]);
-      const std::string count(w[2]);
-      char* end = nullptr;
-      const unsigned long long c = std::strtoull(count.c_str(), &end, 10);
-      if(*end || count[0] == '-')
-        in.fail("header: bad count for element " + e.name.substr(0, 24));
-      e.count = c;
+      // The whole word, digits only (a NUL or a sign in it is no count).
+      if(!to_number(w[2], e.count))
+        in.fail("header: bad count " + shown(w[2]) + " for element " + shown(e.name));
       h.elements.push_back(e);
     } else if(w[0] == "property") {
       if(h.elements.empty())
@@ -175,14 +172,16 @@ inline Ply_header read_ply_header(Byte_cursor& in, Mesh_read_report& r)
 inline void read_ply_element(Byte_cursor& in, const Ply_element& e, int encoding, Triangle_soup& soup,
                              Soup_builder& out, bool& have_vertices)
 {
+  const bool is_vertex = e.name == "vertex";
+  const bool is_face = e.name == "face";
   std::size_t min_bytes = 0;
   for(const Ply_property& p : e.properties)
     min_bytes += encoding == 0 ? 2 : std::size_t(ply_size(p.list ? p.count_type : p.type));
+  if(e.properties.empty() && !is_vertex && !is_face)
+    return; // items without properties hold no bytes, whatever their count
   if(min_bytes && e.count > in.left() / min_bytes)
     in.fail("file is truncated: element " + e.name.substr(0, 24) + " announces " + std::to_string(e.count) +
             " items");
-  const bool is_vertex = e.name == "vertex";
-  const bool is_face = e.name == "face";
   int ix = -1, iy = -1, iz = -1, ifaces = -1;
   for(std::size_t k = 0; k < e.properties.size(); ++k) {
     const Ply_property& p = e.properties[k];

@@ -64,6 +64,8 @@ public:
               " found");
     pos_ += n;
   }
+  // Bytes after the cursor.
+  std::uint64_t left() const { return f_.size() > pos_ ? f_.size() - pos_ : 0; }
   // The next `n` bytes (checked against the file size before allocating).
   void read(std::uint64_t n, std::vector<unsigned char>& out, const std::string& what)
   {
@@ -154,8 +156,16 @@ inline Scalar_volume read_slc(const std::string& path, const Volume_read_options
     file.fail("icon size " + std::to_string(icon_w) + " x " + std::to_string(icon_h) + " overflows");
   in.skip(icon, "icon");
 
-  Scalar_volume v = make_volume(grid, Sample_type::uint8);
+  // Before allocating: the bytes left must be able to hold the voxels, one
+  // per byte raw, at most 127 per 2 bytes run-length encoded.
   const std::size_t plane = std::size_t(sizes[0] * sizes[1]);
+  if(compression == 0 && grid.points > in.left())
+    file.fail("slice " + std::to_string(in.left() / plane) + " is truncated: the " + std::to_string(grid.points) +
+              " voxels need as many bytes after the header, " + std::to_string(in.left()) + " found");
+  if(compression == 1 && grid.points / 64 > in.left())
+    file.fail("data is truncated: " + std::to_string(grid.points) + " voxels cannot be stored in the " +
+              std::to_string(in.left()) + " run-length encoded bytes after the header");
+  Scalar_volume v = make_volume(grid, Sample_type::uint8);
   std::vector<unsigned char> slice(plane), stored;
   for(std::uint64_t z = 0; z < sizes[2]; ++z) {
     const std::string what = "slice " + std::to_string(z);

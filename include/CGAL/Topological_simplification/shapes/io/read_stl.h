@@ -67,7 +67,7 @@ inline void read_stl(const std::string& file, const std::string& data, Triangle_
     n = load_in_order<std::uint32_t>(reinterpret_cast<const unsigned char*>(data.data()) + 80, false);
     binary = data.size() == 84 + 50 * n;
   }
-  std::size_t b = 0;
+  std::size_t b = byte_order_mark_length(data);
   while(b < data.size() && std::isspace(static_cast<unsigned char>(data[b])))
     ++b;
   const bool solid = data.compare(b, 5, "solid") == 0;

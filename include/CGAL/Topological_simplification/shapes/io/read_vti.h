@@ -26,6 +26,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
 #include <istream>
 #include <optional>
 #include <streambuf>
@@ -98,6 +100,12 @@ public:
     if(!sample)
       file_.fail("DataArray " + shown(name_) + ": type " + shown(type_name) + " is not supported");
     const Grid grid = check_grid(file_, counts(whole_), *sample, options_);
+    // Before allocating: no encoding stores more than a byte of samples per
+    // byte of the file (ascii and base64 fewer), zlib at most 1032.
+    const std::uint64_t ratio = layout_.compressed ? 1032 : 1;
+    if(grid.bytes / ratio > file_.size())
+      file_.fail("data is truncated: the " + std::to_string(grid.points) + " samples of the WholeExtent " +
+                 shown(whole_text_) + " cannot be stored in a file of " + std::to_string(file_.size()) + " bytes");
     Scalar_volume v = make_volume(grid, *sample);
     read_pieces(v, grid, *sample, type_name);
     set_geometry(file_, v, frame());
@@ -157,8 +165,47 @@ private:
     return prefix.substr(0, close + 1) + "</AppendedData></VTKFile>";
   }
 
+  // Element nesting deeper than this is refused before parsing: the parser
+  // recurses once per level (a VTK file needs six).
+  static constexpr int max_xml_depth = 64;
+
+  // Fails if elements nest deeper than max_xml_depth. Comments, CDATA,
+  // declarations and quoted attribute values may hold '<' and '>'.
+  void check_xml_depth(const std::string& xml) const
+  {
+    const auto skip_past = [&](std::size_t from, const char* end) {
+      const std::size_t e = xml.find(end, from);
+      return e == std::string::npos ? xml.size() : e + std::strlen(end);
+    };
+    int depth = 0;
+    for(std::size_t i = xml.find('<'); i < xml.size(); i = xml.find('<', i)) {
+      if(xml.compare(i, 4, "<!--") == 0) {
+        i = skip_past(i + 4, "-->");
+      } else if(xml.compare(i, 9, "<![CDATA[") == 0) {
+        i = skip_past(i + 9, "]]>");
+      } else if(xml.compare(i, 2, "<?") == 0) {
+        i = skip_past(i + 2, "?>");
+      } else if(xml.compare(i, 2, "<!") == 0) {
+        i = skip_past(i + 2, ">");
+      } else if(xml.compare(i, 2, "</") == 0) {
+        --depth;
+        i = skip_past(i + 2, ">");
+      } else {
+        char quote = 0;
+        std::size_t j = i + 1;
+        for(; j < xml.size() && (quote || xml[j] != '>'); ++j)
+          if(quote ? xml[j] == quote : (xml[j] == '"' || xml[j] == '\''))
+            quote = quote ? 0 : xml[j];
+        if(j < xml.size() && xml[j - 1] != '/' && ++depth > max_xml_depth)
+          file_.fail("malformed XML: elements nest deeper than " + std::to_string(max_xml_depth) + " levels");
+        i = j + 1;
+      }
+    }
+  }
+
   void parse_xml(std::string xml)
   {
+    check_xml_depth(xml);
     try {
       // Read from the string itself: the parser copies it once into its own
       // buffer, an istringstream would add a second copy.

@@ -84,7 +84,8 @@ inline nlohmann::json voxels_json(const Simplified_voxels& w)
 }
 
 /// \ingroup PkgTopologicalSimplificationShapes
-/// What failed, one line each: the target not reached, the mesh or the voxels not verified.
+/// What failed, one line each: the target not reached, or not reachable as asked (more
+/// features asked for than the input has), the mesh or the voxels not verified.
 /// Empty for a run that succeeded.
 inline std::vector<std::string> failures_of(const Shape_simplification_result& r, bool mesh_expected,
                                             const Simplified_voxels& voxels)
@@ -92,6 +93,9 @@ inline std::vector<std::string> failures_of(const Shape_simplification_result& r
   std::vector<std::string> failures;
   if(!r.maximal)
     failures.push_back("target not reached: " + r.reason);
+  if(r.target_clamped) // simplification removes features, it cannot add them
+    failures.push_back("target not reachable as asked: it asks for more features than the input has" +
+                       std::string(r.warnings.empty() ? "" : " (" + r.warnings.front() + ")"));
   if(mesh_expected && !r.mesh_matches)
     failures.push_back("mesh check failed: " + r.mesh_report.to_string());
   if(voxels.grid != Simplified_voxels::Grid::none && !voxels.matches)

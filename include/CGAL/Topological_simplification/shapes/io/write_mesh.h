@@ -19,6 +19,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_WRITE_MESH_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/shapes/io/Staged_file.h>
 #include <CGAL/Topological_simplification/shapes/io/file_formats.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/bytes.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/text.h>
@@ -245,7 +246,8 @@ void write_mesh(const std::string& path, const CGAL::Surface_mesh<Point>& mesh,
                         "'; use .off, .obj, .ply or .stl");
   const Mesh_to_write m = mesh_to_write(path, mesh);
   const bool binary = ext == ".stl" || (ext == ".ply" && options.ply_binary);
-  std::ofstream out(path, binary ? std::ios::binary | std::ios::out : std::ios::out);
+  Staged_file staged(path); // renamed over `path` when complete: never a truncated file
+  std::ofstream out(staged.temporary(), binary ? std::ios::binary | std::ios::out : std::ios::out);
   if(!out)
     throw Invalid_input("write_mesh: cannot open '" + path + "' for writing: " + std::strerror(errno));
   out << std::setprecision(17);
@@ -257,9 +259,11 @@ void write_mesh(const std::string& path, const CGAL::Surface_mesh<Point>& mesh,
     write_ply(out, m, options.ply_binary);
   else
     write_stl(out, m);
-  out.flush();
+  out.close();
   if(!out)
     throw Invalid_input("write_mesh: writing '" + path + "' failed: " + std::strerror(errno));
+  if(!staged.commit())
+    throw Invalid_input("write_mesh: cannot replace '" + path + "': " + std::strerror(errno));
 }
 
 } // namespace Topological_simplification

@@ -217,6 +217,7 @@ private:
         bool clamped = false;
         const std::size_t keep = target_[k].kept(
           active.size(), [&](std::size_t i) { return per.persistence(pairs[active[i]]); }, clamped);
+        result_.target_clamped = result_.target_clamped || clamped;
         if(clamped)
           result_.warnings.push_back("target b" + std::to_string(k) + " = " + target_[k].description() +
                                      " is above the input's " + std::to_string(active.size()) + "; clamped to " +

@@ -32,7 +32,10 @@ namespace io {
 class Header_lines
 {
 public:
-  Header_lines(const Input_file& file, const std::string& text) : file_(file), text_(text) {}
+  // A UTF-8 byte order mark before the first line is skipped.
+  Header_lines(const Input_file& file, const std::string& text)
+    : file_(file), text_(text), pos_(byte_order_mark_length(text))
+  {}
 
   // False at the end of `text`. `terminated` says whether '\n' ended the line.
   bool next(std::string_view& line, bool* terminated = nullptr)
@@ -60,7 +63,7 @@ public:
 private:
   const Input_file& file_;
   const std::string& text_;
-  std::size_t pos_ = 0, number_ = 0;
+  std::size_t pos_, number_ = 0;
 };
 
 // A volume file whose header is text lines at its start: the file, its first

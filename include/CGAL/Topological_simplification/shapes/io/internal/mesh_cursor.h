@@ -9,6 +9,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_INTERNAL_MESH_CURSOR_H
 
 #include <CGAL/Topological_simplification/shapes/io/Mesh_read_report.h>
+#include <CGAL/Topological_simplification/shapes/io/internal/text.h>
 
 #include <algorithm>
 #include <cctype>
@@ -27,7 +28,11 @@ namespace io {
 class Byte_cursor
 {
 public:
-  Byte_cursor(const std::string& file, const std::string& data) : file_(file), d_(data), p_(0) {}
+  // Starts after a UTF-8 byte order mark, if any (text formats; seek() is
+  // absolute, for binary ones).
+  Byte_cursor(const std::string& file, const std::string& data)
+    : file_(file), d_(data), p_(byte_order_mark_length(data))
+  {}
 
   std::size_t position() const { return p_; }
   void seek(std::size_t p) { p_ = std::min(p, d_.size()); }

@@ -2,12 +2,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // A file being written by a volume writer: every write checked, errors naming
-// the file, and the file removed unless it was completed and closed.
+// the file, written under a temporary name and renamed over the target when
+// closed complete (staged_file.h), so that a failed or interrupted write
+// leaves the old file or none.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_INTERNAL_OUTPUT_FILE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_INTERNAL_OUTPUT_FILE_H
 
 #include <CGAL/Topological_simplification/shapes/io/Volume_write_options.h>
+#include <CGAL/Topological_simplification/shapes/io/Staged_file.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -24,9 +27,9 @@ namespace io {
 class Output_file
 {
 public:
-  explicit Output_file(const std::string& path) : path_(path)
+  explicit Output_file(const std::string& path) : path_(path), staged_(path)
   {
-    out_.open(path, std::ios::binary | std::ios::out | std::ios::trunc);
+    out_.open(staged_.temporary(), std::ios::binary | std::ios::out | std::ios::trunc);
     if(!out_)
       fail(std::string("cannot open the file for writing: ") + std::strerror(errno));
   }
@@ -34,10 +37,8 @@ public:
   Output_file& operator=(const Output_file&) = delete;
   ~Output_file()
   {
-    if(!closed_) { // an exception is on its way: no partial file stays
+    if(out_.is_open()) // an exception is on its way: staged_ removes the partial file
       out_.close();
-      std::remove(path_.c_str());
-    }
   }
 
   const std::string& path() const { return path_; }
@@ -57,13 +58,14 @@ public:
     out_.close();
     if(!out_)
       fail(std::string("writing failed: ") + std::strerror(errno));
-    closed_ = true;
+    if(!staged_.commit())
+      fail(std::string("cannot replace the file: ") + std::strerror(errno));
   }
 
 private:
   std::string path_;
+  Staged_file staged_;
   std::ofstream out_;
-  bool closed_ = false;
 };
 
 } // namespace io

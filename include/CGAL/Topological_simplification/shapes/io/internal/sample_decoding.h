@@ -76,25 +76,29 @@ inline std::size_t decode_samples(const unsigned char* src, std::size_t n, Sampl
   return n;
 }
 
-// Text samples: `n` numbers separated by blanks or commas from `text` starting
-// at `pos`, rounded to `type` when it is float32 (as a reader storing floats
-// would). Returns the index of the first non-finite value, or `n`.
-inline std::size_t decode_text_samples(const Input_file& f, const std::string& text, std::size_t pos,
-                                       std::size_t n, Sample_type type, double* out)
+// Text samples from `p` up to `end`: numbers separated by blanks or commas,
+// at most `n`, stored from out[0] and numbered from `first` in messages,
+// rounded to `type` when it is float32 (as a reader storing floats would).
+// Every number in [p, end) must be whole (end at a separator or at the end
+// of the data). Returns how many were read; `p` moves past them, `bad`
+// becomes the index (from `first`) of the first non-finite one, if any.
+inline std::size_t decode_text_run(const Input_file& f, const char*& p, const char* end, std::size_t first,
+                                   std::size_t n, Sample_type type, double* out, std::size_t& bad)
 {
-  std::size_t bad = n;
-  const char* p = text.data() + std::min(pos, text.size());
-  const char* end = text.data() + text.size();
-  for(std::size_t i = 0; i < n; ++i) {
-    while(p < end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\f' || *p == '\v' || *p == ','))
+  const auto separator = [](char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == ',';
+  };
+  for(std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = first + k;
+    while(p < end && separator(*p))
       ++p;
     if(p == end)
-      f.fail("data is truncated: " + std::to_string(n) + " values expected, " + std::to_string(i) + " found");
+      return k;
     if(*p == '+')
       ++p;
     double v = 0;
     const auto r = std::from_chars(p, end, v);
-    if(r.ec != std::errc() || (r.ptr < end && !std::isspace(static_cast<unsigned char>(*r.ptr)) && *r.ptr != ','))
+    if(r.ec != std::errc() || (r.ptr < end && !separator(*r.ptr)))
       f.fail("value " + std::to_string(i) + " of the text data, " +
              shown(std::string_view(p, std::size_t(std::min<std::ptrdiff_t>(end - p, 20)))) + ", is not a number");
     if(type != Sample_type::float16 && type != Sample_type::float32 && type != Sample_type::float64 &&
@@ -117,11 +121,24 @@ inline std::size_t decode_text_samples(const Input_file& f, const std::string& t
     p = r.ptr;
     if(type == Sample_type::float32 || type == Sample_type::float16)
       v = std::fabs(v) > double(std::numeric_limits<float>::max()) ? v * HUGE_VAL : double(float(v));
-    out[i] = v;
-    if(bad == n && !std::isfinite(v))
+    out[k] = v;
+    if(bad == std::size_t(-1) && !std::isfinite(v))
       bad = i;
   }
-  return bad;
+  return n;
+}
+
+// Exactly `n` text samples of `text` from `pos` (see decode_text_run()).
+// Returns the index of the first non-finite value, or `n`.
+inline std::size_t decode_text_samples(const Input_file& f, const std::string& text, std::size_t pos,
+                                       std::size_t n, Sample_type type, double* out)
+{
+  const char* p = text.data() + std::min(pos, text.size());
+  std::size_t bad = std::size_t(-1);
+  const std::size_t found = decode_text_run(f, p, text.data() + text.size(), 0, n, type, out, bad);
+  if(found < n)
+    f.fail("data is truncated: " + std::to_string(n) + " values expected, " + std::to_string(found) + " found");
+  return bad == std::size_t(-1) ? n : bad;
 }
 
 // Decodes consecutive pieces of samples into a volume, remembering the first
@@ -132,9 +149,19 @@ struct Sample_sink
   Sample_type type;
   Byte_order order;
   std::size_t position = 0, bad = std::size_t(-1);
+  // When not 0: the values grow up to this many as samples come (capacity
+  // doubled, never beyond it); else they are allocated already.
+  std::size_t grow_to = 0;
 
   void operator()(const unsigned char* data, std::size_t bytes)
   {
+    if(grow_to != 0) {
+      const std::size_t want = std::min(grow_to, position + bytes / sample_type_size(type));
+      if(want > volume.values.capacity())
+        volume.values.reserve(std::min(grow_to, std::max(want, 2 * volume.values.capacity())));
+      if(want > volume.values.size())
+        volume.values.resize(want);
+    }
     const std::size_t n = std::min(bytes / sample_type_size(type), volume.values.size() - position);
     const std::size_t r = decode_samples(data, n, type, order, volume.values.data() + position);
     if(r < n && bad == std::size_t(-1))

@@ -91,6 +91,13 @@ inline std::string lower_extension(const std::string& path)
   return lowercase(std::string_view(path).substr(dot));
 }
 
+// The bytes of a UTF-8 byte order mark at the start of `s` (3 or 0): Windows
+// tools write one before text files and text headers; it is no content.
+inline std::size_t byte_order_mark_length(std::string_view s)
+{
+  return s.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+}
+
 // A whole token as a number of type T (an optional '+' first); for doubles
 // "nan" and "inf" are accepted, callers decide about them.
 template <class T>

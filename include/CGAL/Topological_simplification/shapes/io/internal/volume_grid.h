@@ -84,13 +84,14 @@ inline Grid check_grid(const Input_file& f, const std::vector<std::uint64_t>& si
   return g;
 }
 
-inline Scalar_volume make_volume(const Grid& g, Sample_type type)
+// A volume of grid g, with `values` values allocated (all of them by default).
+inline Scalar_volume make_volume(const Grid& g, Sample_type type, std::uint64_t values = std::uint64_t(-1))
 {
   Scalar_volume v;
   v.dimension = g.dimension;
   v.size = g.size;
   v.source_type = sample_type_name(type);
-  v.values.resize(std::size_t(g.points));
+  v.values.resize(std::size_t(std::min(values, g.points)));
   return v;
 }
 

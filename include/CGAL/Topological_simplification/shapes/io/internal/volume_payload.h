@@ -144,13 +144,21 @@ private:
                 std::to_string(n) + " found");
     const std::vector<unsigned char> z = file.read_exact(offset_, n, "compressed data");
     checked_inflated_size(file, z.size(), p_.skip, grid.bytes);
-    Scalar_volume v = make_volume(grid, p_.type);
-    Sample_sink sink{v, p_.type, p_.order};
+    // The values grow as the stream gives samples: a short stream that
+    // claims a large grid allocates what it holds, not what it claims.
+    // Most volumes compress less than 16 times, so the first guess usually
+    // holds them all; a mask of a higher ratio grows by doubling.
+    Scalar_volume v = make_volume(grid, p_.type, 0);
+    const std::uint64_t guess = std::uint64_t(z.size()) * 16 / sample_type_size(p_.type) + io_chunk_bytes;
+    v.values.reserve(std::size_t(std::min(grid.points, guess)));
+    Sample_sink sink{v, p_.type, p_.order, 0, std::size_t(-1), std::size_t(grid.points)};
     inflate_stream(file, z.data(), z.size(), p_.skip, grid.bytes, sink, p_.longer_allowed);
     check_finite(file, v, sink.bad);
     return v;
   }
 
+  // A chunk at a time, and only as far as the values go: a data file may be
+  // much longer than the grid it is named for.
   Scalar_volume read_text(const Grid& grid)
   {
     Input_file& file = data();
@@ -158,10 +166,34 @@ private:
     if(n < 2 * grid.points - 1)
       file.fail("data is truncated: " + std::to_string(grid.points) + " text values expected in " +
                 std::to_string(n) + " bytes");
-    const std::vector<unsigned char> bytes = file.read_exact(offset_, n);
     Scalar_volume v = make_volume(grid, p_.type);
-    check_finite(file, v, decode_text_samples(file, std::string(bytes.begin(), bytes.end()), 0, v.values.size(),
-                                              p_.type, v.values.data()));
+    std::size_t done = 0, bad = std::size_t(-1);
+    std::string text; // read, not yet decoded
+    for(std::uint64_t at = offset_; done < v.values.size();) {
+      const std::string chunk = file.read_prefix(io_chunk_bytes, at);
+      at += chunk.size();
+      text += chunk;
+      const bool last = chunk.empty() || at >= file.size();
+      // Numbers that end inside the chunk; the one cut at its end waits for the next.
+      std::size_t whole = text.size();
+      if(!last) {
+        whole = text.find_last_of(" \t\n\r\f\v,");
+        if(whole == std::string::npos) {
+          if(text.size() > 4 * io_chunk_bytes)
+            file.fail("value " + std::to_string(done) + " of the text data is longer than " +
+                      std::to_string(4 * io_chunk_bytes) + " bytes");
+          continue;
+        }
+      }
+      const char* p = text.data();
+      done += decode_text_run(file, p, text.data() + whole, done, v.values.size() - done, p_.type,
+                              v.values.data() + done, bad);
+      text.erase(0, std::size_t(p - text.data()));
+      if(last && done < v.values.size())
+        file.fail("data is truncated: " + std::to_string(v.values.size()) + " values expected, " +
+                  std::to_string(done) + " found");
+    }
+    check_finite(file, v, bad == std::size_t(-1) ? v.values.size() : bad);
     return v;
   }
 

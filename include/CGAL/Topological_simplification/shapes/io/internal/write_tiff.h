@@ -13,11 +13,14 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_INTERNAL_WRITE_TIFF_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_INTERNAL_WRITE_TIFF_H
 
+#include <CGAL/Topological_simplification/shapes/io/Staged_file.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/tiff_handle.h>
 #include <CGAL/Topological_simplification/shapes/io/internal/volume_writing.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -32,17 +35,15 @@ class Tiff_writer
 {
 public:
   Tiff_writer(const std::string& path, const Scalar_volume& v, const Sample_layout& l, std::uint16_t compression)
-    : path_(path), v_(v), l_(l), compression_(compression), tiff_(path, mode(v, l))
+    : path_(path), v_(v), l_(l), compression_(compression), staged_(path), tiff_(staged_.temporary(), mode(v, l))
   {
     if(!tiff_.ok())
       fail("cannot open the file for writing");
   }
   ~Tiff_writer()
   {
-    if(!done_) { // an exception is on its way: no partial file stays
+    if(!done_) // an exception is on its way: staged_ removes the partial file
       tiff_.close();
-      std::remove(path_.c_str());
-    }
   }
 
   void operator()()
@@ -56,6 +57,8 @@ public:
     if(!tiff_.close())
       fail("the file could not be completed");
     done_ = true;
+    if(!staged_.commit())
+      throw Volume_write_error(path_, std::string("cannot replace the file: ") + std::strerror(errno));
   }
 
 private:
@@ -129,6 +132,7 @@ private:
   const Scalar_volume& v_;
   Sample_layout l_;
   std::uint16_t compression_;
+  Staged_file staged_; // before tiff_, which opens its temporary file
   Tiff_handle tiff_;
   bool done_ = false;
 };
