@@ -34,7 +34,7 @@ endif()
 add_executable(toposimp_tests ${toposimp_test_sources})
 target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
 # -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.
-target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra -Wno-maybe-uninitialized)
+target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 target_include_directories(toposimp_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 # Oracles for the persistence tests: PHAT and GUDHI (header-only, system).
 find_path(PHAT_INCLUDE_DIR phat/boundary_matrix.h REQUIRED)
@@ -52,7 +52,7 @@ catch_discover_tests(toposimp_tests TEST_SPEC "[data]" TEST_PREFIX "data: " PROP
 # CI also builds with ThreadSanitizer.
 add_executable(toposimp_thread_check thread_check.cpp)
 target_link_libraries(toposimp_thread_check PRIVATE CGAL::Topological_simplification)
-target_compile_options(toposimp_thread_check PRIVATE -UNDEBUG -Wall -Wextra -Wno-maybe-uninitialized)
+target_compile_options(toposimp_thread_check PRIVATE -UNDEBUG -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 add_test(NAME threads_give_the_same_results COMMAND toposimp_thread_check)
 set_tests_properties(threads_give_the_same_results PROPERTIES LABELS "unit;threads")
 

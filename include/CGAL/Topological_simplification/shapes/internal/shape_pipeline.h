@@ -203,7 +203,7 @@ private:
                   if(opt_.progress)
                     opt_.progress("  " + m);
                 })
-                .input_persistence_callback([this](const auto& P) { record_input(P); });
+                .input_persistence_callback([this](const auto& P) { this->record_input(P); });
     Simplification_result<Index> s =
       opt_.protected_cells
         ? simplify(K_, std::move(F), opt_.target,
