@@ -51,16 +51,27 @@ inline void check(bool ok, const std::string& what)
 }
 
 // A folder of this process for the files the targets read and write (in
-// memory when /dev/shm exists).
+// memory when /dev/shm exists), removed when the process exits normally.
 inline const std::string& scratch()
 {
-  static const std::string dir = [] {
-    const std::string base = std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path().string();
-    const std::string d = base + "/toposimp_fuzz_" + std::to_string(::getpid());
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Folder
+  {
+    std::string path;
+    Folder()
+    {
+      const std::string base =
+        std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path().string();
+      path = base + "/toposimp_fuzz_" + std::to_string(::getpid());
+      std::filesystem::create_directories(path);
+    }
+    ~Folder()
+    {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Folder folder;
+  return folder.path;
 }
 
 inline std::string put_file(const std::string& name, const std::uint8_t* data, std::size_t size)
