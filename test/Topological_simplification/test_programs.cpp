@@ -340,6 +340,13 @@ std::vector<double> synthetic(const std::string& kind, std::uint64_t n, std::mt1
   return v;
 }
 
+// An n^3 float32 .npy of `values` (x fastest), the tool's volume input.
+void write_cube_npy(const std::string& path, std::uint64_t n, const std::vector<double>& values)
+{
+  fixtures::write_file(path, fixtures::npy_file(1, "<f4", false, {n, n, n},
+                                                fixtures::encode(fixtures::Kind::float32, values, false)));
+}
+
 } // namespace
 
 TEST_CASE("topo_simplify end to end: synthetic shapes with noise reach their target", "[programs][tool]")
@@ -357,8 +364,7 @@ TEST_CASE("topo_simplify end to end: synthetic shapes with noise reach their tar
     const std::uint64_t n = 40;
     const std::vector<double> values = synthetic(c.kind, n, rng);
     const std::string input = dir + "/" + c.kind + ".npy";
-    fixtures::write_file(input, fixtures::npy_file(1, "<f4", false, {n, n, n},
-                                                   fixtures::encode(fixtures::Kind::float32, values, false)));
+    write_cube_npy(input, n, values);
     const std::string out = dir + "/" + c.kind + ".off", report = dir + "/" + c.kind + ".json";
     const Run r = run(tool + " " + input + " --target " + c.target + " -o " + out + " --report " + report, dir);
     INFO(c.kind << " " << c.target << ":\n" << r.err);
@@ -390,8 +396,7 @@ TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[progr
   const std::uint64_t n = 24;
   const std::vector<double> values = synthetic("chain", n, rng);
   const std::string good = dir + "/chain.npy";
-  fixtures::write_file(good, fixtures::npy_file(1, "<f4", false, {n, n, n},
-                                                fixtures::encode(fixtures::Kind::float32, values, false)));
+  write_cube_npy(good, n, values);
   SECTION("--analyze prints the input's Betti numbers, writes diagram and pairs")
   {
     const Run r = run(tool + " " + good + " --analyze --diagram " + dir + "/d.svg --pairs " + dir + "/p.csv", dir);
@@ -424,8 +429,7 @@ TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[progr
     // with an empty mesh, and --quiet hid the only sign, a warning.
     const std::vector<double> outside(std::size_t(n * n * n), 0.0); // an empty mask
     const std::string empty = dir + "/outside.npy";
-    fixtures::write_file(empty, fixtures::npy_file(1, "<f4", false, {n, n, n},
-                                                   fixtures::encode(fixtures::Kind::float32, outside, false)));
+    write_cube_npy(empty, n, outside);
     const Run r = run(tool + " " + empty + " --target 1,0,0 -q -o " + dir + "/e.ply --report " + dir + "/e.json", dir);
     INFO(r.err);
     CHECK(r.exit_code == 3);
@@ -1029,9 +1033,7 @@ TEST_CASE("topo_simplify: byte-identical meshes, volumes and reports on 1 and 2 
   const std::string dir = fixtures::scratch_dir("tool_threads");
   std::mt19937_64 rng(7);
   const std::uint64_t n = 48;
-  fixtures::write_file(dir + "/pretzel.npy",
-                       fixtures::npy_file(1, "<f4", false, {n, n, n},
-                                          fixtures::encode(fixtures::Kind::float32, synthetic("pretzel", n, rng), false)));
+  write_cube_npy(dir + "/pretzel.npy", n, synthetic("pretzel", n, rng));
   fixtures::write_file(dir + "/torus.off", noisy_torus_off());
   const struct
   {
@@ -1077,9 +1079,7 @@ TEST_CASE("topo_simplify: an interrupted run leaves the old outputs or complete 
   const std::string dir = fixtures::scratch_dir("tool_interrupted");
   std::mt19937_64 rng(11);
   const std::uint64_t n = 96;
-  fixtures::write_file(dir + "/chain.npy",
-                       fixtures::npy_file(1, "<f4", false, {n, n, n},
-                                          fixtures::encode(fixtures::Kind::float32, synthetic("chain", n, rng), false)));
+  write_cube_npy(dir + "/chain.npy", n, synthetic("chain", n, rng));
   const std::vector<std::string> outputs = {"m.off", "m.ply", "v.nii", "v.tif", "report.json"};
   const std::string command = tool + " ../chain.npy --target 1,0,0 -o m.off -o m.ply -o v.nii -o v.tif "
                                      "--report report.json";

@@ -58,9 +58,8 @@ public:
   }
   void skip(std::uint64_t n, const std::string& what)
   {
-    const std::uint64_t available = f_.size() > pos_ ? f_.size() - pos_ : 0;
-    if(n > available)
-      f_.fail(what + " is truncated: " + std::to_string(n) + " bytes expected, " + std::to_string(available) +
+    if(n > left())
+      f_.fail(what + " is truncated: " + std::to_string(n) + " bytes expected, " + std::to_string(left()) +
               " found");
     pos_ += n;
   }

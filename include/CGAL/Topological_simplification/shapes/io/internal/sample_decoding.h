@@ -82,12 +82,18 @@ inline std::size_t decode_samples(const unsigned char* src, std::size_t n, Sampl
 // Every number in [p, end) must be whole (end at a separator or at the end
 // of the data). Returns how many were read; `p` moves past them, `bad`
 // becomes the index (from `first`) of the first non-finite one, if any.
+// What separates text samples: blanks and commas (text_sample_separators as
+// a predicate, for the decoding loop).
+constexpr const char* text_sample_separators = " \t\n\r\f\v,";
+inline bool is_text_sample_separator(char c)
+{
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == ',';
+}
+
 inline std::size_t decode_text_run(const Input_file& f, const char*& p, const char* end, std::size_t first,
                                    std::size_t n, Sample_type type, double* out, std::size_t& bad)
 {
-  const auto separator = [](char c) {
-    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == ',';
-  };
+  const auto separator = is_text_sample_separator;
   for(std::size_t k = 0; k < n; ++k) {
     const std::size_t i = first + k;
     while(p < end && separator(*p))

@@ -177,7 +177,7 @@ private:
       // Numbers that end inside the chunk; the one cut at its end waits for the next.
       std::size_t whole = text.size();
       if(!last) {
-        whole = text.find_last_of(" \t\n\r\f\v,");
+        whole = text.find_last_of(text_sample_separators);
         if(whole == std::string::npos) {
           if(text.size() > 4 * io_chunk_bytes)
             file.fail("value " + std::to_string(done) + " of the text data is longer than " +
