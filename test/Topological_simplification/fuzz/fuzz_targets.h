@@ -161,11 +161,41 @@ public:
     return x;
   }
   bool done() const { return i_ >= n_; }
+  std::size_t used() const { return i_; }
 
 private:
   const std::uint8_t* p_;
   std::size_t n_, i_ = 0;
 };
+
+// read_raw: the RAW reader takes its layout from options, not the file, so
+// the first 12 bytes choose them (sizes up to 2^16, one of them shifted up
+// to 2^47 so that claims beyond the file and the bound occur; any sample
+// type, byte order, header bytes; spacings and origins that include 0,
+// negative and non-finite ones) and the rest is the file.
+inline void read_raw_target(const std::uint8_t* data, std::size_t size)
+{
+  Byte_reader in(data, size);
+  TS::Volume_read_options o = bounded_options();
+  o.format = "raw";
+  for(int a = 0; a < 3; ++a)
+    o.raw_dims[std::size_t(a)] = in.value<std::uint16_t>() % 64;
+  const int shifted = in.byte() % 4, shift = in.byte() % 32;
+  if(shifted < 3)
+    o.raw_dims[std::size_t(shifted)] <<= shift;
+  const std::uint8_t type = in.byte();
+  if(type % 12 < 11)
+    o.raw_type = TS::Sample_type(type % 12);
+  o.raw_endian = type & 0x80 ? TS::Byte_order::big : TS::Byte_order::little;
+  o.raw_header_bytes = in.value<std::uint16_t>() % 512;
+  static const double frames[] = {1.0, 0.5, 2.5, 0.0, -1.0, 1e300, std::nan(""), HUGE_VAL};
+  const std::uint8_t frame = in.byte();
+  o.raw_spacing[frame % 3] = frames[(frame >> 2) % 8];
+  o.raw_origin[(frame >> 5) % 3] = frames[(frame >> 2) % 8];
+  const std::size_t taken = std::min(size, in.used());
+  const std::string path = put_file("input.raw", data + taken, size - taken);
+  guarded("read .raw", [&] { check_volume(TS::read_volume(path, o), "read .raw"); });
+}
 
 // A small volume from the bytes: sizes 1..8, a sample type, values of it.
 inline TS::Scalar_volume volume_of(const std::uint8_t* data, std::size_t size)
@@ -313,6 +343,7 @@ inline const std::vector<Target>& targets()
     TOPOSIMP_READ_VOLUME("read_vtk", ".vtk"),      TOPOSIMP_READ_VOLUME("read_vti", ".vti"),
     TOPOSIMP_READ_VOLUME("read_slc", ".slc"),      TOPOSIMP_READ_VOLUME("read_nii", ".nii"),
     TOPOSIMP_READ_VOLUME("read_nii_gz", ".nii.gz"), TOPOSIMP_READ_VOLUME("read_tif", ".tif"),
+    {"read_raw", [](const std::uint8_t* d, std::size_t s) { read_raw_target(d, s); }},
     TOPOSIMP_READ_MESH("read_off", ".off"),        TOPOSIMP_READ_MESH("read_obj", ".obj"),
     TOPOSIMP_READ_MESH("read_ply", ".ply"),        TOPOSIMP_READ_MESH("read_stl", ".stl"),
     TOPOSIMP_WRITE_VOLUME("write_nrrd", ".nrrd"),  TOPOSIMP_WRITE_VOLUME("write_nhdr", ".nhdr"),

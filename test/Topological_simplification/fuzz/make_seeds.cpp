@@ -86,6 +86,27 @@ void volume_seeds()
            fixtures::vti_file(Kind::int16, whole, {whole}, [](long i, long j, long k) { return double(i - j + 2 * k); },
                               vo));
     }
+  // RAW: the 12 bytes of options that read_raw_target decodes, then samples.
+  for(const auto& [type, big] : std::vector<std::pair<TS::Sample_type, bool>>{
+        {TS::Sample_type::uint8, false}, {TS::Sample_type::int16, true}, {TS::Sample_type::float32, false}}) {
+    const std::uint16_t header = type == TS::Sample_type::int16 ? 5 : 0;
+    std::string bytes;
+    for(std::uint16_t n : {std::uint16_t(4), std::uint16_t(3), std::uint16_t(2), header})
+      bytes += {char(n & 0xff), char(n >> 8)};
+    bytes.insert(6, {char(3), char(0), char(int(type) | (big ? 0x80 : 0))}); // no shift; type and order
+    bytes += char(0);                                                      // spacing and origin 1
+    const TS::Scalar_volume v = small_volume(TS::sample_type_name(type), {{4, 3, 2}}, ++salt);
+    bytes += std::string(header, 'h');
+    for(double x : v.values)
+      for(std::size_t b = 0, w = TS::sample_type_size(type); b < w; ++b) {
+        const float f = float(x);
+        const std::int64_t i = std::int64_t(x);
+        const unsigned char* p = type == TS::Sample_type::float32 ? reinterpret_cast<const unsigned char*>(&f)
+                                                                  : reinterpret_cast<const unsigned char*>(&i);
+        bytes += char(p[big ? w - 1 - b : b]);
+      }
+    seed("read_raw", TS::sample_type_name(type), bytes);
+  }
   const std::vector<double> slc_values(60, 7.0);
   for(bool rle : {false, true})
     seed("read_slc", rle ? "fixture_rle" : "fixture_raw", fixtures::slc_file({{5, 4, 3}}, slc_values, rle));

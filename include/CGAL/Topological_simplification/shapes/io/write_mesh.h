@@ -67,7 +67,7 @@ namespace io {
 class Little_endian_writer
 {
 public:
-  explicit Little_endian_writer(std::ostream& out) : out_(out) { buffer_.reserve(block_size); }
+  explicit Little_endian_writer(std::ostream& out) : out_(out) {} // the block grows as values come
   Little_endian_writer(const Little_endian_writer&) = delete;
   Little_endian_writer& operator=(const Little_endian_writer&) = delete;
   ~Little_endian_writer() { flush(); }

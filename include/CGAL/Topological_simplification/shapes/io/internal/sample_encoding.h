@@ -214,8 +214,8 @@ void write_samples(const Scalar_volume& v, Sample_type t, Byte_order order, Sink
                    const std::array<bool, 3>& flips = {{false, false, false}}, const Value_scaling& s = {})
 {
   const std::size_t w = sample_type_size(t), nx = std::size_t(v.size[0]);
-  std::vector<unsigned char> piece;
-  piece.reserve(std::max(io_chunk_bytes, nx * w));
+  std::vector<unsigned char> piece; // a small volume gets a small buffer
+  piece.reserve(std::size_t(std::min<std::uint64_t>(io_chunk_bytes + nx * w, v.number_of_voxels() * w)));
   std::vector<double> row(nx);
   for(std::uint64_t k = 0; k < v.size[2]; ++k)
     for(std::uint64_t j = 0; j < v.size[1]; ++j) {
