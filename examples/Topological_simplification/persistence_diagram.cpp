@@ -51,22 +51,6 @@ struct Options
   std::string raw_dims, raw_type, raw_endian = "little";
 };
 
-// An output written by fill(out), under a temporary name renamed over
-// `path` when complete (never a half-written file); fails with the one-line
-// message the tool prints for an unwritable output.
-template <class Fill>
-void write_output(const std::string& path, Fill&& fill)
-{
-  TS::Staged_file staged(path);
-  std::ofstream out(staged.temporary(), std::ios::binary);
-  if(!out)
-    throw TS::Invalid_input(path + ": cannot open for writing");
-  fill(out);
-  out.close();
-  if(!out || !staged.commit())
-    throw TS::Invalid_input(path + ": write failed");
-}
-
 template <int D>
 int run(const TS::Scalar_volume& volume, const Options& opt, nlohmann::json& summary)
 {
@@ -100,7 +84,7 @@ int run(const TS::Scalar_volume& volume, const Options& opt, nlohmann::json& sum
   double t_outputs = 0;
   t0 = std::chrono::steady_clock::now();
   if(!opt.pairs.empty())
-    write_output(opt.pairs, [&](std::ostream& out) {
+    TS::write_staged_stream(opt.pairs, [&](std::ostream& out) {
       out << "dim,birth,death,birth_cell,death_cell,active\n";
       char line[160];
       for(const auto& p : P.pairs()) {
@@ -123,7 +107,7 @@ int run(const TS::Scalar_volume& volume, const Options& opt, nlohmann::json& sum
         points.push_back({p.dimension, P.birth_time(p), P.death_time(p)});
     TS::Diagram_svg_options svg;
     svg.title = "Persistence diagram of " + opt.input;
-    write_output(opt.diagram, [&](std::ostream& out) { TS::write_persistence_diagram_svg(out, points, svg); });
+    TS::write_staged_stream(opt.diagram, [&](std::ostream& out) { TS::write_persistence_diagram_svg(out, points, svg); });
   }
   t_outputs = seconds_since(t0);
 
@@ -192,7 +176,7 @@ int main(int argc, char** argv)
     nlohmann::json summary;
     int rc = volume.dimension == 2 ? run<2>(volume, opt, summary) : run<3>(volume, opt, summary);
     if(!opt.summary.empty())
-      write_output(opt.summary, [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
+      TS::write_staged_stream(opt.summary, [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
     return rc;
   } catch(const TS::Invalid_input& e) {
     std::cerr << e.what() << "\n";

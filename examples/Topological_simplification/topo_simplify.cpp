@@ -620,23 +620,9 @@ Run run_pipeline(const Options& opt, const CLI::App& app, const Say& say)
   return run;
 }
 
-// A text output written by fill(out), staged: complete or not there at all.
-template <class Fill>
-void write_text_output(const std::string& path, Fill&& fill)
-{
-  TS::Staged_file staged(path);
-  std::ofstream out(staged.temporary());
-  if(!out)
-    throw TS::Invalid_input(path + ": cannot open for writing: " + std::strerror(errno));
-  fill(out);
-  out.close();
-  if(!out || !staged.commit())
-    throw TS::Invalid_input(path + ": writing failed: " + std::strerror(errno));
-}
-
 void write_pairs_csv(const std::string& path, const TS::Shape_simplification_result& r)
 {
-  write_text_output(path, [&](std::ostream& out) {
+  TS::write_staged_stream(path, [&](std::ostream& out) {
     out << "dim,birth,death,active\n";
     char line[128];
     for(const auto& p : r.input_pairs) {
@@ -657,7 +643,7 @@ void write_diagram_svg(const std::string& path, const std::string& title, const 
     points.push_back({std::get<0>(p), std::get<1>(p), std::get<2>(p)});
   TS::Diagram_svg_options svg;
   svg.title = title;
-  write_text_output(path, [&](std::ostream& out) { TS::write_persistence_diagram_svg(out, points, svg); });
+  TS::write_staged_stream(path, [&](std::ostream& out) { TS::write_persistence_diagram_svg(out, points, svg); });
 }
 
 // The mesh, the pairs and the diagram; returns the files written (the report comes later).
@@ -773,7 +759,7 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
 
 void write_report(const std::string& path, const json& report)
 {
-  write_text_output(path, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
+  TS::write_staged_stream(path, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
 }
 
 // The closing lines on stderr: Betti numbers, the mesh, the voxels, files.
@@ -794,7 +780,7 @@ void print_summary(const Options& opt, const Run& run, const std::vector<std::st
   if(w.grid != TS::Simplified_voxels::Grid::none)
     std::cerr << "voxels: " << (w.grid == TS::Simplified_voxels::Grid::input ? "input grid" : "DOUBLED grid") << " "
               << w.size[0] << "x" << w.size[1] << "x" << w.size[2] << ", " << w.voxels_cut << " cut, " << w.voxels_filled
-              << " filled, Betti numbers " << b({w.betti[0], w.betti[1], w.betti[2]})
+              << " filled, Betti numbers " << b(w.betti)
               << (w.matches ? ", verified" : ", CHECK FAILED") << "\n";
   if(!written.empty()) {
     std::cerr << "wrote:";

@@ -1,9 +1,9 @@
 // Copyright (c) 2026 The Topological_simplification authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// simplify() of an array of 1 to 3 dimensions: the array is read in place
-// as a 3D volume (a 1D or 2D array is one row or one slice of it), its
-// shape gets the filtration topo_simplify would give it, and
+// simplify() of an array of 1 to 4 dimensions: the array is read in place
+// as a 3D volume (a 1D or 2D array is one row or one slice of it) or a 4D
+// one, its shape gets the filtration topo_simplify would give it, and
 // simplify_volume() runs with the GIL released. The simplified mask, the
 // changes and the mesh go back as numpy arrays that own the C++ buffers.
 
@@ -50,18 +50,19 @@ std::vector<std::uint8_t> protected_voxels(const py::object& protect, const py::
   for(py::ssize_t k = 0; k < a.ndim(); ++k)
     if(p.shape(k) != a.shape(k))
       throw TS::Invalid_input("protect: an array of the shape of a is needed");
-  const TS::Volume_view v = view_of(p, "protect", 3, true);
+  const TS::Volume_view v = view_of(p, "protect", 4, p.ndim() < 4);
   std::vector<std::uint8_t> out;
   out.reserve(std::size_t(v.number_of_samples()));
   v.for_each_value([&](const std::array<std::uint64_t, 4>&, double x) { out.push_back(x != 0 ? 1 : 0); });
   return out;
 }
 
-// The array's view, 3D (a 1D or 2D array as one row or slice), in its frame.
+// The array's view, 3D (a 1D or 2D array as one row or slice) or 4D, in its
+// frame.
 TS::Volume_view volume_view_of(const py::array& a, const py::object& spacing, const py::object& origin,
                                const py::object& direction)
 {
-  TS::Volume_view view = view_of(a, "a", 3, true, spacing, origin);
+  TS::Volume_view view = view_of(a, "a", 4, a.ndim() < 4, spacing, origin);
   if(!direction.is_none()) {
     if(a.ndim() != 3)
       throw TS::Invalid_input("direction: for a 3D array only");
@@ -81,9 +82,11 @@ std::function<double(const TS::Candidate<std::uint64_t>&)> python_measure(const 
                                                                           bool cubes)
 {
   PyObject* callable = measure.ptr();
-  // The padded grid of simplify_volume(): vertices size + 2 (samples) or + 3 (corners) per axis.
-  std::array<std::uint64_t, 3> k;
-  for(std::size_t a = 0; a < 3; ++a)
+  // The padded grid of simplify_volume(): vertices size + 2 (samples) or + 3 (corners) per
+  // axis, of the view's 3 or 4 axes.
+  const std::size_t axes = view.dimension == 4 ? 4 : 3;
+  std::array<std::uint64_t, 4> k{{1, 1, 1, 1}};
+  for(std::size_t a = 0; a < axes; ++a)
     k[a] = 2 * (view.size[a] + (cubes ? 3 : 2)) - 1;
   const double first = cubes ? 3 : 2; // the Khalimsky coordinate of sample 0
   return [callable, k, first, ndim](const TS::Candidate<std::uint64_t>& c) {
@@ -92,7 +95,9 @@ std::function<double(const TS::Candidate<std::uint64_t>&)> python_measure(const 
       std::vector<double> at;
       at.reserve(c.size() * std::size_t(ndim));
       for(std::uint64_t cell : c) {
-        const std::uint64_t x[3] = {cell % k[0], (cell / k[0]) % k[1], cell / (k[0] * k[1])};
+        std::uint64_t x[4];
+        for(std::size_t a = 0; a < 4; ++a, cell /= k[a - 1])
+          x[a] = cell % k[a];
         for(int axis = ndim - 1; axis >= 0; --axis)
           at.push_back((double(x[axis]) - first) / 2);
       }
@@ -130,9 +135,9 @@ Volume_run run_simplify_volume(const TS::Volume_view& view, int ndim, const TS::
     own.dimension = ndim;
     run.choice = TS::choose_shape_filtration(own, given, level_set_given, asked);
     if(run.choice.distance) {
-      const TS::Scalar_volume distance = TS::mask_distance_field(own, run.choice.level_set);
-      TS::Volume_view field = distance.view();
-      field.dimension = 3;
+      const std::vector<double> distance = TS::internal::mask_distance_values(own, run.choice.level_set);
+      TS::Volume_view field = TS::Volume_view::of(distance.data(), view.size, view.dimension);
+      static_cast<TS::Grid_frame&>(field) = view;
       run.result = TS::simplify_volume(field, TS::Level_set{0, TS::Inside::below, given.connectivity}, o);
     } else {
       run.result = TS::simplify_volume(view, run.choice.level_set, o);
@@ -177,7 +182,7 @@ py::dict outputs_of(Volume_run& run, int ndim, bool with_mesh, const nlohmann::j
   py::dict out;
   const bool input_grid = w.grid == TS::Simplified_voxels::Grid::input;
   out["volume_grid"] = input_grid ? "input" : "doubled";
-  const int out_ndim = input_grid ? ndim : 3; // the doubled grid may hold the padding's slices
+  const int out_ndim = input_grid || ndim == 4 ? ndim : 3; // a doubled 1D or 2D grid may hold the padding's slices
   out["volume"] = numpy_of(std::move(w.inside), w.size, out_ndim);
   out["changes"] = numpy_of(std::move(w.changes), w.size, out_ndim);
   std::vector<std::size_t> b_in = r.input_betti, b_out = r.betti;

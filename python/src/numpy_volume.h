@@ -63,6 +63,8 @@ inline std::array<double, 3> reversed_axes(const py::object& given, int ndim, do
   std::array<double, 3> out{{fill, fill, fill}};
   if(given.is_none())
     return out;
+  if(ndim > 3) // a Volume_view's frame has 3 axes
+    throw TS::Invalid_input(arg + ": for arrays of 1 to 3 axes (a 4D array's samples are a unit apart)");
   const std::vector<double> v = given.cast<std::vector<double>>();
   if(int(v.size()) != ndim)
     throw TS::Invalid_input(arg + ": " + std::to_string(v.size()) + " values for an array of " + std::to_string(ndim) +
@@ -135,8 +137,8 @@ inline py::array_t<double> direction_as_numpy(const std::array<double, 9>& d)
 // A C++ vector handed to numpy without a copy: numpy's shape is the view's
 // sizes reversed (its first `ndim` axes), so the vector's x-fastest order is
 // numpy's C order.
-template <class T>
-py::array_t<T> numpy_of(std::vector<T>&& values, const std::array<std::uint64_t, 3>& size, int ndim)
+template <class T, std::size_t N>
+py::array_t<T> numpy_of(std::vector<T>&& values, const std::array<std::uint64_t, N>& size, int ndim)
 {
   auto* owned = new std::vector<T>(std::move(values));
   py::capsule owner(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });

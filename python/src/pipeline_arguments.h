@@ -13,6 +13,7 @@
 
 #include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -30,7 +31,7 @@ inline TS::Target target_of(const std::string& kind, const std::vector<double>& 
     if(int(values.size()) != ndim)
       throw TS::Invalid_input("target: " + std::to_string(values.size()) + " Betti numbers for an array of " +
                               std::to_string(ndim) + " dimensions (b0 to b" + std::to_string(ndim - 1) + " are needed)");
-    std::vector<std::size_t> b(3, 0);
+    std::vector<std::size_t> b(std::max<std::size_t>(3, values.size()), 0); // 1D and 2D run in 3D
     for(std::size_t k = 0; k < values.size(); ++k) {
       if(!(values[k] >= 0) || values[k] != std::floor(values[k]) || values[k] > 1e15)
         throw TS::Invalid_input("target: b" + std::to_string(k) + " is not a whole number >= 0");

@@ -21,8 +21,10 @@ def test_nan_empty_and_dimensions():
         ts.persistence(np.zeros((2,) * 5))
     with pytest.raises(ValueError, match="1 to 4 dimensions"):
         ts.betti_numbers(np.float64(3))
-    with pytest.raises(ValueError, match="1 to 3 dimensions"):
-        ts.simplify(np.zeros((3, 3, 3, 3)), target=(1, 0, 0, 0))
+    with pytest.raises(ValueError, match="1 to 4 dimensions"):
+        ts.simplify(np.zeros((3,) * 5), target=(1, 0, 0, 0, 0))
+    with pytest.raises(ValueError, match="spacing: for arrays of 1 to 3 axes"):
+        ts.simplify(np.zeros((3, 3, 3, 3)), target=(1, 0, 0, 0), spacing=(1, 1, 1, 1))
 
 
 def test_bad_arguments():

@@ -51,6 +51,77 @@ def test_2d_and_1d(seed):
         r.mesh()
 
 
+@pytest.mark.parametrize("connectivity", [6, 26, 8, 80])
+@pytest.mark.parametrize("seed", [6, 7])
+def test_4d_targets_reached_and_masks_exact(connectivity, seed):
+    # A 3D shape over time, simplified in 4D: b0 to b3 counted by GUDHI on the result.
+    a = smooth_field((9, 10, 8, 7), seed, 1.0)
+    oracle = 6 if connectivity in (6, 8) else 26
+    before = ts.betti_numbers(a, connectivity=connectivity)
+    assert before == mask_betti(a < 0, oracle) and before != (1, 0, 0, 0)
+    for target in [(1, 0, 0, 0), (1, 1, 0, 0)]:
+        r = ts.simplify(a, target=target, connectivity=connectivity)
+        assert r.maximal and r.betti_out == target and r.betti_in == before
+        assert r.report["success"], r.report["failures"]
+        assert r.volume.shape == a.shape and r.volume.dtype == np.uint8 and r.volume_grid == "input"
+        assert mask_betti(r.volume, oracle) == target
+        inside = a < 0
+        assert np.array_equal(r.changes == 1, inside & (r.volume == 0))
+        assert np.array_equal(r.changes == 2, ~inside & (r.volume == 1))
+        assert (r.changes != 0).sum() < 0.1 * a.size
+        assert r.report["volume"]["size"] == list(a.shape[::-1])
+    with pytest.raises(ValueError, match="3D arrays only"):
+        r.mesh()
+
+
+def test_4d_mask_void_cut_filled_and_protected():
+    # A hollow 4D box: one component and one 3-dimensional void (b3 = 1), ranked by the
+    # distance filtration. The least change is a tunnel of 2 voxels through the wall (in 4D a
+    # void opens to the outside along a path); filling it is 16 voxels.
+    m = np.zeros((8, 8, 8, 8), dtype=np.uint8)
+    m[1:7, 1:7, 1:7, 1:7] = 1
+    m[3:5, 3:5, 3:5, 3:5] = 0
+    void = np.zeros(m.shape, dtype=bool)
+    void[3:5, 3:5, 3:5, 3:5] = True
+    assert mask_betti(m, 6) == (1, 0, 0, 1) == ts.betti_numbers(m, iso=0.5, inside="above")
+    r = ts.simplify(m, target=(1, 0, 0, 0))
+    assert r.report["filtration"]["kind"] == "signed distance"
+    assert r.betti_in == (1, 0, 0, 1) and r.betti_out == (1, 0, 0, 0) and r.volume_grid == "input"
+    assert mask_betti(r.volume, 6) == (1, 0, 0, 0)
+    assert (r.changes == 1).sum() == 2 and (r.changes == 2).sum() == 0
+    tunnel = np.argwhere(r.changes == 1)
+    assert np.abs(np.diff(tunnel, axis=0)).sum() == 1  # two face-adjacent voxels of the wall
+    # Filling instead: exactly the void's 2^4 voxels.
+    r = ts.simplify(m, target=(1, 0, 0, 0), measure="prefer-fill")
+    assert r.betti_out == (1, 0, 0, 0) and mask_betti(r.volume, 6) == (1, 0, 0, 0)
+    assert np.array_equal(r.changes == 2, void) and (r.changes == 1).sum() == 0
+    # With the wall's outer layer protected (a tunnel must cross it; the fill's cells touch
+    # the void and the inner layer only), the fill is the only way.
+    inner = np.zeros(m.shape, dtype=bool)
+    inner[2:6, 2:6, 2:6, 2:6] = True
+    outer = (m == 1) & ~inner
+    r = ts.simplify(m, target=(1, 0, 0, 0), protect=outer)
+    assert r.betti_out == (1, 0, 0, 0) and mask_betti(r.volume, 6) == (1, 0, 0, 0)
+    assert not r.changes[outer].any() and np.array_equal(r.changes == 2, void)
+
+
+def test_4d_callable_measure_sees_4_columns():
+    a = smooth_field((7, 8, 6, 6), 8, 1.0)
+    seen = []
+
+    def cost(kind, cells, birth, death):
+        assert cells.shape[1] == 4
+        assert (cells >= -0.5).all() and (cells <= np.array(a.shape) - 0.5).all()
+        vertices = cells[(cells == np.round(cells)).all(axis=1)].astype(int)
+        values = a[tuple(vertices.T)]
+        assert (values < 0).all() if kind == "cut" else (values >= 0).all()
+        seen.append(kind)
+        return float(len(cells))
+
+    r = ts.simplify(a, target=(1, 0, 0, 0), measure=cost)
+    assert r.betti_out == (1, 0, 0, 0) and mask_betti(r.volume, 6) == (1, 0, 0, 0) and seen
+
+
 def test_mesh_is_closed_outward_and_in_numpy_order():
     a = smooth_field((20, 24, 28), 9)
     r = ts.simplify(a, target=(1, 0, 0), spacing=(1.0, 2.0, 0.5))

@@ -24,6 +24,8 @@ Conventions, as numpy and scikit-image users expect:
 - A two-valued array (a binary mask) is ranked by the signed distance to its boundary, and
   without ``iso`` its shape is the voxels of its higher value (``filtration='auto'``); an
   array of one value is all shape if the value is not 0, empty if it is 0.
+- Every function takes arrays of 1 to 4 dimensions (``simplify`` too: a 4D array, such as a
+  3D mask over time, is simplified in 4D, with Betti numbers b0 to b3 and no mesh).
 - The GIL is released while the C++ code runs; ``progress`` is called with one line per
   phase, and Ctrl-C stops a run at the next phase with ``KeyboardInterrupt``.
 - Bad input raises ``ValueError`` (``TypeError`` for a wrong type), and what a file or the
@@ -151,7 +153,8 @@ class Result(_Run):
     Attributes:
         volume: the simplified mask, uint8, 1 in the shape; of ``a.shape`` when
             ``volume_grid == 'input'`` (the rule), else on the doubled grid (2n - 1 samples per
-            axis, 3D), the exact fallback the report names.
+            axis; 3D for a 1D to 3D array, 4D for a 4D one), the exact fallback the report
+            names.
         changes: per sample, 0 unchanged, 1 cut (left the shape), 2 filled (joined it).
         betti_in, betti_out: Betti numbers of the input shape and of the result.
         maximal: the target was reached (no pair left that it asks to remove).
@@ -185,11 +188,12 @@ def _target(target, keep_persistence, keep_percent, ndim):
 def simplify(a, target=None, *, keep_persistence=None, keep_percent=None, iso=None, inside=None,
              connectivity=6, measure="time", filtration="auto", protect=None, max_iterations=1000,
              progress=None, spacing=None, origin=None, direction=None, mesh=True):
-    """Simplifies the topology of the shape of a 1D, 2D or 3D array.
+    """Simplifies the topology of the shape of an array of 1 to 4 dimensions.
 
     Args:
         a: the array (any number type, any layout; read in place).
-        target: the Betti numbers to reach, one per axis: ``(b0, b1, b2)`` in 3D.
+        target: the Betti numbers to reach, one per axis: ``(b0, b1, b2)`` in 3D, ``(b0, b1, b2,
+            b3)`` in 4D.
         keep_persistence: instead, keep the features of persistence >= this.
         keep_percent: instead, keep this percentage of the most persistent features.
         iso, inside: the shape, ``{a < iso}`` or ``{a > iso}``; default 0 and 'below', or for a
@@ -205,8 +209,8 @@ def simplify(a, target=None, *, keep_persistence=None, keep_percent=None, iso=No
         protect: an array of ``a.shape``, nonzero where nothing may change.
         max_iterations: of the algorithm.
         progress: called with one line per phase.
-        spacing, origin: per array axis; direction: a 3x3 matrix whose column k is the unit
-            vector of array axis k (3D).
+        spacing, origin: per array axis (1D to 3D; a 4D array's samples are a unit apart);
+            direction: a 3x3 matrix whose column k is the unit vector of array axis k (3D).
         mesh: extract and check the surface (3D).
 
     Returns:
@@ -214,8 +218,6 @@ def simplify(a, target=None, *, keep_persistence=None, keep_percent=None, iso=No
     """
     a = _array(a)
     kind, values = _target(target, keep_persistence, keep_percent, a.ndim)
-    if a.ndim < 1 or a.ndim > 3:
-        raise ValueError(f"a: simplify takes an array of 1 to 3 dimensions ({a.ndim} given)")
     top = _top_cells(connectivity, a.ndim)
     if inside is not None:
         _inside(inside)

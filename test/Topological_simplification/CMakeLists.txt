@@ -31,22 +31,35 @@ set(toposimp_test_sources
 if(TOPOSIMP_HAS_TETGEN)
   list(APPEND toposimp_test_sources test_tetrahedral.cpp) # the tetrahedral mesh route
 endif()
-add_executable(toposimp_tests ${toposimp_test_sources})
-target_link_libraries(toposimp_tests PRIVATE toposimp_catch_main CGAL::Topological_simplification)
-# -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.
-target_compile_options(toposimp_tests PRIVATE -UNDEBUG -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-target_include_directories(toposimp_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+# A test program over `sources`, with the suite's settings: assertions on,
+# warnings, PHAT and GUDHI as oracles, the shared data folder.
+function(toposimp_test_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE toposimp_catch_main CGAL::Topological_simplification)
+  # -Wmaybe-uninitialized fires inside Boost.Graph templates, not in our code.
+  target_compile_options(${name} PRIVATE -UNDEBUG -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(${name} SYSTEM PRIVATE "${PHAT_INCLUDE_DIR}" "${GUDHI_INCLUDE_DIR}")
+  # Tests of the shared data folder (tag [data]) skip at run time when it is absent.
+  target_compile_definitions(${name} PRIVATE TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+endfunction()
+
 # Oracles for the persistence tests: PHAT and GUDHI (header-only, system).
 find_path(PHAT_INCLUDE_DIR phat/boundary_matrix.h REQUIRED)
 find_path(GUDHI_INCLUDE_DIR gudhi/Bitmap_cubical_complex.h REQUIRED)
-target_include_directories(toposimp_tests SYSTEM PRIVATE "${PHAT_INCLUDE_DIR}" "${GUDHI_INCLUDE_DIR}")
-
-# Tests of the shared data folder (tag [data]) skip at run time when it is absent.
-target_compile_definitions(toposimp_tests PRIVATE
-  TOPOSIMP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-
+toposimp_test_program(toposimp_tests ${toposimp_test_sources})
 catch_discover_tests(toposimp_tests TEST_SPEC "~[data]" TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 catch_discover_tests(toposimp_tests TEST_SPEC "[data]" TEST_PREFIX "data: " PROPERTIES LABELS data)
+
+# Without TetGen the mesh route changes (the cubical complex is the default,
+# the tetrahedral one an error), so its tests also form a program of their
+# own: CI's build without TetGen compiles these, the examples and the tool,
+# not the whole suite again.
+if(NOT TOPOSIMP_HAS_TETGEN)
+  toposimp_test_program(toposimp_mesh_route_tests test_mesh_input.cpp test_simplify_mesh.cpp)
+  catch_discover_tests(toposimp_mesh_route_tests TEST_SPEC "~[data]" TEST_PREFIX "mesh route: "
+                       PROPERTIES LABELS mesh_route)
+endif()
 
 # The threaded paths against one thread, in a small program of its own that
 # CI also builds with ThreadSanitizer.
@@ -55,6 +68,13 @@ target_link_libraries(toposimp_thread_check PRIVATE CGAL::Topological_simplifica
 target_compile_options(toposimp_thread_check PRIVATE -UNDEBUG -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 add_test(NAME threads_give_the_same_results COMMAND toposimp_thread_check)
 set_tests_properties(threads_give_the_same_results PROPERTIES LABELS "unit;threads")
+
+# The simple-vertex test of any dimension (the 4D voxel settling's) against
+# the 3D one on all 2^26 neighbourhoods: 23 s in Release, so heavy.
+add_executable(toposimp_simple_vertex_check simple_vertex_check.cpp)
+target_link_libraries(toposimp_simple_vertex_check PRIVATE CGAL::Topological_simplification)
+add_test(NAME simple_vertex_test_equals_the_3d_one_everywhere COMMAND toposimp_simple_vertex_check)
+set_tests_properties(simple_vertex_test_equals_the_3d_one_everywhere PROPERTIES LABELS "unit;heavy")
 
 # The concept check must fail to compile with a message naming what is missing.
 add_test(NAME concept_check_names_missing_requirement

@@ -465,7 +465,7 @@ TEST_CASE("simplify_volume with 26-connectivity: maximal, verified meshes on ran
     opt.target = TS::Target::betti_numbers({1, 0, 0});
     const auto r = TS::simplify_volume(v, ls, opt);
     INFO("case " << s << ": " << r.mesh_report.to_string());
-    REQUIRE(r.grid == std::array<std::uint64_t, 3>{{v.size[0] + 3, v.size[1] + 3, v.size[2] + 3}});
+    REQUIRE(r.grid == std::array<std::uint64_t, 4>{{v.size[0] + 3, v.size[1] + 3, v.size[2] + 3, 1}});
     const auto b = TS::voxel_betti_numbers(v, ls);
     REQUIRE(r.input_betti == std::vector<std::size_t>(b.begin(), b.end()));
     REQUIRE(r.maximal);

@@ -11,6 +11,7 @@
 #include <CGAL/Topological_simplification/shapes/voxel_topology.h>
 
 #include "support/betti_oracles.h"
+#include "support/z2_homology.h"
 
 #include <catch2/catch.hpp>
 
@@ -77,6 +78,7 @@ std::vector<std::uint8_t> random_mask(const Size& n, double p, std::mt19937& rng
 }
 
 std::vector<std::size_t> as_vector(const std::array<std::size_t, 3>& b) { return {b[0], b[1], b[2]}; }
+Size first_three(const std::array<std::uint64_t, 4>& n) { return {{n[0], n[1], n[2]}}; }
 
 } // namespace
 
@@ -173,9 +175,9 @@ TS::Simplified_voxels check_voxels(const TS::Scalar_volume& v, const TS::Level_s
   INFO(w.attempts.back());
   REQUIRE(w.grid != TS::Simplified_voxels::Grid::none);
   CHECK(w.matches);
-  CHECK(as_vector(w.betti) == r.betti);
+  CHECK(w.betti == r.betti);
   const bool cubes = ls.connectivity == TS::Connectivity::twenty_six && w.grid == TS::Simplified_voxels::Grid::input;
-  CHECK(oracle_betti(w.inside, w.size, cubes ? 26 : 6) == r.betti);
+  CHECK(oracle_betti(w.inside, first_three(w.size), cubes ? 26 : 6) == r.betti);
   if(w.grid == TS::Simplified_voxels::Grid::input) {
     std::size_t cut = 0, filled = 0;
     for(std::size_t i = 0; i < w.inside.size(); ++i) {
@@ -339,10 +341,112 @@ TEST_CASE("simplify_volume with protected voxels keeps them", "[voxels][protecte
   INFO(r.reason);
   REQUIRE(r.maximal);
   REQUIRE(r.voxels.matches);
-  CHECK(oracle_betti(r.voxels.inside, r.voxels.size, 6) == std::vector<std::size_t>{1, 0, 0});
+  CHECK(oracle_betti(r.voxels.inside, first_three(r.voxels.size), 6) == std::vector<std::size_t>{1, 0, 0});
   for(std::size_t k = 0; k < v.values.size(); ++k)
     if(opt.protected_voxels[k])
       REQUIRE(r.voxels.changes[k] == 0);
   opt.protected_voxels.assign(3, 1);
   CHECK_THROWS_AS(TS::simplify_volume(v, TS::Level_set{}, opt), TS::Invalid_input);
+}
+
+namespace {
+
+// The 4D oracle: the Z/2 homology of the voxels' complex (a cell is in when
+// all its vertices are, or when a cube on it is), by dense elimination
+// (support/z2_homology.h), on the grid of the voxels (6) or of their
+// corners (26); beyond the border is background.
+std::vector<std::size_t> oracle_betti_4d(const std::vector<std::uint8_t>& in, const std::array<std::uint64_t, 4>& n,
+                                         bool cubes)
+{
+  using K4 = TS::Cubical_complex<4>;
+  const std::uint64_t extra = cubes ? 1 : 0;
+  const K4 K(K4::Coordinates{{n[0] + extra, n[1] + extra, n[2] + extra, n[3] + extra}});
+  const auto voxel = [&](const std::array<std::int64_t, 4>& q) {
+    std::uint64_t v = 0;
+    for(int a = 3; a >= 0; --a) {
+      if(q[std::size_t(a)] < 0 || q[std::size_t(a)] >= std::int64_t(n[std::size_t(a)]))
+        return false;
+      v = v * n[std::size_t(a)] + std::uint64_t(q[std::size_t(a)]);
+    }
+    return in[std::size_t(v)] != 0;
+  };
+  std::vector<std::size_t> b = toposimp_test::z2_betti_numbers(K, [&](std::uint64_t c) {
+    const auto x = K.coordinates(c);
+    bool all = true, some = false;
+    // The vertices of c (6) or the cubes on it (26): per axis, both
+    // neighbours where the coordinate has the other parity.
+    for(unsigned corner = 0; corner < 16; ++corner) {
+      std::array<std::int64_t, 4> q;
+      bool distinct = true;
+      for(std::size_t a = 0; a < 4; ++a) {
+        const bool own = (x[a] & 1) == extra; // c lies on the voxels' parity along a
+        const int side = (corner >> a) & 1;
+        if(own && side)
+          distinct = false;
+        const std::int64_t w = std::int64_t(x[a]) + (own ? 0 : side ? 1 : -1);
+        q[a] = cubes ? (w - 1) / 2 : w / 2;
+      }
+      if(!distinct)
+        continue;
+      const bool v = voxel(q);
+      all = all && v;
+      some = some || v;
+    }
+    return cubes ? some : all;
+  });
+  b.resize(4);
+  return b;
+}
+
+} // namespace
+
+TEST_CASE("simplify_volume on 4D volumes: voxels with b0..b3 of the result, by brute-force homology",
+          "[voxels][4d]")
+{
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::array<std::uint64_t, 4> n{{4, 4, 3, 3}};
+  int on_input_grid = 0, runs = 0;
+  for(int round = 0; round < 6; ++round) {
+    std::vector<double> values(std::size_t(n[0] * n[1] * n[2] * n[3]));
+    for(double& x : values)
+      x = u(rng) + (round % 2 ? 0.3 : -0.3);
+    const TS::Volume_view v = TS::Volume_view::of(values.data(), n, 4);
+    for(const auto connectivity : {TS::Connectivity::six, TS::Connectivity::twenty_six}) {
+      const bool cubes = connectivity == TS::Connectivity::twenty_six;
+      INFO("round " << round << ", connectivity " << (cubes ? 26 : 6));
+      std::vector<std::uint8_t> input(values.size());
+      for(std::size_t k = 0; k < values.size(); ++k)
+        input[k] = values[k] < 0 ? 1 : 0;
+      const std::vector<std::size_t> before = oracle_betti_4d(input, n, cubes);
+      TS::Shape_simplification_options opt;
+      opt.voxels = true;
+      opt.target = TS::Target::betti_numbers({1, 0, 0, 0});
+      const TS::Volume_simplification_result r = TS::simplify_volume(v, TS::Level_set{0, TS::Inside::below, connectivity}, opt);
+      CHECK(r.input_betti == before);
+      REQUIRE(r.maximal);
+      CHECK(r.betti == std::vector<std::size_t>{before[0] > 0 ? 1u : 0u, 0, 0, 0});
+      CHECK_FALSE(r.contoured);
+      const TS::Simplified_voxels& w = r.voxels;
+      INFO(w.attempts.back());
+      REQUIRE(w.dimension == 4);
+      CHECK(w.matches);
+      CHECK(w.betti == r.betti);
+      ++runs;
+      if(w.grid != TS::Simplified_voxels::Grid::input)
+        continue; // the doubled grid is too large for the dense oracle
+      ++on_input_grid;
+      CHECK(w.size == n);
+      CHECK(oracle_betti_4d(w.inside, n, cubes) == r.betti);
+      std::size_t cut = 0, filled = 0;
+      for(std::size_t k = 0; k < input.size(); ++k) {
+        CHECK(int(w.changes[k]) == (w.inside[k] == input[k] ? 0 : w.inside[k] ? 2 : 1));
+        cut += input[k] && !w.inside[k];
+        filled += !input[k] && w.inside[k];
+      }
+      CHECK(cut == w.voxels_cut);
+      CHECK(filled == w.voxels_filled);
+    }
+  }
+  CHECK(on_input_grid >= runs - 2); // the input grid is the rule
 }

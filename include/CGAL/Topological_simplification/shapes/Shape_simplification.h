@@ -181,8 +181,9 @@ struct Shape_simplification_result
 struct Volume_simplification_result : Shape_simplification_result
 {
   /// Vertices per axis of the padded grid: the volume's size + 2 (the
-  /// samples, 6-connectivity) or + 3 (the voxel corners, 26-connectivity).
-  std::array<std::uint64_t, 3> grid{{0, 0, 0}};
+  /// samples, 6-connectivity) or + 3 (the voxel corners, 26-connectivity); 1 beyond the
+  /// volume's dimension.
+  std::array<std::uint64_t, 4> grid{{0, 0, 0, 1}};
   /// The simplified shape as voxels, when `Shape_simplification_options::voxels` asked for it.
   Simplified_voxels voxels;
 

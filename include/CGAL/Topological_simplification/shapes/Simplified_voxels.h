@@ -31,7 +31,8 @@ struct Simplified_voxels
     doubled ///< one voxel per cell of the padded grid's complex, spacing halved (see `origin_offset`)
   };
   Grid grid = Grid::none;                        ///< which grid
-  std::array<std::uint64_t, 3> size{{0, 0, 0}};  ///< voxels per axis
+  int dimension = 3;                             ///< of the grid: 3, or 4 for a 4D volume
+  std::array<std::uint64_t, 4> size{{0, 0, 0, 1}}; ///< voxels per axis (1 beyond `dimension`)
   /// The position of voxel (0,0,0) in input voxel units: 0 on the input grid
   /// and on a doubled grid that holds the input's voxels, -1 when the
   /// doubled grid also holds the padding (a fill went beyond the border).
@@ -53,31 +54,37 @@ struct Simplified_voxels
   /// alone would have broken (or joined) a one-voxel curve or sheet: the
   /// shape runs through them instead (a detour).
   std::size_t voxels_detoured = 0;
-  std::array<std::size_t, 3> betti{{0, 0, 0}};   ///< counted from `inside` (`voxel_betti_numbers()`)
+  /// b0 ... b(dimension - 1), counted from `inside` (`voxel_betti_numbers()` in 3D)
+  std::vector<std::size_t> betti;
   bool matches = false;                          ///< `betti` equals the simplified shape's
   /// The attempts, in order, e.g. "input grid: 12 extra cells", "removed 5 voxels: (1, 1, 0)".
   std::vector<std::string> attempts;
+
+  /// `size[0] * size[1] * size[2] * size[3]`.
+  std::uint64_t number_of_voxels() const { return size[0] * size[1] * size[2] * size[3]; }
 };
 
 namespace internal {
 
 // Sets `changes`, `voxels_cut` and `voxels_filled` of r against the voxels
-// before the run: before(x, y, z) for voxel (x, y, z) of r's grid.
+// before the run: before(x) for voxel x = (x0, x1, x2, x3) of r's grid.
 template <class Before>
 void count_voxel_changes(Simplified_voxels& r, const Before& before)
 {
   r.changes.assign(r.inside.size(), 0);
   r.voxels_cut = r.voxels_filled = 0;
   std::size_t v = 0;
-  for(std::uint64_t z = 0; z < r.size[2]; ++z)
-    for(std::uint64_t y = 0; y < r.size[1]; ++y)
-      for(std::uint64_t x = 0; x < r.size[0]; ++x, ++v) {
-        const bool in_before = before(x, y, z), after = r.inside[v] != 0;
-        if(in_before != after) {
-          r.changes[v] = after ? 2 : 1;
-          ++(after ? r.voxels_filled : r.voxels_cut);
+  std::array<std::uint64_t, 4> x{{0, 0, 0, 0}};
+  for(x[3] = 0; x[3] < r.size[3]; ++x[3])
+    for(x[2] = 0; x[2] < r.size[2]; ++x[2])
+      for(x[1] = 0; x[1] < r.size[1]; ++x[1])
+        for(x[0] = 0; x[0] < r.size[0]; ++x[0], ++v) {
+          const bool in_before = before(static_cast<const std::array<std::uint64_t, 4>&>(x)), after = r.inside[v] != 0;
+          if(in_before != after) {
+            r.changes[v] = after ? 2 : 1;
+            ++(after ? r.voxels_filled : r.voxels_cut);
+          }
         }
-      }
 }
 
 } // namespace internal
@@ -93,9 +100,12 @@ void count_voxel_changes(Simplified_voxels& r, const Before& before)
 inline Scalar_volume simplified_voxel_volume(const Scalar_volume& input, const Simplified_voxels& voxels,
                                              bool changes = false)
 {
+  if(voxels.dimension != 3)
+    throw Invalid_input("simplified_voxel_volume: the voxels are " + std::to_string(voxels.dimension) +
+                        "D, a Scalar_volume is 3D");
   Scalar_volume out;
   out.dimension = 3;
-  out.size = voxels.size;
+  out.size = {{voxels.size[0], voxels.size[1], voxels.size[2]}};
   out.direction = input.direction;
   out.spacing = input.spacing;
   out.origin = input.origin;
@@ -124,7 +134,8 @@ inline Scalar_volume simplified_voxel_volume(const Scalar_volume& input, const S
 /// \throws Invalid_input when `voxels` are not on the grid of `labels`.
 inline Scalar_volume simplified_label_volume(const Scalar_volume& labels, const Simplified_voxels& voxels, double label)
 {
-  if(voxels.grid != Simplified_voxels::Grid::input || voxels.size != labels.size ||
+  if(voxels.grid != Simplified_voxels::Grid::input || voxels.dimension != 3 || voxels.size[0] != labels.size[0] ||
+     voxels.size[1] != labels.size[1] || voxels.size[2] != labels.size[2] ||
      voxels.changes.size() != labels.values.size())
     throw Invalid_input("simplified_label_volume: the voxels are not on the label map's grid");
   Scalar_volume out = labels;

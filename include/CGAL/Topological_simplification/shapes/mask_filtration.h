@@ -78,6 +78,31 @@ inline long long label_of(double x, std::size_t i, const std::string& where)
   return static_cast<long long>(x);
 }
 
+// One byte per sample of the view: 1 where `level_set` selects it.
+inline std::vector<std::uint8_t> selected_voxels(const Volume_view& volume, const Level_set& level_set)
+{
+  std::vector<std::uint8_t> inside;
+  inside.reserve(std::size_t(volume.number_of_samples()));
+  volume.for_each_value([&](const std::array<std::uint64_t, 4>&, double x) { inside.push_back(level_set.contains(x)); });
+  return inside;
+}
+
+// The signed distance of the voxels `mask` picks on a grid of the first D
+// axes of v, with v's spacing (a fourth axis has unit spacing).
+template <std::size_t D, class Mask>
+std::vector<double> distance_values(const Volume_view& v, const Mask& mask, const std::string& where,
+                                    std::size_t threads)
+{
+  std::array<std::size_t, D> size;
+  std::array<double, D> spacing;
+  for(std::size_t a = 0; a < D; ++a) {
+    size[a] = std::size_t(v.size[a]);
+    spacing[a] = a < 3 ? v.spacing[a] : 1.0;
+  }
+  check_distance_grid<D>(where, std::uint64_t(mask.size()), size, spacing);
+  return Signed_distance_transform<D, Mask>(mask, size, spacing, threads)();
+}
+
 // The volume of the signed distance of the voxels that `mask` (a range of
 // bool, x fastest) holds, on the grid and frame of v (1D to 3D), float64.
 template <class Mask>
@@ -88,20 +113,9 @@ Scalar_volume distance_field_of(const Volume_view& v, const Mask& mask, const st
   out.size = {{v.size[0], v.size[1], v.size[2]}};
   static_cast<Grid_frame&>(out) = v;
   out.source_type = "float64";
-  const auto transform = [&](auto dimension) {
-    constexpr std::size_t D = decltype(dimension)::value;
-    std::array<std::size_t, D> size;
-    std::array<double, D> spacing;
-    for(std::size_t a = 0; a < D; ++a) {
-      size[a] = std::size_t(v.size[a]);
-      spacing[a] = v.spacing[a];
-    }
-    check_distance_grid<D>(where, std::uint64_t(mask.size()), size, spacing);
-    return Signed_distance_transform<D, Mask>(mask, size, spacing, threads)();
-  };
-  out.values = v.dimension == 1   ? transform(std::integral_constant<std::size_t, 1>())
-               : v.dimension == 2 ? transform(std::integral_constant<std::size_t, 2>())
-                                  : transform(std::integral_constant<std::size_t, 3>());
+  out.values = v.dimension == 1   ? distance_values<1>(v, mask, where, threads)
+               : v.dimension == 2 ? distance_values<2>(v, mask, where, threads)
+                                  : distance_values<3>(v, mask, where, threads);
   return out;
 }
 
@@ -231,11 +245,31 @@ inline Scalar_volume mask_distance_field(const Volume_view& volume, const Level_
     throw Invalid_input(where + "volume: dimension " + std::to_string(volume.dimension) + ", not 1 to 3");
   if(!std::isfinite(level_set.iso))
     throw Invalid_input(where + "level_set: the iso value is not finite");
-  std::vector<std::uint8_t> inside;
-  inside.reserve(std::size_t(volume.number_of_samples()));
-  volume.for_each_value([&](const std::array<std::uint64_t, 4>&, double x) { inside.push_back(level_set.contains(x)); });
-  return internal::distance_field_of(volume, inside, where, threads);
+  return internal::distance_field_of(volume, internal::selected_voxels(volume, level_set), where, threads);
 }
+
+namespace internal {
+
+// The signed distance of the shape `level_set` selects in a view of 1 to 4
+// axes, axis 0 fastest: mask_distance_field() as values, for the 4D views
+// that a Scalar_volume cannot hold.
+inline std::vector<double> mask_distance_values(const Volume_view& volume, const Level_set& level_set,
+                                                std::size_t threads = 0)
+{
+  const std::string where = "mask_distance_field: ";
+  volume.check(where);
+  if(!std::isfinite(level_set.iso))
+    throw Invalid_input(where + "level_set: the iso value is not finite");
+  const std::vector<std::uint8_t> inside = selected_voxels(volume, level_set);
+  switch(volume.dimension) {
+  case 1: return distance_values<1>(volume, inside, where, threads);
+  case 2: return distance_values<2>(volume, inside, where, threads);
+  case 3: return distance_values<3>(volume, inside, where, threads);
+  default: return distance_values<4>(volume, inside, where, threads);
+  }
+}
+
+} // namespace internal
 
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Which filtration the shape of a volume gets.

@@ -3,12 +3,17 @@
 //
 // The Betti numbers of the voxels a level set selects in a volume, under
 // either connectivity: the voxels of the level set, counted by
-// voxel_topology.h.
+// voxel_topology.h; and of a voxel grid of any dimension (4D grids by
+// persistence of their cubical complex).
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_VOXEL_BETTI_NUMBERS_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_VOXEL_BETTI_NUMBERS_H
 
+#include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
+#include <CGAL/Topological_simplification/filtration/top_cell_filtration.h>
+#include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 #include <CGAL/Topological_simplification/shapes/voxel_topology.h>
@@ -16,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,6 +52,51 @@ inline std::array<std::size_t, 3> voxel_betti_numbers(const Scalar_volume& volum
   }
   return voxel_betti_numbers(inside, volume.size, level_set.connectivity == Connectivity::six ? 6 : 26);
 }
+
+namespace internal {
+
+// b0 ... b(D-1) of the voxels `inside` (1 in) of a grid of `size`, axis 0
+// fastest, beyond the border background: voxels joined through faces
+// (`cubes` false: the full subcomplex of the grid's vertices, 6-connectivity
+// in 3D, 8 in 4D) or as closed cubes (26, 80 in 4D). 3D by
+// voxel_betti_numbers() (Euler characteristic and components); other
+// dimensions by the persistence of the cubical complex of the grid (its
+// vertices or its top cells the voxels), 0 inside and 1 outside.
+template <int D>
+std::vector<std::size_t> voxel_grid_betti_numbers(const std::vector<std::uint8_t>& inside,
+                                                  const std::array<std::uint64_t, std::size_t(D)>& size, bool cubes)
+{
+  if constexpr(D == 3) {
+    const std::array<std::size_t, 3> b = voxel_betti_numbers(inside, size, cubes ? 26 : 6);
+    return {b[0], b[1], b[2]};
+  } else {
+    typename Cubical_complex<D>::Coordinates counts;
+    std::uint64_t cells = 1;
+    for(std::size_t a = 0; a < std::size_t(D); ++a) {
+      counts[a] = size[a] + (cubes ? 1 : 0);
+      cells *= 2 * counts[a] - 1;
+    }
+    const Cubical_complex<D> K(counts);
+    const std::vector<double> values(inside.begin(), inside.end());
+    std::vector<std::size_t> betti;
+    const auto count = [&](auto index) {
+      using Index = decltype(index);
+      const Filtration<Index> F = cubes ? make_top_cell_filtration<Index>(K, values, 0.5, Inside::above)
+                                        : make_lower_star_filtration<Index>(K, values, 0.5, Inside::above);
+      Persistence_options o;
+      o.generators = o.cogenerators = false;
+      betti = Persistence<Cubical_complex<D>, Index>(K, F, o).betti_numbers();
+    };
+    if(cells < std::uint64_t(std::numeric_limits<std::uint32_t>::max()))
+      count(std::uint32_t());
+    else
+      count(std::uint64_t());
+    betti.resize(std::size_t(D)); // b_D of a subcomplex of a box is 0
+    return betti;
+  }
+}
+
+} // namespace internal
 
 } // namespace Topological_simplification
 } // namespace CGAL

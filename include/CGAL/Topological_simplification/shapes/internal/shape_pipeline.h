@@ -125,7 +125,8 @@ void with_index_type(std::uint64_t cells, Run run)
     run(std::uint64_t());
 }
 
-// Steps 1 to 3 and the checks on the 3D complex K with one value per vertex.
+// Steps 1 to 3 and the checks on the complex K with one value per vertex
+// (Step 3 and the checks in 3D only).
 // `contour(filtration, contouring_options, f, result)` extracts the mesh
 // into result.mesh, fills result.contouring and returns the detail of the
 // "contouring" phase; f is value - iso (or iso - value), negative inside.
@@ -179,7 +180,8 @@ private:
       if(p.is_essential() || P.death_time(p) > P.birth_time(p))
         r_.input_pairs.emplace_back(p.dimension, P.birth_time(p), P.death_time(p), P.is_active(p));
     r_.input_betti = P.betti_numbers();
-    r_.input_betti.resize(3);
+    // b0, b1, b2 (b0 to b3 on a 4D grid): b_D of a shape in a box is 0.
+    r_.input_betti.resize(std::size_t(std::max(3, int(K_.dimension()))));
     log_.end_phase("persistence", "Betti numbers " + betti_text(r_.input_betti));
   }
 

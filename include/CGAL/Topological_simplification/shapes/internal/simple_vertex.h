@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Whether a grid vertex is simple in any dimension D (the 4D voxel settling
-// needs it; simple_voxel.h is the 3D table-free test). The voxels X stand
+// needs it; simple_voxel.h is the faster 3D test, used in 3D). The voxels X stand
 // for their full subcomplex of the grid (a cell is in it when all its
 // vertices are). Adding or removing a vertex v changes no Z/2 homology iff
 // the link of v in the full subcomplex of X + {v} is acyclic: that complex
@@ -17,7 +17,10 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SIMPLE_VERTEX_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SIMPLE_VERTEX_H
 
+#include <CGAL/Topological_simplification/shapes/internal/simple_voxel.h>
+
 #include <array>
+#include <bitset>
 #include <cstdint>
 #include <vector>
 
@@ -102,6 +105,41 @@ bool vertex_link_is_acyclic(const In& in)
       return false;
   }
   return true;
+}
+
+constexpr std::size_t power_of_3(int d) { return d == 0 ? 1 : 3 * power_of_3(d - 1); }
+
+// The 3^D voxels around a voxel as bits: offset (d_0, ..., d_{D-1}) in
+// {-1, 0, 1}^D at bit sum (d_a + 1) 3^a (neighbour_bit() in 3D).
+template <int D>
+struct Neighbourhood_bits
+{
+  using type = std::bitset<power_of_3(D)>;
+  static void set(type& bits, std::size_t k) { bits.set(k); }
+};
+template <>
+struct Neighbourhood_bits<3>
+{
+  using type = std::uint32_t;
+  static void set(type& bits, std::size_t k) { bits |= 1u << k; }
+};
+
+// Whether the centre of `bits` is simple (its own bit is ignored): in 3D
+// Bertrand and Malandain's test, elsewhere the link test above (the two
+// agree on all 2^26 neighbourhoods in 3D: simple_vertex_check.cpp).
+template <int D>
+bool is_simple_neighbourhood(const typename Neighbourhood_bits<D>::type& bits)
+{
+  if constexpr(D == 3) {
+    return is_simple_voxel(bits);
+  } else {
+    return vertex_link_is_acyclic<D>([&](const std::array<int, D>& o) {
+      std::size_t k = 0;
+      for(int a = D - 1; a >= 0; --a)
+        k = 3 * k + std::size_t(o[std::size_t(a)] + 1);
+      return bool(bits[k]);
+    });
+  }
 }
 
 } // namespace internal

@@ -25,38 +25,85 @@ namespace CGAL {
 namespace Topological_simplification {
 namespace internal {
 
-// The volume padded by one layer of voxels strictly outside the shape, as
-// double: one pass over the view's samples, in their type.
-inline std::vector<double> padded_values(const Volume_view& v, double iso, Inside inside, std::array<std::uint64_t, 3>& n)
+// The volume (of D = 3 or 4 axes) padded by one layer of voxels strictly
+// outside the shape, as double: one pass over the view's samples, in their
+// type.
+template <std::size_t D>
+std::vector<double> padded_values(const Volume_view& v, double iso, Inside inside, std::array<std::uint64_t, D>& n)
 {
-  for(int a = 0; a < 3; ++a)
-    n[std::size_t(a)] = v.size[std::size_t(a)] + 2;
+  std::uint64_t count = 1;
+  for(std::size_t a = 0; a < D; ++a)
+    count *= n[a] = v.size[a] + 2;
   double lo = iso, hi = iso;
   v.for_each_value([&](const std::array<std::uint64_t, 4>&, double x) {
     lo = std::min(lo, x);
     hi = std::max(hi, x);
   });
   const double outside = inside == Inside::below ? hi + 1 : lo - 1;
-  std::vector<double> out(std::size_t(n[0] * n[1] * n[2]), outside);
+  std::vector<double> out(std::size_t(count), outside);
   v.for_each_value([&](const std::array<std::uint64_t, 4>& at, double x) {
-    out[std::size_t((at[0] + 1) + n[0] * ((at[1] + 1) + n[1] * (at[2] + 1)))] = x;
+    std::uint64_t i = 0;
+    for(std::size_t a = D; a-- > 0;)
+      i = i * n[a] + (at[a] + 1);
+    out[std::size_t(i)] = x;
   });
   return out;
 }
 
-// Vertices per axis of the padded grid.
-inline std::array<std::uint64_t, 3> volume_grid_size(const Volume_view& v, Connectivity connectivity)
+// Vertices per axis of the padded grid of D axes.
+template <std::size_t D = 3>
+std::array<std::uint64_t, D> volume_grid_size(const Volume_view& v, Connectivity connectivity)
 {
   const std::uint64_t extra = connectivity == Connectivity::six ? 2 : 3;
-  return {{v.size[0] + extra, v.size[1] + extra, v.size[2] + extra}};
+  std::array<std::uint64_t, D> n;
+  for(std::size_t a = 0; a < D; ++a)
+    n[a] = v.size[a] + extra;
+  return n;
 }
 
+// Cells of the padded grid of the view's dimension (3, or 4 for a 4D view).
 inline std::uint64_t volume_grid_cells(const Volume_view& v, Connectivity connectivity)
 {
+  const std::array<std::uint64_t, 4> n = volume_grid_size<4>(v, connectivity);
   std::uint64_t cells = 1;
-  for(std::uint64_t n : volume_grid_size(v, connectivity))
-    cells *= 2 * n - 1;
+  for(std::size_t a = 0; a < (v.dimension == 4 ? 4u : 3u); ++a)
+    cells *= 2 * n[a] - 1;
   return cells;
+}
+
+// Calls fn(x) for every x of the box [0, size) of D axes, axis 0 fastest.
+template <std::size_t D, class F>
+void for_each_grid_point(const std::array<std::uint64_t, D>& size, F&& fn)
+{
+  for(std::size_t a = 0; a < D; ++a)
+    if(size[a] == 0)
+      return;
+  std::array<std::uint64_t, D> x{};
+  for(;;) {
+    fn(static_cast<const std::array<std::uint64_t, D>&>(x));
+    std::size_t a = 0;
+    while(a < D && ++x[a] == size[a])
+      x[a++] = 0;
+    if(a == D)
+      return;
+  }
+}
+
+// Calls fn(k, d) for every offset d in {-step, 0, step}^D, axis 0 fastest,
+// k its rank in that order (in 3D with step 1, neighbour_bit(d)).
+template <std::size_t D, class F>
+void for_each_offset(int step, F&& fn)
+{
+  std::size_t count = 1;
+  for(std::size_t a = 0; a < D; ++a)
+    count *= 3;
+  std::array<int, D> d;
+  for(std::size_t k = 0; k < count; ++k) {
+    std::size_t q = k;
+    for(std::size_t a = 0; a < D; ++a, q /= 3)
+      d[a] = (int(q % 3) - 1) * step;
+    fn(k, static_cast<const std::array<int, D>&>(d));
+  }
 }
 
 // Calls fn with the Khalimsky coordinates of the voxel cells of cell x in a
@@ -90,23 +137,32 @@ void for_each_voxel_cell_of(const std::array<std::uint64_t, D>& x, const std::ar
 }
 
 // The padded grid and its values: per vertex (six) or per cube (twenty_six).
+template <int D>
 struct Volume_grid
 {
-  Cubical_complex<3> K;
+  Cubical_complex<D> K;
   std::vector<double> values;
 };
 
-inline Volume_grid volume_grid(const Volume_view& v, const Level_set& level_set)
+// The padded grid of a 3D view (in its index frame, for the contouring), or
+// of a 4D one.
+template <int D>
+Volume_grid<D> volume_grid(const Volume_view& v, const Level_set& level_set)
 {
-  std::array<std::uint64_t, 3> voxels;
+  std::array<std::uint64_t, std::size_t(D)> voxels;
   std::vector<double> values = padded_values(v, level_set.iso, level_set.inside, voxels);
-  // The first vertex is one spacing before the first sample point (a padding
-  // voxel), or half a spacing before the padding voxel's centre.
-  const double back = level_set.connectivity == Connectivity::six ? 1.0 : 1.5;
-  const Cubical_complex<3> K(volume_grid_size(v, level_set.connectivity), v.spacing,
-                             {v.origin[0] - back * v.spacing[0], v.origin[1] - back * v.spacing[1],
-                              v.origin[2] - back * v.spacing[2]});
-  return Volume_grid{K, std::move(values)};
+  const auto counts = volume_grid_size<std::size_t(D)>(v, level_set.connectivity);
+  if constexpr(D == 3) {
+    // The first vertex is one spacing before the first sample point (a
+    // padding voxel), or half a spacing before the padding voxel's centre.
+    const double back = level_set.connectivity == Connectivity::six ? 1.0 : 1.5;
+    const Cubical_complex<3> K(counts, v.spacing,
+                               {v.origin[0] - back * v.spacing[0], v.origin[1] - back * v.spacing[1],
+                                v.origin[2] - back * v.spacing[2]});
+    return Volume_grid<3>{K, std::move(values)};
+  } else {
+    return Volume_grid<D>{Cubical_complex<D>(counts), std::move(values)};
+  }
 }
 
 // For 26-connectivity, the values that the contouring interpolates at the

@@ -43,9 +43,10 @@
 #include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
 #include <CGAL/Topological_simplification/shapes/Simplified_voxels.h>
 #include <CGAL/Topological_simplification/shapes/internal/flat_hash_map.h>
-#include <CGAL/Topological_simplification/shapes/internal/simple_voxel.h>
+#include <CGAL/Topological_simplification/shapes/internal/simple_vertex.h>
+#include <CGAL/Topological_simplification/shapes/internal/shape_pipeline.h>
 #include <CGAL/Topological_simplification/shapes/internal/volume_grid.h>
-#include <CGAL/Topological_simplification/shapes/voxel_topology.h>
+#include <CGAL/Topological_simplification/shapes/voxel_betti_numbers.h>
 #include <CGAL/Topological_simplification/simplification/Simplification_result.h>
 
 #include <algorithm>
@@ -61,23 +62,27 @@ namespace Topological_simplification {
 namespace internal {
 
 // Steps 1 to 3 (see the top of this file) on the padded grid K of
-// volume_grid(): padded voxel (x, y, z), with the value `values[x + X * (y
-// + Y * z)]`, is the cell at Khalimsky coordinates 2 (x, y, z) (6) or 2 (x,
-// y, z) + 1 (26); input voxel (i, j, k) is padded voxel (i+1, j+1, k+1).
-template <class Index>
+// dimension D (3 from volume_grid(), or 4): padded voxel x (D coordinates),
+// with the value `values[x_0 + X_0 * (x_1 + X_1 * ...)]`, is the cell at
+// Khalimsky coordinates 2 x (6) or 2 x + 1 (26); input voxel i is padded
+// voxel i + 1.
+template <int D, class Index>
 class Voxels_of_shape
 {
+  using Coordinates = std::array<std::uint64_t, std::size_t(D)>;
+  using Bits = Neighbourhood_bits<D>;
+
 public:
-  Voxels_of_shape(const Cubical_complex<3>& K, const std::vector<double>& values, const Level_set& level_set,
+  Voxels_of_shape(const Cubical_complex<D>& K, const std::vector<double>& values, const Level_set& level_set,
                   const Simplification_result<Index>& s, const std::vector<std::size_t>& betti,
                   const std::vector<std::uint8_t>& protected_voxels)
     : K_(K), values_(values), level_set_(level_set), s_(s), G_(s.filtration), betti_(betti),
       protected_voxels_(protected_voxels), odd_(level_set.connectivity == Connectivity::twenty_six ? 1 : 0)
   {
     const auto& nv = K.vertex_counts();
-    for(int a = 0; a < 3; ++a) {
-      padded_[std::size_t(a)] = nv[std::size_t(a)] - odd_;
-      n_[std::size_t(a)] = padded_[std::size_t(a)] - 2;
+    for(std::size_t a = 0; a < std::size_t(D); ++a) {
+      padded_[a] = nv[a] - odd_;
+      n_[a] = padded_[a] - 2;
     }
   }
 
@@ -130,34 +135,39 @@ public:
 
 private:
   static constexpr std::size_t no_voxel = std::numeric_limits<std::size_t>::max();
+  static constexpr int block_bits = 64 / D; // per axis in block_of()
 
   // f (value - iso, or iso - value) of voxel cell c: negative inside.
   double f(std::uint64_t c) const
   {
     const auto x = K_.coordinates(c);
-    const double value = values_[std::size_t((x[0] - odd_) / 2 +
-                                             padded_[0] * ((x[1] - odd_) / 2 + padded_[1] * ((x[2] - odd_) / 2)))];
-    return level_set_.signed_value(value);
+    std::uint64_t i = 0;
+    for(std::size_t a = std::size_t(D); a-- > 0;)
+      i = i * padded_[a] + (x[a] - odd_) / 2;
+    return level_set_.signed_value(values_[std::size_t(i)]);
   }
   bool in_result(std::uint64_t c) const { return G_.is_negative(std::size_t(c)); }
 
-  // The cell of input voxel (i, j, k), and the input voxel (index into
+  // The cell of input voxel i, and the input voxel (index into
   // Simplified_voxels::inside) of voxel cell c, or no_voxel for the padding.
-  std::uint64_t voxel_cell(std::uint64_t i, std::uint64_t j, std::uint64_t k) const
+  std::uint64_t voxel_cell(const Coordinates& i) const
   {
-    return K_.cell({{2 * (i + 1) + odd_, 2 * (j + 1) + odd_, 2 * (k + 1) + odd_}});
+    Coordinates x;
+    for(std::size_t a = 0; a < std::size_t(D); ++a)
+      x[a] = 2 * (i[a] + 1) + odd_;
+    return K_.cell(x);
   }
   std::size_t input_voxel(std::uint64_t c) const
   {
     const auto x = K_.coordinates(c);
-    std::array<std::uint64_t, 3> q;
-    for(std::size_t a = 0; a < 3; ++a) {
-      q[a] = (x[a] - odd_) / 2;
-      if(q[a] < 1 || q[a] > n_[a])
+    std::uint64_t v = 0;
+    for(std::size_t a = std::size_t(D); a-- > 0;) {
+      const std::uint64_t q = (x[a] - odd_) / 2;
+      if(q < 1 || q > n_[a])
         return no_voxel;
-      --q[a];
+      v = v * n_[a] + (q - 1);
     }
-    return std::size_t(q[0] + n_[0] * (q[1] + n_[1] * q[2]));
+    return std::size_t(v);
   }
   bool voxel_inside(std::uint64_t c, const Simplified_voxels& r) const
   {
@@ -171,8 +181,7 @@ private:
   template <class F>
   void for_each_voxel_of(std::uint64_t c, F&& fn) const
   {
-    for_each_voxel_cell_of(K_.coordinates(c), K_.khalimsky_sizes(), odd_,
-                           [&](const std::array<std::uint64_t, 3>& w) { fn(K_.cell(w)); });
+    for_each_voxel_cell_of(K_.coordinates(c), K_.khalimsky_sizes(), odd_, [&](const Coordinates& w) { fn(K_.cell(w)); });
   }
 
   // Whether the voxels `in` holds stand for cell c: all its vertices (6),
@@ -193,33 +202,41 @@ private:
     return implied_by(c, [&](std::uint64_t v) { return voxel_inside(v, r); });
   }
 
-  // A padding voxel in S' (the shape reached beyond the volume's border).
+  // A padding voxel in S' (the shape reached beyond the volume's border):
+  // every row along axis 0 on the border of the other axes, the two ends of
+  // the others.
   bool touches_padding() const
   {
-    const auto& p = padded_;
-    for(std::uint64_t k = 0; k < p[2]; ++k)
-      for(std::uint64_t j = 0; j < p[1]; ++j) {
-        const bool side = j == 0 || k == 0 || j + 1 == p[1] || k + 1 == p[2];
-        const std::uint64_t step = side ? 1 : p[0] - 1; // inner rows: their two ends only
-        for(std::uint64_t i = 0; i < p[0]; i += step)
-          if(in_result(K_.cell({{2 * i + odd_, 2 * j + odd_, 2 * k + odd_}})))
-            return true;
+    Coordinates rows = padded_;
+    rows[0] = 1;
+    bool found = false;
+    for_each_grid_point(rows, [&](const Coordinates& row) {
+      bool side = false;
+      for(std::size_t a = 1; a < std::size_t(D); ++a)
+        side = side || row[a] == 0 || row[a] + 1 == padded_[a];
+      const std::uint64_t step = side ? 1 : padded_[0] - 1;
+      Coordinates x;
+      for(std::size_t a = 1; a < std::size_t(D); ++a)
+        x[a] = 2 * row[a] + odd_;
+      for(std::uint64_t i = 0; i < padded_[0] && !found; i += step) {
+        x[0] = 2 * i + odd_;
+        found = in_result(K_.cell(x));
       }
-    return false;
+    });
+    return found;
   }
 
   // Step 1: the voxels whose cell is in S'.
   void input_grid(Simplified_voxels& r) const
   {
     r.grid = Simplified_voxels::Grid::input;
-    r.size = n_;
+    r.dimension = D;
+    for(std::size_t a = 0; a < 4; ++a)
+      r.size[a] = a < std::size_t(D) ? n_[a] : 1;
     r.origin_offset = 0;
-    r.inside.assign(std::size_t(n_[0] * n_[1] * n_[2]), 0);
-    std::size_t v = 0;
-    for(std::uint64_t k = 0; k < n_[2]; ++k)
-      for(std::uint64_t j = 0; j < n_[1]; ++j)
-        for(std::uint64_t i = 0; i < n_[0]; ++i, ++v)
-          r.inside[v] = in_result(voxel_cell(i, j, k)) ? 1 : 0;
+    r.inside.clear();
+    r.inside.reserve(std::size_t(r.number_of_voxels()));
+    for_each_grid_point(n_, [&](const Coordinates& i) { r.inside.push_back(in_result(voxel_cell(i)) ? 1 : 0); });
   }
 
   // The cells where S' and what the voxels stand for differ (see the top of
@@ -228,13 +245,13 @@ private:
   {
     const auto& thin = odd_ ? s_.filled_cells : s_.cut_cells;    // changed cells the voxels may contradict
     const auto& voxels = odd_ ? s_.cut_cells : s_.filled_cells;  // changed voxels, whose cells may then differ
-    const int voxel_dimension = odd_ ? 3 : 0;
+    const int voxel_dimension = odd_ ? D : 0;
     std::vector<std::uint64_t> candidates;
     for(const auto& c : thin)
       candidates.push_back(std::uint64_t(c.cell));
     for(const auto& c : voxels)
       if(K_.cell_dimension(std::uint64_t(c.cell)) == voxel_dimension)
-        for_each_around(std::uint64_t(c.cell), [&](int, int, int, std::uint64_t d) { candidates.push_back(d); });
+        for_each_around(std::uint64_t(c.cell), [&](std::size_t, std::uint64_t d) { candidates.push_back(d); });
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     std::vector<std::pair<int, std::uint64_t>> extra;
@@ -248,24 +265,25 @@ private:
     return out;
   }
 
-  // f(dx, dy, dz, cell) for the cells at Khalimsky offsets in {-1, 0, 1}^3
-  // from c that are in the grid: around a voxel cell, the cells its change
-  // affects (the cells on a vertex, the faces of a cube).
+  // f(k, cell) for the cells at Khalimsky offsets in {-1, 0, 1}^D from c
+  // that are in the grid, k the offset's neighbourhood bit: around a voxel
+  // cell, the cells its change affects (the cells on a vertex, the faces of
+  // a cube).
   template <class F>
   void for_each_around(std::uint64_t c, F&& f) const
   {
     const auto x = K_.coordinates(c);
     const auto& m = K_.khalimsky_sizes();
-    for(int dz = -1; dz <= 1; ++dz)
-      for(int dy = -1; dy <= 1; ++dy)
-        for(int dx = -1; dx <= 1; ++dx) {
-          const std::int64_t y[3] = {std::int64_t(x[0]) + dx, std::int64_t(x[1]) + dy, std::int64_t(x[2]) + dz};
-          bool in = true;
-          for(int a = 0; a < 3; ++a)
-            in = in && y[a] >= 0 && y[a] < std::int64_t(m[std::size_t(a)]);
-          if(in)
-            f(dx, dy, dz, K_.cell({{std::uint64_t(y[0]), std::uint64_t(y[1]), std::uint64_t(y[2])}}));
-        }
+    for_each_offset<std::size_t(D)>(1, [&](std::size_t k, const std::array<int, std::size_t(D)>& d) {
+      Coordinates y;
+      for(std::size_t a = 0; a < std::size_t(D); ++a) {
+        const std::int64_t t = std::int64_t(x[a]) + d[a];
+        if(t < 0 || t >= std::int64_t(m[a]))
+          return;
+        y[a] = std::uint64_t(t);
+      }
+      f(k, K_.cell(y));
+    });
   }
 
   // Membership of cell c in the doubled voxels being settled.
@@ -275,16 +293,17 @@ private:
     return v ? *v != 0 : in_result(c);
   }
 
-  // The 3x3x3 doubled voxels around cell c (beyond the grid: background).
-  std::uint32_t neighbourhood(std::uint64_t c) const
+  // The 3^D doubled voxels around cell c (beyond the grid: background).
+  typename Bits::type neighbourhood(std::uint64_t c) const
   {
-    std::uint32_t bits = 0;
-    for_each_around(c, [&](int dx, int dy, int dz, std::uint64_t d) {
+    typename Bits::type bits{};
+    for_each_around(c, [&](std::size_t k, std::uint64_t d) {
       if(in_doubled(d))
-        bits |= 1u << neighbour_bit(dx, dy, dz);
+        Bits::set(bits, k);
     });
     return bits;
   }
+  bool is_simple(std::uint64_t c) const { return is_simple_neighbourhood<D>(neighbourhood(c)); }
 
   // Sets the doubled voxel c, noting its old state in the journal.
   void set_doubled(std::uint64_t c, bool in)
@@ -307,7 +326,7 @@ private:
     for(bool progress = true; !cells.empty() && progress;) {
       progress = false;
       for(std::size_t i = 0; i < cells.size();) {
-        if(is_simple_voxel(neighbourhood(cells[i]))) {
+        if(is_simple(cells[i])) {
           set_doubled(cells[i], in);
           cells[i] = cells.back();
           cells.pop_back();
@@ -336,7 +355,7 @@ private:
     const std::size_t i = input_voxel(v);
     r.inside[i] = state;
     std::vector<std::uint64_t> cells;
-    for_each_around(v, [&](int, int, int, std::uint64_t c) {
+    for_each_around(v, [&](std::size_t, std::uint64_t c) {
       if(in_doubled(c) != implied(c, r))
         cells.push_back(c);
     });
@@ -350,22 +369,23 @@ private:
 
   // Changes voxel cell v to `state` where it cannot as it is (v is on a
   // one-voxel curve or sheet that the change would break or join): voxels
-  // of v's 26-neighbourhood first change the other way, one at a time with
-  // their cells, by simple voxels (those the least changed by it first),
-  // until v can change, so that the curve or sheet then runs through them
-  // instead. All or nothing; the voxels changed beside v are counted.
+  // of v's full neighbourhood (26 in 3D) first change the other way, one at
+  // a time with their cells, by simple voxels (those the least changed by
+  // it first), until v can change, so that the curve or sheet then runs
+  // through them instead. All or nothing; the voxels changed beside v are
+  // counted.
   bool change_with_detour(Simplified_voxels& r, std::uint64_t v, std::uint8_t state)
   {
     std::vector<std::pair<double, std::uint64_t>> beside;
     const auto x = K_.coordinates(v);
-    for(int dz = -2; dz <= 2; dz += 2)
-      for(int dy = -2; dy <= 2; dy += 2)
-        for(int dx = -2; dx <= 2; dx += 2) {
-          // v is an input voxel, so its neighbours are in the padded grid
-          const std::uint64_t w = K_.cell({{x[0] + dx, x[1] + dy, x[2] + dz}});
-          if(w != v && may_change(w) && r.inside[input_voxel(w)] == state)
-            beside.emplace_back(state ? -f(w) : f(w), w);
-        }
+    for_each_offset<std::size_t(D)>(2, [&](std::size_t, const std::array<int, std::size_t(D)>& d) {
+      Coordinates y; // v is an input voxel, so its neighbours are in the padded grid
+      for(std::size_t a = 0; a < std::size_t(D); ++a)
+        y[a] = std::uint64_t(std::int64_t(x[a]) + d[a]);
+      const std::uint64_t w = K_.cell(y);
+      if(w != v && may_change(w) && r.inside[input_voxel(w)] == state)
+        beside.emplace_back(state ? -f(w) : f(w), w);
+    });
     std::sort(beside.begin(), beside.end());
     const std::size_t mark = journal_.size();
     std::vector<std::uint64_t> changed;
@@ -407,14 +427,14 @@ private:
         s = settled;
         continue;
       }
-      if(!is_simple_voxel(neighbourhood(c))) {
+      if(!is_simple(c)) {
         s = not_simple;
         continue;
       }
       overlay_[c] = want ? 1 : 0;
       note_change(c);
       s = settled;
-      for_each_around(c, [&](int, int, int, std::uint64_t d) {
+      for_each_around(c, [&](std::size_t, std::uint64_t d) {
         std::uint8_t* t = state.find(d);
         if(t && *t == not_simple) {
           *t = queued;
@@ -445,11 +465,15 @@ private:
     return out;
   }
 
-  // The block of 4 x 4 x 4 voxels that holds cell c, as one key.
+  // The block of 4^D voxels that holds cell c, as one key (block_bits per
+  // axis).
   std::uint64_t block_of(std::uint64_t c) const
   {
     const auto x = K_.coordinates(c);
-    return (x[0] >> 3) | ((x[1] >> 3) << 21) | ((x[2] >> 3) << 42);
+    std::uint64_t key = 0;
+    for(std::size_t a = 0; a < std::size_t(D); ++a)
+      key |= (x[a] >> 3) << (block_bits * int(a));
+    return key;
   }
   void note_change(std::uint64_t c) { block_change_[block_of(c)] = pass_; }
 
@@ -459,15 +483,15 @@ private:
   bool changed_near(std::uint64_t c, std::uint32_t failed) const
   {
     const std::uint64_t b = block_of(c);
-    for(std::uint64_t dz = 0; dz < 3; ++dz)
-      for(std::uint64_t dy = 0; dy < 3; ++dy)
-        for(std::uint64_t dx = 0; dx < 3; ++dx) {
-          const std::uint64_t key = b + (dx - 1) + ((dy - 1) << 21) + ((dz - 1) << 42); // wraps harmlessly at 0
-          const std::uint32_t* when = block_change_.find(key);
-          if(when && *when >= failed)
-            return true;
-        }
-    return false;
+    bool found = false;
+    for_each_offset<std::size_t(D)>(1, [&](std::size_t, const std::array<int, std::size_t(D)>& d) {
+      std::uint64_t key = b; // wraps harmlessly at 0
+      for(std::size_t a = 0; a < std::size_t(D); ++a)
+        key += std::uint64_t(std::int64_t(d[a])) << (block_bits * int(a));
+      const std::uint32_t* when = block_change_.find(key);
+      found = found || (when && *when >= failed);
+    });
+    return found;
   }
 
   // Changes one voxel of c (with a detour or not) so that c goes; an
@@ -536,15 +560,32 @@ private:
     const auto& m = K_.khalimsky_sizes();
     const std::uint64_t lo = whole ? 0 : 2;
     r.grid = Simplified_voxels::Grid::doubled;
+    r.dimension = D;
     r.origin_offset = (whole ? -1.0 : 0.0) - 0.5 * double(odd_);
-    for(int a = 0; a < 3; ++a)
-      r.size[std::size_t(a)] = whole ? m[std::size_t(a)] : 2 * n_[std::size_t(a)] - 1 + 2 * odd_;
-    r.inside.assign(std::size_t(r.size[0] * r.size[1] * r.size[2]), 0);
-    std::size_t v = 0;
-    for(std::uint64_t z = 0; z < r.size[2]; ++z)
-      for(std::uint64_t y = 0; y < r.size[1]; ++y)
-        for(std::uint64_t x = 0; x < r.size[0]; ++x, ++v)
-          r.inside[v] = in_result(K_.cell({{x + lo, y + lo, z + lo}})) ? 1 : 0;
+    Coordinates size;
+    for(std::size_t a = 0; a < 4; ++a) {
+      r.size[a] = a >= std::size_t(D) ? 1 : whole ? m[a] : 2 * n_[a] - 1 + 2 * odd_;
+      if(a < std::size_t(D))
+        size[a] = r.size[a];
+    }
+    r.inside.clear();
+    r.inside.reserve(std::size_t(r.number_of_voxels()));
+    for_each_grid_point(size, [&](const Coordinates& x) { r.inside.push_back(in_result(K_.cell(shifted(x, lo))) ? 1 : 0); });
+  }
+
+  static Coordinates shifted(const Coordinates& x, std::uint64_t by)
+  {
+    Coordinates y;
+    for(std::size_t a = 0; a < std::size_t(D); ++a)
+      y[a] = x[a] + by;
+    return y;
+  }
+  static Coordinates first_axes(const std::array<std::uint64_t, 4>& x)
+  {
+    Coordinates y;
+    for(std::size_t a = 0; a < std::size_t(D); ++a)
+      y[a] = x[a];
+    return y;
   }
 
   // The changes against the input shape (on the doubled grid, a cell was in
@@ -553,9 +594,9 @@ private:
   {
     const std::uint64_t lo = r.origin_offset < -0.75 ? 0 : 2;
     const auto input_inside = [&](std::uint64_t v) { return f(v) < 0; };
-    count_voxel_changes(r, [&](std::uint64_t x, std::uint64_t y, std::uint64_t z) {
-      return r.grid == Simplified_voxels::Grid::input ? input_inside(voxel_cell(x, y, z))
-                                                      : implied_by(K_.cell({{x + lo, y + lo, z + lo}}), input_inside);
+    count_voxel_changes(r, [&](const std::array<std::uint64_t, 4>& x) {
+      return r.grid == Simplified_voxels::Grid::input ? input_inside(voxel_cell(first_axes(x)))
+                                                      : implied_by(K_.cell(shifted(first_axes(x), lo)), input_inside);
     });
   }
 
@@ -563,17 +604,16 @@ private:
   // input grid, 6 on the doubled one); on a match, records the changes.
   bool accept(Simplified_voxels& r, const std::string& attempt) const
   {
-    const int connectivity = r.grid == Simplified_voxels::Grid::input && odd_ ? 26 : 6;
-    r.betti = voxel_betti_numbers(r.inside, r.size, connectivity);
-    r.matches = betti_.size() == 3 && std::equal(betti_.begin(), betti_.end(), r.betti.begin());
-    r.attempts.push_back(attempt + ": (" + std::to_string(r.betti[0]) + ", " + std::to_string(r.betti[1]) + ", " +
-                         std::to_string(r.betti[2]) + ")" + (r.matches ? "" : ", no match"));
+    const bool cubes = r.grid == Simplified_voxels::Grid::input && odd_;
+    r.betti = voxel_grid_betti_numbers<D>(r.inside, first_axes(r.size), cubes);
+    r.matches = betti_.size() == std::size_t(D) && std::equal(betti_.begin(), betti_.end(), r.betti.begin());
+    r.attempts.push_back(attempt + ": " + betti_text(r.betti) + (r.matches ? "" : ", no match"));
     if(r.matches || r.grid == Simplified_voxels::Grid::doubled)
       record_changes(r);
     return r.matches;
   }
 
-  const Cubical_complex<3>& K_;
+  const Cubical_complex<D>& K_;
   const std::vector<double>& values_;
   const Level_set& level_set_;
   const Simplification_result<Index>& s_;
@@ -581,8 +621,8 @@ private:
   const std::vector<std::size_t>& betti_;
   const std::vector<std::uint8_t>& protected_voxels_; // nonzero: may not change (empty: none)
   const std::uint64_t odd_;                            // 1 with 26-connectivity: the voxels are the cubes
-  std::array<std::uint64_t, 3> padded_;                // padded voxels per axis
-  std::array<std::uint64_t, 3> n_;                     // input voxels per axis
+  Coordinates padded_;                                 // padded voxels per axis
+  Coordinates n_;                                      // input voxels per axis
   bool reaches_padding_ = false;                       // S' has a padding voxel (set by operator())
   std::vector<std::uint8_t> unsettled_;
   std::vector<std::size_t> stuck_; // see stuck_voxels()

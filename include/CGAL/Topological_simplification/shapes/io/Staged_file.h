@@ -11,11 +11,15 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_STAGED_FILE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_IO_STAGED_FILE_H
 
+#include <CGAL/Topological_simplification/exceptions.h>
+
 #include <array>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #if defined(__unix__) || defined(__APPLE__)
@@ -134,6 +138,23 @@ private:
   bool committed_ = false;
   bool direct_ = false; // written in place (not a regular file)
 };
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Writes to `path` what `fill(out)` puts into a `std::ostream` (a report, a CSV, an SVG),
+/// through a `Staged_file`: the target is the old file or the complete new one.
+/// \throws Invalid_input "PATH: cannot open for writing: REASON" or "PATH: writing failed: REASON".
+template <class Fill>
+void write_staged_stream(const std::string& path, Fill&& fill)
+{
+  Staged_file staged(path);
+  std::ofstream out(staged.temporary(), std::ios::binary);
+  if(!out)
+    throw Invalid_input(path + ": cannot open for writing: " + std::strerror(errno));
+  fill(static_cast<std::ostream&>(out));
+  out.close();
+  if(!out || !staged.commit())
+    throw Invalid_input(path + ": writing failed: " + std::strerror(errno));
+}
 
 } // namespace Topological_simplification
 } // namespace CGAL

@@ -72,7 +72,7 @@ inline nlohmann::json mesh_check_json(const Shape_simplification_result& r)
 inline nlohmann::json voxels_json(const Simplified_voxels& w)
 {
   return {{"grid", w.grid == Simplified_voxels::Grid::input ? "input" : "doubled"},
-          {"size", w.size},
+          {"size", std::vector<std::uint64_t>(w.size.begin(), w.size.begin() + w.dimension)},
           {"betti", w.betti},
           {"betti_match_shape", w.matches},
           {"voxels_cut", w.voxels_cut},
