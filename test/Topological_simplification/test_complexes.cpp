@@ -11,7 +11,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <random>
+#include <vector>
 
 namespace TS = CGAL::Topological_simplification;
 using toposimp_test::check_cell_complex_concept;
@@ -202,4 +205,81 @@ TEST_CASE("fast division by run-time divisors is exact", "[complexes]")
       REQUIRE(r == x % d);
     }
   }
+}
+
+namespace {
+
+// Cell arithmetic of a grid with more than 2^32 cells, checked against plain
+// 64-bit division and multiplication, on random cells above 2^32: nothing
+// per cell is allocated, so the grid costs nothing.
+template <int D>
+void check_cells_above_2_to_the_32(const typename TS::Cubical_complex<D>::Coordinates& vertices, std::uint64_t seed)
+{
+  using K = TS::Cubical_complex<D>;
+  const K complex(vertices);
+  std::array<std::uint64_t, D> m, stride, vstride;
+  std::uint64_t cells = 1, points = 1;
+  for(int a = 0; a < D; ++a) {
+    m[a] = 2 * vertices[a] - 1;
+    stride[a] = cells;
+    vstride[a] = points;
+    cells *= m[a];
+    points *= vertices[a];
+  }
+  REQUIRE(cells > (std::uint64_t(1) << 32));
+  CHECK(complex.number_of_cells() == cells);
+  CHECK(complex.number_of_vertices() == points);
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::uint64_t> pick(std::uint64_t(1) << 32, cells - 1);
+  for(int round = 0; round < 20000; ++round) {
+    const std::uint64_t c = pick(rng);
+    std::array<std::uint64_t, D> x;
+    std::uint64_t rest = c;
+    int odd = 0;
+    for(int a = 0; a < D; ++a) {
+      x[a] = rest % m[a];
+      rest /= m[a];
+      odd += int(x[a] & 1);
+    }
+    REQUIRE(complex.coordinates(c) == x);
+    REQUIRE(complex.cell(x) == c);
+    REQUIRE(complex.cell_dimension(c) == odd);
+    std::vector<std::uint64_t> facets, expected;
+    complex.for_each_facet(c, [&](std::uint64_t f) { facets.push_back(f); });
+    for(int a = 0; a < D; ++a)
+      if(x[a] & 1)
+        for(int s : {-1, 1})
+          expected.push_back(c + std::uint64_t(std::int64_t(s)) * stride[a]);
+    REQUIRE(facets == expected);
+    // The vertices: both neighbours along each odd coordinate, in increasing id order.
+    std::vector<std::uint64_t> corners{0};
+    for(int a = 0; a < D; ++a) {
+      std::vector<std::uint64_t> next;
+      for(std::uint64_t v : corners)
+        if(x[a] & 1) {
+          next.push_back(v + (x[a] - 1) / 2 * vstride[a]);
+          next.push_back(v + (x[a] + 1) / 2 * vstride[a]);
+        } else {
+          next.push_back(v + x[a] / 2 * vstride[a]);
+        }
+      corners = next;
+    }
+    std::sort(corners.begin(), corners.end());
+    std::vector<std::uint64_t> seen;
+    complex.for_each_vertex(c, [&](std::uint64_t v) { seen.push_back(v); });
+    REQUIRE(seen == corners);
+    if(odd == 0) {
+      REQUIRE(complex.vertex_cell(complex.cell_vertex(c)) == c);
+      REQUIRE(complex.cell_vertex(c) == corners.front());
+    }
+  }
+}
+
+} // namespace
+
+TEST_CASE("Cubical_complex: cell ids above 2^32 without allocating the grid", "[complexes]")
+{
+  check_cells_above_2_to_the_32<3>({{2050, 2049, 2051}}, 1); // 6.9e10 cells, a 2048^3 volume padded
+  check_cells_above_2_to_the_32<4>({{300, 301, 299, 250}}, 2);
+  check_cells_above_2_to_the_32<2>({{70001, 69999}}, 3);
 }

@@ -257,3 +257,26 @@ TEST_CASE("mask_distance_field and is_two_valued read a view as they read a copy
   const Laid_out<std::uint8_t> three(f, n, {{1, 9, 63}}, 0, 315);
   CHECK_FALSE(TS::is_two_valued(three.view(n), lo, hi));
 }
+
+TEST_CASE("Volume_view: the index type is chosen from the grid size at run time", "[volume_view]")
+{
+  // Only the sizes are read: no samples are needed to choose.
+  const auto index_bits = [](std::array<std::uint64_t, 4> size, int dimension, TS::Connectivity c) {
+    TS::Volume_view v;
+    v.dimension = dimension;
+    v.size = size;
+    int bits = 0;
+    TS::internal::with_index_type(TS::internal::volume_grid_cells(v, c),
+                                  [&](auto index) { bits = int(8 * sizeof(index)); });
+    return bits;
+  };
+  // Cells of the padded grid: (2 (n + 2) - 1)^3 with 6, (2 (n + 3) - 1)^3 with 26; 32-bit
+  // indices up to 2^32 - 2 cells.
+  CHECK(index_bits({{2048, 2048, 2048, 1}}, 3, TS::Connectivity::six) == 64);       // 6.9e10
+  CHECK(index_bits({{811, 811, 811, 1}}, 3, TS::Connectivity::six) == 32);          // 1625^3 = 4.291e9
+  CHECK(index_bits({{812, 811, 811, 1}}, 3, TS::Connectivity::six) == 64);          // 4.296e9
+  CHECK(index_bits({{810, 810, 810, 1}}, 3, TS::Connectivity::twenty_six) == 32);   // 1625^3
+  CHECK(index_bits({{811, 810, 810, 1}}, 3, TS::Connectivity::twenty_six) == 64);   // 1627 * 1625^2
+  CHECK(index_bits({{130, 130, 130, 12}}, 4, TS::Connectivity::six) == 32);         // 263^3 * 27 = 4.9e8
+  CHECK(index_bits({{200, 200, 200, 60}}, 4, TS::Connectivity::six) == 64);         // 403^3 * 123 = 8.1e9
+}
