@@ -96,8 +96,10 @@ std::function<double(const TS::Candidate<std::uint64_t>&)> python_measure(const 
       at.reserve(c.size() * std::size_t(ndim));
       for(std::uint64_t cell : c) {
         std::uint64_t x[4];
-        for(std::size_t a = 0; a < 4; ++a, cell /= k[a - 1])
+        for(std::size_t a = 0; a < 4; ++a) {
           x[a] = cell % k[a];
+          cell /= k[a];
+        }
         for(int axis = ndim - 1; axis >= 0; --axis)
           at.push_back((double(x[axis]) - first) / 2);
       }
@@ -114,6 +116,13 @@ std::function<double(const TS::Candidate<std::uint64_t>&)> python_measure(const 
       throw Python_error_pending{};
     }
   };
+}
+
+// simplify_volume() of a 3D or 4D view.
+TS::Volume_simplification_result simplify_volume_of(const TS::Volume_view& view, const TS::Level_set& level_set,
+                                                    const TS::Shape_simplification_options& o)
+{
+  return view.dimension == 4 ? TS::simplify_volume<4>(view, level_set, o) : TS::simplify_volume(view, level_set, o);
 }
 
 struct Volume_run
@@ -138,9 +147,9 @@ Volume_run run_simplify_volume(const TS::Volume_view& view, int ndim, const TS::
       const std::vector<double> distance = TS::internal::mask_distance_values(own, run.choice.level_set);
       TS::Volume_view field = TS::Volume_view::of(distance.data(), view.size, view.dimension);
       static_cast<TS::Grid_frame&>(field) = view;
-      run.result = TS::simplify_volume(field, TS::Level_set{0, TS::Inside::below, given.connectivity}, o);
+      run.result = simplify_volume_of(field, TS::Level_set{0, TS::Inside::below, given.connectivity}, o);
     } else {
-      run.result = TS::simplify_volume(view, run.choice.level_set, o);
+      run.result = simplify_volume_of(view, run.choice.level_set, o);
     }
   } catch(const Python_error_pending&) {
     throw py::error_already_set();

@@ -422,7 +422,10 @@ TEST_CASE("simplify_volume on 4D volumes: voxels with b0..b3 of the result, by b
       TS::Shape_simplification_options opt;
       opt.voxels = true;
       opt.target = TS::Target::betti_numbers({1, 0, 0, 0});
-      const TS::Volume_simplification_result r = TS::simplify_volume(v, TS::Level_set{0, TS::Inside::below, connectivity}, opt);
+      const TS::Level_set level_set{0, TS::Inside::below, connectivity};
+      const TS::Volume_simplification_result r = TS::simplify_volume<4>(v, level_set, opt);
+      if(round == 0) // a 4D view is not for the 3D pipeline, which says where it goes
+        CHECK_THROWS_WITH(TS::simplify_volume(v, level_set, opt), Catch::Contains("simplify_volume<4>()"));
       CHECK(r.input_betti == before);
       REQUIRE(r.maximal);
       CHECK(r.betti == std::vector<std::size_t>{before[0] > 0 ? 1u : 0u, 0, 0, 0});

@@ -178,7 +178,7 @@ TEST_CASE("Volume_view: check() names what is wrong", "[view]")
   CHECK_THROWS_WITH(bad.check("t: "), Contains("more than 2^62"));
   // simplify_volume refuses what is not a 3D view, and NaN samples.
   CHECK_THROWS_WITH(TS::simplify_volume(TS::Volume_view::of(x, std::array<std::uint64_t, 2>{{2, 4}}), TS::Level_set{}),
-                    Contains("simplify_volume: a 3D or 4D volume is needed (this one is 2D)"));
+                    Contains("simplify_volume: a 3D volume is needed (this one is 2D)"));
   const double with_nan[8] = {0, 1, 2, std::nan(""), 4, 5, 6, 7};
   CHECK_THROWS_AS(TS::simplify_volume(TS::Volume_view::of(with_nan, Size{{2, 2, 2}}), TS::Level_set{}),
                   TS::Invalid_input);

@@ -260,7 +260,7 @@ Volume_simplification_result run_simplify_volume(const Volume_view& volume, cons
 
 /// \ingroup PkgTopologicalSimplificationShapes
 /// Simplifies the topology of the shape `level_set` selects in `volume`
-/// (3D, or 4D: see below): Step 1 pads the volume with one layer of outside voxels and builds
+/// (3D, or 4D with `D` = 4: see below): Step 1 pads the volume with one layer of outside voxels and builds
 /// the filtration of `value - iso` (or `iso - value`): with
 /// `Connectivity::six` the lower-star one on the grid of the samples, with
 /// `Connectivity::twenty_six` the top-cell one on the grid of the voxel
@@ -271,32 +271,37 @@ Volume_simplification_result run_simplify_volume(const Volume_view& volume, cons
 /// (`check_mesh()`) and given in the volume's world frame (`origin`,
 /// `spacing` and `direction`).
 ///
-/// A 4D view gets Steps 1 and 2 on the 4D grid (`Connectivity::six` joins samples through
-/// faces, 8 neighbours; `twenty_six` makes each sample a closed 4-cube, 80 neighbours) and
-/// the voxels (`options.voxels`), Betti numbers b0 to b3; no mesh (`options.contour` is
-/// ignored) and no frame (the result's voxels are on the view's grid).
+/// `D` is the view's dimension: 3 (the default), or 4: `simplify_volume<4>(view, ...)` runs
+/// Steps 1 and 2 on the 4D grid (`Connectivity::six` joins samples through faces, 8
+/// neighbours; `twenty_six` makes each sample a closed 4-cube, 80 neighbours) and gives the
+/// voxels (`options.voxels`), Betti numbers b0 to b3; no mesh (`options.contour` is ignored)
+/// and no frame (the result's voxels are on the view's grid). A template argument rather
+/// than a run-time choice, so that programs of 3D volumes do not compile the 4D pipeline.
 ///
-/// \param volume a 3D or 4D view of the samples, of any type and strides: read in
+/// \tparam D 3 or 4, the dimension of `volume`
+/// \param volume a view of the samples, of any type and strides: read in
 ///        place (Step 1 builds its padded grid from it), never copied
 /// \param level_set the iso value and the side of it that is the shape
 /// \param options target, measure, iterations, analysis only, contouring, progress
-/// \throws Invalid_input for a view that is not 3D or 4D or fails `Volume_view::check()`,
+/// \throws Invalid_input for a view that is not of dimension `D` or fails `Volume_view::check()`,
 ///         a NaN or infinite sample, a non-finite iso value or a singular direction matrix.
-inline Volume_simplification_result simplify_volume(const Volume_view& volume, const Level_set& level_set,
-                                                    const Shape_simplification_options& options = {})
+template <int D = 3>
+Volume_simplification_result simplify_volume(const Volume_view& volume, const Level_set& level_set,
+                                             const Shape_simplification_options& options = {})
 {
+  static_assert(D == 3 || D == 4, "simplify_volume<D>: D is 3 or 4");
   const std::string who = "simplify_volume: ";
-  if(volume.dimension != 3 && volume.dimension != 4)
-    throw Invalid_input(who + "a 3D or 4D volume is needed (this one is " + std::to_string(volume.dimension) + "D)");
+  if(volume.dimension != D)
+    throw Invalid_input(who + "a " + std::to_string(D) + "D volume is needed (this one is " +
+                        std::to_string(volume.dimension) + "D" +
+                        (volume.dimension == 4 ? "; a 4D view goes to simplify_volume<4>()" : "") + ")");
   volume.check(who);
   if(!std::isfinite(level_set.iso))
     throw Invalid_input(who + "the iso value is not finite");
   if(!(std::fabs(volume.direction_determinant()) > 1e-6))
     throw Invalid_input(who + "the volume's direction matrix is singular (its columns are the unit "
                         "vectors of the index axes)");
-  if(volume.dimension == 4)
-    return internal::run_simplify_volume<4>(volume, level_set, options, 3, false);
-  return internal::run_simplify_volume<3>(volume, level_set, options, 3, false);
+  return internal::run_simplify_volume<D>(volume, level_set, options, 3, false);
 }
 
 /// \ingroup PkgTopologicalSimplificationShapes
