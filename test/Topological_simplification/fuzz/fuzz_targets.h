@@ -22,6 +22,7 @@
 
 #include <CGAL/Surface_mesh.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -301,7 +302,7 @@ inline void write_mesh_target(const std::string& ext, const std::uint8_t* data, 
 }
 
 // repair_soup: the repair, then winding numbers (finite, and near 0 far
-// away) and a coarse signed distance grid of the repaired soup.
+// away) of the repaired soup.
 inline void repair_soup_target(const std::uint8_t* data, std::size_t size)
 {
   TS::Triangle_soup s = soup_of(data, size);
@@ -317,8 +318,26 @@ inline void repair_soup_target(const std::uint8_t* data, std::size_t size)
       if(q.x() > 50)
         check(std::abs(x) < 0.05, "winding number " + std::to_string(x) + " far from the soup");
     }
+  });
+}
+
+// distance_soup: a coarse signed distance grid of the repaired soup, its
+// options from the last byte (2 to 6 cells, margin 1 or 2, exact distances
+// everywhere or in a band of 0.5 or 2 cells, so the chamfer runs too). Apart
+// from repair_soup because one grid costs ~20 repairs: together, a 10^6-run
+// campaign did not finish in hours.
+inline void distance_soup_target(const std::uint8_t* data, std::size_t size)
+{
+  TS::Triangle_soup s = soup_of(data, size);
+  const unsigned last = size ? data[size - 1] : 0u;
+  guarded("distance soup", [&] {
+    TS::repair_triangle_soup(s);
+    if(s.triangles.empty())
+      return;
     TS::Signed_distance_options o;
-    o.resolution = 6;
+    o.resolution = 2 + last % 5;
+    o.margin_cells = 1 + (last / 5) % 2;
+    o.band_cells = std::array<double, 3>{-1, 0.5, 2}[(last / 10) % 3];
     check_volume(TS::signed_distance_volume(s, o), "signed distance grid");
   });
 }
@@ -354,7 +373,8 @@ inline const std::vector<Target>& targets()
     TOPOSIMP_WRITE_VOLUME("write_tif", ".tif"),    TOPOSIMP_WRITE_MESH("write_off", ".off"),
     TOPOSIMP_WRITE_MESH("write_obj", ".obj"),      TOPOSIMP_WRITE_MESH("write_ply", ".ply"),
     TOPOSIMP_WRITE_MESH("write_stl", ".stl"),
-    {"repair_soup", [](const std::uint8_t* d, std::size_t s) { repair_soup_target(d, s); }}};
+    {"repair_soup", [](const std::uint8_t* d, std::size_t s) { repair_soup_target(d, s); }},
+    {"distance_soup", [](const std::uint8_t* d, std::size_t s) { distance_soup_target(d, s); }}};
   return t;
 }
 

@@ -144,7 +144,7 @@ void byte_seeds()
   std::mt19937_64 rng(3);
   for(const auto& t : toposimp_fuzz::targets()) {
     const std::string name = t.name;
-    if(name.rfind("write_", 0) != 0 && name != "repair_soup")
+    if(name.rfind("write_", 0) != 0 && name != "repair_soup" && name != "distance_soup")
       continue;
     for(int k = 0; k < 4; ++k) {
       std::string bytes(std::size_t(64 + 96 * k), '\0');
