@@ -34,7 +34,7 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = cpu_seconds();
     const TS::Scalar_volume volume = make();
-    const double t_read = seconds_since(t0);
+    const double t_read = seconds_since(t0), peak_before = peak_rss_bytes();
     TS::Shape_simplification_options opt;
     opt.target = TS::Target::betti_numbers({1, 0, 0});
     // TOPOSIMP_BENCH_VOXELS=1: the volume output too, its phase and its writing timed apart.
@@ -83,7 +83,9 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     std::snprintf(buf, sizeof buf, "\n     %zu iterations, %zu cells cut, %zu filled, mesh %zu vertices | cpu",
                   r.iterations, r.cut_cells, r.filled_cells, r.mesh_report.vertices);
     phases += buf;
-    std::snprintf(buf, sizeof buf, " %.2f s = %.3f us/cell", cpu, 1e6 * cpu / cells);
+    const double added = peak_rss_bytes() - peak_before, estimate = double(r.memory_estimate.bytes);
+    std::snprintf(buf, sizeof buf, " %.2f s = %.3f us/cell | memory estimate %.0f MB, added %.0f MB (%+.1f %%)", cpu,
+                  1e6 * cpu / cells, estimate / 1e6, added / 1e6, 100 * (estimate / added - 1));
     phases += buf;
     // TOPOSIMP_BENCH_ITERATIONS=1: the phases of every iteration of Algorithm 1.
     if(std::getenv("TOPOSIMP_BENCH_ITERATIONS"))

@@ -32,6 +32,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -113,6 +114,7 @@ struct Options
   std::uint64_t resolution = 0;
   double iso = 0, keep_persistence = -1, keep_percent = -1;
   std::size_t max_iterations = 1000;
+  std::string max_memory; // --max-memory SIZE
   bool quiet = false, analyze = false;
 };
 
@@ -134,6 +136,27 @@ std::size_t peak_rss_bytes()
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return std::size_t(u.ru_maxrss) * 1024;
+}
+
+// "8G", "500M", "1.5g", "4096": bytes, with an optional K, M, G or T (powers of 1024).
+std::uint64_t parse_memory_size(const std::string& text)
+{
+  std::size_t used = 0;
+  double x = -1;
+  try {
+    x = std::stod(text, &used);
+  } catch(const std::exception&) {
+  }
+  const std::string unit = text.substr(std::min(used, text.size()));
+  const std::string units = "KMGT";
+  const std::size_t u = unit.size() == 1 ? units.find(char(std::toupper(static_cast<unsigned char>(unit[0])))) : 0;
+  if(!(x > 0) || !std::isfinite(x) || unit.size() > 1 || u == std::string::npos)
+    throw TS::Invalid_input("--max-memory: \"" + text + "\" is not a size (a positive number of bytes, or with K, M, G "
+                            "or T, e.g. 8G)");
+  const double bytes = x * std::pow(1024.0, unit.empty() ? 0.0 : double(u + 1));
+  if(bytes >= 1.8e19)
+    throw TS::Invalid_input("--max-memory: " + text + " is too large");
+  return std::max<std::uint64_t>(1, std::uint64_t(bytes));
 }
 
 // "1,0,0", "1,*,0": a count per dimension, '*' keeping everything.
@@ -243,6 +266,7 @@ struct Run
   TS::Simplified_voxels voxels;                   // the simplified shape as voxels (volume outputs)
   json filtration;                                // which filtration the volume's shape got, and why
   json blocked;                                   // the pairs that protected voxels kept
+  TS::Memory_estimate memory;                     // simplify_volume()'s estimate of its peak (volume inputs)
   double distance_seconds = 0;
   json mesh_input_json;                           // what reading and meshing a mesh input did
   std::vector<TS::Pipeline_phase> mesh_phases;    // the phases of simplify_mesh() before the pipeline's
@@ -286,6 +310,9 @@ int parse_command_line(int argc, char** argv, Options& opt, CLI::App& app)
     ->check(CLI::IsMember({"time", "size", "prefer-cut", "prefer-fill"}));
   app.add_option("--max-iterations", opt.max_iterations, "iterations of the simplification (default 1000)")
     ->check(CLI::PositiveNumber);
+  app.add_option("--max-memory", opt.max_memory,
+                 "most memory the run may add, e.g. 8G, 500M (default: the memory available); larger estimates stop "
+                 "with exit 2 before allocating");
   app.add_option("--report", opt.report, "JSON report: input, target, achieved Betti numbers, mesh checks, timings");
   app.add_option("--diagram", opt.diagram, "SVG persistence diagram of the input");
   app.add_option("--pairs", opt.pairs, "CSV of the input's pairs: dim,birth,death,active");
@@ -563,6 +590,16 @@ std::vector<std::uint8_t> protected_voxels(const std::string& path, const TS::Sc
   return out;
 }
 
+// simplify_volume()'s refusal for memory, named by the input, with the option
+// that moves the limit.
+TS::Invalid_input named_refusal(const TS::Insufficient_memory& e, const std::string& input, bool limit_given)
+{
+  const std::string what = e.what(), at = "simplify_volume: ";
+  const std::size_t p = what.find(at);
+  return TS::Invalid_input(input + ": " + (p == std::string::npos ? what : what.substr(p + at.size())) +
+                           (limit_given ? "" : "; --max-memory sets the limit"));
+}
+
 // A volume input (or the demo): read, then simplify_volume().
 void run_on_volume(const Options& opt, const CLI::App& app, const TS::Volume_read_options& ropt,
                    const TS::Shape_simplification_options& sopt, const Say& say, Run& run)
@@ -585,8 +622,14 @@ void run_on_volume(const Options& opt, const CLI::App& app, const TS::Volume_rea
   vopt.voxels = !opt.volume_outputs().empty() || !opt.changes.empty();
   if(!opt.protect.empty())
     vopt.protected_voxels = protected_voxels(opt.protect, v);
-  TS::Volume_simplification_result vr = TS::simplify_volume(*shape.field, shape.level_set, vopt);
+  TS::Volume_simplification_result vr;
+  try {
+    vr = TS::simplify_volume(*shape.field, shape.level_set, vopt);
+  } catch(const TS::Insufficient_memory& e) {
+    throw named_refusal(e, run.demo ? std::string("demo") : opt.input, !opt.max_memory.empty());
+  }
   run.voxels = std::move(vr.voxels);
+  run.memory = vr.memory_estimate;
   run.blocked = json::array();
   for(const auto& b : vr.blocked_pairs)
     run.blocked.push_back({{"dimension", b.dimension},
@@ -607,6 +650,8 @@ Run run_pipeline(const Options& opt, const CLI::App& app, const Say& say)
   sopt.target = run.target;
   sopt.measure = parse_measure(opt.measure);
   sopt.max_iterations = opt.max_iterations;
+  if(!opt.max_memory.empty())
+    sopt.max_memory_bytes = parse_memory_size(opt.max_memory);
   sopt.simplify = !opt.analyze;
   sopt.progress = say;
   TS::Volume_read_options ropt; // checked first, whatever the input
@@ -752,6 +797,11 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
   timings["write"] = run.write_seconds;
   timings["total"] = total_seconds;
   report["peak_memory_bytes"] = peak_rss_bytes();
+  if(run.memory.cells) // the estimate that was checked against the memory available (--max-memory)
+    report["memory_estimate"] = {{"bytes", run.memory.bytes},
+                                 {"cells", run.memory.cells},
+                                 {"crossing_edges", run.memory.crossing_edges},
+                                 {"euler_characteristic", run.memory.euler_characteristic}};
   report["failures"] = failures;
   report["success"] = failures.empty();
   return report;
@@ -862,11 +912,18 @@ int run_label_map(const Options& opt, const Say& say, const Stopwatch& total)
   lopt.connectivity = opt.connectivity == 26 ? TS::Connectivity::twenty_six : TS::Connectivity::six;
   lopt.measure = parse_measure(opt.measure);
   lopt.max_iterations = opt.max_iterations;
+  if(!opt.max_memory.empty())
+    lopt.max_memory_bytes = parse_memory_size(opt.max_memory);
   if(!opt.protect.empty())
     lopt.protected_voxels = protected_voxels(opt.protect, map);
   lopt.progress = say;
   say("read: " + opt.input + ", " + std::to_string(lopt.labels.size()) + " label(s) to simplify");
-  const TS::Label_map_simplification_result r = TS::simplify_label_map(map, lopt);
+  TS::Label_map_simplification_result r;
+  try {
+    r = TS::simplify_label_map(map, lopt);
+  } catch(const TS::Insufficient_memory& e) {
+    throw named_refusal(e, opt.input, !opt.max_memory.empty());
+  }
   std::vector<std::string> written;
   for(const std::string& o : opt.volume_outputs())
     for(const std::string& f : TS::write_volume(o, r.labels).files)

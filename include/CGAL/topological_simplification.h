@@ -52,6 +52,7 @@
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
+#include <CGAL/Topological_simplification/shapes/memory_estimate.h>
 #include <CGAL/Topological_simplification/shapes/simplify_label_map.h>
 #include <CGAL/Topological_simplification/shapes/Simplified_voxels.h>
 #include <CGAL/Topological_simplification/shapes/voxel_betti_numbers.h>

@@ -210,7 +210,7 @@ py::dict simplify(const py::array& a, const std::string& target_kind, const std:
                   const std::string& measure, const py::object& measure_callable, const std::string& filtration,
                   const py::object& protect,
                   std::size_t max_iterations, const py::object& progress, const py::object& spacing,
-                  const py::object& origin, const py::object& direction, bool mesh)
+                  const py::object& origin, const py::object& direction, bool mesh, std::uint64_t max_memory)
 {
   const int ndim = int(a.ndim());
   const TS::Volume_view view = volume_view_of(a, spacing, origin, direction);
@@ -223,6 +223,7 @@ py::dict simplify(const py::array& a, const std::string& target_kind, const std:
   o.target = target_of(target_kind, target_values, ndim);
   o.measure = measure_of(measure);
   o.max_iterations = max_iterations;
+  o.max_memory_bytes = max_memory;
   o.voxels = true;
   o.contour = mesh && ndim == 3;
   o.protected_voxels = protected_voxels(protect, a);
@@ -243,7 +244,7 @@ void bind_simplify(py::module_& m)
         py::arg("inside"), py::arg("connectivity"), py::arg("measure"), py::arg("measure_callable"),
         py::arg("filtration"), py::arg("protect"),
         py::arg("max_iterations"), py::arg("progress"), py::arg("spacing"), py::arg("origin"), py::arg("direction"),
-        py::arg("mesh"));
+        py::arg("mesh"), py::arg("max_memory"));
 }
 
 } // namespace toposimp_python

@@ -5,13 +5,15 @@
 // behind the Python package, whose public functions (topological_simplification
 // /__init__.py) check and shape the arguments and results. Errors cross as
 // Python exceptions carrying the library's message: OSError for what a file
-// or the file system refused, ValueError for bad input.
+// or the file system refused, MemoryError for a run whose estimated peak
+// exceeds the memory available, ValueError for bad input.
 
 #include "bindings.h"
 #include "numpy_volume.h"
 
 #include <CGAL/Topological_simplification/shapes/io/Mesh_read_report.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
+#include <CGAL/Topological_simplification/shapes/memory_estimate.h>
 
 #include <pybind11/stl.h>
 
@@ -30,6 +32,8 @@ PYBIND11_MODULE(_core, m)
     try {
       if(p)
         std::rethrow_exception(p);
+    } catch(const TS::Insufficient_memory& e) { // refused before allocating
+      PyErr_SetString(PyExc_MemoryError, e.what());
     } catch(const TS::File_read_error& e) {
       PyErr_SetString(PyExc_OSError, e.what());
     } catch(const toposimp_python::File_error& e) {

@@ -78,3 +78,15 @@ def test_files(tmp_path):
         ts.write_volume(tmp_path / "no" / "such" / "dir.nrrd", np.zeros((3, 3, 3)))
     with pytest.raises(ValueError, match="vertex index"):
         ts.write_mesh(tmp_path / "m.off", np.zeros((3, 3)), np.array([[0, 1, 5]]))
+
+
+def test_memory_refusal():
+    """A run whose estimated peak exceeds max_memory is refused before allocating."""
+    a = np.random.default_rng(3).normal(size=(20, 24, 28))
+    with pytest.raises(MemoryError, match="needs about .* allowed; the largest grid of this kind that would fit"):
+        ts.simplify(a, target=(1, 0, 0), max_memory=100_000)
+    for bad in (0, -5, 1.5, True, "8G"):
+        with pytest.raises(ValueError, match="max_memory"):
+            ts.simplify(a, target=(1, 0, 0), max_memory=bad)
+    r = ts.simplify(a, target=(1, 0, 0), max_memory=2**31)
+    assert r.betti_out == (1, 0, 0)

@@ -76,6 +76,14 @@ target_link_libraries(toposimp_simple_vertex_check PRIVATE CGAL::Topological_sim
 add_test(NAME simple_vertex_test_equals_the_3d_one_everywhere COMMAND toposimp_simple_vertex_check)
 set_tests_properties(simple_vertex_test_equals_the_3d_one_everywhere PROPERTIES LABELS "unit;heavy")
 
+# simplify_volume()'s memory estimate against measured peaks, each run in a
+# child process (heavy: three sizes up to 128^3, and not under sanitizers).
+add_executable(toposimp_memory_estimate_check memory_estimate_check.cpp)
+target_link_libraries(toposimp_memory_estimate_check PRIVATE CGAL::Topological_simplification)
+target_include_directories(toposimp_memory_estimate_check PRIVATE "${PROJECT_SOURCE_DIR}/benchmark/Topological_simplification")
+add_test(NAME memory_estimate_within_15_percent_of_measured_peaks COMMAND toposimp_memory_estimate_check)
+set_tests_properties(memory_estimate_within_15_percent_of_measured_peaks PROPERTIES LABELS "unit;heavy")
+
 # The concept check must fail to compile with a message naming what is missing.
 add_test(NAME concept_check_names_missing_requirement
   COMMAND "${CMAKE_CXX_COMPILER}" -std=c++17 -fsyntax-only

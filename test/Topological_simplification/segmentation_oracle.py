@@ -152,6 +152,11 @@ def main():
         check(b_out == wanted, "label %d: %s -> %s (wanted %s)" % (label, b_in, b_out, wanted))
     moved = before != out
     check(np.all((before[moved] == 0) | (out[moved] == 0)), "no voxel goes from one label to another")
+    # A label's run whose estimated peak exceeds --max-memory: exit 2, the file named, nothing written.
+    code, err = run(tool, ["blobs.nii.gz", "--labels", "all", "--target", "1,0,0", "--max-memory", "100K", "-q",
+                           "-o", "blobs_refused.nii.gz"])
+    check(code == 2 and "blobs.nii.gz: this volume needs about" in err and not os.path.exists("blobs_refused.nii.gz"),
+          "--labels with --max-memory 100K: exit 2 naming the file (" + err.strip()[-200:] + ")")
 
     # --protect: the hole of a solid torus kept, so (1, 0, 0) must come from cuts.
     clean = (noisy_torus(40, 8) < 0).astype(np.uint8)

@@ -417,6 +417,80 @@ TEST_CASE("voxel_betti_numbers: GUDHI and brute force on random voxel sets, both
   CHECK(differ > 30);
 }
 
+// The memory estimate's counts (one pass over two slices): the Euler
+// characteristic against GUDHI (26) and brute force (6), the crossing edges
+// against a direct count on the padded grid.
+TEST_CASE("estimate_simplify_volume_memory: its Euler characteristic and crossing edges, both conventions",
+          "[connectivity][gudhi][memory]")
+{
+  std::mt19937_64 rng(16);
+  for(int s = 0; s < 40; ++s) {
+    const std::array<std::uint64_t, 3> n{{std::uint64_t(2 + s % 6), std::uint64_t(3 + s % 4), std::uint64_t(1 + s % 5)}};
+    TS::Scalar_volume v = random_mask(n, rng, 0.25 + 0.06 * (s % 9));
+    v.dimension = 3;
+    const auto e26 = TS::estimate_simplify_volume_memory(v.view(), mask_26);
+    const auto e6 = TS::estimate_simplify_volume_memory(v.view(), mask_6);
+    const auto g = gudhi_betti_26(v, mask_26);
+    const auto b = Brute_force(v, mask_6).betti(TS::Connectivity::six);
+    REQUIRE(e26.euler_characteristic == std::int64_t(g[0]) - std::int64_t(g[1]) + std::int64_t(g[2]));
+    REQUIRE(e6.euler_characteristic == std::int64_t(b[0]) - std::int64_t(b[1]) + std::int64_t(b[2]));
+    std::uint64_t crossing = 0; // over the padded grid: beyond the volume is outside
+    auto in = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+      return x >= 0 && y >= 0 && z >= 0 && x < std::int64_t(n[0]) && y < std::int64_t(n[1]) && z < std::int64_t(n[2]) &&
+             v.value(std::uint64_t(x), std::uint64_t(y), std::uint64_t(z)) > 0.5;
+    };
+    for(std::int64_t z = -1; z <= std::int64_t(n[2]); ++z)
+      for(std::int64_t y = -1; y <= std::int64_t(n[1]); ++y)
+        for(std::int64_t x = -1; x <= std::int64_t(n[0]); ++x)
+          crossing += (x < std::int64_t(n[0]) && in(x, y, z) != in(x + 1, y, z)) +
+                      (y < std::int64_t(n[1]) && in(x, y, z) != in(x, y + 1, z)) +
+                      (z < std::int64_t(n[2]) && in(x, y, z) != in(x, y, z + 1));
+    REQUIRE(e6.crossing_edges == crossing);
+    REQUIRE(e26.crossing_edges == crossing);
+    REQUIRE(e6.cells == (2 * n[0] + 3) * (2 * n[1] + 3) * (2 * n[2] + 3));
+  }
+}
+
+// The refusal: before allocating, an estimate above the limit throws with
+// the estimate, the limit and a smaller grid; at the limit, the run goes on.
+TEST_CASE("simplify_volume: refuses a volume whose estimated peak exceeds max_memory_bytes", "[memory]")
+{
+  std::mt19937_64 rng(17);
+  TS::Scalar_volume v = random_mask({{24, 20, 16}}, rng, 0.4);
+  TS::Shape_simplification_options o;
+  o.target = TS::Target::betti_numbers({1, 0, 0});
+  const TS::Memory_estimate e = TS::estimate_simplify_volume_memory(v.view(), mask_6, o);
+  REQUIRE(e.bytes > 0);
+  o.max_memory_bytes = e.bytes / 3;
+  try {
+    TS::simplify_volume(v, mask_6, o);
+    FAIL("no refusal");
+  } catch(const TS::Insufficient_memory& x) {
+    const std::string what = x.what();
+    CHECK(x.estimate() == e.bytes);
+    CHECK(x.limit() == e.bytes / 3);
+    CHECK(what.find("simplify_volume: this volume needs about") != std::string::npos);
+    CHECK(what.find("allowed") != std::string::npos);
+    // the grid that would fit: smaller on every axis, about 3^(-1/3) to 3^(-1/2) of each
+    const std::size_t at = what.find("would fit is about ");
+    REQUIRE(at != std::string::npos);
+    unsigned a = 0, b = 0, c = 0;
+    REQUIRE(std::sscanf(what.c_str() + at + 19, "%ux%ux%u", &a, &b, &c) == 3);
+    CHECK((a < 24 && b < 20 && c < 16));
+    CHECK((a >= 13 && a <= 17));
+  }
+  o.max_memory_bytes = e.bytes; // exactly the estimate: allowed
+  const auto r = TS::simplify_volume(v, mask_6, o);
+  CHECK(r.memory_estimate.bytes == e.bytes);
+  CHECK(r.success());
+  o.max_memory_bytes = 1;
+  CHECK_THROWS_AS(TS::simplify_volume(v, mask_6, o), TS::Invalid_input);
+  o.max_memory_bytes = std::numeric_limits<std::uint64_t>::max(); // no check
+  CHECK(TS::simplify_volume(v, mask_6, o).success());
+  o.voxels = true; // the volume output's share
+  CHECK(TS::estimate_simplify_volume_memory(v.view(), mask_6, o).bytes > e.bytes);
+}
+
 TEST_CASE("voxel_betti_numbers: the shapes whose answer is known", "[connectivity]")
 {
   // Two voxels touching at a corner: one component in 26, two in 6.

@@ -464,6 +464,8 @@ TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[progr
       tool + " " + good + " -o /nonexistent/dir/o.ply --target 1,0,0",
       tool + " " + dir + "/raw.raw -o " + dir + "/o.ply --target 1,0,0",
       tool + " " + dir + "/raw.raw --raw-dims 4,4 --raw-type uint8 -o " + dir + "/o.ply --target 1,0,0",
+      tool + " " + good + " -o " + dir + "/o.ply --target 1,0,0 --max-memory 5X",
+      tool + " " + good + " -o " + dir + "/o.ply --target 1,0,0 --max-memory -1G",
       tool + " --bogus"};
     fixtures::write_file(dir + "/raw.raw", std::string(64, '\0'));
     for(const auto& c : commands) {
@@ -472,9 +474,20 @@ TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[progr
       CHECK(r.exit_code == 2);
       CHECK(count_lines(r.err) == 1);
     }
+    // A volume whose estimated peak exceeds --max-memory: exit 2 before allocating, naming the
+    // file, the estimate and a grid that would fit; nothing written.
+    const Run big = run(tool + " " + good + " -q -o " + dir + "/big.ply --target 1,0,0 --max-memory 64K", dir);
+    INFO(big.err);
+    CHECK(big.exit_code == 2);
+    CHECK(count_lines(big.err) == 1);
+    CHECK_THAT(big.err, Catch::Contains(good + ": this volume needs about"));
+    CHECK_THAT(big.err, Catch::Contains("0.1 MB allowed; the largest grid of this kind that would fit is about"));
+    CHECK(!std::filesystem::exists(dir + "/big.ply"));
+    const Run enough = run(tool + " " + good + " -q -o " + dir + "/big.ply --target 1,0,0 --max-memory 2G", dir);
+    CHECK(enough.exit_code == 0);
     const Run help = run(tool + " --help", dir);
     CHECK(help.exit_code == 0);
-    for(const char* opt : {"--target", "--keep-persistence", "--keep-percent", "--iso", "--inside", "--measure",
+    for(const char* opt : {"--max-memory", "--target", "--keep-persistence", "--keep-percent", "--iso", "--inside", "--measure",
                            "--max-iterations", "--report", "--diagram", "--pairs", "--quiet", "--analyze", "Examples"})
       CHECK_THAT(help.out, Catch::Contains(opt));
   }

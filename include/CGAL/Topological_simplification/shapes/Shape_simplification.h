@@ -128,6 +128,12 @@ struct Shape_simplification_options
   /// outside protected cube shares with inside cubes (they may be cut with
   /// those).
   std::vector<std::uint8_t> protected_voxels;
+  /// `simplify_volume()` only: the most memory the call may add, in bytes. Before
+  /// allocating, it estimates its peak (`estimate_simplify_volume_memory()`) and throws
+  /// `Insufficient_memory` when the estimate exceeds this, or with 0 (the default) the
+  /// memory available (`available_memory_bytes()`; no check where that is unknown).
+  /// `std::numeric_limits<std::uint64_t>::max()`: no check.
+  std::uint64_t max_memory_bytes = 0;
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -136,6 +142,16 @@ struct Pipeline_phase
 {
   std::string name; ///< e.g. "filtration", "simplification", "contouring", "checks"
   double seconds;   ///< wall-clock time
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// What `estimate_simplify_volume_memory()` counted and concluded.
+struct Memory_estimate
+{
+  std::uint64_t cells = 0;              ///< cells of the padded doubled grid
+  std::uint64_t crossing_edges = 0;     ///< grid edges between an inside and an outside sample (padding included)
+  std::int64_t euler_characteristic = 0; ///< of the shape, under the level set's connectivity (3D only; 0 in 4D)
+  std::uint64_t bytes = 0;              ///< the estimated peak the call adds to the memory in use
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -186,6 +202,8 @@ struct Volume_simplification_result : Shape_simplification_result
   std::array<std::uint64_t, 4> grid{{0, 0, 0, 1}};
   /// The simplified shape as voxels, when `Shape_simplification_options::voxels` asked for it.
   Simplified_voxels voxels;
+  /// The peak memory estimated before the run (`estimate_simplify_volume_memory()`).
+  Memory_estimate memory_estimate;
 
   /// `Shape_simplification_result::success()`, and the voxels, when computed,
   /// have the Betti numbers of the simplified shape.

@@ -47,6 +47,8 @@ struct Label_map_simplification_options
   std::vector<std::uint8_t> protected_voxels;
   /// Called with a line of progress per phase and label.
   std::function<void(const std::string&)> progress;
+  /// The most memory one label's run may add (see `Shape_simplification_options::max_memory_bytes`).
+  std::uint64_t max_memory_bytes = 0;
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -173,6 +175,7 @@ private:
     o.target = target;
     o.measure = opt_.measure;
     o.max_iterations = opt_.max_iterations;
+    o.max_memory_bytes = opt_.max_memory_bytes;
     o.contour = false;
     o.voxels = true;
     if(opt_.progress)

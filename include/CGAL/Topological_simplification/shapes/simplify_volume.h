@@ -20,6 +20,7 @@
 #include <CGAL/Topological_simplification/shapes/internal/voxels_of_shape.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 #include <CGAL/Topological_simplification/shapes/mask_filtration.h>
+#include <CGAL/Topological_simplification/shapes/memory_estimate.h>
 #include <CGAL/Topological_simplification/shapes/voxel_betti_numbers.h>
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -284,7 +285,9 @@ Volume_simplification_result run_simplify_volume(const Volume_view& volume, cons
 /// \param level_set the iso value and the side of it that is the shape
 /// \param options target, measure, iterations, analysis only, contouring, progress
 /// \throws Invalid_input for a view that is not of dimension `D` or fails `Volume_view::check()`,
-///         a NaN or infinite sample, a non-finite iso value or a singular direction matrix.
+///         a NaN or infinite sample, a non-finite iso value or a singular direction matrix;
+///         `Insufficient_memory` (an `Invalid_input`) before allocating, when the estimated peak
+///         exceeds `options.max_memory_bytes` or the memory available.
 template <int D = 3>
 Volume_simplification_result simplify_volume(const Volume_view& volume, const Level_set& level_set,
                                              const Shape_simplification_options& options = {})
@@ -301,7 +304,10 @@ Volume_simplification_result simplify_volume(const Volume_view& volume, const Le
   if(!(std::fabs(volume.direction_determinant()) > 1e-6))
     throw Invalid_input(who + "the volume's direction matrix is singular (its columns are the unit "
                         "vectors of the index axes)");
-  return internal::run_simplify_volume<D>(volume, level_set, options, 3, false);
+  const Memory_estimate memory = internal::check_memory<D>(volume, level_set, options, who);
+  Volume_simplification_result r = internal::run_simplify_volume<D>(volume, level_set, options, 3, false);
+  r.memory_estimate = memory;
+  return r;
 }
 
 /// \ingroup PkgTopologicalSimplificationShapes
