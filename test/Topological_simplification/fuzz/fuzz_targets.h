@@ -321,23 +321,26 @@ inline void repair_soup_target(const std::uint8_t* data, std::size_t size)
   });
 }
 
-// distance_soup: a coarse signed distance grid of the repaired soup, its
-// options from the last byte (2 to 6 cells, margin 1 or 2, exact distances
-// everywhere or in a band of 0.5 or 2 cells, so the chamfer runs too). Apart
-// from repair_soup because one grid costs ~20 repairs: together, a 10^6-run
-// campaign did not finish in hours.
+// distance_soup: a coarse signed distance grid of the repaired soup (its
+// first 16 triangles), its options from the last byte (2 to 4 cells, margin
+// 1 or 2, exact distances everywhere or in a band of 0.5 or 2 cells, so the
+// chamfer runs too). Apart from repair_soup and smaller, because one grid
+// costs ~20 repairs: with 128 triangles and 6 cells, 60 executions per second
+// under AddressSanitizer.
 inline void distance_soup_target(const std::uint8_t* data, std::size_t size)
 {
   TS::Triangle_soup s = soup_of(data, size);
+  if(s.triangles.size() > 16)
+    s.triangles.resize(16);
   const unsigned last = size ? data[size - 1] : 0u;
   guarded("distance soup", [&] {
     TS::repair_triangle_soup(s);
     if(s.triangles.empty())
       return;
     TS::Signed_distance_options o;
-    o.resolution = 2 + last % 5;
-    o.margin_cells = 1 + (last / 5) % 2;
-    o.band_cells = std::array<double, 3>{-1, 0.5, 2}[(last / 10) % 3];
+    o.resolution = 2 + last % 3;
+    o.margin_cells = 1 + (last / 3) % 2;
+    o.band_cells = std::array<double, 3>{-1, 0.5, 2}[(last / 6) % 3];
     check_volume(TS::signed_distance_volume(s, o), "signed distance grid");
   });
 }
