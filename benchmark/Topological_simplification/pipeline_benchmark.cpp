@@ -3,8 +3,9 @@
 //
 // End to end for volumes (read, Step 1, Step 2, Step 3, checks, write) on
 // smooth random fields down to (1, 0, 0), and on the volumes of
-// ../shared/data/converted when present. Prints the time of every phase,
-// µs/cell, peak RSS and bytes per cell; each case in its own process.
+// ../shared/data/converted when present. Prints the time of every phase and
+// the peak RSS at its end, µs/cell, peak RSS and bytes per cell, and the
+// memory estimate against the peak's growth; each case in its own process.
 //
 //   pipeline_benchmark [N ...]      default: 128 192 256
 
@@ -64,8 +65,8 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     char buf[256];
     std::snprintf(buf, sizeof buf, " read %.2f", t_read);
     phases += buf;
-    for(const auto& p : r.phases) {
-      std::snprintf(buf, sizeof buf, " | %s %.2f", p.name.c_str(), p.seconds);
+    for(const auto& p : r.phases) { // with the process's peak at the phase's end
+      std::snprintf(buf, sizeof buf, " | %s %.2f (%.0f MB)", p.name.c_str(), p.seconds, double(p.peak_resident_bytes) / 1e6);
       phases += buf;
     }
     std::snprintf(buf, sizeof buf, " | write %.2f", t_write);

@@ -142,6 +142,9 @@ struct Pipeline_phase
 {
   std::string name; ///< e.g. "filtration", "simplification", "contouring", "checks"
   double seconds;   ///< wall-clock time
+  /// The process's peak resident memory at the phase's end (0 where the system does not
+  /// say): where it is higher than at the previous phase's end, this phase set a new peak.
+  std::uint64_t peak_resident_bytes = 0;
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes

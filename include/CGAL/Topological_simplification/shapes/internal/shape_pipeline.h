@@ -17,6 +17,7 @@
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 #include <CGAL/Topological_simplification/internal/phase_clock.h>
+#include <CGAL/Topological_simplification/internal/resident_memory.h>
 #include <CGAL/Topological_simplification/persistence/Persistence.h>
 #include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
 #include <CGAL/Topological_simplification/shapes/internal/level_set_filtration.h>
@@ -50,7 +51,7 @@ public:
   void end_phase(const std::string& name, const std::string& detail)
   {
     const double s = clock_.lap();
-    phases_.push_back({name, s});
+    phases_.push_back({name, s, peak_resident_bytes()});
     if(progress_) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.2f", s);

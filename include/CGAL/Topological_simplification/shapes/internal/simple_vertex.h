@@ -18,6 +18,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SIMPLE_VERTEX_H
 
 #include <CGAL/Topological_simplification/shapes/internal/simple_voxel.h>
+#include <CGAL/Topological_simplification/shapes/internal/volume_grid.h>
 
 #include <array>
 #include <bitset>
@@ -106,8 +107,6 @@ bool vertex_link_is_acyclic(const In& in)
   }
   return true;
 }
-
-constexpr std::size_t power_of_3(int d) { return d == 0 ? 1 : 3 * power_of_3(d - 1); }
 
 // The 3^D voxels around a voxel as bits: offset (d_0, ..., d_{D-1}) in
 // {-1, 0, 1}^D at bit sum (d_a + 1) 3^a (neighbour_bit() in 3D).

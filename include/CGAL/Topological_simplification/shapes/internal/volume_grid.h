@@ -89,16 +89,15 @@ void for_each_grid_point(const std::array<std::uint64_t, D>& size, F&& fn)
   }
 }
 
+constexpr std::size_t power_of_3(int d) { return d == 0 ? 1 : 3 * power_of_3(d - 1); }
+
 // Calls fn(k, d) for every offset d in {-step, 0, step}^D, axis 0 fastest,
 // k its rank in that order (in 3D with step 1, neighbour_bit(d)).
 template <std::size_t D, class F>
 void for_each_offset(int step, F&& fn)
 {
-  std::size_t count = 1;
-  for(std::size_t a = 0; a < D; ++a)
-    count *= 3;
   std::array<int, D> d;
-  for(std::size_t k = 0; k < count; ++k) {
+  for(std::size_t k = 0; k < power_of_3(int(D)); ++k) {
     std::size_t q = k;
     for(std::size_t a = 0; a < D; ++a, q /= 3)
       d[a] = (int(q % 3) - 1) * step;
