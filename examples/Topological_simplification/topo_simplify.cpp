@@ -800,7 +800,6 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
   if(run.memory.cells) // the estimate that was checked against the memory available (--max-memory)
     report["memory_estimate"] = {{"bytes", run.memory.bytes},
                                  {"cells", run.memory.cells},
-                                 {"crossing_edges", run.memory.crossing_edges},
                                  {"euler_characteristic", run.memory.euler_characteristic}};
   report["failures"] = failures;
   report["success"] = failures.empty();

@@ -418,9 +418,8 @@ TEST_CASE("voxel_betti_numbers: GUDHI and brute force on random voxel sets, both
 }
 
 // The memory estimate's counts (one pass over two slices): the Euler
-// characteristic against GUDHI (26) and brute force (6), the crossing edges
-// against a direct count on the padded grid.
-TEST_CASE("estimate_simplify_volume_memory: its Euler characteristic and crossing edges, both conventions",
+// characteristic against GUDHI (26) and brute force (6), the cells.
+TEST_CASE("estimate_simplify_volume_memory: its Euler characteristic in both conventions, its cells",
           "[connectivity][gudhi][memory]")
 {
   std::mt19937_64 rng(16);
@@ -434,19 +433,6 @@ TEST_CASE("estimate_simplify_volume_memory: its Euler characteristic and crossin
     const auto b = Brute_force(v, mask_6).betti(TS::Connectivity::six);
     REQUIRE(e26.euler_characteristic == std::int64_t(g[0]) - std::int64_t(g[1]) + std::int64_t(g[2]));
     REQUIRE(e6.euler_characteristic == std::int64_t(b[0]) - std::int64_t(b[1]) + std::int64_t(b[2]));
-    std::uint64_t crossing = 0; // over the padded grid: beyond the volume is outside
-    auto in = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
-      return x >= 0 && y >= 0 && z >= 0 && x < std::int64_t(n[0]) && y < std::int64_t(n[1]) && z < std::int64_t(n[2]) &&
-             v.value(std::uint64_t(x), std::uint64_t(y), std::uint64_t(z)) > 0.5;
-    };
-    for(std::int64_t z = -1; z <= std::int64_t(n[2]); ++z)
-      for(std::int64_t y = -1; y <= std::int64_t(n[1]); ++y)
-        for(std::int64_t x = -1; x <= std::int64_t(n[0]); ++x)
-          crossing += (x < std::int64_t(n[0]) && in(x, y, z) != in(x + 1, y, z)) +
-                      (y < std::int64_t(n[1]) && in(x, y, z) != in(x, y + 1, z)) +
-                      (z < std::int64_t(n[2]) && in(x, y, z) != in(x, y, z + 1));
-    REQUIRE(e6.crossing_edges == crossing);
-    REQUIRE(e26.crossing_edges == crossing);
     REQUIRE(e6.cells == (2 * n[0] + 3) * (2 * n[1] + 3) * (2 * n[2] + 3));
   }
 }
@@ -471,13 +457,12 @@ TEST_CASE("simplify_volume: refuses a volume whose estimated peak exceeds max_me
     CHECK(x.limit() == e.bytes / 3);
     CHECK(what.find("simplify_volume: this volume needs about") != std::string::npos);
     CHECK(what.find("allowed") != std::string::npos);
-    // the grid that would fit: smaller on every axis, about 3^(-1/3) to 3^(-1/2) of each
+    // the grid that would fit: each axis scaled by 3^(-1/3) (the estimate grows with the volume)
     const std::size_t at = what.find("would fit is about ");
     REQUIRE(at != std::string::npos);
     unsigned a = 0, b = 0, c = 0;
     REQUIRE(std::sscanf(what.c_str() + at + 19, "%ux%ux%u", &a, &b, &c) == 3);
-    CHECK((a < 24 && b < 20 && c < 16));
-    CHECK((a >= 13 && a <= 17));
+    CHECK((a == 16 && b == 13 && c == 11));
   }
   o.max_memory_bytes = e.bytes; // exactly the estimate: allowed
   const auto r = TS::simplify_volume(v, mask_6, o);

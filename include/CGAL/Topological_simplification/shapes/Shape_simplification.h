@@ -152,7 +152,6 @@ struct Pipeline_phase
 struct Memory_estimate
 {
   std::uint64_t cells = 0;              ///< cells of the padded doubled grid
-  std::uint64_t crossing_edges = 0;     ///< grid edges between an inside and an outside sample (padding included)
   std::int64_t euler_characteristic = 0; ///< of the shape, under the level set's connectivity (3D only; 0 in 4D)
   std::uint64_t bytes = 0;              ///< the estimated peak the call adds to the memory in use
 };

@@ -4,11 +4,10 @@
 // The peak memory of simplify_volume(), estimated before anything large is
 // allocated, and the refusal when it exceeds the memory available. The
 // estimate reads the samples once (two slices of flags) and counts what the
-// peak grows with: the cells of the padded doubled grid (Steps 1 and 2), the
-// grid edges that cross the level set (the mesh of Step 3) and |Euler
+// peak grows with: the cells of the padded doubled grid and |Euler
 // characteristic| of the shape (the features: pairs, generators, cuts and
-// fills). The coefficients were fitted on measured peaks; the manual lists
-// the fit and its errors.
+// fills, and the mesh's folds). The coefficients were fitted on measured
+// peaks; the manual lists the fit and its errors.
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_MEMORY_ESTIMATE_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_MEMORY_ESTIMATE_H
@@ -72,25 +71,23 @@ namespace internal {
 // peaks (6-connectivity, 32-bit cell ids, mesh on; the manual has the fit).
 struct Memory_model
 {
-  static constexpr double per_cell = 31.3;           // Steps 1 and 2: filtration, persistence, Algorithm 1
-  static constexpr double per_crossing_edge = 282;   // the mesh, its refinement and checks
-  static constexpr double per_feature = 137.9e3;     // per unit of |Euler characteristic|
+  static constexpr double per_cell = 31.4;           // filtration, persistence, Algorithm 1, the mesh
+  static constexpr double per_feature = 132.3e3;     // per unit of |Euler characteristic|
   static constexpr double per_cell_voxels = 5.5;     // the volume output's settling and repair rounds
   static constexpr double wide_index_factor = 1.8;   // 64-bit cell ids (not measured: arrays of ids double)
 
-  double volume_bytes = 0, surface_bytes = 0; // the terms that grow with the volume, with the surface
+  double volume_bytes = 0; // the terms, which grow with the volume
 
   // The estimate for the volume scaled by t per axis.
-  double at_scale(double t) const { return volume_bytes * t * t * t + surface_bytes * t * t; }
+  double at_scale(double t) const { return volume_bytes * t * t * t; }
 };
 
-// Counts the crossing edges and the Euler characteristic of the cubes of
+// Counts the Euler characteristic of the cubes of
 // the padded sample grid whose corners are all in `flags`' chosen state, a
 // z slice at a time: for every padded point p, the vertex, edges, squares
 // and cube whose lowest corner is p.
 struct Grid_counts
 {
-  std::uint64_t crossing_edges = 0;
   std::int64_t euler_inside = 0, euler_outside = 0;
 };
 
@@ -140,8 +137,6 @@ inline Grid_counts count_grid(const Volume_view& volume, const Level_set& level_
           const int sign = dim % 2 ? -1 : 1;
           g.euler_inside += all_in ? sign : 0;
           g.euler_outside += all_out ? sign : 0;
-          if(dim == 1 && !all_in && !all_out)
-            ++g.crossing_edges;
         }
       }
   }
@@ -161,13 +156,13 @@ inline std::string size_text(double bytes)
 /// The peak memory that `simplify_volume<D>(volume, level_set, options)` adds
 /// to what is in use, estimated from the grid size and one pass over the
 /// samples (no large allocation: two slices of flags). It counts the cells of
-/// the padded doubled grid, the grid edges that cross the level set and, in 3D, the
+/// the padded doubled grid and, in 3D, the
 /// Euler characteristic of the shape (with 26-connectivity through the
 /// complement's: \f$ \chi(S) = \chi(\text{outside}) - 1 \f$ on the padded grid);
-/// the estimate is 31.3 bytes per cell + 282 per crossing edge + 137.9 kB per unit
+/// the estimate is 31.4 bytes per cell + 132.3 kB per unit
 /// of |Euler characteristic| (+5.5 bytes per cell with `options.voxels`; ×1.8 on the
 /// cells' term with 64-bit cell ids). Fitted on measured peaks with 6-connectivity,
-/// within ±5 % there; the manual lists the fit and its checks.
+/// within ±7 % there; the manual lists the fit and its checks.
 template <int D = 3>
 Memory_estimate estimate_simplify_volume_memory(const Volume_view& volume, const Level_set& level_set,
                                                 const Shape_simplification_options& options = {});
@@ -187,11 +182,9 @@ Memory_model memory_terms(const Volume_view& volume, const Level_set& level_set,
     m.volume_bytes *= Model::wide_index_factor;
   if constexpr(D == 3) {
     const Grid_counts g = count_grid(volume, level_set);
-    e.crossing_edges = g.crossing_edges;
     e.euler_characteristic =
       level_set.connectivity == Connectivity::twenty_six ? g.euler_outside - 1 : g.euler_inside;
     m.volume_bytes += Model::per_feature * double(std::llabs(e.euler_characteristic));
-    m.surface_bytes = options.contour ? Model::per_crossing_edge * double(e.crossing_edges) : 0;
   }
   e.bytes = std::uint64_t(m.at_scale(1));
   return m;
@@ -229,8 +222,8 @@ Memory_estimate check_memory(const Volume_view& volume, const Level_set& level_s
   for(int a = 0; a < volume.dimension; ++a)
     fits << (a ? "x" : "") << std::max<std::uint64_t>(1, std::uint64_t(double(volume.size[a]) * lo));
   throw Insufficient_memory(who + "this volume needs about " + size_text(double(e.bytes)) + " at its peak (" +
-                              std::to_string(e.cells) + " cells, " + std::to_string(e.crossing_edges) +
-                              " edges crossing the level set), more than the " + size_text(double(limit)) +
+                              std::to_string(e.cells) + " cells, Euler characteristic " +
+                              std::to_string(e.euler_characteristic) + "), more than the " + size_text(double(limit)) +
                               (options.max_memory_bytes ? " allowed" : " available") +
                               "; the largest grid of this kind that would fit is about " + fits.str() +
                               " samples (crop or downsample the volume)",

@@ -153,11 +153,12 @@ public:
       analysis(F);
       return;
     }
-    const Simplification_result<Index> s = simplification(std::move(F));
+    Simplification_result<Index> s = simplification(std::move(F));
     after_step_2(s);
     if(!opt_.contour)
       return;
     contouring(s, contour);
+    s = Simplification_result<Index>(); // the checks need the mesh only: Step 2's filtration goes before them
     checks();
   }
 
