@@ -82,10 +82,10 @@ struct Memory_model
   double at_scale(double t) const { return volume_bytes * t * t * t; }
 };
 
-// Counts the Euler characteristic of the cubes of
-// the padded sample grid whose corners are all in `flags`' chosen state, a
-// z slice at a time: for every padded point p, the vertex, edges, squares
-// and cube whose lowest corner is p.
+// The Euler characteristics of two complexes of the padded sample grid: the
+// cubes whose corners are all inside, and those whose corners are all
+// outside. A z slice at a time: for every padded point p, the vertex, edges,
+// squares and cube whose lowest corner is p.
 struct Grid_counts
 {
   std::int64_t euler_inside = 0, euler_outside = 0;
