@@ -594,10 +594,7 @@ std::vector<std::uint8_t> protected_voxels(const std::string& path, const TS::Sc
 // that moves the limit.
 TS::Invalid_input named_refusal(const TS::Insufficient_memory& e, const std::string& input, bool limit_given)
 {
-  const std::string what = e.what(), at = "simplify_volume: ";
-  const std::size_t p = what.find(at);
-  return TS::Invalid_input(input + ": " + (p == std::string::npos ? what : what.substr(p + at.size())) +
-                           (limit_given ? "" : "; --max-memory sets the limit"));
+  return TS::Invalid_input(input + ": " + e.problem() + (limit_given ? "" : "; --max-memory sets the limit"));
 }
 
 // A volume input (or the demo): read, then simplify_volume().

@@ -36,16 +36,20 @@ namespace Topological_simplification {
 class Insufficient_memory : public Invalid_input
 {
 public:
-  /// The refusal of a call estimated at `estimate` bytes against `limit`.
-  Insufficient_memory(const std::string& what, std::uint64_t estimate, std::uint64_t limit)
-    : Invalid_input(what), estimate_(estimate), limit_(limit)
+  /// The refusal of a call of `who` (e.g. "simplify_volume: "), estimated at `estimate` bytes
+  /// against `limit`: `problem` says so.
+  Insufficient_memory(const std::string& who, const std::string& problem, std::uint64_t estimate, std::uint64_t limit)
+    : Invalid_input(who + problem), problem_(problem), estimate_(estimate), limit_(limit)
   {}
+  /// The message without the package's and the function's prefixes.
+  const std::string& problem() const { return problem_; }
   /// The estimated peak in bytes.
   std::uint64_t estimate() const { return estimate_; }
   /// The limit in bytes it was compared with.
   std::uint64_t limit() const { return limit_; }
 
 private:
+  std::string problem_;
   std::uint64_t estimate_, limit_;
 };
 
@@ -75,11 +79,6 @@ struct Memory_model
   static constexpr double per_feature = 132.3e3;     // per unit of |Euler characteristic|
   static constexpr double per_cell_voxels = 5.5;     // the volume output's settling and repair rounds
   static constexpr double wide_index_factor = 1.8;   // 64-bit cell ids (not measured: arrays of ids double)
-
-  double volume_bytes = 0; // the terms, which grow with the volume
-
-  // The estimate for the volume scaled by t per axis.
-  double at_scale(double t) const { return volume_bytes * t * t * t; }
 };
 
 // The Euler characteristics of two complexes of the padded sample grid: the
@@ -103,6 +102,17 @@ inline Grid_counts count_grid(const Volume_view& volume, const Level_set& level_
       for(std::uint64_t x = 1; x + 1 < nx; ++x)
         s[y * nx + x] = level_set.contains(volume.value(x - 1, y - 1, z - 1, 0)) ? 1 : 0;
   };
+  // cell_corners[c]: the corners k of the cell of corner set c (k inside c), as bits;
+  // cell_sign[c]: (-1)^dimension
+  unsigned cell_corners[8];
+  int cell_sign[8];
+  for(unsigned c = 0; c < 8; ++c) {
+    cell_corners[c] = 0;
+    for(unsigned k = 0; k < 8; ++k)
+      if((k & ~c) == 0)
+        cell_corners[c] |= 1u << k;
+    cell_sign[c] = ((c & 1) + (c >> 1 & 1) + (c >> 2 & 1)) % 2 ? -1 : 1;
+  }
   Grid_counts g;
   fill(above, 0);
   for(std::uint64_t z = 0; z < nz; ++z) {
@@ -111,32 +121,23 @@ inline Grid_counts count_grid(const Volume_view& volume, const Level_set& level_
       fill(above, z + 1);
     for(std::uint64_t y = 0; y < ny; ++y)
       for(std::uint64_t x = 0; x < nx; ++x) {
-        // corner[k]: the point p + (k & 1, k >> 1 & 1, k >> 2 & 1), when in the padded grid
-        int corner[8];
-        bool exists[8];
-        for(int k = 0; k < 8; ++k) {
+        // bit k of `in` and `exists`: the corner p + (k & 1, k >> 1 & 1, k >> 2 & 1), inside, in the padded grid
+        unsigned in = 0, exists = 0;
+        for(unsigned k = 0; k < 8; ++k) {
           const std::uint64_t cx = x + (k & 1), cy = y + (k >> 1 & 1), cz = z + (k >> 2 & 1);
-          exists[k] = cx < nx && cy < ny && cz < nz;
-          corner[k] = exists[k] ? ((k >> 2 & 1) ? above : below)[cy * nx + cx] : 0;
+          if(cx < nx && cy < ny && cz < nz) {
+            exists |= 1u << k;
+            in |= unsigned((k >> 2 & 1 ? above : below)[cy * nx + cx]) << k;
+          }
         }
         // the 8 cells of lowest corner p, as the corner sets 0..7 (bit a: along axis a)
-        for(int cell = 0; cell < 8; ++cell) {
-          bool in_grid = true, all_in = true, all_out = true;
-          int dim = 0;
-          for(int k = 0; k < 8; ++k) {
-            if((k & ~cell) != 0) // corner k is not a corner of this cell
-              continue;
-            in_grid = in_grid && exists[k];
-            all_in = all_in && corner[k] == 1;
-            all_out = all_out && corner[k] == 0;
-          }
-          if(!in_grid)
+        for(unsigned cell = 0; cell < 8; ++cell) {
+          const unsigned corners = cell_corners[cell];
+          if((exists & corners) != corners)
             continue;
-          for(int c = cell; c; c >>= 1)
-            dim += c & 1;
-          const int sign = dim % 2 ? -1 : 1;
-          g.euler_inside += all_in ? sign : 0;
-          g.euler_outside += all_out ? sign : 0;
+          const int sign = cell_sign[cell];
+          g.euler_inside += (in & corners) == corners ? sign : 0;
+          g.euler_outside += (in & corners) == 0 ? sign : 0;
         }
       }
   }
@@ -165,40 +166,22 @@ inline std::string size_text(double bytes)
 /// within ±7 % there; the manual lists the fit and its checks.
 template <int D = 3>
 Memory_estimate estimate_simplify_volume_memory(const Volume_view& volume, const Level_set& level_set,
-                                                const Shape_simplification_options& options = {});
-
-namespace internal {
-
-// The estimate's terms; `e` gets the counts.
-template <int D>
-Memory_model memory_terms(const Volume_view& volume, const Level_set& level_set,
-                          const Shape_simplification_options& options, Memory_estimate& e)
-{
-  using Model = Memory_model;
-  Memory_model m;
-  e.cells = volume_grid_cells(volume, level_set.connectivity);
-  m.volume_bytes = double(e.cells) * (Model::per_cell + (options.voxels ? Model::per_cell_voxels : 0));
-  if(e.cells > std::numeric_limits<std::uint32_t>::max())
-    m.volume_bytes *= Model::wide_index_factor;
-  if constexpr(D == 3) {
-    const Grid_counts g = count_grid(volume, level_set);
-    e.euler_characteristic =
-      level_set.connectivity == Connectivity::twenty_six ? g.euler_outside - 1 : g.euler_inside;
-    m.volume_bytes += Model::per_feature * double(std::llabs(e.euler_characteristic));
-  }
-  e.bytes = std::uint64_t(m.at_scale(1));
-  return m;
-}
-
-} // namespace internal
-
-template <int D>
-Memory_estimate estimate_simplify_volume_memory(const Volume_view& volume, const Level_set& level_set,
-                                                const Shape_simplification_options& options)
+                                                const Shape_simplification_options& options = {})
 {
   static_assert(D == 3 || D == 4, "estimate_simplify_volume_memory<D>: D is 3 or 4");
+  using Model = internal::Memory_model;
   Memory_estimate e;
-  internal::memory_terms<D>(volume, level_set, options, e);
+  e.cells = internal::volume_grid_cells(volume, level_set.connectivity);
+  double bytes = double(e.cells) * (Model::per_cell + (options.voxels ? Model::per_cell_voxels : 0));
+  if(e.cells > std::numeric_limits<std::uint32_t>::max())
+    bytes *= Model::wide_index_factor;
+  if constexpr(D == 3) {
+    const internal::Grid_counts g = internal::count_grid(volume, level_set);
+    e.euler_characteristic =
+      level_set.connectivity == Connectivity::twenty_six ? g.euler_outside - 1 : g.euler_inside;
+    bytes += Model::per_feature * double(std::llabs(e.euler_characteristic));
+  }
+  e.bytes = std::uint64_t(bytes);
   return e;
 }
 
@@ -210,18 +193,16 @@ template <int D>
 Memory_estimate check_memory(const Volume_view& volume, const Level_set& level_set,
                              const Shape_simplification_options& options, const std::string& who)
 {
-  Memory_estimate e;
-  const Memory_model m = memory_terms<D>(volume, level_set, options, e);
+  const Memory_estimate e = estimate_simplify_volume_memory<D>(volume, level_set, options);
   const std::uint64_t limit = options.max_memory_bytes ? options.max_memory_bytes : available_memory_bytes();
   if(limit == 0 || e.bytes <= limit || options.max_memory_bytes == std::numeric_limits<std::uint64_t>::max())
     return e;
-  double lo = 0, hi = 1; // the largest scale of this volume (per axis) whose estimate fits
-  for(int i = 0; i < 60; ++i)
-    (m.at_scale((lo + hi) / 2) <= double(limit) ? lo : hi) = (lo + hi) / 2;
+  // The largest scale of this volume per axis that fits: every term grows with the number of samples.
+  const double scale = std::pow(double(limit) / double(e.bytes), 1.0 / double(volume.dimension));
   std::ostringstream fits;
   for(int a = 0; a < volume.dimension; ++a)
-    fits << (a ? "x" : "") << std::max<std::uint64_t>(1, std::uint64_t(double(volume.size[a]) * lo));
-  throw Insufficient_memory(who + "this volume needs about " + size_text(double(e.bytes)) + " at its peak (" +
+    fits << (a ? "x" : "") << std::max<std::uint64_t>(1, std::uint64_t(double(volume.size[a]) * scale));
+  throw Insufficient_memory(who, "this volume needs about " + size_text(double(e.bytes)) + " at its peak (" +
                               std::to_string(e.cells) + " cells, Euler characteristic " +
                               std::to_string(e.euler_characteristic) + "), more than the " + size_text(double(limit)) +
                               (options.max_memory_bytes ? " allowed" : " available") +
