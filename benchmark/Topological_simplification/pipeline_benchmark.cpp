@@ -6,10 +6,13 @@
 // ../shared/data/converted when present. Prints the time of every phase and
 // the peak RSS at its end, µs/cell, peak RSS and bytes per cell, and the
 // memory estimate against the peak's growth; each case in its own process.
+// `ct` adds a synthetic trunk CT of 512 x 512 x 400 uint16 samples
+// (ct_phantom.h; 841 M cells), thresholded at bone; `ct=NXxNYxNZ` another size.
 //
-//   pipeline_benchmark [N ...]      default: 128 192 256
+//   pipeline_benchmark [N ... | ct | ct=NXxNYxNZ ...]      default: 128 192 256 ct
 
 #include "benchmark_support.h"
+#include "ct_phantom.h"
 
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
@@ -17,6 +20,7 @@
 #include <CGAL/Topological_simplification/shapes/io/write_volume.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -31,7 +35,8 @@ namespace {
 std::string run_case(const std::string& name, const std::function<TS::Scalar_volume()>& make, double iso,
                      TS::Inside inside)
 {
-  return run_isolated([&]() {
+  // A case that fails (a refusal for memory, say) still names itself.
+  const std::string row = run_isolated([&]() {
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = cpu_seconds();
     const TS::Scalar_volume volume = make();
@@ -108,17 +113,46 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
                   phases.c_str());
     return std::string(line);
   });
+  return row.rfind("error: ", 0) == 0 ? name + ": " + row : row;
+}
+
+// `ct` or `ct=NXxNYxNZ`: the phantom's size; false for any other argument.
+bool ct_argument(const std::string& arg, std::array<std::uint64_t, 3>& size)
+{
+  size = {512, 512, 400};
+  if(arg == "ct")
+    return true;
+  if(arg.rfind("ct=", 0) != 0)
+    return false;
+  unsigned long long x = 0, y = 0, z = 0;
+  char end = 0;
+  if(std::sscanf(arg.c_str() + 3, "%llux%llux%llu%c", &x, &y, &z, &end) != 3 || x < 8 || y < 8 || z < 8 ||
+     x > 4096 || y > 4096 || z > 4096) {
+    std::fprintf(stderr, "pipeline_benchmark: '%s' is not ct=NXxNYxNZ with sizes in [8, 4096]\n", arg.c_str());
+    std::exit(2);
+  }
+  size = {x, y, z};
+  return true;
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
+  const char* usage = "pipeline_benchmark [N ... | ct | ct=NXxNYxNZ ...]";
   std::vector<std::uint64_t> sizes;
-  for(int i = 1; i < argc; ++i)
-    sizes.push_back(size_argument("pipeline_benchmark", argv[i], "pipeline_benchmark [N ...]"));
-  if(sizes.empty())
+  std::vector<std::array<std::uint64_t, 3>> cts;
+  for(int i = 1; i < argc; ++i) {
+    std::array<std::uint64_t, 3> ct;
+    if(ct_argument(argv[i], ct))
+      cts.push_back(ct);
+    else
+      sizes.push_back(size_argument("pipeline_benchmark", argv[i], usage));
+  }
+  if(argc == 1) {
     sizes = {128, 192, 256};
+    cts = {{512, 512, 400}};
+  }
   std::printf("volume -> (1,0,0) -> checked mesh; times in seconds\n");
   std::printf("%-22s %11s  %-22s %-3s %8s %7s %7s %8s %6s\n", "input", "cells", "Betti in->out", "", "faces",
               "total s", "us/cell", "peak MB", "B/cell");
@@ -132,6 +166,13 @@ int main(int argc, char** argv)
       v.values.assign(f.begin(), f.end());
       return v;
     }, 0.0, TS::Inside::below);
+    std::printf("%s\n", row.c_str());
+    std::fflush(stdout);
+  }
+  for(const auto& ct : cts) {
+    const std::string name =
+      "ct " + std::to_string(ct[0]) + "x" + std::to_string(ct[1]) + "x" + std::to_string(ct[2]) + " uint16";
+    const auto row = run_case(name, [ct]() { return ct_phantom(ct[0], ct[1], ct[2]); }, 1350, TS::Inside::above);
     std::printf("%s\n", row.c_str());
     std::fflush(stdout);
   }

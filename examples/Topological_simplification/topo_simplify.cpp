@@ -797,7 +797,8 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
   if(run.memory.cells) // the estimate that was checked against the memory available (--max-memory)
     report["memory_estimate"] = {{"bytes", run.memory.bytes},
                                  {"cells", run.memory.cells},
-                                 {"euler_characteristic", run.memory.euler_characteristic}};
+                                 {"euler_characteristic", run.memory.euler_characteristic},
+                                 {"double_times", run.memory.double_times}};
   report["failures"] = failures;
   report["success"] = failures.empty();
   return report;

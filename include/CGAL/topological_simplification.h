@@ -21,6 +21,7 @@
 #include <CGAL/Topological_simplification/complexes/Triangulation_dD_complex.h>
 
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/filtration/Shape_cells.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 #include <CGAL/Topological_simplification/filtration/top_cell_filtration.h>
 #include <CGAL/Topological_simplification/filtration/signed_distance.h>

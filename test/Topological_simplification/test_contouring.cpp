@@ -10,6 +10,7 @@
 
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/filtration/Shape_cells.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
@@ -451,6 +452,19 @@ TEST_CASE("random cuts and fills (nontrivial cells everywhere)", "[contouring]")
     CHECK(stats.rejected_faces == 0);
     CHECK(report.valid());
     CHECK(report.betti == as3(shape_betti(v.K, F)));
+    // The shape's cells alone (what the pipelines keep once the filtration
+    // is freed) give the same mesh, point for point.
+    Mesh from_bits;
+    const TS::Shape_cells shape(F);
+    for(std::uint64_t c = 0; c < v.K.number_of_cells(); ++c)
+      REQUIRE(shape.is_negative(std::size_t(c)) == F.is_negative(std::size_t(c)));
+    TS::contour_cubical_shape(v.K, shape, v.values, from_bits, opt);
+    REQUIRE(from_bits.number_of_vertices() == mesh.number_of_vertices());
+    REQUIRE(from_bits.number_of_faces() == mesh.number_of_faces());
+    bool same_points = true;
+    for(auto vd : mesh.vertices())
+      same_points = same_points && mesh.point(vd) == from_bits.point(vd);
+    CHECK(same_points);
   }
   CHECK(total_nontrivial > 50);
 }
@@ -990,4 +1004,8 @@ TEST_CASE("contouring rejects mismatched inputs", "[contouring]")
   TS::Contouring_options opt;
   opt.cut_cells = {v.K.number_of_cells()};
   CHECK_THROWS_AS(TS::contour_cubical_shape(v.K, F, v.values, mesh, opt), TS::Invalid_input);
+  // The shape's cells have no times: the values must be given, for this grid.
+  const TS::Shape_cells shape(F);
+  CHECK_THROWS_AS(TS::contour_cubical_shape(v.K, shape, {}, mesh), TS::Invalid_input);
+  CHECK_THROWS_AS(TS::contour_cubical_shape(other, shape, v.values, mesh), TS::Invalid_input);
 }

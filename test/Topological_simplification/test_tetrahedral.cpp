@@ -7,6 +7,7 @@
 // with localized refinement on random Delaunay complexes, against
 // brute-force Z/2 homology of the shape complex and V - E + F counted here.
 
+#include <CGAL/Topological_simplification/filtration/Shape_cells.h>
 #include <CGAL/Topological_simplification/shapes/contour_simplicial_shape.h>
 #include <CGAL/Topological_simplification/shapes/simplify_simplicial_shape.h>
 #include <CGAL/Topological_simplification/shapes/internal/surface_distance.h>
@@ -622,6 +623,18 @@ TEST_CASE("Tetrahedral: Marching Tetrahedra with refinement on random Delaunay c
     INFO("case " << iter << ", " << n << " points");
     CHECK(st.nontrivial_cells == nontrivial);
     CHECK(st.rejected_faces == 0);
+    {
+      // The shape's cells alone give the same mesh (the pipelines free the filtration first).
+      Mesh from_bits;
+      const auto sb = TS::contour_simplicial_shape(K, TS::Shape_cells(F), values, from_bits, copt);
+      CHECK(sb.nontrivial_cells == st.nontrivial_cells);
+      REQUIRE(from_bits.number_of_faces() == mesh.number_of_faces());
+      REQUIRE(from_bits.number_of_vertices() == mesh.number_of_vertices());
+      bool same_points = true;
+      for(auto vd : mesh.vertices())
+        same_points = same_points && mesh.point(vd) == from_bits.point(vd);
+      CHECK(same_points);
+    }
     with_nontrivial += nontrivial > 0;
     with_border += st.border_triangles > 0;
     const auto report = TS::check_mesh(mesh);

@@ -153,6 +153,7 @@ struct Memory_estimate
 {
   std::uint64_t cells = 0;              ///< cells of the padded doubled grid
   std::int64_t euler_characteristic = 0; ///< of the shape, under the level set's connectivity (3D only; 0 in 4D)
+  bool double_times = false;            ///< some time value - iso is not exactly a float (4D: assumed)
   std::uint64_t bytes = 0;              ///< the estimated peak the call adds to the memory in use
 };
 

@@ -66,6 +66,7 @@
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/filtration/Shape_cells.h>
 #include <CGAL/Topological_simplification/shapes/Contouring_options.h>
 #include <CGAL/Topological_simplification/shapes/internal/labelled_mesh_output.h>
 #include <CGAL/Topological_simplification/shapes/internal/cube_contour_table.h>
@@ -78,6 +79,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -85,17 +87,20 @@ namespace Topological_simplification {
 
 namespace internal {
 
-template <class Index, class Point>
+// `Shape` is a Filtration (its negative cells) or Shape_cells.
+template <class Shape, class Point>
 class Cubical_contourer
 {
   using Mesh = CGAL::Surface_mesh<Point>;
   using Topo = Cube_topology;
 
 public:
-  Cubical_contourer(const Cubical_complex<3>& K, const Filtration<Index>& F, const std::vector<double>& values,
+  Cubical_contourer(const Cubical_complex<3>& K, const Shape& F, const std::vector<double>& values,
                     const Contouring_options& options)
     : K_(K), F_(F), values_(values), opt_(options)
   {
+    if(std::is_same<Shape, Shape_cells>::value && values.empty())
+      throw Invalid_input("contour_cubical_shape: the shape's cells need vertex values (they have no times)");
     if(std::uint64_t(F.size()) != std::uint64_t(K.number_of_cells()))
       throw Invalid_input("contour_cubical_shape: the filtration has " + std::to_string(F.size()) +
                           " cells but the complex has " + std::to_string(K.number_of_cells()));
@@ -174,7 +179,10 @@ private:
   double value(const PK& X) const // f at a real vertex
   {
     const std::uint64_t v = real_vertex(X);
-    return values_.empty() ? F_.time(std::size_t(K_.vertex_cell(v))) : values_[v];
+    if constexpr(std::is_same<Shape, Shape_cells>::value)
+      return values_[v];
+    else
+      return values_.empty() ? F_.time(std::size_t(K_.vertex_cell(v))) : values_[v];
   }
 
   double clamp_t(double t) const
@@ -483,7 +491,7 @@ private:
   }
 
   const Cubical_complex<3>& K_;
-  const Filtration<Index>& F_;
+  const Shape& F_;
   const std::vector<double>& values_;
   const Contouring_options& opt_;
   std::uint64_t n_[3], M_[3];
@@ -523,7 +531,20 @@ Contouring_statistics contour_cubical_shape(const Cubical_complex<3>& K, const F
                                             const std::vector<double>& vertex_values, CGAL::Surface_mesh<Point>& out,
                                             const Contouring_options& options = Contouring_options())
 {
-  internal::Cubical_contourer<Index, Point> contourer(K, F, vertex_values, options);
+  internal::Cubical_contourer<Filtration<Index>, Point> contourer(K, F, vertex_values, options);
+  return contourer.run(out);
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The same on the shape's cells alone (the filtration can be freed first):
+/// `vertex_values` must be given.
+/// \throws Invalid_input as above, and when `vertex_values` is empty.
+template <class Point>
+Contouring_statistics contour_cubical_shape(const Cubical_complex<3>& K, const Shape_cells& shape,
+                                            const std::vector<double>& vertex_values, CGAL::Surface_mesh<Point>& out,
+                                            const Contouring_options& options = Contouring_options())
+{
+  internal::Cubical_contourer<Shape_cells, Point> contourer(K, shape, vertex_values, options);
   return contourer.run(out);
 }
 

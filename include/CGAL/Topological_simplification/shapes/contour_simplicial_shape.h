@@ -64,6 +64,7 @@
 #include <CGAL/Topological_simplification/complexes/cell_complex_traits.h>
 #include <CGAL/Topological_simplification/exceptions.h>
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/filtration/Shape_cells.h>
 #include <CGAL/Topological_simplification/shapes/Contouring_options.h>
 #include <CGAL/Topological_simplification/shapes/internal/flat_hash_map.h>
 #include <CGAL/Topological_simplification/shapes/internal/labelled_mesh_output.h>
@@ -79,6 +80,7 @@
 #include <limits>
 #include <string>
 #include <unordered_map>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -96,7 +98,8 @@ struct Simplicial_contouring_statistics : Contouring_statistics
 
 namespace internal {
 
-template <class Complex, class Index, class Point>
+// `Shape` is a Filtration (its negative cells) or Shape_cells.
+template <class Complex, class Shape, class Point>
 class Simplicial_contourer
 {
   using Cell = typename Complex::Cell;
@@ -107,11 +110,13 @@ class Simplicial_contourer
   static constexpr std::uint32_t apex = none - 1; // the virtual vertex beyond the border
 
 public:
-  Simplicial_contourer(const Complex& K, const Filtration<Index>& F, const std::vector<double>& values,
+  Simplicial_contourer(const Complex& K, const Shape& F, const std::vector<double>& values,
                        const Contouring_options& options)
     : K_(K), F_(F), values_(values), opt_(options)
   {
     const std::string who = "contour_simplicial_shape: ";
+    if(std::is_same<Shape, Shape_cells>::value && values.empty())
+      throw Invalid_input(who + "the shape's cells need vertex values (they have no times)");
     if(K.dimension() != 3)
       throw Invalid_input(who + "the complex has dimension " + std::to_string(K.dimension()) + ", not 3");
     if(std::uint64_t(F.size()) != std::uint64_t(K.number_of_cells()))
@@ -249,7 +254,10 @@ private:
 
   double value(std::uint32_t v) const
   {
-    return values_.empty() ? F_.time(std::size_t(K_.vertex_cell(Cell(v)))) : values_[v];
+    if constexpr(std::is_same<Shape, Shape_cells>::value)
+      return values_[v];
+    else
+      return values_.empty() ? F_.time(std::size_t(K_.vertex_cell(Cell(v)))) : values_[v];
   }
 
   static P3 lerp(const P3& a, const P3& b, double t)
@@ -582,7 +590,7 @@ private:
   }
 
   const Complex& K_;
-  const Filtration<Index>& F_;
+  const Shape& F_;
   const std::vector<double>& values_;
   const Contouring_options& opt_;
   std::uint32_t nv_ = 0;
@@ -641,7 +649,22 @@ Simplicial_contouring_statistics contour_simplicial_shape(const Complex& K, cons
                                                           const Contouring_options& options = Contouring_options())
 {
   check_embedded_cell_complex<Complex>();
-  internal::Simplicial_contourer<Complex, Index, Point> contourer(K, F, vertex_values, options);
+  internal::Simplicial_contourer<Complex, Filtration<Index>, Point> contourer(K, F, vertex_values, options);
+  return contourer.run(out);
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// The same on the shape's cells alone (the filtration can be freed first):
+/// `vertex_values` must be given.
+/// \throws Invalid_input as above, and when `vertex_values` is empty.
+template <class Complex, class Point>
+Simplicial_contouring_statistics contour_simplicial_shape(const Complex& K, const Shape_cells& shape,
+                                                          const std::vector<double>& vertex_values,
+                                                          CGAL::Surface_mesh<Point>& out,
+                                                          const Contouring_options& options = Contouring_options())
+{
+  check_embedded_cell_complex<Complex>();
+  internal::Simplicial_contourer<Complex, Shape_cells, Point> contourer(K, shape, vertex_values, options);
   return contourer.run(out);
 }
 

@@ -75,8 +75,9 @@ namespace internal {
 // peaks (6-connectivity, 32-bit cell ids, mesh on; the manual has the fit).
 struct Memory_model
 {
-  static constexpr double per_cell = 31.4;           // filtration, persistence, Algorithm 1, the mesh
-  static constexpr double per_feature = 132.3e3;     // per unit of |Euler characteristic|
+  static constexpr double per_cell = 29.6;           // filtration, persistence, Algorithm 1, the mesh
+  static constexpr double per_cell_double = 3.0;     // times that need double precision (float otherwise)
+  static constexpr double per_feature = 28.1e3;      // per unit of |Euler characteristic|
   static constexpr double per_cell_voxels = 5.5;     // the volume output's settling and repair rounds
   static constexpr double wide_index_factor = 1.8;   // 64-bit cell ids (not measured: arrays of ids double)
 };
@@ -85,22 +86,30 @@ struct Memory_model
 // cubes whose corners are all inside, and those whose corners are all
 // outside. A z slice at a time: for every padded point p, the vertex, edges,
 // squares and cube whose lowest corner is p.
+// Also whether some time f = value - iso (or iso - value) is not exactly a
+// float: the filtration then stores its times as doubles.
 struct Grid_counts
 {
   std::int64_t euler_inside = 0, euler_outside = 0;
+  bool double_times = false;
 };
 
 inline Grid_counts count_grid(const Volume_view& volume, const Level_set& level_set)
 {
   const std::uint64_t nx = volume.size[0] + 2, ny = volume.size[1] + 2, nz = volume.size[2] + 2;
   std::vector<std::uint8_t> below(nx * ny, 0), above(nx * ny, 0); // slices z and z + 1 of the padded grid
+  Grid_counts g;
   auto fill = [&](std::vector<std::uint8_t>& s, std::uint64_t z) { // padded z: 0 and nz - 1 are padding
     std::fill(s.begin(), s.end(), std::uint8_t(0));
     if(z == 0 || z + 1 >= nz)
       return;
     for(std::uint64_t y = 1; y + 1 < ny; ++y)
-      for(std::uint64_t x = 1; x + 1 < nx; ++x)
-        s[y * nx + x] = level_set.contains(volume.value(x - 1, y - 1, z - 1, 0)) ? 1 : 0;
+      for(std::uint64_t x = 1; x + 1 < nx; ++x) {
+        const double v = volume.value(x - 1, y - 1, z - 1, 0);
+        s[y * nx + x] = level_set.contains(v) ? 1 : 0;
+        const double t = level_set.signed_value(v);
+        g.double_times = g.double_times || double(float(t)) != t;
+      }
   };
   // cell_corners[c]: the corners k of the cell of corner set c (k inside c), as bits;
   // cell_sign[c]: (-1)^dimension
@@ -113,7 +122,6 @@ inline Grid_counts count_grid(const Volume_view& volume, const Level_set& level_
         cell_corners[c] |= 1u << k;
     cell_sign[c] = ((c & 1) + (c >> 1 & 1) + (c >> 2 & 1)) % 2 ? -1 : 1;
   }
-  Grid_counts g;
   fill(above, 0);
   for(std::uint64_t z = 0; z < nz; ++z) {
     std::swap(below, above);
@@ -160,10 +168,11 @@ inline std::string size_text(double bytes)
 /// the padded doubled grid and, in 3D, the
 /// Euler characteristic of the shape (with 26-connectivity through the
 /// complement's: \f$ \chi(S) = \chi(\text{outside}) - 1 \f$ on the padded grid);
-/// the estimate is 31.4 bytes per cell + 132.3 kB per unit
+/// the estimate is 29.6 bytes per cell (+3.0 when some time value - iso is not
+/// exactly a float, so that the filtration stores doubles) + 28.1 kB per unit
 /// of |Euler characteristic| (+5.5 bytes per cell with `options.voxels`; ×1.8 on the
 /// cells' term with 64-bit cell ids). Fitted on measured peaks with 6-connectivity,
-/// within ±7 % there; the manual lists the fit and its checks.
+/// within ±12.5 % there; the manual lists the fit and its checks.
 template <int D = 3>
 Memory_estimate estimate_simplify_volume_memory(const Volume_view& volume, const Level_set& level_set,
                                                 const Shape_simplification_options& options = {})
@@ -172,15 +181,19 @@ Memory_estimate estimate_simplify_volume_memory(const Volume_view& volume, const
   using Model = internal::Memory_model;
   Memory_estimate e;
   e.cells = internal::volume_grid_cells(volume, level_set.connectivity);
-  double bytes = double(e.cells) * (Model::per_cell + (options.voxels ? Model::per_cell_voxels : 0));
-  if(e.cells > std::numeric_limits<std::uint32_t>::max())
-    bytes *= Model::wide_index_factor;
+  std::int64_t euler = 0;
+  e.double_times = true; // 4D: not counted, so the larger case
   if constexpr(D == 3) {
     const internal::Grid_counts g = internal::count_grid(volume, level_set);
-    e.euler_characteristic =
-      level_set.connectivity == Connectivity::twenty_six ? g.euler_outside - 1 : g.euler_inside;
-    bytes += Model::per_feature * double(std::llabs(e.euler_characteristic));
+    euler = level_set.connectivity == Connectivity::twenty_six ? g.euler_outside - 1 : g.euler_inside;
+    e.double_times = g.double_times;
   }
+  e.euler_characteristic = euler;
+  double bytes = double(e.cells) * (Model::per_cell + (e.double_times ? Model::per_cell_double : 0) +
+                                    (options.voxels ? Model::per_cell_voxels : 0));
+  if(e.cells > std::numeric_limits<std::uint32_t>::max())
+    bytes *= Model::wide_index_factor;
+  bytes += Model::per_feature * double(std::llabs(euler));
   e.bytes = std::uint64_t(bytes);
   return e;
 }

@@ -36,7 +36,7 @@ void simplify_tetrahedral_impl(const Complex& K, const std::vector<double>& valu
 {
   Phase_log log(r.phases, opt.progress);
   Shape_pipeline<Index, Complex, Measure> pipeline(K, values, level_set, opt, measure, r, log);
-  pipeline([&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
+  pipeline([&](const Shape_cells& G, const Contouring_options& copt, const std::vector<double>& f,
                Shape_simplification_result& out) {
     cstats = contour_simplicial_shape(K, G, f, out.mesh, copt);
     out.contouring = cstats;

@@ -211,7 +211,7 @@ void simplify_volume_impl(const Volume_view& volume, const Level_set& level_set,
     options.protected_cells = [&protected_cells](std::uint64_t c) { return bool(protected_cells[std::size_t(c)]); };
   }
   Shape_pipeline<Index, Cubical_complex<D>, Measure> pipeline(K, grid.values, level_set, options, measure, r, log);
-  pipeline([&](const Filtration<Index>& G, const Contouring_options& copt, const std::vector<double>& f,
+  pipeline([&](const Shape_cells& G, const Contouring_options& copt, const std::vector<double>& f,
                Shape_simplification_result& out) -> std::string {
     if constexpr(D == 3) {
       out.contouring = contour_cubical_shape(K, G, cubes ? corner_times(K, f) : f, out.mesh, copt);

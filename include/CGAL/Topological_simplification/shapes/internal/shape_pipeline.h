@@ -15,6 +15,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_INTERNAL_SHAPE_PIPELINE_H
 
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
+#include <CGAL/Topological_simplification/filtration/Shape_cells.h>
 #include <CGAL/Topological_simplification/filtration/lower_star_filtration.h>
 #include <CGAL/Topological_simplification/internal/phase_clock.h>
 #include <CGAL/Topological_simplification/internal/resident_memory.h>
@@ -128,7 +129,7 @@ void with_index_type(std::uint64_t cells, Run run)
 
 // Steps 1 to 3 and the checks on the complex K with one value per vertex
 // (Step 3 and the checks in 3D only).
-// `contour(filtration, contouring_options, f, result)` extracts the mesh
+// `contour(shape_cells, contouring_options, f, result)` extracts the mesh
 // into result.mesh, fills result.contouring and returns the detail of the
 // "contouring" phase; f is value - iso (or iso - value), negative inside.
 // `after_step_2(simplification_result)`, when given, sees Step 2's result
@@ -157,8 +158,12 @@ public:
     after_step_2(s);
     if(!opt_.contour)
       return;
-    contouring(s, contour);
-    s = Simplification_result<Index>(); // the checks need the mesh only: Step 2's filtration goes before them
+    // Step 3 reads only the shape's cells and the changed ones: Step 2's
+    // filtration (8 to 16 bytes per cell) goes before the mesh is made.
+    Contouring_options copt = change_labels(s);
+    const Shape_cells shape(s.filtration);
+    s = Simplification_result<Index>();
+    contouring(shape, copt, contour);
     checks();
   }
 
@@ -236,19 +241,25 @@ private:
     return s;
   }
 
-  // Step 3, with the changed cells as the label source.
-  template <class Contour>
-  void contouring(const Simplification_result<Index>& s, Contour& contour)
+  // The changed cells, the label source of Step 3.
+  static Contouring_options change_labels(const Simplification_result<Index>& s)
   {
     Contouring_options copt;
     for(const auto& c : s.cut_cells)
       copt.cut_cells.push_back(std::uint64_t(c.cell));
     for(const auto& c : s.filled_cells)
       copt.filled_cells.push_back(std::uint64_t(c.cell));
+    return copt;
+  }
+
+  // Step 3 on the simplified shape's cells.
+  template <class Contour>
+  void contouring(const Shape_cells& shape, const Contouring_options& copt, Contour& contour)
+  {
     std::vector<double> f(values_.size());
     for(std::size_t v = 0; v < values_.size(); ++v)
       f[v] = level_set_.signed_value(values_[v]);
-    const std::string detail = contour(s.filtration, copt, f, r_);
+    const std::string detail = contour(shape, copt, f, r_);
     r_.contoured = true;
     log_.end_phase("contouring", detail);
   }
