@@ -7,7 +7,7 @@
 // the peak RSS at its end, µs/cell, peak RSS and bytes per cell, and the
 // memory estimate against the peak's growth; each case in its own process.
 // `ct` adds a synthetic trunk CT of 512 x 512 x 400 uint16 samples
-// (ct_phantom.h; 841 M cells), thresholded at bone; `ct=NXxNYxNZ` another size.
+// (ct_phantom.h; 847 M cells), thresholded at bone; `ct=NXxNYxNZ` another size.
 //
 //   pipeline_benchmark [N ... | ct | ct=NXxNYxNZ ...]      default: 128 192 256 ct
 
@@ -116,10 +116,13 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
   return row.rfind("error: ", 0) == 0 ? name + ": " + row : row;
 }
 
+// The phantom of `ct` and of the default run: a clinical trunk CT's size.
+const std::array<std::uint64_t, 3> clinical_ct_size = {512, 512, 400};
+
 // `ct` or `ct=NXxNYxNZ`: the phantom's size; false for any other argument.
 bool ct_argument(const std::string& arg, std::array<std::uint64_t, 3>& size)
 {
-  size = {512, 512, 400};
+  size = clinical_ct_size;
   if(arg == "ct")
     return true;
   if(arg.rfind("ct=", 0) != 0)
@@ -151,7 +154,7 @@ int main(int argc, char** argv)
   }
   if(argc == 1) {
     sizes = {128, 192, 256};
-    cts = {{512, 512, 400}};
+    cts = {clinical_ct_size};
   }
   std::printf("volume -> (1,0,0) -> checked mesh; times in seconds\n");
   std::printf("%-22s %11s  %-22s %-3s %8s %7s %7s %8s %6s\n", "input", "cells", "Betti in->out", "", "faces",
