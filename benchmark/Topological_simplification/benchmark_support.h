@@ -10,6 +10,7 @@
 // Every benchmark is one translation unit: it gets topo_simplify's operator
 // new (large arrays on transparent huge pages), peers included.
 #include <CGAL/Topological_simplification/huge_page_allocation.h>
+#include <CGAL/Topological_simplification/internal/resident_memory.h>
 
 #include <chrono>
 #include <cerrno>
@@ -87,13 +88,9 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Peak resident set of this process so far, in bytes.
-inline double peak_rss_bytes()
-{
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) * 1024.0;
-}
+// Peak resident set of this process so far, in bytes (the package's own
+// reading, which the phase reports use too).
+inline double peak_rss_bytes() { return double(CGAL::Topological_simplification::internal::peak_resident_bytes()); }
 
 // User plus system CPU time of this process so far, in seconds: on a shared
 // machine steadier than wall-clock time.

@@ -226,8 +226,11 @@ int main(int argc, char** argv)
         text = text.substr(text.find('\n') + 1);
       } else if(ours_seconds > 0) {
         const double s = std::atof(text.c_str() + 9);
-        char r[64];
-        std::snprintf(r, sizeof r, "  [%.1fx ours]", s / ours_seconds);
+        char r[96];
+        if(method == 3) // the goal is stated as ours over GUDHI's time
+          std::snprintf(r, sizeof r, "  [%.1fx ours; ours/GUDHI %.3f]", s / ours_seconds, ours_seconds / s);
+        else
+          std::snprintf(r, sizeof r, "  [%.1fx ours]", s / ours_seconds);
         text += r;
       }
       std::printf("%-22s %10.0f %s\n", c.name.c_str(), cells, text.c_str());

@@ -23,6 +23,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <support/betti_oracles.h>
+#include <support/mesh_oracles.h>
 #include <support/z2_homology.h>
 
 #include <catch2/catch.hpp>
@@ -459,12 +460,7 @@ TEST_CASE("random cuts and fills (nontrivial cells everywhere)", "[contouring]")
     for(std::uint64_t c = 0; c < v.K.number_of_cells(); ++c)
       REQUIRE(shape.is_negative(std::size_t(c)) == F.is_negative(std::size_t(c)));
     TS::contour_cubical_shape(v.K, shape, v.values, from_bits, opt);
-    REQUIRE(from_bits.number_of_vertices() == mesh.number_of_vertices());
-    REQUIRE(from_bits.number_of_faces() == mesh.number_of_faces());
-    bool same_points = true;
-    for(auto vd : mesh.vertices())
-      same_points = same_points && mesh.point(vd) == from_bits.point(vd);
-    CHECK(same_points);
+    CHECK(toposimp_test::same_mesh_point_for_point(mesh, from_bits));
   }
   CHECK(total_nontrivial > 50);
 }

@@ -404,6 +404,42 @@ TEST_CASE("persistence: a larger cubical case without the dense oracle", "[persi
   CHECK(stats.active > 10);
 }
 
+TEST_CASE("persistence: co-generator slots shared from both ends come back in slot order", "[persistence]")
+{
+  // Every split of n slots between the front and the back, in every
+  // interleaving of the two takers that a fixed seed gives: each slot once,
+  // and the joined lists in slot order.
+  std::mt19937_64 rng(5);
+  for(std::size_t n : {0, 1, 2, 7, 40}) {
+    for(int trial = 0; trial < 20; ++trial) {
+      TS::internal::Two_ended_range slots(n);
+      TS::internal::Two_ended_lists<std::uint32_t> lists;
+      lists.front.offsets.assign(1, 0);
+      lists.back.offsets.assign(1, 0);
+      std::vector<int> seen(n, 0);
+      std::vector<std::uint32_t> cells;
+      for(std::size_t slot;;) {
+        const bool from_back = rng() % 2 == 0;
+        if(!slots.take(from_back, slot))
+          break;
+        ++seen[slot];
+        cells.assign(slot % 3, std::uint32_t(slot)); // slot s has s mod 3 cells, all s
+        (from_back ? lists.back : lists.front)
+          .append(TS::Cell_range<std::uint32_t>(cells.data(), cells.size()));
+      }
+      REQUIRE(std::count(seen.begin(), seen.end(), 1) == std::ptrdiff_t(n));
+      const auto joined = lists.joined();
+      REQUIRE(joined.size() == n);
+      for(std::size_t s = 0; s < n; ++s) {
+        const auto list = joined.list(s);
+        REQUIRE(list.size() == s % 3);
+        for(const std::uint32_t c : list)
+          REQUIRE(c == s);
+      }
+    }
+  }
+}
+
 namespace {
 
 using Gudhi_bitmap = Gudhi::cubical_complex::Bitmap_cubical_complex<Gudhi::cubical_complex::Bitmap_cubical_complex_base<double>>;

@@ -628,12 +628,7 @@ TEST_CASE("Tetrahedral: Marching Tetrahedra with refinement on random Delaunay c
       Mesh from_bits;
       const auto sb = TS::contour_simplicial_shape(K, TS::Shape_cells(F), values, from_bits, copt);
       CHECK(sb.nontrivial_cells == st.nontrivial_cells);
-      REQUIRE(from_bits.number_of_faces() == mesh.number_of_faces());
-      REQUIRE(from_bits.number_of_vertices() == mesh.number_of_vertices());
-      bool same_points = true;
-      for(auto vd : mesh.vertices())
-        same_points = same_points && mesh.point(vd) == from_bits.point(vd);
-      CHECK(same_points);
+      CHECK(toposimp_test::same_mesh_point_for_point(mesh, from_bits));
     }
     with_nontrivial += nontrivial > 0;
     with_border += st.border_triangles > 0;

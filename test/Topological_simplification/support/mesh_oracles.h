@@ -72,6 +72,19 @@ inline bool counts_fit_solid(const Euler_and_components& c, const std::vector<st
   return c.components == b0 + b2 && c.euler == 2 * (b0 - b1 + b2);
 }
 
+// Whether two meshes have the same vertices and faces counts and the same
+// point at every vertex index (two computations that must agree exactly).
+template <class Mesh>
+bool same_mesh_point_for_point(const Mesh& a, const Mesh& b)
+{
+  if(a.number_of_vertices() != b.number_of_vertices() || a.number_of_faces() != b.number_of_faces())
+    return false;
+  for(auto vd : a.vertices())
+    if(!(a.point(vd) == b.point(vd)))
+      return false;
+  return true;
+}
+
 } // namespace toposimp_test
 
 #endif // TOPOSIMP_TEST_MESH_ORACLES_H

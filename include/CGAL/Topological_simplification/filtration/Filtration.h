@@ -29,6 +29,12 @@
 namespace CGAL {
 namespace Topological_simplification {
 
+namespace internal {
+// Whether a time survives the round trip through float: a filtration whose
+// times all do keeps them as floats (4 bytes per cell instead of 8).
+inline bool is_float_exact(double t) { return double(float(t)) == t; }
+} // namespace internal
+
 /// \ingroup PkgTopologicalSimplificationFiltration
 /// A filter order and time function over the cells of a complex.
 ///
@@ -293,7 +299,7 @@ private:
   template <class Times>
   void set_times(const Times& times)
   {
-    single_ = std::all_of(times.begin(), times.end(), [](double t) { return double(float(t)) == t; });
+    single_ = std::all_of(times.begin(), times.end(), [](double t) { return internal::is_float_exact(t); });
     times32_.clear();
     times64_.clear();
     if(single_)

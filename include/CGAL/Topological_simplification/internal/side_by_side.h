@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <exception>
+#include <mutex>
 #include <system_error>
 #include <thread>
 
@@ -101,6 +102,29 @@ void for_two_halves(bool two, std::size_t n, F&& f)
   }
   run_side_by_side(true, [&]() { f(std::size_t(0), half); }, [&]() { f(half, n); });
 }
+
+// The indices 0..n-1, shared by two threads: one takes them from the front,
+// the other from the back, until they meet. Whichever thread is done with
+// its other work first takes more, and each thread's share is a contiguous
+// run of indices (neighbouring items tend to need the same cached data).
+class Two_ended_range
+{
+public:
+  explicit Two_ended_range(std::size_t n) : back_(n) {}
+  // The next index from the front (or the back); false when none is left.
+  bool take(bool from_back, std::size_t& i)
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if(front_ == back_)
+      return false;
+    i = from_back ? --back_ : front_++;
+    return true;
+  }
+
+private:
+  std::mutex mutex_;
+  std::size_t front_ = 0, back_;
+};
 
 } // namespace internal
 } // namespace Topological_simplification

@@ -589,6 +589,8 @@ private:
   }
 
   // In cell id order: partners are neighbours, so the accesses stay local.
+  // Two threads take half of the cells each (all pairs: counted first, so
+  // that each writes its own part of the list in place).
   void build_pairs()
   {
     const std::size_t split = F_.number_of_negative_cells();
@@ -607,31 +609,58 @@ private:
         return std::size_t(pos(d)) >= split;
       return !skip_0 || c == first || K_.cell_dimension(Cell(c)) > 1;
     };
+    auto pair_of = [&](Index c, Index d) {
+      return Pair{c, d == none() ? Pair::essential() : d, K_.cell_dimension(Cell(c))};
+    };
+    const bool two = use_two_threads();
     if(all) {
-      std::size_t count = 0;
-      for(Index c = 0; c < N_; ++c)
-        count += listed(c, partner_[c]) ? 1 : 0;
-      pairs_.reserve(count);
-      internal::advise_huge_pages(pairs_.data(), count * sizeof(Pair), false); // fewer page faults
-    }
-    for(Index c = 0; c < N_; ++c) {
-      const Index d = partner_[c];
-      if(listed(c, d))
-        pairs_.push_back(Pair{c, d == none() ? Pair::essential() : d, K_.cell_dimension(Cell(c))});
-    }
-    if(!all)
+      std::size_t count[2] = {0, 0};
+      internal::for_two_halves(two, std::size_t(N_), [&](std::size_t begin, std::size_t end) {
+        std::size_t n = 0;
+        for(Index c = Index(begin); c < Index(end); ++c)
+          n += listed(c, partner_[c]) ? 1 : 0;
+        count[begin == 0 ? 0 : 1] = n;
+      });
+      pairs_.reserve(count[0] + count[1]);
+      internal::advise_huge_pages(pairs_.data(), pairs_.capacity() * sizeof(Pair), false); // fewer page faults
+      pairs_.resize(count[0] + count[1]);
+      internal::for_two_halves(two, std::size_t(N_), [&](std::size_t begin, std::size_t end) {
+        Pair* out = pairs_.data() + (begin == 0 ? 0 : count[0]);
+        for(Index c = Index(begin); c < Index(end); ++c) {
+          const Index d = partner_[c];
+          if(listed(c, d))
+            *out++ = pair_of(c, d);
+        }
+      });
+    } else {
+      std::vector<Pair> second_half;
+      internal::for_two_halves(two, std::size_t(N_), [&](std::size_t begin, std::size_t end) {
+        std::vector<Pair>& out = begin == 0 ? pairs_ : second_half;
+        for(Index c = Index(begin); c < Index(end); ++c) {
+          const Index d = partner_[c];
+          if(listed(c, d))
+            out.push_back(pair_of(c, d));
+        }
+      });
+      pairs_.insert(pairs_.end(), second_half.begin(), second_half.end());
       pairs_.shrink_to_fit();
+    }
     rank_active_pairs(split);
   }
 
   // The active pairs of `pairs_` per dimension, most persistent first.
   void rank_active_pairs(std::size_t split)
   {
-    for(std::size_t i = 0; i < pairs_.size(); ++i)
-      if(std::size_t(pos(pairs_[i].birth)) < split && is_active(pairs_[i])) {
-        active_[std::size_t(pairs_[i].dimension)].push_back(i);
-        active_sorted_.push_back(i);
-      }
+    std::vector<std::size_t> second_half;
+    internal::for_two_halves(use_two_threads(), pairs_.size(), [&](std::size_t begin, std::size_t end) {
+      std::vector<std::size_t>& out = begin == 0 ? active_sorted_ : second_half;
+      for(std::size_t i = begin; i < end; ++i)
+        if(std::size_t(pos(pairs_[i].birth)) < split && is_active(pairs_[i]))
+          out.push_back(i);
+    });
+    active_sorted_.insert(active_sorted_.end(), second_half.begin(), second_half.end());
+    for(const std::size_t i : active_sorted_)
+      active_[std::size_t(pairs_[i].dimension)].push_back(i);
     for(auto& list : active_)
       std::sort(list.begin(), list.end(), [&](std::size_t a, std::size_t b) {
         const double pa = persistence(pairs_[a]), pb = persistence(pairs_[b]);
@@ -644,33 +673,46 @@ private:
   // Generators and co-generators are independent computations that only
   // read the pairs and the twist passes' stored columns (the homology
   // reducers need no new column: every column they lack is apparent), so
-  // they run on two threads when there are two, each with its own scratch.
+  // they run on two threads when there are two, each with its own scratch;
+  // the generator thread, done first, then takes co-generators from the
+  // back of the list.
   void compute_generators()
   {
     std::sort(root_at_merge_.begin(), root_at_merge_.end());
     const internal::Generators<Complex, Index> G(K_, F_, partner_, reducers_, root_at_merge_, uf0_, uf_top_);
-    double gen_seconds[3] = {0, 0, 0}, cogen_seconds[3] = {0, 0, 0};
-    internal::Coreduction_statistics coreduction;
+    double gen_seconds[3] = {0, 0, 0}, cogen_seconds[2][3] = {{0, 0, 0}, {0, 0, 0}};
+    internal::Coreduction_statistics coreduction[2];
+    internal::Two_ended_range cogenerator_slots(active_sorted_.size());
+    internal::Two_ended_lists<Index> cogenerators;
+    const bool two = options_.generators && options_.cogenerators && use_two_threads();
     internal::run_side_by_side(
-      options_.generators && options_.cogenerators && use_two_threads(),
+      two,
       [&]() {
         if(options_.generators)
           G.generators(pairs_, active_sorted_, generators_, unsupported_gen_, gen_seconds);
+        if(options_.cogenerators && two)
+          G.cogenerators(pairs_, active_sorted_, cogenerator_slots, true, cogenerators, cogen_seconds[1],
+                         coreduction[1]);
       },
       [&]() {
         if(options_.cogenerators)
-          G.cogenerators(pairs_, active_sorted_, cogenerators_, cogen_seconds, coreduction);
+          G.cogenerators(pairs_, active_sorted_, cogenerator_slots, false, cogenerators, cogen_seconds[0],
+                         coreduction[0]);
       });
+    if(options_.cogenerators)
+      cogenerators_ = cogenerators.joined();
     for(int kind = 0; kind < 3; ++kind) {
       stats_.generator_seconds_by_kind[kind] += gen_seconds[kind];
-      stats_.generator_seconds_by_kind[kind == 2 ? 3 : kind] += cogen_seconds[kind];
+      stats_.generator_seconds_by_kind[kind == 2 ? 3 : kind] += cogen_seconds[0][kind] + cogen_seconds[1][kind];
     }
-    note_memory(reducers_.memory_bytes() + coreduction.peak_bytes + pairs_.capacity() * sizeof(Pair) +
-                result_arrays_bytes() + 2 * ((std::size_t(N_) + 64) / 64) * sizeof(std::uint64_t));
+    note_memory(reducers_.memory_bytes() + coreduction[0].peak_bytes + coreduction[1].peak_bytes +
+                pairs_.capacity() * sizeof(Pair) + result_arrays_bytes() +
+                2 * ((std::size_t(N_) + 64) / 64) * sizeof(std::uint64_t));
     generators_.cells.shrink_to_fit();
-    cogenerators_.cells.shrink_to_fit();
-    stats_.stored_columns += coreduction.columns;
-    stats_.stored_entries += coreduction.entries;
+    for(const auto& c : coreduction) {
+      stats_.stored_columns += c.columns;
+      stats_.stored_entries += c.entries;
+    }
   }
 
   // The working arrays go back to the workspace (or are freed); what is

@@ -13,6 +13,7 @@
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_MEMORY_ESTIMATE_H
 
 #include <CGAL/Topological_simplification/exceptions.h>
+#include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/shapes/Shape_simplification.h>
 #include <CGAL/Topological_simplification/shapes/internal/volume_grid.h>
 
@@ -108,7 +109,7 @@ inline Grid_counts count_grid(const Volume_view& volume, const Level_set& level_
         const double v = volume.value(x - 1, y - 1, z - 1, 0);
         s[y * nx + x] = level_set.contains(v) ? 1 : 0;
         const double t = level_set.signed_value(v);
-        g.double_times = g.double_times || double(float(t)) != t;
+        g.double_times = g.double_times || !is_float_exact(t);
       }
   };
   // cell_corners[c]: the corners k of the cell of corner set c (k inside c), as bits;

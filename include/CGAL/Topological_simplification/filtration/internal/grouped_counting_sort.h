@@ -99,8 +99,7 @@ Filtration<Index> filtration_by_group_keys(std::uint64_t n_cells, std::uint64_t 
   if(two)
     start.swap(start2);
   // Now start[k] is the end of bucket k; the last bucket of a group ends it.
-  const bool single = std::all_of(group_time.begin(), group_time.end(),
-                                  [](double t) { return double(float(t)) == t; });
+  const bool single = std::all_of(group_time.begin(), group_time.end(), is_float_exact);
   std::vector<float> times32;
   std::vector<double> times64;
   if(single)

@@ -20,7 +20,11 @@
 //    computes, on demand, only the columns it needs (a needed column is
 //    apparent exactly when the twist pass did not store its partner's).
 // Generators and co-generators share no data that one of them writes, so
-// they can be computed on two threads at the same time.
+// they can be computed on two threads at the same time; co-generators,
+// the longer of the two, are shared out through a Two_ended_range, so that
+// the generator thread takes the last of them once its own work is done
+// (each thread with its own lazy reducer: the results are canonical, the
+// same whoever computes them).
 
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_INTERNAL_GENERATORS_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_PERSISTENCE_INTERNAL_GENERATORS_H
@@ -28,6 +32,7 @@
 #include <CGAL/Topological_simplification/filtration/Filtration.h>
 #include <CGAL/Topological_simplification/internal/incidence.h>
 #include <CGAL/Topological_simplification/internal/phase_clock.h>
+#include <CGAL/Topological_simplification/internal/side_by_side.h>
 #include <CGAL/Topological_simplification/persistence/Persistence_pair.h>
 #include <CGAL/Topological_simplification/persistence/internal/column_reduction.h>
 
@@ -57,6 +62,36 @@ struct Cell_lists
   std::size_t memory_bytes() const
   {
     return cells.capacity() * sizeof(Index) + offsets.capacity() * sizeof(std::size_t);
+  }
+  std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+  void append(Cell_range<Index> list)
+  {
+    if(offsets.empty())
+      offsets.push_back(0);
+    cells.insert(cells.end(), list.begin(), list.end());
+    offsets.push_back(cells.size());
+  }
+};
+
+// The lists of one Two_ended_range's slots, kept by the thread that
+// computed them: `front` in increasing slot order from slot 0, `back` in
+// decreasing order from the last slot; together, every slot once.
+template <class Index>
+struct Two_ended_lists
+{
+  Cell_lists<Index> front, back;
+  // All lists in slot order.
+  Cell_lists<Index> joined()
+  {
+    Cell_lists<Index> out = std::move(front);
+    if(out.offsets.empty())
+      out.offsets.push_back(0);
+    out.cells.reserve(out.cells.size() + back.cells.size());
+    for(std::size_t i = back.size(); i-- > 0;)
+      out.append(back.list(i));
+    out.cells.shrink_to_fit();
+    back = {};
+    return out;
   }
 };
 
@@ -93,45 +128,54 @@ public:
                   std::vector<std::size_t>& unsupported, double* seconds) const
   {
     Component_scratch scratch(order_.size());
-    lists(pairs, active, out, seconds, [&](std::size_t slot, const Pair& pr, int kind, std::vector<Index>& cells) {
-      if(pr.is_essential()) {
-        if(pr.dimension == 0)
-          cells.push_back(pr.birth);
-        else
-          unsupported.push_back(slot);
-      } else if(kind == 0) {
-        cells.push_back(merge_root(pr.death));
-        cells.push_back(pr.birth);
-      } else if(kind == 1)
-        boundary_of_component<true>(pr.death, scratch, cells);
-      else
-        reducers_.for_dimension(pr.dimension)->exhaustive(pr.death, cells);
-    });
+    std::size_t next = 0;
+    auto in_order = [&](std::size_t& slot) { return next < active.size() ? (slot = next++, true) : false; };
+    lists(pairs, active, in_order, out, seconds,
+          [&](std::size_t slot, const Pair& pr, int kind, std::vector<Index>& cells) {
+            if(pr.is_essential()) {
+              if(pr.dimension == 0)
+                cells.push_back(pr.birth);
+              else
+                unsupported.push_back(slot);
+            } else if(kind == 0) {
+              cells.push_back(merge_root(pr.death));
+              cells.push_back(pr.birth);
+            } else if(kind == 1)
+              boundary_of_component<true>(pr.death, scratch, cells);
+            else
+              reducers_.for_dimension(pr.dimension)->exhaustive(pr.death, cells);
+          });
   }
 
-  // The co-generators of the same pairs (empty for essential classes).
-  void cogenerators(const std::vector<Pair>& pairs, const std::vector<std::size_t>& active, Cell_lists<Index>& out,
-                    double* seconds, Coreduction_statistics& statistics) const
+  // The co-generators of the same pairs (empty for essential classes), of
+  // the slots this thread takes from `slots` (from its front or its back),
+  // into `out.front` or `out.back`. Two threads may call this at the same
+  // time with the same `slots` and `out`, one from each end.
+  void cogenerators(const std::vector<Pair>& pairs, const std::vector<std::size_t>& active,
+                    Two_ended_range& slots, bool from_back, Two_ended_lists<Index>& out, double* seconds,
+                    Coreduction_statistics& statistics) const
   {
     Component_scratch scratch(order_.size());
     std::unique_ptr<Coreducer> coreducer;
-    lists(pairs, active, out, seconds, [&](std::size_t, const Pair& pr, int kind, std::vector<Index>& cells) {
-      if(pr.is_essential()) {
-        // no death, no positive cells: empty
-      } else if(kind == 0)
-        boundary_of_component<false>(pr.birth, scratch, cells);
-      else if(kind == 1) {
-        cells.push_back(pr.death);
-        const Index r = merge_root(pr.birth);
-        if(r != none())
-          cells.push_back(r);
-      } else {
-        if(!coreducer)
-          coreducer = make_coreducer();
-        coreducer->exhaustive(pr.birth, cells);
-        statistics.peak_bytes = std::max(statistics.peak_bytes, coreducer->memory_bytes());
-      }
-    });
+    auto take = [&](std::size_t& slot) { return slots.take(from_back, slot); };
+    lists(pairs, active, take, from_back ? out.back : out.front, seconds,
+          [&](std::size_t, const Pair& pr, int kind, std::vector<Index>& cells) {
+            if(pr.is_essential()) {
+              // no death, no positive cells: empty
+            } else if(kind == 0)
+              boundary_of_component<false>(pr.birth, scratch, cells);
+            else if(kind == 1) {
+              cells.push_back(pr.death);
+              const Index r = merge_root(pr.birth);
+              if(r != none())
+                cells.push_back(r);
+            } else {
+              if(!coreducer)
+                coreducer = make_coreducer();
+              coreducer->exhaustive(pr.birth, cells);
+              statistics.peak_bytes = std::max(statistics.peak_bytes, coreducer->memory_bytes());
+            }
+          });
     if(coreducer) {
       statistics.columns = coreducer->stored_columns();
       statistics.entries = coreducer->stored_entries();
@@ -166,16 +210,17 @@ private:
     return (pr.dimension == 0 && uf_0_) ? 0 : (uf_top_ && pr.dimension == n_ - 1) ? 1 : 2;
   }
 
-  // One list of cells per active pair, in slot order, each sorted by
-  // position: `compute(slot, pair, kind, cells)` fills `cells`.
-  template <class Compute>
-  void lists(const std::vector<Pair>& pairs, const std::vector<std::size_t>& active, Cell_lists<Index>& out,
-             double* seconds, Compute&& compute) const
+  // One list of cells per slot that `next_slot(slot)` hands out (until it
+  // returns false), in that order, each sorted by position:
+  // `compute(slot, pair, kind, cells)` fills `cells`.
+  template <class Next_slot, class Compute>
+  void lists(const std::vector<Pair>& pairs, const std::vector<std::size_t>& active, Next_slot&& next_slot,
+             Cell_lists<Index>& out, double* seconds, Compute&& compute) const
   {
     std::vector<Index> cells;
     out.offsets.assign(1, 0);
     Phase_clock clock;
-    for(std::size_t slot = 0; slot < active.size(); ++slot) {
+    for(std::size_t slot; next_slot(slot);) {
       const Pair& pr = pairs[active[slot]];
       const int k = kind(pr);
       clock.restart();
