@@ -319,8 +319,9 @@ TEST_CASE("simplify_label_map: each label to its target, no label takes another'
       if(map.values[v] != r.labels.values[v])
         REQUIRE((map.values[v] == 0 || r.labels.values[v] == 0));
   }
-  CHECK_THROWS_AS(TS::simplify_label_map(map, TS::Label_map_simplification_options{{{7, TS::Target()}}}),
-                  TS::Invalid_input);
+  TS::Label_map_simplification_options absent_label;
+  absent_label.labels = {{7, TS::Target()}};
+  CHECK_THROWS_AS(TS::simplify_label_map(map, absent_label), TS::Invalid_input);
 }
 
 TEST_CASE("simplify_volume with protected voxels keeps them", "[voxels][protected]")
