@@ -1096,19 +1096,33 @@ TEST_CASE("topo_simplify: an interrupted run leaves the old outputs or complete 
   const std::vector<std::string> outputs = {"m.off", "m.ply", "v.nii", "v.tif", "report.json"};
   const std::string command = tool + " ../chain.npy --target 1,0,0 -o m.off -o m.ply -o v.nii -o v.tif "
                                      "--report report.json";
-  const std::string full = dir + "/full";
-  std::filesystem::create_directories(full);
-  const auto start = std::chrono::steady_clock::now();
-  const Run first = run("cd " + full + " && " + command, full);
-  REQUIRE(first.exit_code == 0);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // When the writing begins: the time stamp of the progress line before it.
-  const std::size_t checks = first.err.find("] checks:");
-  REQUIRE(checks != std::string::npos);
-  const double writing = std::stod(first.err.substr(first.err.rfind('[', checks) + 1));
+  // Two full runs; the kill times come from the faster one, since a run
+  // slowed by a busy machine (CTest runs tests side by side) would put
+  // every kill after the end of the later, faster runs.
+  double seconds = 0, writing = 0;
   std::map<std::string, std::string> complete;
-  for(const auto& f : outputs)
-    complete[f] = fixtures::read_file(full + "/" + f);
+  for(int round = 0; round < 2; ++round) {
+    const std::string full = dir + "/full" + std::to_string(round);
+    std::filesystem::create_directories(full);
+    const auto start = std::chrono::steady_clock::now();
+    const Run first = run("cd " + full + " && " + command, full);
+    REQUIRE(first.exit_code == 0);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // When the writing begins: the time stamp of the progress line before it.
+    const std::size_t checks = first.err.find("] checks:");
+    REQUIRE(checks != std::string::npos);
+    if(round == 0 || s < seconds) {
+      seconds = s;
+      writing = std::stod(first.err.substr(first.err.rfind('[', checks) + 1));
+    }
+    for(const auto& f : outputs) {
+      const std::string bytes = fixtures::read_file(full + "/" + f);
+      if(round == 0)
+        complete[f] = bytes;
+      else if(f != "report.json")
+        CHECK(bytes == complete[f]);
+    }
+  }
   const int kills = 10;
   int interrupted = 0;
   for(int k = 0; k < kills; ++k) {
@@ -1117,8 +1131,8 @@ TEST_CASE("topo_simplify: an interrupted run leaves the old outputs or complete 
     std::filesystem::create_directories(sub);
     for(const auto& f : outputs)
       fixtures::write_file(sub + "/" + f, "old " + f + "\n");
-    // Spread from a little before the writing to the end of the run.
-    const double at = 0.8 * writing + (seconds - 0.8 * writing) * (k + 0.5) / kills;
+    // Spread from well before the writing to the end of the run.
+    const double at = 0.5 * writing + (seconds - 0.5 * writing) * (k + 0.5) / kills;
     char delay[32];
     std::snprintf(delay, sizeof delay, "%.3f", at);
     const char* signal = k % 2 ? "INT" : "TERM";
