@@ -80,6 +80,9 @@ set_target_properties(Topological_simplification PROPERTIES EXPORT_NAME Topologi
 # TIFF stacks are read and written through libtiff (shapes/io/read_tiff.h, write_volume()).
 find_package(TIFF REQUIRED)
 target_link_libraries(Topological_simplification INTERFACE TIFF::TIFF)
+# Figures (render_mesh_views(), then write_png()) are PNG files written through libpng.
+find_package(PNG REQUIRED)
+target_link_libraries(Topological_simplification INTERFACE PNG::PNG)
 
 # --- install: headers, target, package config --------------------------------
 include(CMakePackageConfigHelpers)

@@ -18,6 +18,7 @@
 #include "benchmark_support.h"
 
 #include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
+#include <CGAL/Topological_simplification/shapes/mesh_roughness.h>
 #include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/simplify_simplicial_shape.h>
 #include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
@@ -110,6 +111,10 @@ std::string run_case(const std::string& path, const TS::Tetrahedralization_optio
       std::snprintf(line, sizeof line, " | %s %.2f", p.name.c_str(), p.seconds);
       out += line;
     }
+    const TS::Mesh_roughness rough = TS::mesh_roughness(r.mesh); // mean angle between adjacent normals
+    std::snprintf(line, sizeof line, "\n    roughness: changed %.1f deg (%zu faces), unchanged %.1f deg",
+                  rough.changed_degrees, rough.changed_faces, rough.unchanged_degrees);
+    out += line;
     if(!st.fallback_reason.empty())
       out += "\n    fallback: " + st.fallback_reason;
     return out;

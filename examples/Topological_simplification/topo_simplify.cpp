@@ -16,10 +16,13 @@
 #include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
 #include <CGAL/Topological_simplification/shapes/io/simplification_report.h>
+#include <CGAL/Topological_simplification/shapes/io/write_html_report.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
+#include <CGAL/Topological_simplification/shapes/io/write_png.h>
 #include <CGAL/Topological_simplification/shapes/io/write_volume.h>
 #include <CGAL/Topological_simplification/shapes/mask_filtration.h>
 #include <CGAL/Topological_simplification/shapes/mesh_to_volume.h>
+#include <CGAL/Topological_simplification/shapes/render_mesh_views.h>
 #include <CGAL/Topological_simplification/shapes/repair_triangle_soup.h>
 #include <CGAL/Topological_simplification/shapes/simplify_label_map.h>
 #include <CGAL/Topological_simplification/shapes/simplify_mesh.h>
@@ -93,6 +96,8 @@ struct Options
   std::string input, report, diagram, pairs, target, measure = "time", inside = "below";
   std::vector<std::string> outputs;       // -o, each a mesh or a volume by its extension
   std::string changes;                    // --changes: volume of what changed (0, 1 cut, 2 filled)
+  std::string figure;                     // --figure: PNG of the output mesh from four sides
+  std::string html;                       // --html: the report as a page with a 3D view
   std::string filtration = "auto";        // --filtration: auto, values or distance
   std::string label;                      // --label: the label of a label map that is the shape
   int connectivity = 6;                   // --connectivity of the foreground
@@ -316,6 +321,10 @@ int parse_command_line(int argc, char** argv, Options& opt, CLI::App& app)
   app.add_option("--report", opt.report, "JSON report: input, target, achieved Betti numbers, mesh checks, timings");
   app.add_option("--diagram", opt.diagram, "SVG persistence diagram of the input");
   app.add_option("--pairs", opt.pairs, "CSV of the input's pairs: dim,birth,death,active");
+  app.add_option("--figure", opt.figure, "PNG of the output mesh from four sides, cuts red and fills blue");
+  app.add_option("--html", opt.html,
+                 "the report as one HTML page: Betti numbers, checks, timings, the diagram and a 3D view of the "
+                 "output mesh (WebGL, no network)");
   app.add_flag("--analyze", opt.analyze, "no simplification: the input's Betti numbers and persistence only");
   app.add_flag("-q,--quiet", opt.quiet, "no progress on stderr");
   app.add_option("--raw-dims", opt.raw_dims, "RAW input: X,Y,Z");
@@ -375,6 +384,10 @@ void complete_and_check(Options& opt, bool demo)
       opt.report = "topo_simplify_demo_report.json";
     if(opt.diagram.empty())
       opt.diagram = "topo_simplify_demo_diagram.svg";
+    if(opt.figure.empty() && !opt.analyze)
+      opt.figure = "topo_simplify_demo.png";
+    if(opt.html.empty())
+      opt.html = "topo_simplify_demo_report.html";
     if(opt.target.empty() && opt.keep_persistence < 0 && opt.keep_percent < 0)
       opt.target = "1,1,0";
   } else if(!opt.analyze && opt.outputs.empty() && opt.changes.empty())
@@ -408,12 +421,21 @@ void complete_and_check(Options& opt, bool demo)
     throw TS::Invalid_input("--label-target goes with --labels");
   if(!opt.label.empty())
     (void)integer_of("--label", opt.label);
+  if(!opt.figure.empty()) {
+    const std::string ext = std::filesystem::path(opt.figure).extension().string();
+    if(ext != ".png" && ext != ".PNG")
+      throw TS::Invalid_input("--figure " + opt.figure + ": the figure is a PNG (.png)");
+    if(opt.analyze || !opt.labels.empty())
+      throw TS::Invalid_input("--figure draws the output mesh, which --analyze and --labels do not make");
+  }
+  if(!opt.html.empty() && !opt.labels.empty())
+    throw TS::Invalid_input("--html shows one shape's run; with --labels, use --report");
   if(opt.complex == "tetrahedral" && !TS::has_tetrahedral_mesh_route())
     throw TS::Invalid_input("--complex tetrahedral: this topo_simplify was built without TetGen; use --complex "
                             "cubical");
   for(const std::string& f : opt.outputs)
     check_writable(f);
-  for(const std::string* f : {&opt.changes, &opt.report, &opt.diagram, &opt.pairs})
+  for(const std::string* f : {&opt.changes, &opt.report, &opt.diagram, &opt.pairs, &opt.figure, &opt.html})
     check_writable(*f);
 }
 
@@ -678,14 +700,17 @@ void write_pairs_csv(const std::string& path, const TS::Shape_simplification_res
   });
 }
 
-void write_diagram_svg(const std::string& path, const std::string& title, const TS::Shape_simplification_result& r)
+// The SVG persistence diagram of the input (for --diagram and --html).
+std::string diagram_svg(const Options& opt, const Run& run)
 {
   std::vector<TS::Diagram_point> points;
-  for(const auto& p : r.input_pairs)
+  for(const auto& p : run.result.input_pairs)
     points.push_back({std::get<0>(p), std::get<1>(p), std::get<2>(p)});
   TS::Diagram_svg_options svg;
-  svg.title = title;
-  TS::write_staged_stream(path, [&](std::ostream& out) { TS::write_persistence_diagram_svg(out, points, svg); });
+  svg.title = "Persistence diagram of " + (run.demo ? std::string("the demo volume") : opt.input);
+  std::ostringstream out;
+  TS::write_persistence_diagram_svg(out, points, svg);
+  return out.str();
 }
 
 // The mesh, the pairs and the diagram; returns the files written (the report comes later).
@@ -710,11 +735,14 @@ std::vector<std::string> write_outputs(const Options& opt, Run& run)
       written.push_back(f);
   if(!opt.pairs.empty())
     write_pairs_csv(opt.pairs, run.result);
-  if(!opt.diagram.empty())
-    write_diagram_svg(opt.diagram,
-                      "Persistence diagram of " + (run.demo ? std::string("the demo volume") : opt.input), run.result);
+  if(!opt.diagram.empty()) {
+    const std::string svg = diagram_svg(opt, run);
+    TS::write_staged_stream(opt.diagram, [&](std::ostream& out) { out << svg; });
+  }
+  if(!opt.figure.empty())
+    TS::write_png(opt.figure, TS::render_mesh_views(run.result.mesh));
   run.write_seconds = write.seconds();
-  for(const std::string* f : {&opt.report, &opt.diagram, &opt.pairs})
+  for(const std::string* f : {&opt.report, &opt.diagram, &opt.pairs, &opt.figure, &opt.html})
     if(!f->empty())
       written.push_back(*f);
   return written;
@@ -782,6 +810,8 @@ json make_report(const Options& opt, const Run& run, const std::vector<std::stri
   if(!opt.analyze) {
     report["mesh"] = TS::mesh_check_json(r);
     report["mesh"]["files"] = opt.mesh_outputs();
+    if(!opt.figure.empty())
+      report["mesh"]["figure"] = opt.figure;
   }
   if(run.voxels.grid != TS::Simplified_voxels::Grid::none)
     report["volume"] = volume_output_json(opt, run);
@@ -1010,8 +1040,16 @@ int main(int argc, char** argv)
     if(opt.analyze)
       print_persistence_summary(run.result);
     const std::vector<std::string> failures = TS::failures_of(run.result, !opt.analyze, run.voxels);
-    if(!opt.report.empty())
-      write_report(opt.report, make_report(opt, run, failures, total.seconds()));
+    if(!opt.report.empty() || !opt.html.empty()) {
+      const json report = make_report(opt, run, failures, total.seconds());
+      if(!opt.report.empty())
+        write_report(opt.report, report);
+      if(!opt.html.empty()) {
+        TS::Html_report_options page;
+        page.title = "Topological simplification of " + (run.demo ? std::string("the demo volume") : opt.input);
+        TS::write_html_report(opt.html, report, run.result.mesh, diagram_svg(opt, run), page);
+      }
+    }
     if(!opt.quiet) {
       say("write: " + std::to_string(written.size()) + " file(s)");
       print_summary(opt, run, written);

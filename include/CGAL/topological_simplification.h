@@ -51,6 +51,10 @@
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
+#include <CGAL/Topological_simplification/shapes/render_mesh_views.h>
+#include <CGAL/Topological_simplification/shapes/mesh_roughness.h>
+#include <CGAL/Topological_simplification/shapes/io/write_html_report.h>
+#include <CGAL/Topological_simplification/shapes/io/write_png.h>
 
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
 #include <CGAL/Topological_simplification/shapes/memory_estimate.h>

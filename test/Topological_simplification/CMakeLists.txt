@@ -11,6 +11,7 @@ set(toposimp_test_sources
   test_complexes.cpp
   test_connectivity.cpp
   test_contouring.cpp
+  test_figures.cpp
   test_filtration.cpp
   test_mask_distance.cpp
   test_mesh_input.cpp
@@ -138,6 +139,19 @@ if(TOPOSIMP_BUILD_EXAMPLES)
                        PROPERTIES LABELS data)
   catch_discover_tests(toposimp_program_tests TEST_SPEC "[data][slow]" TEST_PREFIX "programs slow: "
                        PROPERTIES LABELS heavy)
+  # The HTML report in headless Chromium (scripts/install-dependencies
+  # installs it; skipped, exit 77, where it is absent): drawn, no console
+  # error, the colours in the canvas, 200 k triangles in under 2 s. Alone, so
+  # that its load time is not the other tests' load.
+  add_executable(toposimp_html_report_check html_report_check.cpp)
+  target_link_libraries(toposimp_html_report_check PRIVATE CGAL::Topological_simplification)
+  target_compile_options(toposimp_html_report_check PRIVATE -UNDEBUG -Wall -Wextra)
+  target_include_directories(toposimp_html_report_check PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(toposimp_html_report_check topo_simplify)
+  add_test(NAME "browser: the HTML report in headless Chromium"
+           COMMAND toposimp_html_report_check "$<TARGET_FILE:topo_simplify>")
+  set_tests_properties("browser: the HTML report in headless Chromium" PROPERTIES
+    LABELS browser SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 600)
   # Segmentations through the tool, every output read back and counted by
   # nibabel, tifffile and scipy (Debian's Python, which has them).
   add_test(NAME "programs: segmentations, checked by nibabel, tifffile and scipy"

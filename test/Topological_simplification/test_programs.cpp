@@ -8,6 +8,7 @@
 // file.
 
 #include "support/betti_oracles.h"
+#include "support/png_oracle.h"
 #include "support/volume_fixtures.h"
 
 #include <CGAL/Topological_simplification/complexes/Cubical_complex.h>
@@ -412,6 +413,24 @@ TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[progr
     CHECK(r.exit_code == 0);
     CHECK(std::filesystem::exists(dir + "/topo_simplify_demo.ply"));
     CHECK(std::filesystem::exists(dir + "/topo_simplify_demo_report.json"));
+    // The picture and the page: a PNG that libpng reads, of four 400-pixel
+    // views with the mesh in them, and the page with its canvas and data.
+    const auto figure = toposimp_test::decode_png(dir + "/topo_simplify_demo.png");
+    INFO(figure.message);
+    REQUIRE(figure.ok);
+    CHECK(figure.width == 800);
+    CHECK(figure.height == 800);
+    std::size_t drawn = 0;
+    for(std::size_t i = 0; i < figure.rgb.size(); i += 3)
+      drawn += toposimp_test::classify_pixel(&figure.rgb[i]) != toposimp_test::Pixel_class::background;
+    CHECK(drawn > 800 * 800 / 20);
+    CHECK(drawn < 800 * 800 / 2);
+    const std::string page = fixtures::read_file(dir + "/topo_simplify_demo_report.html");
+    CHECK_THAT(page, Catch::Contains("<canvas id=\"view\""));
+    CHECK_THAT(page, Catch::Contains("Target reached, output verified."));
+    CHECK_THAT(page, Catch::Contains("id=\"mesh-triangles\""));
+    CHECK_THAT(fixtures::read_file(dir + "/topo_simplify_demo_report.json"),
+               Catch::Contains("\"figure\": \"topo_simplify_demo.png\""));
     const Run v = run("cd " + dir + " && " + tool, dir);
     CHECK_THAT(v.err, Catch::Contains("wrote:"));
     CHECK_THAT(v.err, Catch::Contains("current folder"));
@@ -466,6 +485,10 @@ TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[progr
       tool + " " + dir + "/raw.raw --raw-dims 4,4 --raw-type uint8 -o " + dir + "/o.ply --target 1,0,0",
       tool + " " + good + " -o " + dir + "/o.ply --target 1,0,0 --max-memory 5X",
       tool + " " + good + " -o " + dir + "/o.ply --target 1,0,0 --max-memory -1G",
+      tool + " " + good + " -o " + dir + "/o.ply --target 1,0,0 --figure " + dir + "/f.jpg",
+      tool + " " + good + " --analyze --figure " + dir + "/f.png",
+      tool + " " + good + " -o " + dir + "/o.ply --target 1,0,0 --figure /nonexistent/dir/f.png",
+      tool + " " + good + " -o " + dir + "/o.ply --target 1,0,0 --html /nonexistent/dir/r.html",
       tool + " --bogus"};
     fixtures::write_file(dir + "/raw.raw", std::string(64, '\0'));
     for(const auto& c : commands) {
@@ -488,7 +511,8 @@ TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[progr
     const Run help = run(tool + " --help", dir);
     CHECK(help.exit_code == 0);
     for(const char* opt : {"--max-memory", "--target", "--keep-persistence", "--keep-percent", "--iso", "--inside", "--measure",
-                           "--max-iterations", "--report", "--diagram", "--pairs", "--quiet", "--analyze", "Examples"})
+                           "--max-iterations", "--report", "--diagram", "--pairs", "--quiet", "--analyze", "--figure",
+                           "--html", "Examples"})
       CHECK_THAT(help.out, Catch::Contains(opt));
   }
 }

@@ -227,8 +227,7 @@ private:
       cells.clear();
       compute(slot, pr, k, cells);
       sort_by_position(cells);
-      out.cells.insert(out.cells.end(), cells.begin(), cells.end());
-      out.offsets.push_back(out.cells.size());
+      out.append(Cell_range<Index>(cells.data(), cells.size()));
       seconds[k] += clock.lap();
     }
   }

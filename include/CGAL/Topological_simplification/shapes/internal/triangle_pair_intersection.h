@@ -27,6 +27,8 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <CGAL/Topological_simplification/shapes/internal/vec3.h>
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -43,19 +45,10 @@ namespace internal {
 constexpr double certificate_relative_margin = 1e-12;
 constexpr double certificate_absolute_margin = 1e-280;
 
-using Vec3 = std::array<double, 3>;
-
-inline Vec3 sub3(const Vec3& a, const Vec3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
-inline double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline double abs_dot3(const Vec3& a, const Vec3& b)
 {
   return std::abs(a[0] * b[0]) + std::abs(a[1] * b[1]) + std::abs(a[2] * b[2]);
 }
-inline Vec3 cross3(const Vec3& a, const Vec3& b)
-{
-  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
-}
-
 // Whether the plane through o with normal w (any double vector) certainly
 // has every point of A strictly on one side and every point of B strictly
 // on the other; A and B may contain o itself, which is exactly on it.
