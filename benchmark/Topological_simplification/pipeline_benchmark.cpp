@@ -90,15 +90,15 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     std::snprintf(buf, sizeof buf, "\n     %zu iterations, %zu cells cut, %zu filled, mesh %zu vertices | cpu",
                   r.iterations, r.cut_cells, r.filled_cells, r.mesh_report.vertices);
     phases += buf;
-    // Mean angle between adjacent face normals (mesh_roughness()): are the
-    // cuts and fills rougher than the surface left alone?
-    const TS::Mesh_roughness rough = TS::mesh_roughness(r.mesh);
-    std::snprintf(buf, sizeof buf, " | roughness: changed %.1f deg (%zu faces), unchanged %.1f deg |",
-                  rough.changed_degrees, rough.changed_faces, rough.unchanged_degrees);
-    phases += buf;
     const double added = peak_rss_bytes() - peak_before, estimate = double(r.memory_estimate.bytes);
     std::snprintf(buf, sizeof buf, " %.2f s = %.3f us/cell | memory estimate %.0f MB, added %.0f MB (%+.1f %%)", cpu,
                   1e6 * cpu / cells, estimate / 1e6, added / 1e6, 100 * (estimate / added - 1));
+    phases += buf;
+    // Mean angle between adjacent face normals (mesh_roughness()): are the
+    // cuts and fills rougher than the surface left alone?
+    const TS::Mesh_roughness rough = TS::mesh_roughness(r.mesh);
+    std::snprintf(buf, sizeof buf, "\n     roughness: changed %.1f deg (%zu faces), unchanged %.1f deg",
+                  rough.changed_degrees, rough.changed_faces, rough.unchanged_degrees);
     phases += buf;
     // TOPOSIMP_BENCH_ITERATIONS=1: the phases of every iteration of Algorithm 1.
     if(std::getenv("TOPOSIMP_BENCH_ITERATIONS"))
