@@ -102,7 +102,7 @@ inline void cluster_points(std::vector<std::array<double, 3>>& points, std::vect
 }
 
 // `mesh` for display: at most `budget` triangles (clustering on grids ever
-// coarser until they fit).
+// coarser until they fit, or on the coarsest, 8 per side).
 template <class Point>
 Display_mesh display_mesh(const CGAL::Surface_mesh<Point>& mesh, std::size_t budget)
 {
@@ -121,17 +121,35 @@ Display_mesh display_mesh(const CGAL::Surface_mesh<Point>& mesh, std::size_t bud
     if(lo[k] > hi[k]) // no finite coordinate (an empty mesh)
       lo[k] = hi[k] = 0;
   const double size = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  for(std::uint32_t cells = 2048; out.labels.size() > budget && cells >= 8; cells = cells * 3 / 4) {
+  // A surface clustered on cells of side h keeps about as many triangles as
+  // it had with edges of length h, so the first grid has cells of the mean
+  // edge times sqrt(triangles / budget); each further try aims at the budget
+  // from the last one's count (and shrinks by a tenth at least).
+  double edge = 0;
+  const std::size_t sampled = std::min<std::size_t>(out.labels.size(), 100000);
+  for(std::size_t t = 0; t < sampled; ++t) {
+    const auto& a = points[out.triangles[3 * t]];
+    const auto& b = points[out.triangles[3 * t + 1]];
+    edge += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  }
+  edge = sampled ? edge / sampled : 0;
+  double cells = 2048;
+  if(edge > 0 && size > 0 && out.labels.size() > budget)
+    cells = std::clamp(size / (edge * std::sqrt(double(out.labels.size()) / double(budget))), 8.0, 2048.0);
+  while(out.labels.size() > budget) {
     std::vector<std::array<double, 3>> p = points;
     std::vector<std::uint32_t> t = out.triangles;
     std::vector<std::uint8_t> l = out.labels;
-    cluster_points(p, t, l, lo, size, cells);
+    cluster_points(p, t, l, lo, size, std::uint32_t(cells));
     out.decimated = true;
-    if(l.size() <= budget || cells * 3 / 4 < 8) {
+    const double next = cells * std::min(0.9, 0.97 * std::sqrt(double(budget) / double(std::max<std::size_t>(1, l.size()))));
+    if(l.size() <= budget || next < 8) {
       points.swap(p);
       out.triangles.swap(t);
       out.labels.swap(l);
+      break;
     }
+    cells = next;
   }
   out.half_size = size > 0 ? size / 2 : 1;
   for(int k = 0; k < 3; ++k)

@@ -80,6 +80,7 @@ inline std::string html_betti_table(const nlohmann::json& report)
                   "<th>b1 handles</th><th>b2 voids</th></tr>\n";
   const std::pair<const char*, const char*> rows[] = {
     {"input", "input"}, {"target", "target"}, {"achieved", "achieved"}, {"mesh", "output mesh"}, {"volume", "output volume"}};
+  bool any = false;
   for(const auto& [key, name] : rows) {
     const auto* part = html_find(report, key);
     const auto* betti = part ? html_find(*part, "betti") : nullptr;
@@ -89,7 +90,10 @@ inline std::string html_betti_table(const nlohmann::json& report)
     for(const auto& b : *betti)
       t += "<td>" + (b.is_null() ? std::string("any") : html_value(b)) + "</td>";
     t += "</tr>\n";
+    any = true;
   }
+  if(!any)
+    return "";
   t += "</table>\n";
   if(const auto* target = html_find(report, "target"))
     if(const auto* rule = html_find(*target, "rule"))
