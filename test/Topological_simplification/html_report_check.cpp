@@ -15,6 +15,7 @@
 //
 //   toposimp_html_report_check [TOPO_SIMPLIFY]
 
+#include "support/labelled_meshes.h"
 #include "support/png_oracle.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -66,29 +67,14 @@ std::string find_chromium()
   return "";
 }
 
-// A torus of `rings` x `sides` quads split in triangles, in the xy plane;
-// the faces of ring angles in [0, 20) degrees labelled `first`, in [180,
-// 200) `second`.
+// A torus of `rings` x `sides` quads whose ring angles in [0, 20) degrees
+// are labelled `first`, in [180, 200) `second`.
 Mesh torus(int rings, int sides, std::uint8_t first, std::uint8_t second)
 {
-  Mesh m;
-  auto label = m.add_property_map<Mesh::Face_index, std::uint8_t>("f:label", 0).first;
-  std::vector<Mesh::Vertex_index> v;
-  const double pi = 3.14159265358979323846;
-  for(int i = 0; i < rings; ++i)
-    for(int j = 0; j < sides; ++j) {
-      const double u = 2 * pi * i / rings, w = 2 * pi * j / sides;
-      v.push_back(m.add_vertex(Point((3 + std::cos(w)) * std::cos(u), (3 + std::cos(w)) * std::sin(u), std::sin(w))));
-    }
-  const auto at = [&](int i, int j) { return v[std::size_t((i % rings) * sides + (j % sides))]; };
-  for(int i = 0; i < rings; ++i)
-    for(int j = 0; j < sides; ++j) {
-      const double degrees = 360.0 * i / rings;
-      const std::uint8_t l = degrees < 20 ? first : (degrees >= 180 && degrees < 200) ? second : 0;
-      label[m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1))] = l;
-      label[m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1))] = l;
-    }
-  return m;
+  return toposimp_test::labelled_torus<Mesh>(rings, sides, [&](int i, int, int) {
+    const double degrees = 360.0 * i / rings;
+    return degrees < 20 ? first : (degrees >= 180 && degrees < 200) ? second : 0;
+  });
 }
 
 struct Page

@@ -8,6 +8,7 @@
 // mesh blocks decoded by Boost's base64 decoder (the browser itself is
 // html_report_check.cpp's).
 
+#include "support/labelled_meshes.h"
 #include "support/png_oracle.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -241,26 +242,13 @@ TEST_CASE("write_png: libpng's reader gives back every pixel; bad pictures and p
 
 namespace {
 
-// A torus of rings x sides quads as triangles; ring angles below 30 degrees cut.
+// A torus of rings x sides quads: ring angles below 30 degrees cut, and one
+// triangle of every seventh ring filled.
 Mesh labelled_torus(int rings, int sides)
 {
-  Mesh m;
-  auto label = m.add_property_map<Mesh::Face_index, std::uint8_t>("f:label", 0).first;
-  std::vector<Mesh::Vertex_index> v;
-  const double pi = 3.14159265358979323846;
-  for(int i = 0; i < rings; ++i)
-    for(int j = 0; j < sides; ++j) {
-      const double u = 2 * pi * i / rings, w = 2 * pi * j / sides;
-      v.push_back(m.add_vertex(Point((3 + std::cos(w)) * std::cos(u), (3 + std::cos(w)) * std::sin(u), std::sin(w))));
-    }
-  const auto at = [&](int i, int j) { return v[std::size_t((i % rings) * sides + (j % sides))]; };
-  for(int i = 0; i < rings; ++i)
-    for(int j = 0; j < sides; ++j) {
-      const std::uint8_t l = 360.0 * i / rings < 30 ? 1 : 0;
-      label[m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1))] = l;
-      label[m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1))] = std::uint8_t(l ? 1 : (i % 7 == 3 ? 2 : 0));
-    }
-  return m;
+  return toposimp_test::labelled_torus<Mesh>(rings, sides, [&](int i, int, int k) {
+    return 360.0 * i / rings < 30 ? 1 : (k == 1 && i % 7 == 3) ? 2 : 0;
+  });
 }
 
 // The little-endian words of one base64 block of the page.
