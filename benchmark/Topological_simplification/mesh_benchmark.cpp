@@ -16,6 +16,7 @@
 // --no-gaps: without the gap refinement.)
 
 #include "benchmark_support.h"
+#include "roughness_lines.h"
 
 #include <CGAL/Topological_simplification/shapes/io/read_mesh.h>
 #include <CGAL/Topological_simplification/shapes/mesh_roughness.h>
@@ -72,6 +73,7 @@ std::string run_case(const std::string& path, const TS::Tetrahedralization_optio
     const auto& st = shape.statistics;
     TS::Shape_simplification_options opt;
     opt.target = TS::Target::betti_numbers({1, 0, 0});
+    opt.smoothing.measure_roughness = true; // timed apart
     const auto r = TS::simplify_tetrahedral_shape(shape.complex, shape.values, TS::Level_set{}, opt);
     const double total = seconds_since(t0);
     char line[2048];
@@ -111,10 +113,10 @@ std::string run_case(const std::string& path, const TS::Tetrahedralization_optio
       std::snprintf(line, sizeof line, " | %s %.2f", p.name.c_str(), p.seconds);
       out += line;
     }
-    const TS::Mesh_roughness rough = TS::mesh_roughness(r.mesh); // mean angle between adjacent normals
-    std::snprintf(line, sizeof line, "\n    roughness: changed %.1f deg (%zu faces), unchanged %.1f deg",
-                  rough.changed_degrees, rough.changed_faces, rough.unchanged_degrees);
-    out += line;
+    double pipeline = 0;
+    for(const auto& p : r.phases)
+      pipeline += p.seconds;
+    out += roughness_lines(r, pipeline);
     if(!st.fallback_reason.empty())
       out += "\n    fallback: " + st.fallback_reason;
     return out;

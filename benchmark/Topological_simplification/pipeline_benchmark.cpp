@@ -12,6 +12,7 @@
 //   pipeline_benchmark [N ... | ct | ct=NXxNYxNZ ...]      default: 128 192 256 ct
 
 #include "benchmark_support.h"
+#include "roughness_lines.h"
 #include "ct_phantom.h"
 
 #include <CGAL/Topological_simplification/shapes/io/read_volume.h>
@@ -47,6 +48,9 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     // TOPOSIMP_BENCH_VOXELS=1: the volume output too, its phase and its writing timed apart.
     const bool voxels = std::getenv("TOPOSIMP_BENCH_VOXELS") != nullptr;
     opt.voxels = voxels;
+    // TOPOSIMP_BENCH_NO_SMOOTHING=1: Step 3 without its smoothing (to compare).
+    opt.smoothing.enabled = std::getenv("TOPOSIMP_BENCH_NO_SMOOTHING") == nullptr;
+    opt.smoothing.measure_roughness = true; // timed apart
     const auto r = TS::simplify_volume(volume, TS::Level_set{iso, inside}, opt);
     const auto t1 = std::chrono::steady_clock::now();
     // TOPOSIMP_BENCH_KEEP=dir keeps every case's mesh (to compare two builds).
@@ -94,12 +98,8 @@ std::string run_case(const std::string& name, const std::function<TS::Scalar_vol
     std::snprintf(buf, sizeof buf, " %.2f s = %.3f us/cell | memory estimate %.0f MB, added %.0f MB (%+.1f %%)", cpu,
                   1e6 * cpu / cells, estimate / 1e6, added / 1e6, 100 * (estimate / added - 1));
     phases += buf;
-    // Mean angle between adjacent face normals (mesh_roughness()): are the
-    // cuts and fills rougher than the surface left alone?
-    const TS::Mesh_roughness rough = TS::mesh_roughness(r.mesh);
-    std::snprintf(buf, sizeof buf, "\n     roughness: changed %.1f deg (%zu faces), unchanged %.1f deg",
-                  rough.changed_degrees, rough.changed_faces, rough.unchanged_degrees);
-    phases += buf;
+    // Are the cuts and fills rougher than the surface left alone, and what did the smoothing do?
+    phases += roughness_lines(r, total - t_read - t_write);
     // TOPOSIMP_BENCH_ITERATIONS=1: the phases of every iteration of Algorithm 1.
     if(std::getenv("TOPOSIMP_BENCH_ITERATIONS"))
       for(const auto& it : r.iteration_reports) {

@@ -97,6 +97,7 @@ struct Options
   std::vector<std::string> outputs;       // -o, each a mesh or a volume by its extension
   std::string changes;                    // --changes: volume of what changed (0, 1 cut, 2 filled)
   std::string figure;                     // --figure: PNG of the output mesh from four sides
+  bool no_smoothing = false;              // --no-smoothing: the cuts and fills as contoured
   std::string html;                       // --html: the report as a page with a 3D view
   std::string filtration = "auto";        // --filtration: auto, values or distance
   std::string label;                      // --label: the label of a label map that is the shape
@@ -325,6 +326,9 @@ int parse_command_line(int argc, char** argv, Options& opt, CLI::App& app)
   app.add_option("--html", opt.html,
                  "the report as one HTML page: Betti numbers, checks, timings, the diagram and a 3D view of the "
                  "output mesh (WebGL, no network)");
+  app.add_flag("--no-smoothing", opt.no_smoothing,
+               "leave the cuts and fills of the mesh as contoured (by default they and a ring around them are "
+               "smoothed, each vertex on its grid edge)");
   app.add_flag("--analyze", opt.analyze, "no simplification: the input's Betti numbers and persistence only");
   app.add_flag("-q,--quiet", opt.quiet, "no progress on stderr");
   app.add_option("--raw-dims", opt.raw_dims, "RAW input: X,Y,Z");
@@ -672,6 +676,8 @@ Run run_pipeline(const Options& opt, const CLI::App& app, const Say& say)
   if(!opt.max_memory.empty())
     sopt.max_memory_bytes = parse_memory_size(opt.max_memory);
   sopt.simplify = !opt.analyze;
+  sopt.smoothing.enabled = !opt.no_smoothing;
+  sopt.smoothing.measure_roughness = true; // for the report
   sopt.progress = say;
   TS::Volume_read_options ropt; // checked first, whatever the input
   if(!opt.raw_dims.empty() || !opt.raw_type.empty())

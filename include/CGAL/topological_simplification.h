@@ -52,6 +52,7 @@
 #include <CGAL/Topological_simplification/shapes/io/write_mesh.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
 #include <CGAL/Topological_simplification/shapes/render_mesh_views.h>
+#include <CGAL/Topological_simplification/shapes/smooth_changed_regions.h>
 #include <CGAL/Topological_simplification/shapes/mesh_roughness.h>
 #include <CGAL/Topological_simplification/shapes/io/write_html_report.h>
 #include <CGAL/Topological_simplification/shapes/io/write_png.h>

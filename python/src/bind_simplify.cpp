@@ -210,7 +210,8 @@ py::dict simplify(const py::array& a, const std::string& target_kind, const std:
                   const std::string& measure, const py::object& measure_callable, const std::string& filtration,
                   const py::object& protect,
                   std::size_t max_iterations, const py::object& progress, const py::object& spacing,
-                  const py::object& origin, const py::object& direction, bool mesh, std::uint64_t max_memory)
+                  const py::object& origin, const py::object& direction, bool mesh, bool smooth,
+                  std::uint64_t max_memory)
 {
   const int ndim = int(a.ndim());
   const TS::Volume_view view = volume_view_of(a, spacing, origin, direction);
@@ -226,6 +227,8 @@ py::dict simplify(const py::array& a, const std::string& target_kind, const std:
   o.max_memory_bytes = max_memory;
   o.voxels = true;
   o.contour = mesh && ndim == 3;
+  o.smoothing.enabled = smooth;
+  o.smoothing.measure_roughness = true; // for the report
   o.protected_voxels = protected_voxels(protect, a);
   o.progress = phase_reporter(progress);
   if(!measure_callable.is_none())
@@ -244,7 +247,7 @@ void bind_simplify(py::module_& m)
         py::arg("inside"), py::arg("connectivity"), py::arg("measure"), py::arg("measure_callable"),
         py::arg("filtration"), py::arg("protect"),
         py::arg("max_iterations"), py::arg("progress"), py::arg("spacing"), py::arg("origin"), py::arg("direction"),
-        py::arg("mesh"), py::arg("max_memory"));
+        py::arg("mesh"), py::arg("smooth"), py::arg("max_memory"));
 }
 
 } // namespace toposimp_python

@@ -138,6 +138,25 @@ def test_mesh_is_closed_outward_and_in_numpy_order():
     assert set(np.unique(labels)) <= {0, 1, 2}
 
 
+def test_smoothing_moves_only_vertices_and_only_along_a_grid_step():
+    a = smooth_field((22, 22, 22), 5)
+    smooth = ts.simplify(a, target=(1, 0, 0))
+    plain = ts.simplify(a, target=(1, 0, 0), smooth=False)
+    assert smooth.report["success"] and plain.report["success"]
+    assert "smoothing" not in plain.report
+    s = smooth.report["smoothing"]
+    assert s["moved_vertices"] > 0 and not s["undone_after_failed_check"]
+    assert s["moved_vertices_off_their_cell_edges"] == 0
+    assert s["changed_roughness_degrees"]["after"] < s["changed_roughness_degrees"]["before"]
+    (v1, f1, l1), (v0, f0, l0) = smooth.mesh(), plain.mesh()
+    assert np.array_equal(f1, f0) and np.array_equal(l1, l0)
+    moved = np.abs(v1 - v0).max(axis=1)
+    assert 0 < np.count_nonzero(moved) == s["moved_vertices"]
+    # Along an edge of the (refined) grid of spacing 1: less than a step.
+    assert moved.max() < 1
+    assert np.array_equal(smooth.volume, plain.volume)
+
+
 def test_keep_persistence_and_measures():
     a = smooth_field((20, 20, 20), 6)
     r = ts.simplify(a, keep_persistence=0.1)

@@ -187,7 +187,7 @@ def _target(target, keep_persistence, keep_percent, ndim):
 
 def simplify(a, target=None, *, keep_persistence=None, keep_percent=None, iso=None, inside=None,
              connectivity=6, measure="time", filtration="auto", protect=None, max_iterations=1000,
-             progress=None, spacing=None, origin=None, direction=None, mesh=True, max_memory=None):
+             progress=None, spacing=None, origin=None, direction=None, mesh=True, smooth=True, max_memory=None):
     """Simplifies the topology of the shape of an array of 1 to 4 dimensions.
 
     Args:
@@ -212,6 +212,8 @@ def simplify(a, target=None, *, keep_persistence=None, keep_percent=None, iso=No
         spacing, origin: per array axis (1D to 3D; a 4D array's samples are a unit apart);
             direction: a 3x3 matrix whose column k is the unit vector of array axis k (3D).
         mesh: extract and check the surface (3D).
+        smooth: smooth the mesh's cuts and fills and a ring around them, each vertex on its grid
+            edge (the mesh still bounds the same cells; False: as contoured).
         max_memory: 3D and 4D: the most bytes the run may add; before allocating, a run whose
             estimated peak is larger raises ``MemoryError`` with the estimate and a grid that
             would fit. Default: the memory available.
@@ -240,7 +242,7 @@ def simplify(a, target=None, *, keep_persistence=None, keep_percent=None, iso=No
         raise ValueError("max_memory: a whole number of bytes > 0 is needed")
     d = _core._simplify(a, kind, values, None if iso is None else float(iso), inside, 26 if top else 6,
                         measure, measure_callable, filtration, protect, int(max_iterations), progress, spacing, origin, direction,
-                        bool(mesh), 0 if max_memory is None else int(max_memory))
+                        bool(mesh), bool(smooth), 0 if max_memory is None else int(max_memory))
     return Result(d)._warn()
 
 

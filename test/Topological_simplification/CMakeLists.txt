@@ -12,6 +12,7 @@ set(toposimp_test_sources
   test_connectivity.cpp
   test_contouring.cpp
   test_figures.cpp
+  test_smoothing.cpp
   test_filtration.cpp
   test_mask_distance.cpp
   test_mesh_input.cpp

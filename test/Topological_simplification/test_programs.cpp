@@ -387,7 +387,30 @@ TEST_CASE("topo_simplify end to end: synthetic shapes with noise reach their tar
                            "\"peak_memory_bytes\"", "\"iteration_reports\"", "\"from_betti_numbers\"",
                            "\"skeletons\""})
       CHECK_THAT(rep, Catch::Contains(key));
+    // Smoothed by default, every moved vertex on its cell edge.
+    CHECK_THAT(rep, Catch::Contains("\"smoothing\"") && Catch::Contains("\"moved_vertices_off_their_cell_edges\": 0"));
   }
+  // --no-smoothing: the same faces, the vertices as contoured, no smoothing in the report.
+  const std::string input = dir + "/chain.npy", plain = dir + "/plain.off", smooth = dir + "/chain.off";
+  const Run r = run(tool + " " + input + " --target 1,0,0 --no-smoothing -o " + plain + " --report " + dir + "/plain.json",
+                    dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(fixtures::read_file(dir + "/plain.json"), !Catch::Contains("\"smoothing\""));
+  const Run s = run(tool + " " + input + " --target 1,0,0 -o " + smooth, dir);
+  REQUIRE(s.exit_code == 0);
+  std::istringstream a(fixtures::read_file(plain)), b(fixtures::read_file(smooth));
+  std::string la, lb;
+  std::size_t lines = 0, differ = 0;
+  std::getline(a, la), std::getline(b, lb); // OFF
+  std::getline(a, la), std::getline(b, lb); // counts
+  CHECK(la == lb);
+  const std::size_t vertices = std::stoul(la);
+  while(std::getline(a, la) && std::getline(b, lb)) {
+    differ += la != lb;
+    CHECK((lines < vertices || la == lb)); // faces the same
+    ++lines;
+  }
+  CHECK(differ > 0);
 }
 
 TEST_CASE("topo_simplify: analysis, demo, failed targets and bad input", "[programs][tool][errors]")

@@ -13,17 +13,16 @@
 #include <CGAL/Topological_simplification/shapes/internal/surface_distance.h>
 #include <CGAL/Topological_simplification/shapes/tetrahedralize_mesh.h>
 
-#include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <chrono>
 
 #include <catch2/catch.hpp>
 
+#include "support/delaunay_fixtures.h"
 #include "support/mesh_oracles.h"
 #include "support/soup_fixtures.h"
 #include "support/z2_homology.h"
@@ -213,26 +212,6 @@ void check_shape(const TS::Triangle_soup& soup, std::array<std::size_t, 3> betti
   for(auto f : r.mesh.faces())
     changed += label.first[f] != 0;
   CHECK(changed > 0);
-}
-
-// A random Delaunay complex in the unit cube.
-TS::Simplicial_complex<Point> random_delaunay(std::mt19937& rng, int n)
-{
-  using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
-  using Tds = CGAL::Triangulation_data_structure_3<Vb>;
-  using DT = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
-  std::uniform_real_distribution<double> U(0, 1);
-  std::vector<std::pair<Point, std::uint32_t>> pts;
-  for(int i = 0; i < n; ++i)
-    pts.emplace_back(Point(U(rng), U(rng), U(rng)), std::uint32_t(i));
-  DT dt(pts.begin(), pts.end());
-  std::vector<Point> points(static_cast<std::size_t>(n));
-  for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
-    points[v->info()] = v->point();
-  std::vector<std::array<std::uint32_t, 4>> tets;
-  for(auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
-    tets.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
-  return TS::Simplicial_complex<Point>(tets, points);
 }
 
 } // namespace
@@ -564,7 +543,7 @@ TEST_CASE("Tetrahedral: bad inputs", "[tetrahedral]")
   CHECK_THROWS_AS(TS::tetrahedralize_mesh(s, none), TS::Invalid_input);
 
   std::mt19937 rng(7);
-  const auto K = random_delaunay(rng, 20);
+  const auto K = toposimp_test::random_delaunay(rng, 20);
   TS::Shape_simplification_options opt;
   CHECK_THROWS_AS(TS::simplify_tetrahedral_shape(K, std::vector<double>(3, 0.0), TS::Level_set{}, opt), TS::Invalid_input);
   std::vector<double> values(std::size_t(K.number_of_vertices()), -1.0);
@@ -588,7 +567,7 @@ TEST_CASE("Tetrahedral: Marching Tetrahedra with refinement on random Delaunay c
   std::size_t cases = 0, with_nontrivial = 0, with_border = 0, simplified = 0;
   for(int iter = 0; iter < 120; ++iter) {
     const int n = 20 + int(rng() % 40);
-    const auto K = random_delaunay(rng, n);
+    const auto K = toposimp_test::random_delaunay(rng, n);
     REQUIRE(K.euler_characteristic() == 1);
     std::uniform_real_distribution<double> U(-1, 1);
     std::vector<double> values(std::size_t(K.number_of_vertices()));

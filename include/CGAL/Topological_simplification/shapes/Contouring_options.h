@@ -9,8 +9,11 @@
 #ifndef CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_CONTOURING_OPTIONS_H
 #define CGAL_TOPOLOGICAL_SIMPLIFICATION_SHAPES_CONTOURING_OPTIONS_H
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -23,6 +26,17 @@ enum class Change_label : std::uint8_t
   unchanged = 0, ///< the surface there comes from cells left alone
   cut = 1,       ///< the surface there bounds cells that were cut (left the shape)
   filled = 2     ///< the surface there bounds cells that were filled (joined the shape)
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Where a vertex of a contoured mesh may go without changing which cells of
+/// the complex the mesh bounds (`Contour_tracks`).
+enum class Vertex_track : std::uint8_t
+{
+  fixed = 0,       ///< may not move (a crossing beyond the border of a simplicial complex)
+  on_segment = 1,  ///< may slide strictly inside its segment, an edge of the refined complex from an
+                   ///< inside vertex to an outside one
+  polygon_centre = 2 ///< the centre of a fanned polygon: the mean of its neighbours, which span the polygon
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes
@@ -46,6 +60,57 @@ struct Contouring_options
   std::vector<std::uint64_t> cut_cells;
   /// Cells that were filled (see `cut_cells`).
   std::vector<std::uint64_t> filled_cells;
+  /// With a `Contour_tracks` output: the grid cubes within this many cubes
+  /// of a cut or fill whose vertices and faces get tracks (cubical
+  /// contouring only; a simplicial one records all). Smoothing `ring`
+  /// vertex rings needs `ring + 1`.
+  std::size_t track_margin = 4;
+};
+
+/// \ingroup PkgTopologicalSimplificationShapes
+/// Where the vertices of a contoured mesh may move without changing which
+/// cells of the complex it bounds, and in which cell each face lies: what
+/// `smooth_changed_regions()` needs, recorded by `contour_cubical_shape()`
+/// and `contour_simplicial_shape()` when given one. Sparse: only vertices
+/// and faces near cuts and fills (`Contouring_options::track_margin`), in
+/// the mesh's coordinates (a volume pipeline maps them to the world frame
+/// with the mesh).
+struct Contour_tracks
+{
+  /// The segment a vertex may slide in (open: strictly inside it).
+  struct Track
+  {
+    std::uint32_t vertex;          ///< the vertex index in the mesh
+    Vertex_track kind;             ///< on a segment, or a polygon centre (then `from` = `to` = its position)
+    std::array<double, 3> from;    ///< the inside end (a vertex of the refined complex inside the shape)
+    std::array<double, 3> to;      ///< the outside end
+  };
+  /// The cell of the complex a face lies in.
+  struct Face_cell
+  {
+    std::uint32_t face;            ///< the face index in the mesh
+    std::uint64_t cell;            ///< a key of its grid cube or tetrahedron, or `virtual_cell`
+  };
+  /// The cell of the faces beyond the border of a simplicial complex (coned to a virtual vertex).
+  static constexpr std::uint64_t virtual_cell = std::numeric_limits<std::uint64_t>::max();
+
+  std::vector<Track> tracks;       ///< by increasing vertex
+  std::vector<Face_cell> cells;    ///< by increasing face; the faces of one cell are consecutive
+
+  /// The track of vertex `v`, or null.
+  const Track* track(std::uint32_t v) const
+  {
+    auto it = std::lower_bound(tracks.begin(), tracks.end(), v,
+                               [](const Track& t, std::uint32_t x) { return t.vertex < x; });
+    return it != tracks.end() && it->vertex == v ? &*it : nullptr;
+  }
+  /// The cell of face `f`, or null.
+  const std::uint64_t* cell(std::uint32_t f) const
+  {
+    auto it = std::lower_bound(cells.begin(), cells.end(), f,
+                               [](const Face_cell& c, std::uint32_t x) { return c.face < x; });
+    return it != cells.end() && it->face == f ? &it->cell : nullptr;
+  }
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes

@@ -14,6 +14,7 @@
 #include <CGAL/Topological_simplification/shapes/Contouring_options.h>
 #include <CGAL/Topological_simplification/shapes/Simplified_voxels.h>
 #include <CGAL/Topological_simplification/shapes/mesh_checks.h>
+#include <CGAL/Topological_simplification/shapes/smooth_changed_regions.h>
 #include <CGAL/Topological_simplification/simplification/Simplification_result.h>
 #include <CGAL/Topological_simplification/simplification/Target.h>
 #include <CGAL/Topological_simplification/simplification/geometric_measures.h>
@@ -113,6 +114,10 @@ struct Shape_simplification_options
   std::size_t max_iterations = 1000;          ///< of Algorithm 1
   bool simplify = true;                       ///< false: only the input's persistence (analysis)
   bool contour = true;                        ///< extract and check the mesh
+  /// Step 3 smooths the cuts and fills of the mesh and a ring around them
+  /// (`smooth_changed_regions()`); `smoothing.enabled = false` keeps the
+  /// contour as made.
+  Smoothing_options smoothing;
   /// `simplify_volume()` only: also give the simplified shape as voxels
   /// (`Volume_simplification_result::voxels`), counted and checked.
   bool voxels = false;
@@ -185,6 +190,7 @@ struct Shape_simplification_result
   Mesh mesh;                                   ///< the output surface, with face property `f:label`
   bool contoured = false;                      ///< Step 3 ran: `mesh`, `contouring` and `mesh_report` are set
   Contouring_statistics contouring;            ///< what the contouring did
+  Smoothing_statistics smoothing;              ///< what the smoothing of Step 3 did (`ran` false when off or nothing changed)
   Mesh_check_report mesh_report;               ///< the checks of the mesh
   bool mesh_matches = false;                   ///< the mesh passed every check and its solid has exactly `betti`
   std::vector<Pipeline_phase> phases;          ///< time per phase

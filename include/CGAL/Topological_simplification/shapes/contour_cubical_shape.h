@@ -71,6 +71,7 @@
 #include <CGAL/Topological_simplification/shapes/internal/labelled_mesh_output.h>
 #include <CGAL/Topological_simplification/shapes/internal/cube_contour_table.h>
 #include <CGAL/Topological_simplification/shapes/internal/flat_hash_map.h>
+#include <CGAL/Topological_simplification/shapes/internal/track_recorder.h>
 
 #include <CGAL/Surface_mesh.h>
 
@@ -96,8 +97,8 @@ class Cubical_contourer
 
 public:
   Cubical_contourer(const Cubical_complex<3>& K, const Shape& F, const std::vector<double>& values,
-                    const Contouring_options& options)
-    : K_(K), F_(F), values_(values), opt_(options)
+                    const Contouring_options& options, Contour_tracks* tracks)
+    : K_(K), F_(F), values_(values), opt_(options), tracks_(tracks)
   {
     if(std::is_same<Shape, Shape_cells>::value && values.empty())
       throw Invalid_input("contour_cubical_shape: the shape's cells need vertex values (they have no times)");
@@ -119,7 +120,11 @@ public:
     inside_.assign(std::size_t(K.number_of_vertices()), 0);
     for(std::uint64_t v = 0; v < K.number_of_vertices(); ++v)
       inside_[v] = F.is_negative(std::size_t(K.vertex_cell(v))) ? 1 : 0;
+    if(tracks_.enabled() && !(opt_.cut_cells.empty() && opt_.filled_cells.empty()))
+      near_.assign(std::size_t((n_[0] + 1) * (n_[1] + 1) * (n_[2] + 1)), 0);
     build_labels();
+    if(!near_.empty())
+      dilate_near_changes();
   }
 
   Contouring_statistics run(Mesh& out)
@@ -130,6 +135,7 @@ public:
         for(std::uint64_t i = 0; i <= n_[0]; ++i)
           process_cube(i, j, k, table);
     write_labelled_triangles(points_, triangles_, out, stats_);
+    tracks_.finish(stats_.rejected_faces);
     return stats_;
   }
 
@@ -191,9 +197,19 @@ private:
     return std::isfinite(t) ? std::min(std::max(t, e), 1.0 - e) : 0.5;
   }
 
-  std::uint32_t new_vertex(const P3& p)
+  // A vertex at t of the way along the edge of the refined complex from
+  // inside point a to outside point b (its track).
+  std::uint32_t new_vertex(const P3& a, const P3& b, double t)
   {
-    points_.push_back(p);
+    points_.push_back(lerp(a, b, t));
+    tracks_.vertex(points_.size() - 1, a, b, Vertex_track::on_segment);
+    return std::uint32_t(points_.size() - 1);
+  }
+
+  std::uint32_t new_polygon_centre(const P3& c)
+  {
+    points_.push_back(c);
+    tracks_.vertex(points_.size() - 1, c, c, Vertex_track::polygon_centre);
     return std::uint32_t(points_.size() - 1);
   }
 
@@ -215,7 +231,7 @@ private:
       if(fa < 0 && fb >= 0)
         t = fa / (fa - fb);
     }
-    const std::uint32_t v = new_vertex(lerp(position(A), position(B), clamp_t(t)));
+    const std::uint32_t v = new_vertex(position(A), position(B), clamp_t(t));
     shared_.insert(k, v);
     return v;
   }
@@ -233,7 +249,7 @@ private:
     const std::uint64_t k = key(C) * 8 + 1 + std::uint64_t(sub);
     if(const std::uint32_t* found = shared_.find(k))
       return *found;
-    const std::uint32_t v = new_vertex(lerp(position(A), position(C), opt_.refined_crossing));
+    const std::uint32_t v = new_vertex(position(A), position(C), opt_.refined_crossing);
     shared_.insert(k, v);
     return v;
   }
@@ -241,6 +257,7 @@ private:
   void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint8_t label)
   {
     triangles_.push_back(Triangle{{a, b, c}, label});
+    tracks_.triangle(triangles_.size() - 1, cube_key_);
   }
 
   static double dist2(const P3& a, const P3& b)
@@ -266,7 +283,7 @@ private:
       for(std::size_t i = 0; i < n; ++i)
         for(int a = 0; a < 3; ++a)
           c[a] += points_[loop[i]][a] / double(n);
-      const std::uint32_t cv = new_vertex(c);
+      const std::uint32_t cv = new_polygon_centre(c);
       for(std::size_t i = 0; i < n; ++i)
         add_triangle(cv, loop[i], loop[(i + 1) % n], label);
     }
@@ -289,12 +306,53 @@ private:
         }
         for(std::uint64_t z = lo[2]; z <= hi[2]; z += 2)
           for(std::uint64_t y = lo[1]; y <= hi[1]; y += 2)
-            for(std::uint64_t w = lo[0]; w <= hi[0]; w += 2)
+            for(std::uint64_t w = lo[0]; w <= hi[0]; w += 2) {
               cube_label_[key({w, y, z})] |= bit;
+              if(!near_.empty())
+                near_[cube_index((w - 1) / 2, (y - 1) / 2, (z - 1) / 2)] = 1;
+            }
       }
     };
     mark(opt_.cut_cells, 1, "cut");
     mark(opt_.filled_cells, 2, "filled");
+  }
+
+  // Cubes (i, j, k) of the loop in run(), 0 to n per axis.
+  std::size_t cube_index(std::uint64_t i, std::uint64_t j, std::uint64_t k) const
+  {
+    return std::size_t(i + (n_[0] + 1) * (j + (n_[1] + 1) * k));
+  }
+
+  // The labelled cubes (marked in near_) grown to those within track_margin
+  // cubes of one (Chebyshev distance): a box dilation, one axis at a time.
+  void dilate_near_changes()
+  {
+    const std::uint64_t m[3] = {n_[0] + 1, n_[1] + 1, n_[2] + 1};
+    const std::int64_t r = std::int64_t(std::min<std::size_t>(opt_.track_margin, 1u << 20));
+    std::vector<std::uint8_t> line;
+    for(int a = 0; a < 3; ++a) {
+      const std::uint64_t stride = a == 0 ? 1 : a == 1 ? m[0] : m[0] * m[1];
+      const std::int64_t len = std::int64_t(m[a]);
+      line.resize(std::size_t(len));
+      for(std::uint64_t k = 0; k < (a == 2 ? 1 : m[2]); ++k)
+        for(std::uint64_t j = 0; j < (a == 1 ? 1 : m[1]); ++j)
+          for(std::uint64_t i = 0; i < (a == 0 ? 1 : m[0]); ++i) {
+            const std::size_t base = cube_index(i, j, k);
+            // Distance to the last marked cube before, then after.
+            std::int64_t last = -(r + 1);
+            for(std::int64_t x = 0; x < len; ++x) {
+              if(near_[base + std::size_t(x) * stride])
+                last = x;
+              line[std::size_t(x)] = x - last <= r;
+            }
+            last = len + r + 1;
+            for(std::int64_t x = len - 1; x >= 0; --x) {
+              if(near_[base + std::size_t(x) * stride])
+                last = x;
+              near_[base + std::size_t(x) * stride] = line[std::size_t(x)] || last - x <= r;
+            }
+          }
+    }
   }
 
   std::uint8_t cube_label(const PK& Q) const
@@ -323,6 +381,9 @@ private:
       return;
     ++stats_.cells_visited;
     const PK Q{2 * i + 1, 2 * j + 1, 2 * k + 1};
+    cube_key_ = key(Q);
+    if(!near_.empty())
+      tracks_.set_near(near_[cube_index(i, j, k)] != 0);
 
     // Subdivided edges and squares (only possible where all vertices are in).
     bool edge_sub[12] = {}, face_sub[6] = {};
@@ -418,7 +479,7 @@ private:
           if(fa < 0)
             t = clamp_t(fa / (fa - mean));
         }
-        spoke[c] = new_vertex(lerp(position(corner[c]), centre, t));
+        spoke[c] = new_vertex(position(corner[c]), centre, t);
         has_spoke[c] = true;
       }
       return spoke[c];
@@ -500,6 +561,9 @@ private:
   internal::Flat_hash_map<std::uint32_t> shared_;
   std::vector<P3> points_;
   std::vector<Triangle> triangles_;
+  Track_recorder tracks_;
+  std::vector<std::uint8_t> near_; // per cube, with tracks: within track_margin of a change
+  std::uint64_t cube_key_ = 0;     // of the cube being contoured: the cell of its triangles
   Contouring_statistics stats_;
 };
 
@@ -524,14 +588,17 @@ private:
 ///        value (it was cut or filled), crossings are put halfway.
 /// \param out the output mesh, cleared first.
 /// \param options crossing placement and the cut/fill label source.
+/// \param tracks when not null, receives where the vertices near cuts and fills may move (for
+///        `smooth_changed_regions()`), in the index frame of `K` like the mesh.
 /// \returns counts of what was done (refined cubes, output size, ...).
 /// \throws Invalid_input on sizes that do not match `K` or bad options.
 template <class Index, class Point>
 Contouring_statistics contour_cubical_shape(const Cubical_complex<3>& K, const Filtration<Index>& F,
                                             const std::vector<double>& vertex_values, CGAL::Surface_mesh<Point>& out,
-                                            const Contouring_options& options = Contouring_options())
+                                            const Contouring_options& options = Contouring_options(),
+                                            Contour_tracks* tracks = nullptr)
 {
-  internal::Cubical_contourer<Filtration<Index>, Point> contourer(K, F, vertex_values, options);
+  internal::Cubical_contourer<Filtration<Index>, Point> contourer(K, F, vertex_values, options, tracks);
   return contourer.run(out);
 }
 
@@ -542,9 +609,10 @@ Contouring_statistics contour_cubical_shape(const Cubical_complex<3>& K, const F
 template <class Point>
 Contouring_statistics contour_cubical_shape(const Cubical_complex<3>& K, const Shape_cells& shape,
                                             const std::vector<double>& vertex_values, CGAL::Surface_mesh<Point>& out,
-                                            const Contouring_options& options = Contouring_options())
+                                            const Contouring_options& options = Contouring_options(),
+                                            Contour_tracks* tracks = nullptr)
 {
-  internal::Cubical_contourer<Shape_cells, Point> contourer(K, shape, vertex_values, options);
+  internal::Cubical_contourer<Shape_cells, Point> contourer(K, shape, vertex_values, options, tracks);
   return contourer.run(out);
 }
 

@@ -69,6 +69,7 @@
 #include <CGAL/Topological_simplification/shapes/internal/flat_hash_map.h>
 #include <CGAL/Topological_simplification/shapes/internal/labelled_mesh_output.h>
 #include <CGAL/Topological_simplification/shapes/internal/point_coordinates.h>
+#include <CGAL/Topological_simplification/shapes/internal/track_recorder.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -111,8 +112,8 @@ class Simplicial_contourer
 
 public:
   Simplicial_contourer(const Complex& K, const Shape& F, const std::vector<double>& values,
-                       const Contouring_options& options)
-    : K_(K), F_(F), values_(values), opt_(options)
+                       const Contouring_options& options, Contour_tracks* tracks)
+    : K_(K), F_(F), values_(values), opt_(options), tracks_(tracks)
   {
     const std::string who = "contour_simplicial_shape: ";
     if(std::is_same<Shape, Shape_cells>::value && values.empty())
@@ -173,6 +174,7 @@ public:
       process_border(b.first, b.second);
     stats_.table_cells = stats_.cells_visited - stats_.refined_cells;
     write_labelled_triangles(points_, triangles_, out, stats_);
+    tracks_.finish(stats_.rejected_faces);
     return stats_;
   }
 
@@ -241,6 +243,7 @@ private:
     bool edge_sub[4][4];
     bool triangle_sub[4];
     std::uint8_t label;
+    std::uint64_t cell; // the tetrahedron, or Contour_tracks::virtual_cell beyond the border
   };
 
   P3 kpoint(std::uint32_t v) const
@@ -270,9 +273,12 @@ private:
     return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
   }
 
-  std::uint32_t new_vertex(const P3& p)
+  // A vertex at t of the way along the edge of R from inside point a to
+  // outside point b (its track; `kind` fixed beyond the border).
+  std::uint32_t new_vertex(const P3& a, const P3& b, double t, Vertex_track kind = Vertex_track::on_segment)
   {
-    points_.push_back(p);
+    points_.push_back(lerp(a, b, t));
+    tracks_.vertex(points_.size() - 1, a, b, kind);
     return std::uint32_t(points_.size() - 1);
   }
 
@@ -305,7 +311,7 @@ private:
         const double m = opt_.minimum_edge_fraction;
         t = std::isfinite(t) ? std::min(std::max(t, m), 1.0 - m) : 0.5;
       }
-      const std::uint32_t v = new_vertex(lerp(kpoint(a), kpoint(b), t));
+      const std::uint32_t v = new_vertex(kpoint(a), kpoint(b), t);
       edge_crossing_.insert(std::uint64_t(e), v);
       return v;
     }
@@ -315,6 +321,7 @@ private:
       return it->second;
     P3 p;
     const P3 pa = kpoint(a);
+    std::uint32_t v;
     if(b == apex) {
       P3 u;
       double n = 0;
@@ -325,17 +332,18 @@ private:
       n = std::sqrt(n);
       for(int k = 0; k < 3; ++k)
         p[k] = pa[k] + (n > 0 ? apex_offset_ * u[k] / n : (k == 0 ? apex_offset_ : 0.0));
+      v = new_vertex(pa, p, 1.0, Vertex_track::fixed);
     } else {
-      p = lerp(pa, centres_[b - nv_], opt_.refined_crossing);
+      v = new_vertex(pa, centres_[b - nv_], opt_.refined_crossing);
     }
-    const std::uint32_t v = new_vertex(p);
     centre_crossing_.emplace(key, v);
     return v;
   }
 
-  void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint8_t label)
+  void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, const Context& x)
   {
-    triangles_.push_back(Triangle{{a, b, c}, label});
+    triangles_.push_back(Triangle{{a, b, c}, x.label});
+    tracks_.triangle(triangles_.size() - 1, x.cell);
   }
 
   // Marching Tetrahedra in the tetrahedron r of R whose orientation sign is
@@ -352,9 +360,9 @@ private:
     auto X = [&](int i, int o) { return crossing(x, r[i], r[o]); };
     auto emit = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
       if(sign > 0)
-        add_triangle(a, b, c, x.label);
+        add_triangle(a, b, c, x);
       else
-        add_triangle(a, c, b, x.label);
+        add_triangle(a, c, b, x);
     };
     if(ni == 1) {
       const int* p = even[in[0]];
@@ -472,6 +480,7 @@ private:
       for(int b = 0; b < 4; ++b)
         x.edge_sub[a][b] = a != b && inside_[x.v[a]] && inside_[x.v[b]] && !F_.is_negative(std::size_t(x.edge[a][b]));
     const std::uint8_t* bits = label_.find(std::uint64_t(c));
+    x.cell = std::uint64_t(c);
     x.label = !bits ? 0
               : (*bits & 2) ? std::uint8_t(Change_label::filled)
               : (*bits & 1) ? std::uint8_t(Change_label::cut)
@@ -560,6 +569,7 @@ private:
     for(int a = 0; a < 3; ++a)
       edge_sub = edge_sub || x.edge_sub[abc[a]][abc[(a + 1) % 3]];
     x.triangle_sub[i] = edge_sub || (all_in && !F_.is_negative(std::size_t(t)));
+    x.cell = Contour_tracks::virtual_cell;
     // The apex is on the other side of t than vertex i.
     cone_triangle(x, i, abc, apex, parity(abc[0], abc[1], abc[2], i) ? sign : -sign);
   }
@@ -598,6 +608,7 @@ private:
   std::vector<std::pair<Cell, Cell>> border_; // (border triangle, its tetrahedron)
   double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};
   double apex_offset_ = 0;
+  Track_recorder tracks_;
   Flat_hash_map<std::uint8_t> label_; // of the labelled tetrahedra only
   Flat_hash_map<std::uint32_t> edge_crossing_; // crossed edge -> mesh vertex
   std::unordered_map<Cell, std::uint32_t> edge_centre_, triangle_centre_;
@@ -637,6 +648,8 @@ private:
 /// \param out the output mesh, cleared first.
 /// \param options crossing placement and the cut/fill label source (the
 ///        same options as `contour_cubical_shape()`).
+/// \param tracks when not null, receives where every vertex may move and the tetrahedron of
+///        every face (for `smooth_changed_regions()`).
 /// \returns counts of what was done.
 /// \throws Invalid_input on sizes that do not match `K`, bad options, a
 ///         complex that is not simplicial, not pure 3D with one or two
@@ -646,10 +659,11 @@ template <class Complex, class Index, class Point>
 Simplicial_contouring_statistics contour_simplicial_shape(const Complex& K, const Filtration<Index>& F,
                                                           const std::vector<double>& vertex_values,
                                                           CGAL::Surface_mesh<Point>& out,
-                                                          const Contouring_options& options = Contouring_options())
+                                                          const Contouring_options& options = Contouring_options(),
+                                                          Contour_tracks* tracks = nullptr)
 {
   check_embedded_cell_complex<Complex>();
-  internal::Simplicial_contourer<Complex, Filtration<Index>, Point> contourer(K, F, vertex_values, options);
+  internal::Simplicial_contourer<Complex, Filtration<Index>, Point> contourer(K, F, vertex_values, options, tracks);
   return contourer.run(out);
 }
 
@@ -661,10 +675,11 @@ template <class Complex, class Point>
 Simplicial_contouring_statistics contour_simplicial_shape(const Complex& K, const Shape_cells& shape,
                                                           const std::vector<double>& vertex_values,
                                                           CGAL::Surface_mesh<Point>& out,
-                                                          const Contouring_options& options = Contouring_options())
+                                                          const Contouring_options& options = Contouring_options(),
+                                                          Contour_tracks* tracks = nullptr)
 {
   check_embedded_cell_complex<Complex>();
-  internal::Simplicial_contourer<Complex, Shape_cells, Point> contourer(K, shape, vertex_values, options);
+  internal::Simplicial_contourer<Complex, Shape_cells, Point> contourer(K, shape, vertex_values, options, tracks);
   return contourer.run(out);
 }
 

@@ -37,8 +37,8 @@ void simplify_tetrahedral_impl(const Complex& K, const std::vector<double>& valu
   Phase_log log(r.phases, opt.progress);
   Shape_pipeline<Index, Complex, Measure> pipeline(K, values, level_set, opt, measure, r, log);
   pipeline([&](const Shape_cells& G, const Contouring_options& copt, const std::vector<double>& f,
-               Shape_simplification_result& out) {
-    cstats = contour_simplicial_shape(K, G, f, out.mesh, copt);
+               Shape_simplification_result& out, Contour_tracks* tracks) {
+    cstats = contour_simplicial_shape(K, G, f, out.mesh, copt, tracks);
     out.contouring = cstats;
     return std::to_string(cstats.vertices) + " vertices, " + std::to_string(cstats.faces) + " faces, " +
            std::to_string(cstats.nontrivial_cells) + " nontrivial cells refined";

@@ -38,10 +38,11 @@ namespace Topological_simplification {
 namespace internal {
 
 // The mesh, contoured in the grid's index frame, moved to the volume's
-// world frame (Grid_frame::world_point()); a left-handed frame would
+// world frame (Grid_frame::world_point()), with the tracks of its vertices
+// when recorded; a left-handed frame would
 // turn the faces inwards, so their orientation is reversed then.
 template <class Mesh>
-void to_world_frame(const Grid_frame& volume, Mesh& mesh)
+void to_world_frame(const Grid_frame& volume, Mesh& mesh, Contour_tracks* tracks = nullptr)
 {
   using Point = typename Mesh::Point;
   for(auto v : mesh.vertices()) {
@@ -49,6 +50,12 @@ void to_world_frame(const Grid_frame& volume, Mesh& mesh)
     const std::array<double, 3> w = volume.world_point({{p.x(), p.y(), p.z()}});
     mesh.point(v) = Point(w[0], w[1], w[2]);
   }
+  // An affine map keeps a point's place on its segment.
+  if(tracks)
+    for(auto& t : tracks->tracks) {
+      t.from = volume.world_point(t.from);
+      t.to = volume.world_point(t.to);
+    }
   if(volume.direction_determinant() < 0)
     CGAL::Polygon_mesh_processing::reverse_face_orientations(mesh);
 }
@@ -212,16 +219,16 @@ void simplify_volume_impl(const Volume_view& volume, const Level_set& level_set,
   }
   Shape_pipeline<Index, Cubical_complex<D>, Measure> pipeline(K, grid.values, level_set, options, measure, r, log);
   pipeline([&](const Shape_cells& G, const Contouring_options& copt, const std::vector<double>& f,
-               Shape_simplification_result& out) -> std::string {
+               Shape_simplification_result& out, Contour_tracks* tracks) -> std::string {
     if constexpr(D == 3) {
-      out.contouring = contour_cubical_shape(K, G, cubes ? corner_times(K, f) : f, out.mesh, copt);
+      out.contouring = contour_cubical_shape(K, G, cubes ? corner_times(K, f) : f, out.mesh, copt, tracks);
       const bool rotated = !volume.has_identity_direction();
       if(rotated)
-        to_world_frame(volume, out.mesh);
+        to_world_frame(volume, out.mesh, tracks);
       return std::to_string(out.contouring.vertices) + " vertices, " + std::to_string(out.contouring.faces) +
              " faces" + (rotated ? ", mapped to the volume's frame" : "");
     } else {
-      (void)G, (void)copt, (void)f, (void)out, (void)cubes;
+      (void)G, (void)copt, (void)f, (void)out, (void)tracks, (void)cubes;
       return "no mesh in " + std::to_string(D) + "D"; // not called: contour is off
     }
   },

@@ -31,6 +31,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -129,9 +130,11 @@ void with_index_type(std::uint64_t cells, Run run)
 
 // Steps 1 to 3 and the checks on the complex K with one value per vertex
 // (Step 3 and the checks in 3D only).
-// `contour(shape_cells, contouring_options, f, result)` extracts the mesh
-// into result.mesh, fills result.contouring and returns the detail of the
-// "contouring" phase; f is value - iso (or iso - value), negative inside.
+// `contour(shape_cells, contouring_options, f, result, tracks)` extracts the
+// mesh into result.mesh, fills result.contouring and, when `tracks` is not
+// null, the tracks of its vertices in the mesh's final coordinates (for the
+// smoothing), and returns the detail of the "contouring" phase; f is
+// value - iso (or iso - value), negative inside.
 // `after_step_2(simplification_result)`, when given, sees Step 2's result
 // before Step 3 (the volume pipeline makes its voxels from it).
 template <class Index, class Complex, class Measure>
@@ -161,9 +164,14 @@ public:
     // Step 3 reads only the shape's cells and the changed ones: Step 2's
     // filtration (8 to 16 bytes per cell) goes before the mesh is made.
     Contouring_options copt = change_labels(s);
+    copt.track_margin = std::size_t(opt_.smoothing.ring) + 1;
+    const bool smooth = opt_.smoothing.enabled && !(copt.cut_cells.empty() && copt.filled_cells.empty());
     const Shape_cells shape(s.filtration);
     s = Simplification_result<Index>();
-    contouring(shape, copt, contour);
+    Contour_tracks tracks;
+    contouring(shape, copt, contour, smooth ? &tracks : nullptr);
+    if(smooth)
+      smoothing(tracks);
     checks();
   }
 
@@ -254,24 +262,52 @@ private:
 
   // Step 3 on the simplified shape's cells.
   template <class Contour>
-  void contouring(const Shape_cells& shape, const Contouring_options& copt, Contour& contour)
+  void contouring(const Shape_cells& shape, const Contouring_options& copt, Contour& contour, Contour_tracks* tracks)
   {
     std::vector<double> f(values_.size());
     for(std::size_t v = 0; v < values_.size(); ++v)
       f[v] = level_set_.signed_value(values_[v]);
-    const std::string detail = contour(shape, copt, f, r_);
+    const std::string detail = contour(shape, copt, f, r_, tracks);
     r_.contoured = true;
     log_.end_phase("contouring", detail);
   }
 
-  // The mesh's own checks, and its solid's Betti numbers against the shape's.
+  // The cuts and fills faired.
+  void smoothing(Contour_tracks& tracks)
+  {
+    r_.smoothing = smooth_changed_regions(r_.mesh, tracks, opt_.smoothing, &moved_from_);
+    tracks = Contour_tracks(); // freed before the checks
+    const Smoothing_statistics& s = r_.smoothing;
+    std::ostringstream detail;
+    detail.precision(3);
+    detail << s.moved_vertices << " of " << s.region_vertices << " vertices moved (" << s.rejected_moves
+           << " moves undone by the guard), changed faces " << s.changed_roughness_before << " -> "
+           << s.changed_roughness_after << " deg";
+    log_.end_phase("smoothing", detail.str());
+  }
+
+  // The mesh's own checks, and its solid's Betti numbers against the shape's;
+  // a smoothed mesh that fails them gets its contoured positions back.
   void checks()
+  {
+    check_once();
+    if(!r_.mesh_matches && !moved_from_.empty()) {
+      for(const auto& m : moved_from_)
+        r_.mesh.point(m.first) = m.second;
+      moved_from_.clear();
+      r_.smoothing.reverted = true;
+      check_once();
+    }
+    log_.end_phase("checks", std::string(r_.smoothing.reverted ? "smoothing undone, " : "") +
+                               (r_.mesh_matches ? "closed, manifold, outward, no self-intersection, solid Betti numbers match"
+                                                : "FAILED: " + r_.mesh_report.to_string()));
+  }
+
+  void check_once()
   {
     r_.mesh_report = check_mesh(r_.mesh);
     r_.mesh_matches = r_.mesh_report.betti_valid && r_.betti.size() == 3 &&
                       std::equal(r_.betti.begin(), r_.betti.end(), r_.mesh_report.betti.begin());
-    log_.end_phase("checks", r_.mesh_matches ? "closed, manifold, outward, no self-intersection, solid Betti numbers match"
-                                             : "FAILED: " + r_.mesh_report.to_string());
   }
 
   const Complex& K_;
@@ -281,6 +317,7 @@ private:
   const Measure& measure_;
   Shape_simplification_result& r_;
   Phase_log& log_;
+  std::vector<std::pair<Shape_simplification_result::Mesh::Vertex_index, Shape_simplification_result::Point>> moved_from_;
 };
 
 } // namespace internal

@@ -67,6 +67,23 @@ inline nlohmann::json mesh_check_json(const Shape_simplification_result& r)
 }
 
 /// \ingroup PkgTopologicalSimplificationShapes
+/// What the smoothing of Step 3 did (`Shape_simplification_result::smoothing`).
+inline nlohmann::json smoothing_json(const Smoothing_statistics& s)
+{
+  nlohmann::json j = {{"changed_faces", s.changed_faces},
+                      {"region_vertices", s.region_vertices},
+                      {"movable_vertices", s.movable_vertices},
+                      {"moved_vertices", s.moved_vertices},
+                      {"moves_undone_by_guard", s.rejected_moves},
+                      {"largest_move", s.largest_move},
+                      {"undone_after_failed_check", s.reverted},
+                      {"moved_vertices_off_their_cell_edges", s.off_track_vertices}};
+  if(s.seconds_measuring > 0 || s.changed_roughness_before > 0)
+    j["changed_roughness_degrees"] = {{"before", s.changed_roughness_before}, {"after", s.changed_roughness_after}};
+  return j;
+}
+
+/// \ingroup PkgTopologicalSimplificationShapes
 /// The simplified shape as voxels: grid, Betti numbers counted on them, voxels changed, and how
 /// they were settled.
 inline nlohmann::json voxels_json(const Simplified_voxels& w)
@@ -107,7 +124,8 @@ inline std::vector<std::string> failures_of(const Shape_simplification_result& r
 /// \ingroup PkgTopologicalSimplificationShapes
 /// The run as topo_simplify's report gives it: `input.betti` and `cells`, `target.betti`,
 /// `achieved.betti`, `maximal`, `reason`, `warnings`, `iterations`, `cuts`, `fills`,
-/// `iteration_reports`, `mesh` (when contoured), `timings` (the pipeline's phases, seconds).
+/// `iteration_reports`, `mesh` (when contoured), `smoothing` (when it ran), `timings` (the
+/// pipeline's phases, seconds).
 /// The caller adds what it alone knows (files, the target's rule, reading and writing).
 inline nlohmann::json simplification_report(const Shape_simplification_result& r)
 {
@@ -124,6 +142,8 @@ inline nlohmann::json simplification_report(const Shape_simplification_result& r
   report["iteration_reports"] = iteration_reports_json(r);
   if(r.contoured)
     report["mesh"] = mesh_check_json(r);
+  if(r.smoothing.ran)
+    report["smoothing"] = smoothing_json(r.smoothing);
   nlohmann::json timings = nlohmann::json::object();
   for(const auto& ph : r.phases)
     timings[ph.name] = ph.seconds;
