@@ -19,6 +19,8 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace TS = CGAL::Topological_simplification;
@@ -264,6 +266,28 @@ TEST_CASE("simplify_volume writes cell-thin cuts between one-voxel parts on the 
       check_voxels(plane_waves(32, 5, seed), TS::Level_set{}, TS::Target::betti_numbers({1, 0, 0}));
     CHECK(w.grid == TS::Simplified_voxels::Grid::input);
     CHECK(w.attempts.size() >= 2); // the settling failed once
+  }
+}
+
+TEST_CASE("simplify_volume repairs stuck voxels in boxes around them, in both conventions", "[voxels]")
+{
+  // Waves of 3.5 voxels pack one-voxel filaments side by side: the settling
+  // leaves voxels stuck, and the repair simplifies small boxes around them
+  // (framed or not) instead of the whole grid. The whole grid is counted
+  // again by the oracle.
+  const std::pair<TS::Connectivity, std::uint32_t> cases[] = {{TS::Connectivity::six, 1}, {TS::Connectivity::six, 2},
+                                                              {TS::Connectivity::six, 3}, {TS::Connectivity::twenty_six, 3},
+                                                              {TS::Connectivity::twenty_six, 4}};
+  for(const auto& c : cases) {
+    INFO("connectivity " << int(c.first) << ", seed " << c.second);
+    const TS::Simplified_voxels w = check_voxels(plane_waves(40, 3.5, c.second), TS::Level_set{0, TS::Inside::below, c.first},
+                                                 TS::Target::betti_numbers({1, 0, 0}));
+    CHECK(w.grid == TS::Simplified_voxels::Grid::input);
+    REQUIRE(w.attempts.size() == 2);
+    CHECK(w.attempts[0] == "input grid: an extra cell could not be settled by simple voxels");
+    CHECK(w.attempts[1].rfind("again in ", 0) == 0);
+    CHECK(w.attempts[1].find("boxes around the stuck voxels") != std::string::npos);
+    CHECK(w.attempts[1].find("no match") == std::string::npos);
   }
 }
 

@@ -104,13 +104,6 @@ struct Contour_tracks
                                [](const Track& t, std::uint32_t x) { return t.vertex < x; });
     return it != tracks.end() && it->vertex == v ? &*it : nullptr;
   }
-  /// The cell of face `f`, or null.
-  const std::uint64_t* cell(std::uint32_t f) const
-  {
-    auto it = std::lower_bound(cells.begin(), cells.end(), f,
-                               [](const Face_cell& c, std::uint32_t x) { return c.face < x; });
-    return it != cells.end() && it->face == f ? &it->cell : nullptr;
-  }
 };
 
 /// \ingroup PkgTopologicalSimplificationShapes

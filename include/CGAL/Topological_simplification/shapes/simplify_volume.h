@@ -17,6 +17,7 @@
 #include <CGAL/Topological_simplification/shapes/contour_cubical_shape.h>
 #include <CGAL/Topological_simplification/shapes/internal/shape_pipeline.h>
 #include <CGAL/Topological_simplification/shapes/internal/volume_grid.h>
+#include <CGAL/Topological_simplification/shapes/internal/voxel_repair.h>
 #include <CGAL/Topological_simplification/shapes/internal/voxels_of_shape.h>
 #include <CGAL/Topological_simplification/shapes/io/Scalar_volume.h>
 #include <CGAL/Topological_simplification/shapes/mask_filtration.h>
@@ -120,81 +121,12 @@ std::vector<bool> protected_cells_of_voxels(const Volume_view& volume, const Lev
   return cells;
 }
 
-template <int D>
-Volume_simplification_result run_simplify_volume(const Volume_view& volume, const Level_set& level_set,
-                                                 const Shape_simplification_options& options, int repair_rounds,
-                                                 bool protect_padding);
-
-// When S' could not be written on the input grid (an extra cell could not
-// be settled), its unsettled voxels, with the stuck ones changed (one per
-// extra cell left: a vertex taken out with 6-connectivity, a cube put in
-// with 26), are simplified again to S'`s Betti numbers, with their own
-// distance filtration, the same protection, the stuck voxels protected too
-// (else the cheapest repair would be the same cell-thin cut or fill again)
-// and the padding protected (so that no fill goes beyond the border), in at
-// most `rounds` nested rounds; the first exact input-grid answer replaces
-// the doubled grid, with the changes counted against the input.
-template <int D>
-void repair_on_input_grid(const Volume_view& volume, const Level_set& level_set,
-                          const Shape_simplification_options& opt, const std::vector<std::uint8_t>& unsettled,
-                          const std::vector<std::size_t>& stuck, std::uint8_t stuck_state, int rounds,
-                          Volume_simplification_result& r)
-{
-  std::vector<std::uint8_t> mask = unsettled;
-  Shape_simplification_options o = opt;
-  if(o.protected_voxels.empty())
-    o.protected_voxels.assign(unsettled.size(), 0);
-  for(std::size_t v : stuck) {
-    mask[v] = stuck_state;
-    o.protected_voxels[v] = 1;
-  }
-  o.target = Target::betti_numbers(r.betti);
-  o.contour = false;
-  o.progress = nullptr;
-  Volume_view grid = Volume_view::of(mask.data(), volume.size, D); // the input's sizes and spacing
-  grid.spacing = volume.spacing;
-  const std::vector<double> distance = distance_values<std::size_t(D)>(grid, mask, "simplify_volume: ", 0);
-  Volume_view field = Volume_view::of(distance.data(), volume.size, D);
-  field.spacing = volume.spacing;
-  const Volume_simplification_result again =
-    run_simplify_volume<D>(field, Level_set{0, Inside::below, level_set.connectivity}, o, rounds - 1, true);
-  const Simplified_voxels& w = again.voxels;
-  const bool exact = again.maximal && again.betti == r.betti && w.grid == Simplified_voxels::Grid::input && w.matches;
-  r.voxels.attempts.push_back("again on the unsettled voxels: " + (w.attempts.empty() ? std::string("no voxels") :
-                              w.attempts.back()) + (exact ? "" : ", kept the doubled grid"));
-  if(!exact)
-    return;
-  const std::vector<std::string> attempts = r.voxels.attempts;
-  r.voxels = w;
-  r.voxels.attempts = attempts;
-  count_voxel_changes(r.voxels, [&](const std::array<std::uint64_t, 4>& x) {
-    return level_set.contains(volume.value(x[0], x[1], x[2], x[3]));
-  });
-}
-
-// The cells of K with a vertex in the padding (Khalimsky coordinate 0 or
-// the last on some axis).
-template <int D>
-void protect_padding_cells(const Cubical_complex<D>& K, std::vector<bool>& cells)
-{
-  const auto& m = K.khalimsky_sizes();
-  std::size_t c = 0;
-  for_each_grid_point(m, [&](const std::array<std::uint64_t, std::size_t(D)>& x) {
-    bool padding = false;
-    for(std::size_t a = 0; a < std::size_t(D); ++a)
-      padding = padding || x[a] <= 1 || x[a] + 2 >= m[a];
-    if(padding)
-      cells[c] = true;
-    ++c;
-  });
-}
-
 // Steps 1 to 3 on the padded grid of a 3D view (with its mesh) or a 4D one
 // (voxels only).
 template <int D, class Index, class Measure>
 void simplify_volume_impl(const Volume_view& volume, const Level_set& level_set,
                           const Shape_simplification_options& opt, const Measure& measure,
-                          Volume_simplification_result& r, int repair_rounds, bool protect_padding)
+                          Volume_simplification_result& r, int repair_rounds, const Repair_constraints& keep)
 {
   Phase_log log(r.phases, opt.progress);
   // Step 1: the padded grid.
@@ -211,10 +143,12 @@ void simplify_volume_impl(const Volume_view& volume, const Level_set& level_set,
   if constexpr(D != 3)
     options.contour = false; // a mesh is a 3D thing
   std::vector<bool> protected_cells;
-  if(!opt.protected_voxels.empty() || protect_padding) {
+  if(!opt.protected_voxels.empty() || keep.any()) {
     protected_cells = protected_cells_of_voxels<D>(volume, level_set, K, opt.protected_voxels);
-    if(protect_padding)
+    if(keep.padding)
       protect_padding_cells<D>(K, protected_cells);
+    if(!keep.frozen.empty())
+      protect_frozen_cells<D>(volume, level_set, K, keep.frozen, protected_cells);
     options.protected_cells = [&protected_cells](std::uint64_t c) { return bool(protected_cells[std::size_t(c)]); };
   }
   Shape_pipeline<Index, Cubical_complex<D>, Measure> pipeline(K, grid.values, level_set, options, measure, r, log);
@@ -235,12 +169,14 @@ void simplify_volume_impl(const Volume_view& volume, const Level_set& level_set,
   [&](const Simplification_result<Index>& s) {
     if(!opt.voxels)
       return;
-    Voxels_of_shape<D, Index> rounding(K, grid.values, level_set, s, r.betti, opt.protected_voxels);
+    const std::vector<std::uint8_t> unchangeable = unchangeable_voxels(opt.protected_voxels, keep.frozen);
+    Voxels_of_shape<D, Index> rounding(K, grid.values, level_set, s, r.betti, unchangeable);
     r.voxels = rounding();
-    if(!r.voxels.matches && !rounding.unsettled().empty() && repair_rounds > 0 && r.maximal)
-      repair_on_input_grid<D>(volume, level_set, opt, rounding.unsettled(), rounding.stuck_voxels(),
-                              rounding.stuck_state(), repair_rounds, r);
-    if(!r.voxels.matches && !protect_padding) // the outermost run falls back on the doubled grid
+    // Repairs, the cheap one first.
+    if(!r.voxels.matches && !rounding.unsettled().empty() && repair_rounds > 0 && r.maximal &&
+       !repair_in_boxes<D>(volume, level_set, opt, rounding, repair_box_margin, repair_rounds, keep, r))
+      repair_on_input_grid<D>(volume, level_set, opt, rounding, repair_rounds, keep, r);
+    if(!r.voxels.matches && !keep.any()) // the outermost run falls back on the doubled grid
       r.voxels = rounding.doubled(r.voxels);
     log.end_phase("voxels", r.voxels.attempts.back() + ", " + std::to_string(r.voxels.voxels_cut) + " voxels cut, " +
                               std::to_string(r.voxels.voxels_filled) + " filled");
@@ -252,13 +188,13 @@ void simplify_volume_impl(const Volume_view& volume, const Level_set& level_set,
 template <int D>
 Volume_simplification_result run_simplify_volume(const Volume_view& volume, const Level_set& level_set,
                                                  const Shape_simplification_options& options, int repair_rounds,
-                                                 bool protect_padding)
+                                                 const Repair_constraints& keep)
 {
   Volume_simplification_result r;
   with_index_type(volume_grid_cells(volume, level_set.connectivity), [&](auto index_tag) {
     using Index = decltype(index_tag);
     with_measure(options, [&](const auto& measure) {
-      simplify_volume_impl<D, Index>(volume, level_set, options, measure, r, repair_rounds, protect_padding);
+      simplify_volume_impl<D, Index>(volume, level_set, options, measure, r, repair_rounds, keep);
     });
   });
   return r;
@@ -312,7 +248,7 @@ Volume_simplification_result simplify_volume(const Volume_view& volume, const Le
     throw Invalid_input(who + "the volume's direction matrix is singular (its columns are the unit "
                         "vectors of the index axes)");
   const Memory_estimate memory = internal::check_memory<D>(volume, level_set, options, who);
-  Volume_simplification_result r = internal::run_simplify_volume<D>(volume, level_set, options, 3, false);
+  Volume_simplification_result r = internal::run_simplify_volume<D>(volume, level_set, options, 3, {});
   r.memory_estimate = memory;
   return r;
 }

@@ -66,7 +66,7 @@ struct Smoothing_statistics
   bool reverted = false;            ///< the pipeline put every vertex back: a check failed after smoothing
   std::size_t changed_faces = 0;    ///< faces labelled cut or filled
   std::size_t region_vertices = 0;  ///< vertices of those faces and of `ring` rings around them
-  std::size_t movable_vertices = 0; ///< of those, vertices free to move (on a track, or polygon centres)
+  std::size_t movable_vertices = 0; ///< of those, vertices free to move (on a track, or polygon centres, and not beside the border of a simplicial complex)
   std::size_t moved_vertices = 0;   ///< vertices that ended elsewhere than they started
   std::size_t rejected_moves = 0;   ///< vertex moves the guard undid (a triangle would flip, flatten or meet another)
   std::size_t guard_tests = 0;      ///< triangle pairs tested by the guard
@@ -116,7 +116,6 @@ smooth_changed_regions(CGAL::Surface_mesh<Point>& mesh, const Contour_tracks& tr
   smoother.find_region();
   s.changed_faces = smoother.changed_faces();
   s.region_vertices = smoother.region_vertices();
-  s.movable_vertices = smoother.movable_vertices();
   const auto measure = [&](double& degrees) {
     if(!options.measure_roughness)
       return;
@@ -128,6 +127,7 @@ smooth_changed_regions(CGAL::Surface_mesh<Point>& mesh, const Contour_tracks& tr
   for(unsigned i = 0; i < options.iterations; ++i)
     smoother.step(options.step);
   measure(s.changed_roughness_after);
+  s.movable_vertices = smoother.movable_vertices(); // after the passes, which find some fixed
   s.moved_vertices = smoother.moved_vertices(moved_from, s.largest_move, s.off_track_vertices);
   s.rejected_moves = smoother.rejected_moves();
   s.guard_tests = smoother.guard_tests();

@@ -154,7 +154,12 @@ public:
 
   std::size_t changed_faces() const { return changed_.size(); }
   std::size_t region_vertices() const { return region_vertices_; }
-  std::size_t movable_vertices() const { return movers_.size(); }
+  // Movers not found fixed by prepare() (those never tried count as free).
+  std::size_t movable_vertices() const
+  {
+    return std::size_t(std::count_if(movers_.begin(), movers_.end(),
+                                     [](const Mover& x) { return x.state != Mover::fixed; }));
+  }
   std::size_t rejected_moves() const { return rejected_; }
   std::size_t guard_tests() const { return tests_; }
 

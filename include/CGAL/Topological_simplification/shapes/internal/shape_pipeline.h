@@ -281,8 +281,9 @@ private:
     std::ostringstream detail;
     detail.precision(3);
     detail << s.moved_vertices << " of " << s.region_vertices << " vertices moved (" << s.rejected_moves
-           << " moves undone by the guard), changed faces " << s.changed_roughness_before << " -> "
-           << s.changed_roughness_after << " deg";
+           << " moves undone by the guard)";
+    if(opt_.smoothing.measure_roughness) // else the roughness is not measured
+      detail << ", changed faces " << s.changed_roughness_before << " -> " << s.changed_roughness_after << " deg";
     log_.end_phase("smoothing", detail.str());
   }
 

@@ -52,7 +52,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <numeric>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,6 +86,17 @@ public:
       padded_[a] = nv[a] - odd_;
       n_[a] = padded_[a] - 2;
     }
+    // K's ids are linear in the Khalimsky coordinates: an offset is a fixed
+    // difference of ids.
+    Coordinates one;
+    one.fill(1);
+    const std::int64_t centre = std::int64_t(K.cell(one));
+    for_each_offset<std::size_t(D)>(1, [&](std::size_t k, const std::array<int, std::size_t(D)>& d) {
+      Coordinates y;
+      for(std::size_t a = 0; a < std::size_t(D); ++a)
+        y[a] = std::uint64_t(1 + d[a]);
+      around_[k] = std::int64_t(K.cell(y)) - centre;
+    });
   }
 
   // Steps 1 to 3: the voxels on the input grid, verified; when they cannot
@@ -100,6 +113,7 @@ public:
     }
     const std::vector<std::uint64_t> extra = extra_cells(r);
     r.extra_cells = extra.size();
+    start_doubled();
     if(!settle(r, extra)) {
       unsettled_ = r.inside;
       r.attempts.push_back("input grid: an extra cell could not be settled by simple voxels");
@@ -132,6 +146,67 @@ public:
   // 6-connectivity: they would leave the shape; 1 with 26: they would join).
   const std::vector<std::size_t>& stuck_voxels() const { return stuck_; }
   std::uint8_t stuck_state() const { return std::uint8_t(odd_); }
+
+  // The Betti numbers that the input voxels of the box [lo, hi] (inclusive,
+  // on each axis) must have, for the voxels of the box changed and the rest
+  // as `voxels` hold them to have S'`s, when the voxels outside the box
+  // agree with the doubled voxels being settled (every extra cell left is
+  // inside): those of the doubled voxels within the box's cells, where, on
+  // the box's border inside the grid (which the cells outside share), a
+  // cell is what the box's own voxels stand for. `framed`: with a layer of
+  // inside voxels around the box where it is inside the grid (which ties
+  // the pieces of the border together, so that the box cannot tie them
+  // otherwise than the doubled voxels do). After operator() could not
+  // settle. Necessary, not sufficient: the caller counts the whole grid
+  // again.
+  std::vector<std::size_t> box_betti_numbers(const Coordinates& lo, const Coordinates& hi,
+                                             const std::vector<std::uint8_t>& voxels, bool framed) const
+  {
+    Coordinates flo, fhi, first, size, inner_lo, inner_hi; // the framed box, its cells, the cells of the doubled voxels
+    for(std::size_t a = 0; a < std::size_t(D); ++a) {
+      flo[a] = lo[a] - (framed && lo[a] > 0 ? 1 : 0);
+      fhi[a] = hi[a] + (framed && hi[a] + 1 < n_[a] ? 1 : 0);
+      first[a] = 2 * (flo[a] + 1);
+      size[a] = 2 * (fhi[a] - flo[a]) + 1 + 2 * odd_;
+      inner_lo[a] = lo[a] > 0 ? 2 * (lo[a] + 1) + 1 : 0;
+      inner_hi[a] = hi[a] + 1 < n_[a] ? 2 * (hi[a] + 1) + 2 * odd_ - 1 : K_.khalimsky_sizes()[a];
+    }
+    // Whether voxel cell v is inside: the box's from `voxels`, the frame's all.
+    const auto voxel_in = [&](std::uint64_t v) {
+      const auto x = K_.coordinates(v);
+      std::uint64_t q = 0;
+      bool in_box = true;
+      for(std::size_t a = std::size_t(D); a-- > 0;) {
+        const std::uint64_t c = (x[a] - odd_) / 2 - 1; // input coordinate (wraps below 0)
+        if(c < flo[a] || c > fhi[a])
+          return false;
+        in_box = in_box && c >= lo[a] && c <= hi[a];
+        q = q * n_[a] + c;
+      }
+      return !in_box || voxels[std::size_t(q)] != 0;
+    };
+    std::vector<std::uint8_t> cells;
+    cells.reserve(std::size_t(std::accumulate(size.begin(), size.end(), std::uint64_t(1), std::multiplies<>())));
+    for_each_grid_point(size, [&](const Coordinates& y) {
+      const Coordinates x = shifted(y, first);
+      bool outer = false; // on the box's border inside the grid, or beyond
+      for(std::size_t a = 0; a < std::size_t(D); ++a)
+        outer = outer || x[a] < inner_lo[a] || x[a] > inner_hi[a];
+      const std::uint64_t c = K_.cell(x);
+      if(!outer) {
+        cells.push_back(in_doubled(c) ? 1 : 0);
+        return;
+      }
+      bool all = true, some = false;
+      for_each_voxel_of(c, [&](std::uint64_t v) {
+        const bool in = voxel_in(v);
+        all = all && in;
+        some = some || in;
+      });
+      cells.push_back((odd_ ? some : all) ? 1 : 0);
+    });
+    return voxel_grid_betti_numbers<D>(cells, size, false);
+  }
 
 private:
   static constexpr std::size_t no_voxel = std::numeric_limits<std::size_t>::max();
@@ -274,6 +349,14 @@ private:
   {
     const auto x = K_.coordinates(c);
     const auto& m = K_.khalimsky_sizes();
+    bool inner = true;
+    for(std::size_t a = 0; a < std::size_t(D); ++a)
+      inner = inner && x[a] >= 1 && x[a] + 1 < m[a];
+    if(inner) { // the usual case, without coordinates per neighbour
+      for(std::size_t k = 0; k < around_.size(); ++k)
+        f(k, std::uint64_t(std::int64_t(c) + around_[k]));
+      return;
+    }
     for_each_offset<std::size_t(D)>(1, [&](std::size_t k, const std::array<int, std::size_t(D)>& d) {
       Coordinates y;
       for(std::size_t a = 0; a < std::size_t(D); ++a) {
@@ -286,12 +369,24 @@ private:
     });
   }
 
-  // Membership of cell c in the doubled voxels being settled.
-  bool in_doubled(std::uint64_t c) const
+  // The doubled voxels to settle: S' (one bit per cell of K; dense, since
+  // the settling reads 3^D of them per test, and a hash probe for each was
+  // most of its time).
+  void start_doubled()
   {
-    const std::uint8_t* v = overlay_.find(c);
-    return v ? *v != 0 : in_result(c);
+    doubled_.assign(std::size_t(K_.number_of_cells() / 64 + 1), 0);
+    for(std::size_t p = 0; p < G_.number_of_negative_cells(); ++p)
+      put_doubled(std::uint64_t(G_.cell(p)), true);
   }
+  void put_doubled(std::uint64_t c, bool in)
+  {
+    const std::uint64_t bit = std::uint64_t(1) << (c & 63);
+    std::uint64_t& w = doubled_[std::size_t(c >> 6)];
+    w = in ? w | bit : w & ~bit;
+  }
+
+  // Membership of cell c in the doubled voxels being settled.
+  bool in_doubled(std::uint64_t c) const { return (doubled_[std::size_t(c >> 6)] >> (c & 63)) & 1; }
 
   // The 3^D doubled voxels around cell c (beyond the grid: background).
   typename Bits::type neighbourhood(std::uint64_t c) const
@@ -309,14 +404,14 @@ private:
   void set_doubled(std::uint64_t c, bool in)
   {
     journal_.emplace_back(c, std::uint8_t(in_doubled(c) ? 1 : 0));
-    overlay_[c] = in ? 1 : 0;
+    put_doubled(c, in);
   }
 
   // Undoes the journal back to `mark` entries.
   void roll_back(std::size_t mark)
   {
     for(; journal_.size() > mark; journal_.pop_back())
-      overlay_[journal_.back().first] = journal_.back().second;
+      put_doubled(journal_.back().first, journal_.back().second != 0);
   }
 
   // Flips the doubled voxels of `cells` to `in`, one simple voxel at a time
@@ -431,7 +526,7 @@ private:
         s = not_simple;
         continue;
       }
-      overlay_[c] = want ? 1 : 0;
+      put_doubled(c, want);
       note_change(c);
       s = settled;
       for_each_around(c, [&](std::size_t, std::uint64_t d) {
@@ -580,6 +675,13 @@ private:
       y[a] = x[a] + by;
     return y;
   }
+  static Coordinates shifted(const Coordinates& x, const Coordinates& by)
+  {
+    Coordinates y;
+    for(std::size_t a = 0; a < std::size_t(D); ++a)
+      y[a] = x[a] + by[a];
+    return y;
+  }
   static Coordinates first_axes(const std::array<std::uint64_t, 4>& x)
   {
     Coordinates y;
@@ -626,8 +728,9 @@ private:
   bool reaches_padding_ = false;                       // S' has a padding voxel (set by operator())
   std::vector<std::uint8_t> unsettled_;
   std::vector<std::size_t> stuck_; // see stuck_voxels()
-  Flat_hash_map<std::uint8_t> overlay_; // doubled voxels changed from S' while settling (1 in, 0 out)
-  std::vector<std::pair<std::uint64_t, std::uint8_t>> journal_; // overlay changes with the old states, to undo
+  std::array<std::int64_t, power_of_3(D)> around_;   // id offsets of the 3^D cells around a cell, as for_each_offset()
+  std::vector<std::uint64_t> doubled_;               // the doubled voxels being settled (start_doubled())
+  std::vector<std::pair<std::uint64_t, std::uint8_t>> journal_; // their changes with the old states, to undo
   std::uint32_t pass_ = 1;                           // of settle()
   Flat_hash_map<std::uint32_t> block_change_;        // block_of() -> last pass a voxel or cell of it changed
   Flat_hash_map<std::uint32_t> failed_plain_, failed_detour_; // extra cell -> pass after its attempt failed
