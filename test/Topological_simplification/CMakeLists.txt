@@ -50,8 +50,11 @@ endfunction()
 find_path(PHAT_INCLUDE_DIR phat/boundary_matrix.h REQUIRED)
 find_path(GUDHI_INCLUDE_DIR gudhi/Bitmap_cubical_complex.h REQUIRED)
 toposimp_test_program(toposimp_tests ${toposimp_test_sources})
-catch_discover_tests(toposimp_tests TEST_SPEC "~[data]" TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+target_include_directories(toposimp_tests PRIVATE "${PROJECT_SOURCE_DIR}/benchmark/Topological_simplification")
+catch_discover_tests(toposimp_tests TEST_SPEC "~[data]~[heavy]" TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 catch_discover_tests(toposimp_tests TEST_SPEC "[data]" TEST_PREFIX "data: " PROPERTIES LABELS data)
+# Cases of seconds in Release (minutes under the sanitizers, which skip them).
+catch_discover_tests(toposimp_tests TEST_SPEC "[heavy]~[data]" TEST_PREFIX "heavy: " PROPERTIES LABELS heavy)
 
 # Without TetGen the mesh route changes (the cubical complex is the default,
 # the tetrahedral one an error), so its tests also form a program of their

@@ -10,6 +10,7 @@
 #include <CGAL/Topological_simplification/shapes/simplify_volume.h>
 #include <CGAL/Topological_simplification/shapes/voxel_topology.h>
 
+#include "benchmark_support.h" // smooth_random_field()
 #include "support/betti_oracles.h"
 #include "support/z2_homology.h"
 
@@ -289,6 +290,34 @@ TEST_CASE("simplify_volume repairs stuck voxels in boxes around them, in both co
     CHECK(w.attempts[1].find("boxes around the stuck voxels") != std::string::npos);
     CHECK(w.attempts[1].find("no match") == std::string::npos);
   }
+}
+
+TEST_CASE("simplify_volume routes a blocked box repair, and repairs on the whole grid where a box misses",
+          "[voxels][heavy]")
+{
+  // Smooth noise of scale 3 at 96^3 (seed 4): in one box the cheapest join
+  // of the piece a stuck voxel cut off is that voxel, so the box is
+  // repaired on a field routed around it. Of scale 5 (seed 2): a box grows
+  // and misses, and the whole grid is repaired. The oracle counts both.
+  const auto field = [](double scale, std::uint64_t seed) {
+    TS::Scalar_volume v;
+    v.size = {{96, 96, 96}};
+    const std::vector<float> f = toposimp_bench::smooth_random_field(96, scale, seed);
+    v.values.assign(f.begin(), f.end());
+    return v;
+  };
+  const TS::Level_set six{0, TS::Inside::below, TS::Connectivity::six};
+  const TS::Simplified_voxels routed = check_voxels(field(3, 4), six, TS::Target::betti_numbers({1, 0, 0}));
+  CHECK(routed.grid == TS::Simplified_voxels::Grid::input);
+  REQUIRE(routed.attempts.size() == 2);
+  CHECK(routed.attempts[1].find("boxes around the stuck voxels (0 grown, 1 routed;") != std::string::npos);
+  CHECK(routed.attempts[1].find("no match") == std::string::npos);
+  const TS::Simplified_voxels whole = check_voxels(field(5, 2), six, TS::Target::betti_numbers({1, 0, 0}));
+  CHECK(whole.grid == TS::Simplified_voxels::Grid::input);
+  REQUIRE(whole.attempts.size() == 3);
+  CHECK(whole.attempts[1].find("grew to") != std::string::npos);
+  CHECK(whole.attempts[2].rfind("again on the unsettled voxels: ", 0) == 0);
+  CHECK(whole.attempts[2].find("kept the doubled grid") == std::string::npos);
 }
 
 TEST_CASE("simplify_label_map: each label to its target, no label takes another's voxels", "[voxels][labels]")

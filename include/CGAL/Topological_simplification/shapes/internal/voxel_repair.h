@@ -7,7 +7,8 @@
 // S'`s Betti numbers with their own distance filtration:
 //  1. first in boxes around the stuck voxels, each on its own with its outer
 //     layer frozen, to the Betti numbers the settled doubled voxels have
-//     there; then the whole grid is counted again (repair_in_boxes());
+//     there, with the distance field, or routed around the voxels that may
+//     not change; then the whole grid is counted again (repair_in_boxes());
 //  2. if a box misses or the whole does not match, on the whole grid
 //     (repair_on_input_grid()).
 // Each is a run of the pipeline (run_simplify_volume(), declared here,
@@ -28,6 +29,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -114,16 +116,37 @@ inline std::vector<std::uint8_t> unchangeable_voxels(const std::vector<std::uint
   return v;
 }
 
+// Puts the voxels that may not change beyond every other distance: inside
+// ones deepest, outside ones farthest, so that persistence pairs each
+// feature with the cheapest cut or fill that avoids them, where one exists
+// (with the distance alone, a stuck voxel is often the cheapest join of
+// the piece it cut off, and the pair is blocked). Only where that happened:
+// repairs on the steep field settle on the input grid less often.
+inline void route_around(const std::vector<std::uint8_t>& unchangeable, const std::vector<std::uint8_t>& mask,
+                         std::vector<double>& distance)
+{
+  if(unchangeable.empty())
+    return;
+  double far = 0;
+  for(double d : distance)
+    far = std::max(far, std::abs(d));
+  far += 1;
+  for(std::size_t i = 0; i < distance.size(); ++i)
+    if(unchangeable[i])
+      distance[i] = mask[i] ? -far : far;
+}
+
 // The pipeline on the distance field of `mask` (the grid of `volume`, its
 // spacing), towards `target`, with `protect` (nonzero: no cut or fill may
-// hold them) and `keep`, without a mesh.
+// hold them) and `keep`, without a mesh; with `route`, on a field routed
+// around them and the frozen voxels.
 template <int D>
 Volume_simplification_result simplify_mask_again(const std::vector<std::uint8_t>& mask,
                                                  const std::array<std::uint64_t, 4>& size,
                                                  const std::array<double, 3>& spacing, const Level_set& level_set,
                                                  const Shape_simplification_options& opt, const Target& target,
                                                  std::vector<std::uint8_t> protect, int rounds,
-                                                 const Repair_constraints& keep)
+                                                 const Repair_constraints& keep, bool route = false)
 {
   Shape_simplification_options o = opt;
   o.protected_voxels = std::move(protect);
@@ -132,7 +155,9 @@ Volume_simplification_result simplify_mask_again(const std::vector<std::uint8_t>
   o.progress = nullptr;
   Volume_view grid = Volume_view::of(mask.data(), size, D);
   grid.spacing = spacing;
-  const std::vector<double> distance = distance_values<std::size_t(D)>(grid, mask, "simplify_volume: ", 0);
+  std::vector<double> distance = distance_values<std::size_t(D)>(grid, mask, "simplify_volume: ", 0);
+  if(route)
+    route_around(unchangeable_voxels(o.protected_voxels, keep.frozen), mask, distance);
   Volume_view field = Volume_view::of(distance.data(), size, D);
   field.spacing = spacing;
   return run_simplify_volume<D>(field, Level_set{0, Inside::below, level_set.connectivity}, o, rounds, keep);
@@ -237,6 +262,18 @@ struct Voxel_box
   }
 };
 
+// Box b grown by `margin` voxels on each side, clipped to a grid of n
+// voxels per axis.
+template <int D>
+Voxel_box<D> grown(Voxel_box<D> b, const std::array<std::uint64_t, 4>& n, std::uint64_t margin)
+{
+  for(std::size_t a = 0; a < std::size_t(D); ++a) {
+    b.lo[a] = b.lo[a] < margin ? 0 : b.lo[a] - margin;
+    b.hi[a] = std::min(n[a] - 1, b.hi[a] + margin);
+  }
+  return b;
+}
+
 // Boxes of `margin` voxels around the given voxels (indices into a grid of
 // n voxels per axis), clipped to the grid, merged until no two overlap.
 template <int D>
@@ -306,12 +343,14 @@ bool on_or_beyond_inner_border(const Voxel_box<D>& b, const std::array<std::uint
 // The repair confined to boxes of `margin` voxels around the stuck voxels:
 // each box on its own, its outer layer frozen (and what `keep` froze), to
 // the Betti numbers the settled doubled voxels have there
-// (Voxels_of_shape::box_betti_numbers()). A box that misses them (there was
-// no room for the detour its voxels need) grows by 2 `margin` on each side,
-// taking in the boxes it then overlaps, until it would hold a sixteenth of
-// the grid or the tries a quarter. Then the whole grid is counted again, since boxes that match
-// are necessary for the whole to match, not sufficient. True when it
-// matches, and r then holds the voxels. A box costs its size, where
+// (Voxels_of_shape::box_betti_numbers()), first with its distance field,
+// then routed (route_around()) where that repair was blocked, checked then
+// in a box `margin` larger. A box that misses them (there was no room for
+// the detour its voxels need) grows by 2 `margin` on each side, taking in
+// the boxes it then overlaps, until it would hold a sixteenth of the grid
+// or the tries a quarter. Then the whole grid is counted again, since boxes
+// that match are necessary for the whole to match, not sufficient. True
+// when it matches, and r then holds the voxels. A box costs its size, where
 // repair_on_input_grid() costs the volume.
 template <int D, class Rounding>
 bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, const Shape_simplification_options& opt,
@@ -339,10 +378,23 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
     });
     return inside;
   };
+  // Whether mask has, in box b framed or not, the Betti numbers of the
+  // settled doubled voxels there.
+  const auto matches_box = [&](const Voxel_box<D>& b, bool framed) {
+    const Voxel_box<D> f = frame_of(b, framed);
+    std::array<std::uint64_t, std::size_t(D)> size;
+    const auto fs = f.size();
+    std::copy(fs.begin(), fs.begin() + D, size.begin());
+    return voxel_grid_betti_numbers<D>(voxels_of(b, f), size, cubes) ==
+           rounding.box_betti_numbers(b.lo, b.hi, mask, framed);
+  };
   // Simplifies box b of mask on its own (framed or not) to its Betti
   // numbers; when it reaches them and, framed, too, puts them into mask.
-  const auto repair_box = [&](const Voxel_box<D>& b, bool framed) {
-    const Voxel_box<D> f = frame_of(b, framed), g = frame_of(b, true);
+  std::size_t routed = 0;   // boxes repaired routed
+  std::uint64_t tried = 0;  // voxels of the boxes simplified
+  const auto repair_box = [&](const Voxel_box<D>& b, bool framed, bool route) {
+    const Voxel_box<D> f = frame_of(b, framed);
+    tried += f.voxels();
     std::vector<std::uint8_t> protect(std::size_t(f.voxels())), frozen(protect.size());
     for_each_box_voxel<D>(f, n, [&](std::size_t k, std::size_t v, const std::array<std::uint64_t, std::size_t(D)>& x) {
       protect[k] = b.contains(x) && (stuck[v] || (!opt.protected_voxels.empty() && opt.protected_voxels[v])) ? 1 : 0;
@@ -351,7 +403,7 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
     const std::vector<std::size_t> target = rounding.box_betti_numbers(b.lo, b.hi, mask, framed);
     const Volume_simplification_result again =
       simplify_mask_again<D>(voxels_of(b, f), f.size(), volume.spacing, level_set, opt, Target::betti_numbers(target),
-                             std::move(protect), rounds - 1, Repair_constraints{true, std::move(frozen)});
+                             std::move(protect), rounds - 1, Repair_constraints{true, std::move(frozen)}, route);
     const Simplified_voxels& w = again.voxels;
     if(!again.maximal || again.betti != target || w.grid != Simplified_voxels::Grid::input || !w.matches)
       return false;
@@ -360,14 +412,13 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
       if(b.contains(x))
         mask[v] = w.inside[k];
     });
-    if(framed)
+    // Unframed, the box may have tied the pieces of its border otherwise
+    // than S'; routed, its detours may have, just beyond it.
+    const Voxel_box<D> around = grown<D>(b, n, margin);
+    if(route ? matches_box(around, false) && matches_box(around, true) : framed || matches_box(b, true)) {
+      routed += route ? 1 : 0;
       return true;
-    // Unframed, the box may have tied the pieces of its border otherwise.
-    std::array<std::uint64_t, std::size_t(D)> size;
-    const auto gs = g.size();
-    std::copy(gs.begin(), gs.begin() + D, size.begin());
-    if(voxel_grid_betti_numbers<D>(voxels_of(b, g), size, cubes) == rounding.box_betti_numbers(b.lo, b.hi, mask, true))
-      return true;
+    }
     for_each_box_voxel<D>(b, n, [&](std::size_t k, std::size_t v, const std::array<std::uint64_t, std::size_t(D)>&) {
       mask[v] = before[k];
     });
@@ -375,25 +426,22 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
   };
   std::vector<Voxel_box<D>> todo = boxes_around<D>(rounding.stuck_voxels(), n, margin), done;
   const std::string where = "again in " + std::to_string(todo.size()) + " boxes around the stuck voxels";
-  std::size_t grown = 0;
+  std::size_t grown_boxes = 0;
   const std::uint64_t grid_voxels = n[0] * n[1] * n[2] * n[3];
-  std::uint64_t tried = 0; // voxels of the boxes simplified (twice: unframed and framed)
   while(!todo.empty()) {
     Voxel_box<D> b = todo.back();
     todo.pop_back();
     // Unframed, a detour can join the pieces of a curve that a stuck voxel
     // broke; framed, that would be a new handle, which no simplification
     // makes. Framed, the box cannot join pieces that the frame joins.
-    tried += 2 * b.voxels();
-    if(repair_box(b, false) || repair_box(b, true)) {
+    // Routed, last, when the cheapest repair was blocked.
+    if(repair_box(b, false, false) || repair_box(b, true, false) || repair_box(b, false, true) ||
+       repair_box(b, true, true)) {
       done.push_back(b);
       continue;
     }
-    for(std::size_t a = 0; a < std::size_t(D); ++a) {
-      b.lo[a] = b.lo[a] < 2 * margin ? 0 : b.lo[a] - 2 * margin;
-      b.hi[a] = std::min(n[a] - 1, b.hi[a] + 2 * margin);
-    }
-    ++grown;
+    b = grown<D>(b, n, 2 * margin);
+    ++grown_boxes;
     for(std::vector<Voxel_box<D>>* boxes : {&todo, &done})
       for(std::size_t i = 0; i < boxes->size();)
         if(b.overlaps((*boxes)[i])) {
@@ -405,7 +453,7 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
         }
     // Beyond a sixteenth of the grid per box, or tries on a quarter of it
     // in all, the whole grid is the better bet.
-    if(16 * b.voxels() > grid_voxels || 4 * (tried + 2 * b.voxels()) > grid_voxels) {
+    if(16 * b.voxels() > grid_voxels || 4 * (tried + 4 * b.voxels()) > grid_voxels) {
       r.voxels.attempts.push_back(where + ": a box grew to " + std::to_string(b.voxels()) + " voxels and missed");
       return false;
     }
@@ -419,7 +467,7 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
   const std::vector<std::size_t> betti =
     voxel_grid_betti_numbers<D>(mask, size, level_set.connectivity == Connectivity::twenty_six);
   const bool exact = betti == r.betti;
-  r.voxels.attempts.push_back(where + " (" + std::to_string(grown) + " grown; " + std::to_string(done.size()) +
+  r.voxels.attempts.push_back(where + " (" + std::to_string(grown_boxes) + " grown, " + std::to_string(routed) + " routed; " + std::to_string(done.size()) +
                               " boxes, " + std::to_string(box_voxels) + " voxels): " + betti_text(betti) +
                               (exact ? "" : ", no match"));
   if(exact)
