@@ -507,3 +507,36 @@ TEST_CASE("simplify_volume on 4D volumes: voxels with b0..b3 of the result, by b
   }
   CHECK(on_input_grid >= runs - 2); // the input grid is the rule
 }
+
+TEST_CASE("simplify_volume on 4D volumes: stuck voxels repaired in a box, counted by brute-force homology",
+          "[voxels][4d]")
+{
+  // Random 4x4x3x3 grids (the seeds where the 6-connected settling leaves a
+  // voxel stuck): the repair runs the 4D pipeline again in a box.
+  const std::array<std::uint64_t, 4> n{{4, 4, 3, 3}};
+  for(const std::uint32_t seed : {17u, 21u, 23u}) {
+    INFO("seed " << seed);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<double> values(std::size_t(n[0] * n[1] * n[2] * n[3]));
+    for(double& x : values)
+      x = u(rng) + 0.3;
+    TS::Shape_simplification_options opt;
+    opt.voxels = true;
+    opt.target = TS::Target::betti_numbers({1, 0, 0, 0});
+    const TS::Volume_simplification_result r =
+      TS::simplify_volume<4>(TS::Volume_view::of(values.data(), n, 4), TS::Level_set{0, TS::Inside::below}, opt);
+    REQUIRE(r.maximal);
+    CHECK(r.betti == std::vector<std::size_t>{1, 0, 0, 0});
+    const TS::Simplified_voxels& w = r.voxels;
+    INFO(w.attempts.back());
+    REQUIRE(w.grid == TS::Simplified_voxels::Grid::input);
+    REQUIRE(w.attempts.size() == 2);
+    CHECK(w.attempts[1].find("boxes around the stuck voxels") != std::string::npos);
+    CHECK(oracle_betti_4d(w.inside, n, false) == r.betti);
+    std::vector<std::uint8_t> input(values.size());
+    for(std::size_t k = 0; k < values.size(); ++k)
+      input[k] = values[k] < 0 ? 1 : 0;
+    CHECK(oracle_betti_4d(input, n, false) == r.input_betti);
+  }
+}

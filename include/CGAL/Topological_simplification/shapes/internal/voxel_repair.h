@@ -380,13 +380,20 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
   };
   // Whether mask has, in box b framed or not, the Betti numbers of the
   // settled doubled voxels there.
-  const auto matches_box = [&](const Voxel_box<D>& b, bool framed) {
+  const auto matches_box = [&](const Voxel_box<D>& b, bool framed, const std::vector<std::size_t>& target) {
     const Voxel_box<D> f = frame_of(b, framed);
     std::array<std::uint64_t, std::size_t(D)> size;
     const auto fs = f.size();
     std::copy(fs.begin(), fs.begin() + D, size.begin());
-    return voxel_grid_betti_numbers<D>(voxels_of(b, f), size, cubes) ==
-           rounding.box_betti_numbers(b.lo, b.hi, mask, framed);
+    return voxel_grid_betti_numbers<D>(voxels_of(b, f), size, cubes) == target;
+  };
+  // The targets of the box being repaired, alone and framed, each counted
+  // once (they read only its outer layer, which no try changes).
+  std::vector<std::size_t> targets[2];
+  const auto target_of = [&](const Voxel_box<D>& b, bool framed) -> const std::vector<std::size_t>& {
+    if(targets[framed].empty())
+      targets[framed] = rounding.box_betti_numbers(b.lo, b.hi, mask, framed);
+    return targets[framed];
   };
   // Simplifies box b of mask on its own (framed or not) to its Betti
   // numbers; when it reaches them and, framed, too, puts them into mask.
@@ -400,7 +407,7 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
       protect[k] = b.contains(x) && (stuck[v] || (!opt.protected_voxels.empty() && opt.protected_voxels[v])) ? 1 : 0;
       frozen[k] = on_or_beyond_inner_border<D>(b, n, x) || (!keep.frozen.empty() && keep.frozen[v]) ? 1 : 0;
     });
-    const std::vector<std::size_t> target = rounding.box_betti_numbers(b.lo, b.hi, mask, framed);
+    const std::vector<std::size_t>& target = target_of(b, framed);
     const Volume_simplification_result again =
       simplify_mask_again<D>(voxels_of(b, f), f.size(), volume.spacing, level_set, opt, Target::betti_numbers(target),
                              std::move(protect), rounds - 1, Repair_constraints{true, std::move(frozen)}, route);
@@ -415,7 +422,10 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
     // Unframed, the box may have tied the pieces of its border otherwise
     // than S'; routed, its detours may have, just beyond it.
     const Voxel_box<D> around = grown<D>(b, n, margin);
-    if(route ? matches_box(around, false) && matches_box(around, true) : framed || matches_box(b, true)) {
+    const auto around_matches = [&](bool fr) {
+      return matches_box(around, fr, rounding.box_betti_numbers(around.lo, around.hi, mask, fr));
+    };
+    if(route ? around_matches(false) && around_matches(true) : framed || matches_box(b, true, target_of(b, true))) {
       routed += route ? 1 : 0;
       return true;
     }
@@ -431,6 +441,8 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
   while(!todo.empty()) {
     Voxel_box<D> b = todo.back();
     todo.pop_back();
+    targets[0].clear();
+    targets[1].clear();
     // Unframed, a detour can join the pieces of a curve that a stuck voxel
     // broke; framed, that would be a new handle, which no simplification
     // makes. Framed, the box cannot join pieces that the frame joins.
