@@ -204,7 +204,7 @@ bool repair_on_input_grid(const Volume_view& volume, const Level_set& level_set,
 {
   std::vector<std::uint8_t> mask, stuck;
   stuck_mask(rounding, mask, stuck);
-  std::vector<std::uint8_t> protect = unchangeable_voxels(opt.protected_voxels, {});
+  std::vector<std::uint8_t> protect = opt.protected_voxels;
   if(protect.empty())
     protect.assign(mask.size(), 0);
   for(std::size_t v : rounding.stuck_voxels())
@@ -395,10 +395,11 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
       targets[framed] = rounding.box_betti_numbers(b.lo, b.hi, mask, framed);
     return targets[framed];
   };
-  // Simplifies box b of mask on its own (framed or not) to its Betti
-  // numbers; when it reaches them and, framed, too, puts them into mask.
-  std::size_t routed = 0;   // boxes repaired routed
-  std::uint64_t tried = 0;  // voxels of the boxes simplified
+  std::size_t routed = 0;  // boxes repaired routed
+  std::uint64_t tried = 0; // voxels of the boxes simplified
+  // Simplifies box b of mask on its own (framed or not, routed or not) to
+  // its Betti numbers; when it reaches them and passes the checks below,
+  // puts them into mask.
   const auto repair_box = [&](const Voxel_box<D>& b, bool framed, bool route) {
     const Voxel_box<D> f = frame_of(b, framed);
     tried += f.voxels();
@@ -479,9 +480,9 @@ bool repair_in_boxes(const Volume_view& volume, const Level_set& level_set, cons
   const std::vector<std::size_t> betti =
     voxel_grid_betti_numbers<D>(mask, size, level_set.connectivity == Connectivity::twenty_six);
   const bool exact = betti == r.betti;
-  r.voxels.attempts.push_back(where + " (" + std::to_string(grown_boxes) + " grown, " + std::to_string(routed) + " routed; " + std::to_string(done.size()) +
-                              " boxes, " + std::to_string(box_voxels) + " voxels): " + betti_text(betti) +
-                              (exact ? "" : ", no match"));
+  r.voxels.attempts.push_back(where + " (" + std::to_string(grown_boxes) + " grown, " + std::to_string(routed) +
+                              " routed; " + std::to_string(done.size()) + " boxes, " + std::to_string(box_voxels) +
+                              " voxels): " + betti_text(betti) + (exact ? "" : ", no match"));
   if(exact)
     accept_repair(volume, level_set, std::move(mask), betti, r);
   return exact;
